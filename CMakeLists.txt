@@ -1,0 +1,38 @@
+# imin: learning to simulate on sparse trajectory data (ImIn-GAIL) on a deterministic simulation kernel.
+cmake_minimum_required(VERSION 3.25)
+project(imin VERSION 0.1.0 DESCRIPTION "Learning to simulate on sparse trajectory data" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# A bare-metal toolchain (the `embedded` preset) builds only the layers that must run on a controller.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(IMIN_EMBEDDED ON)
+else()
+  set(IMIN_EMBEDDED OFF)
+endif()
+
+option(IMIN_BUILD_TESTS "Build the test suite" ON)
+option(IMIN_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+set(IMIN_SANITIZERS "" CACHE STRING "Semicolon-separated -fsanitize= list for every target, e.g. address;undefined")
+
+include(cmake/ProjectOptions.cmake)
+
+add_subdirectory(hal)
+add_subdirectory(nn)
+
+if(NOT IMIN_EMBEDDED)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  add_subdirectory(kernel)
+  add_subdirectory(learner)
+  add_subdirectory(apps/imin)
+  if(IMIN_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  if(IMIN_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+  endif()
+endif()

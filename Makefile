@@ -1,0 +1,19 @@
+# The two commands of the README. Each one installs what is missing (Debian packages), configures, builds and runs.
+#   make run    the main job
+#   make test   the whole test suite: release preset, then the asan-ubsan preset
+.PHONY: run test
+
+run:
+	tools/install-deps build
+	cmake --preset release
+	cmake --build --preset release --target imin
+	tools/run-main-job build/release/apps/imin/imin
+
+test:
+	tools/install-deps all
+	cmake --preset release
+	cmake --build --preset release
+	ctest --preset release
+	cmake --preset asan-ubsan
+	cmake --build --preset asan-ubsan
+	ctest --preset asan-ubsan

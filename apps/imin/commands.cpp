@@ -1,0 +1,72 @@
+// The imin command line: global flags, the subcommand table and the mapping of failures to exit statuses.
+#include "commands.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <stdexcept>
+
+#include "version.hpp"
+
+namespace imin_app {
+namespace {
+
+// Exit status of a subcommand that exists in the interface but not yet in this build.
+constexpr int kNotBuiltYet = 3;
+
+struct PlannedCommand {
+  const char* name;
+  const char* summary;
+  const char* arrives_with;
+};
+
+// Subcommands of DESIGN.md section 1 whose implementation lands with a later issue; each one says so plainly.
+constexpr PlannedCommand kPlannedCommands[] = {
+    {"simulate", "Run a scenario with a driver model; write dense.csv, sparse.csv, summary.json, run.log",
+     "the simulation kernel (issue 3)"},
+    {"replay", "Re-run a recorded run.log and report 'identical' or the first differing step and field",
+     "the simulation kernel (issue 3)"},
+    {"export", "Export a model as a C header of const arrays (float or quantized)", "the NN library (issue 4)"},
+    {"train", "Train a policy (imin-gail, gail, bc, cfm-rs, cfm-ts, two-step variants)", "the learner"},
+    {"eval", "Evaluate a model against expert trajectories (RMSE of position, travel time, speed)", "the learner"},
+    {"interpolate", "Fill the gaps of sparse trajectories (linear, pchip, kalman, indnet)", "the learner"},
+    {"experiment", "Regenerate the paper's tables and figures over scenarios and seeds", "the experiment runner"},
+};
+
+}  // namespace
+
+std::string version_line() {
+  return std::string("imin ") + kVersion + " (" + kBuildType + ", " + kCompiler + ")";
+}
+
+void add_commands(CLI::App& app) {
+  for (const PlannedCommand& planned : kPlannedCommands) {
+    CLI::App* command = app.add_subcommand(planned.name, planned.summary);
+    // Until the command exists, accept and ignore its arguments so the message below is what the user sees.
+    command->allow_extras();
+    command->callback([planned] {
+      std::fprintf(stderr, "imin %s: not available in imin %s; it arrives with %s\n", planned.name, kVersion,
+                   planned.arrives_with);
+      throw CLI::RuntimeError(kNotBuiltYet);
+    });
+  }
+}
+
+int run_command_line(int argc, char** argv) {
+  CLI::App app{"imin: learn how vehicles drive from sparse trajectory data, and simulate it", "imin"};
+  app.set_version_flag("--version", version_line(), "Print the version and exit");
+  app.require_subcommand(0, 1);
+  add_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // CLI11 prints help/version itself (exit 0) and turns usage errors into a message plus status 2.
+    const int status = app.exit(error);
+    return status == 0 ? 0 : (error.get_exit_code() == kNotBuiltYet ? kNotBuiltYet : 2);
+  }
+  if (app.get_subcommands().empty()) {
+    std::fputs(app.help().c_str(), stdout);
+  }
+  return 0;
+}
+
+}  // namespace imin_app

@@ -1,0 +1,25 @@
+# Build settings every imin target shares: the determinism flags of docs/DETERMINISM.md and strict warnings.
+
+# Determinism: no fused multiply-add contraction (it changes rounding between builds and machines), no fast-math,
+# no -march=native. These apply to every translation unit of the tree, tests and benchmarks included.
+add_compile_options(-ffp-contract=off -fno-fast-math)
+
+# Eigen checks, where asserts are on, that nothing allocates while imin_test::AllocationGuard forbids it.
+add_compile_definitions(EIGEN_RUNTIME_NO_MALLOC)
+
+if(IMIN_SANITIZERS)
+  list(JOIN IMIN_SANITIZERS "," imin_sanitizer_list)
+  add_compile_options(-fsanitize=${imin_sanitizer_list} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${imin_sanitizer_list})
+endif()
+
+# Applies the project's warning and language settings to one of our own targets (not to third-party code).
+function(imin_target_defaults target)
+  get_target_property(target_type ${target} TYPE)
+  if(target_type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_features(${target} INTERFACE cxx_std_20)
+  else()
+    target_compile_features(${target} PUBLIC cxx_std_20)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -Wshadow)
+  endif()
+endfunction()

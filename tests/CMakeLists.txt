@@ -1,0 +1,80 @@
+# The test suite: GoogleTest binaries per layer (each TEST is its own ctest entry) plus script checks of the build
+# rules (layering, compiled-out logs, CLI behaviour, the embedded build).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Allocation counting and golden files, linked as objects so the counting malloc always enters the binary.
+add_library(imin_test_support OBJECT support/allocation_counter.cpp support/golden.cpp)
+target_include_directories(imin_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(imin_test_support PUBLIC IMIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(imin_test_support PUBLIC GTest::gtest Eigen3::Eigen)
+imin_target_defaults(imin_test_support)
+
+# Adds a GoogleTest binary whose tests ctest lists one by one, with the given labels.
+function(imin_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE imin_test_support GTest::gtest_main ${ARG_LIBRARIES})
+  imin_target_defaults(${name})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
+endfunction()
+
+imin_add_gtest(support_tests LABELS support
+  SOURCES support/allocation_counter_test.cpp support/golden_test.cpp)
+
+imin_add_gtest(hal_tests LABELS hal LIBRARIES imin::hal
+  SOURCES hal/log_test.cpp hal/clock_test.cpp hal/fatal_test.cpp)
+
+imin_add_gtest(kernel_tests LABELS kernel LIBRARIES imin::kernel
+  SOURCES kernel/canonical_hash_test.cpp kernel/random/philox_test.cpp kernel/random/random_stream_test.cpp
+          kernel/random/samplers_test.cpp)
+
+imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner
+  SOURCES learner/special_functions_test.cpp)
+
+# The include rules of DESIGN.md section 2 and STYLE.md, read from the sources themselves.
+add_test(NAME layering.include_rules
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_include_rules.cmake)
+set_tests_properties(layering.include_rules PROPERTIES LABELS layering)
+
+# Log messages below IMIN_LOG_MIN_LEVEL leave no format string in the object file.
+add_test(NAME hal.log_messages_compile_out
+         COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DHAL_INCLUDE=${PROJECT_SOURCE_DIR}/hal/include
+                 -DPROBE=${CMAKE_CURRENT_SOURCE_DIR}/hal/log_compile_out_probe.cpp
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/log_compile_out
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/hal/check_log_compile_out.cmake)
+set_tests_properties(hal.log_messages_compile_out PROPERTIES LABELS hal)
+
+# The command line: version, help, unknown commands and not-yet-built commands, with exact exit statuses.
+function(imin_add_cli_test name expected_status output_regex)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:imin> "-DARGUMENTS=${ARGN}"
+                   -DEXPECTED_STATUS=${expected_status} "-DOUTPUT_REGEX=${output_regex}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_command.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+imin_add_cli_test(version 0 "^imin ${PROJECT_VERSION} \\(" --version)
+imin_add_cli_test(help_lists_every_command 0
+  "simulate.*replay.*export.*train.*eval.*interpolate.*experiment" --help)
+imin_add_cli_test(no_arguments_prints_help 0 "Subcommands:")
+imin_add_cli_test(unknown_command_is_a_usage_error 2 "bogus" bogus)
+imin_add_cli_test(unknown_flag_is_a_usage_error 2 "--frobnicate" --frobnicate)
+imin_add_cli_test(unbuilt_command_says_so 3 "imin simulate: not available in imin ${PROJECT_VERSION}; it arrives with"
+  simulate --scenario ring)
+
+# hal/ and nn/ cross-compile for a Cortex-M4 (the `embedded` preset) without exceptions, RTTI or heap.
+find_program(IMIN_ARM_GXX arm-none-eabi-g++)
+add_test(NAME embedded.hal_and_nn_build_for_cortex_m4
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded
+                 -DARM_GXX=${IMIN_ARM_GXX} -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_embedded_build.cmake)
+set_tests_properties(embedded.hal_and_nn_build_for_cortex_m4 PROPERTIES LABELS "embedded;toolchain" TIMEOUT 600)
+
+# The negative control of layering.include_rules: a tree that breaks each rule once must be refused, naming each.
+add_test(NAME layering.include_rules_refuse_a_violating_tree
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${CMAKE_COMMAND}
+                 "-DARGUMENTS=-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/violating_tree;-P;${CMAKE_CURRENT_SOURCE_DIR}/layering/check_include_rules.cmake"
+                 -DEXPECTED_STATUS=1
+                 "-DOUTPUT_REGEX=hal/uses_cxx_library.hpp: `#include <vector>`.*nn/reaches_up.hpp: `#include \"kernel/model.hpp\"`.*kernel/src/reaches_up.cpp: `#include \"learner/trpo.hpp\"`.*kernel/src/reaches_up.cpp: `#include <iostream>`.*kernel/src/reaches_up.cpp: `#include <random>`.*std::uniform_real_distribution"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_command.cmake)
+set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)

@@ -1,0 +1,35 @@
+# Configures and builds the tree with the Cortex-M4 toolchain (what the `embedded` preset does) into WORK_DIR,
+# then checks that the hal/ library is Thumb code for ARM and references no heap, exception or RTTI symbol.
+# Usage: cmake -DSOURCE_DIR=... -DWORK_DIR=... -DARM_GXX=<arm-none-eabi-g++> -P check_embedded_build.cmake
+if(NOT ARM_GXX OR NOT EXISTS "${ARM_GXX}")
+  message(FATAL_ERROR "arm-none-eabi-g++ not found: run tools/install-deps (package gcc-arm-none-eabi)")
+endif()
+get_filename_component(toolchain_bin ${ARM_GXX} DIRECTORY)
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR} -G Ninja
+                        -DCMAKE_TOOLCHAIN_FILE=${SOURCE_DIR}/cmake/toolchain-arm-none-eabi.cmake
+                        -DCMAKE_BUILD_TYPE=MinSizeRel
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "embedded configure failed:\n${out}${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "embedded build failed:\n${out}${err}")
+endif()
+
+set(library ${WORK_DIR}/hal/libimin_hal.a)
+if(NOT EXISTS ${library})
+  message(FATAL_ERROR "embedded build did not produce ${library}")
+endif()
+execute_process(COMMAND ${toolchain_bin}/arm-none-eabi-readelf -h -A ${library} OUTPUT_VARIABLE header)
+# GCC 12 names the architecture, not the core: Cortex-M4 is ARMv7E-M, microcontroller profile, Thumb-2 only.
+if(NOT header MATCHES "Machine:[ \t]+ARM" OR NOT header MATCHES "Tag_CPU_arch: v7E-M"
+   OR NOT header MATCHES "Tag_CPU_arch_profile: Microcontroller" OR NOT header MATCHES "Tag_THUMB_ISA_use: Thumb-2")
+  message(FATAL_ERROR "${library} is not Cortex-M4 Thumb code:\n${header}")
+endif()
+execute_process(COMMAND ${toolchain_bin}/arm-none-eabi-nm -u ${library} OUTPUT_VARIABLE undefined)
+string(REGEX MATCHALL "[^\n]*(malloc|calloc|realloc|_Znw|_Zna|__cxa_throw|__cxa_allocate_exception|_ZTI|__gxx_personality)[^\n]*" bad "${undefined}")
+if(bad)
+  message(FATAL_ERROR "the bare hal/ references heap, exception or RTTI symbols:\n${bad}")
+endif()
+message(STATUS "ok: hal/ and nn/ build for Cortex-M4 Thumb without heap, exceptions or RTTI")

@@ -1,0 +1,3 @@
+// Negative control for layering.include_rules: hal/ is libc only.
+#include <cstdint>
+#include <vector>

@@ -1,0 +1,76 @@
+// Tests for the golden-file helper: a match passes, a mismatch or a missing file fails with the first differing
+// line and the replacement text, and only update mode writes (with a manifest).
+#include "support/golden.hpp"
+
+#include <gtest/gtest-spi.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace {
+
+class GoldenHelper : public testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = std::filesystem::path(testing::TempDir()) / ("imin_golden_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(root_);
+    std::filesystem::create_directories(root_ / "case");
+    std::ofstream(root_ / "case" / "out.txt") << "alpha\nbeta\n";
+    // These tests exercise both modes themselves, whatever mode the suite runs in.
+    const char* mode = std::getenv("IMIN_UPDATE_GOLDEN");
+    saved_mode_ = mode ? mode : "";
+    had_mode_ = mode != nullptr;
+    ::unsetenv("IMIN_UPDATE_GOLDEN");
+  }
+  void TearDown() override {
+    if (had_mode_) ::setenv("IMIN_UPDATE_GOLDEN", saved_mode_.c_str(), 1);
+    std::filesystem::remove_all(root_);
+  }
+  static std::string read(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  std::filesystem::path root_;
+  std::string saved_mode_;
+  bool had_mode_ = false;
+};
+
+TEST_F(GoldenHelper, MatchingOutputPasses) { imin_test::expect_matches_golden("case/out.txt", "alpha\nbeta\n", root_); }
+
+TEST_F(GoldenHelper, MismatchNamesTheFirstDifferingLineAndPrintsTheReplacement) {
+  const std::filesystem::path root = root_;
+  EXPECT_NONFATAL_FAILURE(imin_test::expect_matches_golden("case/out.txt", "alpha\ngamma\n", root),
+                          "first difference at line 2:\n  golden: beta\n  actual: gamma");
+  EXPECT_NONFATAL_FAILURE(imin_test::expect_matches_golden("case/out.txt", "alpha\ngamma\n", root),
+                          "New content:\nalpha\ngamma\n");
+  EXPECT_NONFATAL_FAILURE(imin_test::expect_matches_golden("case/out.txt", "alpha\n", root),
+                          "actual: <end of file>");
+  EXPECT_EQ(read(root_ / "case" / "out.txt"), "alpha\nbeta\n") << "checking must never write";
+}
+
+TEST_F(GoldenHelper, MissingFileFailsAndSaysHowToCreateIt) {
+  const std::filesystem::path root = root_;
+  EXPECT_NONFATAL_FAILURE(imin_test::expect_matches_golden("case/new.txt", "x\n", root), "tools/regen-golden");
+  EXPECT_FALSE(std::filesystem::exists(root_ / "case" / "new.txt"));
+}
+
+TEST_F(GoldenHelper, UpdateModeWritesTheFileAndItsManifest) {
+  ::setenv("IMIN_UPDATE_GOLDEN", "1", 1);
+  imin_test::expect_matches_golden("case/out.txt", "alpha\ngamma\n", root_);
+  ::unsetenv("IMIN_UPDATE_GOLDEN");
+  EXPECT_EQ(read(root_ / "case" / "out.txt"), "alpha\ngamma\n");
+  const std::string manifest = read(root_ / "case" / "out.txt.manifest");
+  EXPECT_NE(manifest.find("made by test: GoldenHelper.UpdateModeWritesTheFileAndItsManifest"), std::string::npos);
+  EXPECT_NE(manifest.find("remake with: tools/regen-golden"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(root_ / "case" / "out.txt.tmp"));
+  imin_test::expect_matches_golden("case/out.txt", "alpha\ngamma\n", root_);
+}
+
+}  // namespace
