@@ -38,7 +38,9 @@ AllocationGuard::~AllocationGuard() {
 
 #if defined(__SANITIZE_ADDRESS__)
 
-#include <sanitizer/allocator_interface.h>
+// Exported by the sanitizer runtime (GCC does not ship compiler-rt's allocator_interface.h that declares it).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 
