@@ -2,7 +2,8 @@
 if(IMIN_EMBEDDED)
   set(imin_hal_backend bare/log_bare.cpp bare/clock_bare.cpp bare/fatal_bare.cpp)
 else()
-  set(imin_hal_backend host/log_host.cpp host/clock_host.cpp host/fatal_host.cpp)
+  # Files exist only on a host; the bare backend has no file seam.
+  set(imin_hal_backend host/log_host.cpp host/clock_host.cpp host/fatal_host.cpp host/file_host.cpp)
 endif()
 
 add_library(imin_hal STATIC log_format.cpp ${imin_hal_backend})

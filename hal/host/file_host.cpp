@@ -1,0 +1,88 @@
+// Host backend of the file seam over POSIX open/read/write/fsync/rename.
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "hal/file.hpp"
+
+namespace hal {
+namespace {
+
+FileResult failure_from_errno() {
+  switch (errno) {
+    case ENOENT: return {false, "no such file"};
+    case EACCES: return {false, "permission denied"};
+    case EISDIR: return {false, "is a directory"};
+    case ENOTDIR: return {false, "a parent is not a directory"};
+    case ENOSPC: return {false, "no space left on device"};
+    case EROFS: return {false, "read-only file system"};
+    default: return {false, "input/output error"};
+  }
+}
+
+constexpr FileResult kSuccess{true, ""};
+
+}  // namespace
+
+FileResult file_size(const char* path, std::size_t* size) {
+  struct stat info {};
+  if (stat(path, &info) != 0) return failure_from_errno();
+  if (S_ISDIR(info.st_mode)) return {false, "is a directory"};
+  if (!S_ISREG(info.st_mode)) return {false, "not a regular file"};
+  *size = static_cast<std::size_t>(info.st_size);
+  return kSuccess;
+}
+
+FileResult read_file(const char* path, char* buffer, std::size_t size) {
+  const int descriptor = open(path, O_RDONLY | O_CLOEXEC);
+  if (descriptor < 0) return failure_from_errno();
+  std::size_t done = 0;
+  FileResult result = kSuccess;
+  while (done < size) {
+    const ssize_t got = read(descriptor, buffer + done, size - done);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) {
+      result = failure_from_errno();
+      break;
+    }
+    if (got == 0) {
+      result = {false, "file changed size while reading"};
+      break;
+    }
+    done += static_cast<std::size_t>(got);
+  }
+  // One more byte available means the file grew after its size was taken.
+  char extra = 0;
+  if (result.ok && read(descriptor, &extra, 1) > 0) result = {false, "file changed size while reading"};
+  close(descriptor);
+  return result;
+}
+
+FileResult write_file_atomically(const char* path, const char* bytes, std::size_t size) {
+  char temporary[4096];
+  const int length = snprintf(temporary, sizeof temporary, "%s.tmp.%ld", path, static_cast<long>(getpid()));
+  if (length < 0 || static_cast<std::size_t>(length) >= sizeof temporary) return {false, "path too long"};
+  const int descriptor = open(temporary, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (descriptor < 0) return failure_from_errno();
+  std::size_t done = 0;
+  FileResult result = kSuccess;
+  while (done < size) {
+    const ssize_t wrote = write(descriptor, bytes + done, size - done);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote < 0) {
+      result = failure_from_errno();
+      break;
+    }
+    done += static_cast<std::size_t>(wrote);
+  }
+  if (result.ok && fsync(descriptor) != 0) result = failure_from_errno();
+  if (close(descriptor) != 0 && result.ok) result = failure_from_errno();
+  if (result.ok && rename(temporary, path) != 0) result = failure_from_errno();
+  if (!result.ok) unlink(temporary);
+  return result;
+}
+
+}  // namespace hal

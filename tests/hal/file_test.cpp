@@ -1,0 +1,71 @@
+// Tests for hal/file (host backend): sizes and whole reads, clear reasons for missing files and directories,
+// and atomic writes that replace a file whole and leave no temporary behind.
+#include "hal/file.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+class HalFile : public testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::path(testing::TempDir()) / ("imin_hal_file_" + std::to_string(getpid()));
+    std::filesystem::remove_all(folder_);
+    std::filesystem::create_directories(folder_);
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+  std::string path(const char* name) const { return (folder_ / name).string(); }
+  std::filesystem::path folder_;
+};
+
+TEST_F(HalFile, ReadsAWholeFile) {
+  std::ofstream(path("a.json")) << "{\"x\": 1}";
+  std::size_t size = 0;
+  ASSERT_TRUE(hal::file_size(path("a.json").c_str(), &size).ok);
+  ASSERT_EQ(size, 8u);
+  std::string buffer(size, '\0');
+  ASSERT_TRUE(hal::read_file(path("a.json").c_str(), buffer.data(), size).ok);
+  EXPECT_EQ(buffer, "{\"x\": 1}");
+}
+
+TEST_F(HalFile, NamesTheReasonForMissingFilesAndFolders) {
+  std::size_t size = 0;
+  const hal::FileResult missing = hal::file_size(path("absent.json").c_str(), &size);
+  EXPECT_FALSE(missing.ok);
+  EXPECT_STREQ(missing.reason, "no such file");
+  const hal::FileResult folder = hal::file_size(folder_.string().c_str(), &size);
+  EXPECT_FALSE(folder.ok);
+  EXPECT_STREQ(folder.reason, "is a directory");
+}
+
+TEST_F(HalFile, ReadingASizeThatNoLongerHoldsFails) {
+  std::ofstream(path("b.txt")) << "12345";
+  char buffer[16];
+  EXPECT_STREQ(hal::read_file(path("b.txt").c_str(), buffer, 9).reason, "file changed size while reading");
+  EXPECT_STREQ(hal::read_file(path("b.txt").c_str(), buffer, 3).reason, "file changed size while reading");
+}
+
+TEST_F(HalFile, AtomicWriteReplacesTheFileWholeAndLeavesNoTemporary) {
+  std::ofstream(path("out.csv")) << "old content that is longer than the new one\n";
+  const std::string text = "vehicle_id,t_s\n0,1\n";
+  ASSERT_TRUE(hal::write_file_atomically(path("out.csv").c_str(), text.data(), text.size()).ok);
+  std::ifstream in(path("out.csv"));
+  const std::string read_back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(read_back, text);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder_)) ++entries;
+  EXPECT_EQ(entries, 1) << "a temporary file was left behind";
+}
+
+TEST_F(HalFile, AtomicWriteIntoAMissingFolderFailsCleanly) {
+  const hal::FileResult result = hal::write_file_atomically(path("no/such/folder/out.csv").c_str(), "x", 1);
+  EXPECT_FALSE(result.ok);
+  EXPECT_STREQ(result.reason, "no such file");
+}
+
+}  // namespace
