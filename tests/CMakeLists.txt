@@ -1,6 +1,7 @@
 # The test suite: GoogleTest binaries per layer (each TEST is its own ctest entry) plus script checks of the build
 # rules (layering, compiled-out logs, CLI behaviour, the embedded build).
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 include(GoogleTest)
 
 # Allocation counting and golden files, linked as objects so the counting malloc always enters the binary.
@@ -29,6 +30,9 @@ imin_add_gtest(hal_tests LABELS hal LIBRARIES imin::hal
 imin_add_gtest(kernel_tests LABELS kernel LIBRARIES imin::kernel
   SOURCES kernel/canonical_hash_test.cpp kernel/random/philox_test.cpp kernel/random/random_stream_test.cpp
           kernel/random/samplers_test.cpp)
+
+imin_add_gtest(kernel_spec_tests LABELS kernel LIBRARIES imin::kernel_spec nlohmann_json::nlohmann_json
+  SOURCES kernel/spec/cityflow_roadnet_test.cpp kernel/spec/cityflow_flow_test.cpp)
 
 imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner
   SOURCES learner/special_functions_test.cpp)

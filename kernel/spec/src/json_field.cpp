@@ -1,0 +1,109 @@
+// JsonField: typed, path-tracking reads of a parsed JSON document with one-line errors.
+#include "json_field.hpp"
+
+#include <cmath>
+
+namespace kernel::spec {
+
+std::string JsonField::type_name() const {
+  switch (value_->type()) {
+    case nlohmann::json::value_t::null: return "null";
+    case nlohmann::json::value_t::object: return "an object";
+    case nlohmann::json::value_t::array: return "an array";
+    case nlohmann::json::value_t::string: return "a string";
+    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+    case nlohmann::json::value_t::number_float: return "a number";
+    default: return "an unsupported value";
+  }
+}
+
+void JsonField::fail(std::string_view reason) const {
+  throw SpecFailure{std::string(file_) + ": " + path() + ": " + std::string(reason)};
+}
+
+JsonField JsonField::member(std::string_view name) const {
+  if (!value_->is_object()) fail("expected an object, got " + type_name());
+  const auto found = value_->find(name);
+  const std::string child_path = path_.empty() ? std::string(name) : path_ + "." + std::string(name);
+  if (found == value_->end()) {
+    throw SpecFailure{std::string(file_) + ": " + child_path + ": missing (required field)"};
+  }
+  return JsonField(*found, file_, child_path);
+}
+
+bool JsonField::has(std::string_view name) const { return value_->is_object() && value_->contains(name); }
+
+std::size_t JsonField::array_size() const {
+  if (!value_->is_array()) fail("expected an array, got " + type_name());
+  return value_->size();
+}
+
+JsonField JsonField::element(std::size_t index) const {
+  if (index >= array_size()) fail("has no element " + std::to_string(index));
+  return JsonField((*value_)[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+double JsonField::number() const {
+  if (!value_->is_number()) fail("expected a number, got " + type_name());
+  const double value = value_->get<double>();
+  if (!std::isfinite(value)) fail("expected a finite number");
+  return value;
+}
+
+double JsonField::non_negative_number(bool strictly_positive) const {
+  const double value = number();
+  if (strictly_positive && !(value > 0.0)) fail("expected a number > 0, got " + value_->dump());
+  if (!strictly_positive && value < 0.0) fail("expected a number >= 0, got " + value_->dump());
+  return value;
+}
+
+std::int64_t JsonField::integer(std::int64_t minimum, std::int64_t maximum) const {
+  const double value = number();
+  if (value != std::floor(value)) fail("expected a whole number, got " + value_->dump());
+  if (value < static_cast<double>(minimum) || value > static_cast<double>(maximum)) {
+    fail("expected a whole number in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "], got " +
+         value_->dump());
+  }
+  return static_cast<std::int64_t>(value);
+}
+
+bool JsonField::boolean() const {
+  if (!value_->is_boolean()) fail("expected true or false, got " + type_name());
+  return value_->get<bool>();
+}
+
+std::string JsonField::text() const {
+  if (!value_->is_string()) fail("expected a string, got " + type_name());
+  std::string value = value_->get<std::string>();
+  if (value.empty()) fail("expected a non-empty string");
+  return value;
+}
+
+nlohmann::json parse_json_document(std::string_view text, std::string_view file) {
+  try {
+    return nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& error) {
+    // The parser reports a 1-based byte offset; turn it into the line and column an editor shows.
+    const std::size_t offset = error.byte == 0 ? 0 : std::min<std::size_t>(error.byte - 1, text.size());
+    std::size_t line = 1;
+    std::size_t column = 1;
+    for (std::size_t i = 0; i < offset; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    std::string reason = error.what();
+    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line L, column C: ".
+    const std::size_t colon = reason.find(": ");
+    if (colon != std::string::npos) reason = reason.substr(colon + 2);
+    throw SpecFailure{std::string(file) + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                      ": invalid JSON: " + reason};
+  }
+}
+
+}  // namespace kernel::spec
