@@ -74,9 +74,13 @@ bool JsonField::boolean() const {
   return value_->get<bool>();
 }
 
-std::string JsonField::text() const {
+std::string JsonField::text_or_empty() const {
   if (!value_->is_string()) fail("expected a string, got " + type_name());
-  std::string value = value_->get<std::string>();
+  return value_->get<std::string>();
+}
+
+std::string JsonField::text() const {
+  std::string value = text_or_empty();
   if (value.empty()) fail("expected a non-empty string");
   return value;
 }

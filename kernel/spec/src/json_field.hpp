@@ -41,6 +41,8 @@ class JsonField {
   bool boolean() const;
   // This value as a non-empty string.
   std::string text() const;
+  // This value as a string, which may be empty.
+  std::string text_or_empty() const;
 
   // Throws a SpecFailure "<file>: <path>: <reason>".
   [[noreturn]] void fail(std::string_view reason) const;

@@ -1,0 +1,21 @@
+// Loader of a whole CityFlow scenario from its config.json: the config's own fields, then the roadnet, the flows
+// and (the paper's extension key `signalPlanFile`) the signal plan it names.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "kernel/spec/scenario_spec.hpp"
+#include "kernel/spec/spec_error.hpp"
+
+namespace kernel::spec {
+
+// Reads the text of the file at `path`; the error names the path and the reason ("no such file", ...).
+Loaded<std::string> read_text_file(const std::string& path);
+
+// Loads the scenario of the CityFlow config at `config_path`. File names are `dir` + name, as in CityFlow; a
+// relative result is looked up first from the working directory (CityFlow's rule) and then from the config's own
+// folder, and an error names both places. `laneChange: true` is refused: imin has no lane-change model.
+Loaded<ScenarioSpec> load_cityflow_scenario(const std::string& config_path);
+
+}  // namespace kernel::spec
