@@ -5,7 +5,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 include(GoogleTest)
 
 # Allocation counting and golden files, linked as objects so the counting malloc always enters the binary.
-add_library(imin_test_support OBJECT support/allocation_counter.cpp support/golden.cpp)
+add_library(imin_test_support OBJECT support/allocation_counter.cpp support/golden.cpp support/test_files.cpp)
 target_include_directories(imin_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imin_test_support PUBLIC IMIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(imin_test_support PUBLIC GTest::gtest Eigen3::Eigen)

@@ -25,6 +25,20 @@ FileResult failure_from_errno() {
 
 constexpr FileResult kSuccess{true, ""};
 
+// Repeats `transfer` (read or write) until `size` bytes have moved, retrying interruptions; stops early when the
+// transfer moves nothing (end of file), which the caller reports.
+template <class Transfer>
+FileResult transfer_all(std::size_t size, std::size_t* done, Transfer transfer) {
+  while (*done < size) {
+    const ssize_t moved = transfer(*done);
+    if (moved < 0 && errno == EINTR) continue;
+    if (moved < 0) return failure_from_errno();
+    if (moved == 0) return {false, "file changed size while reading"};
+    *done += static_cast<std::size_t>(moved);
+  }
+  return kSuccess;
+}
+
 }  // namespace
 
 FileResult file_size(const char* path, std::size_t* size) {
@@ -40,20 +54,8 @@ FileResult read_file(const char* path, char* buffer, std::size_t size) {
   const int descriptor = open(path, O_RDONLY | O_CLOEXEC);
   if (descriptor < 0) return failure_from_errno();
   std::size_t done = 0;
-  FileResult result = kSuccess;
-  while (done < size) {
-    const ssize_t got = read(descriptor, buffer + done, size - done);
-    if (got < 0 && errno == EINTR) continue;
-    if (got < 0) {
-      result = failure_from_errno();
-      break;
-    }
-    if (got == 0) {
-      result = {false, "file changed size while reading"};
-      break;
-    }
-    done += static_cast<std::size_t>(got);
-  }
+  FileResult result =
+      transfer_all(size, &done, [&](std::size_t offset) { return read(descriptor, buffer + offset, size - offset); });
   // One more byte available means the file grew after its size was taken.
   char extra = 0;
   if (result.ok && read(descriptor, &extra, 1) > 0) result = {false, "file changed size while reading"};
@@ -68,16 +70,8 @@ FileResult write_file_atomically(const char* path, const char* bytes, std::size_
   const int descriptor = open(temporary, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (descriptor < 0) return failure_from_errno();
   std::size_t done = 0;
-  FileResult result = kSuccess;
-  while (done < size) {
-    const ssize_t wrote = write(descriptor, bytes + done, size - done);
-    if (wrote < 0 && errno == EINTR) continue;
-    if (wrote < 0) {
-      result = failure_from_errno();
-      break;
-    }
-    done += static_cast<std::size_t>(wrote);
-  }
+  FileResult result =
+      transfer_all(size, &done, [&](std::size_t offset) { return write(descriptor, bytes + offset, size - offset); });
   if (result.ok && fsync(descriptor) != 0) result = failure_from_errno();
   if (close(descriptor) != 0 && result.ok) result = failure_from_errno();
   if (result.ok && rename(temporary, path) != 0) result = failure_from_errno();

@@ -3,24 +3,20 @@
 #include "hal/file.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "support/test_files.hpp"
+
 namespace {
 
 class HalFile : public testing::Test {
  protected:
-  void SetUp() override {
-    folder_ = std::filesystem::path(testing::TempDir()) / ("imin_hal_file_" + std::to_string(getpid()));
-    std::filesystem::remove_all(folder_);
-    std::filesystem::create_directories(folder_);
-  }
-  void TearDown() override { std::filesystem::remove_all(folder_); }
-  std::string path(const char* name) const { return (folder_ / name).string(); }
-  std::filesystem::path folder_;
+  std::string path(const char* name) const { return scratch_.file(name); }
+  imin_test::ScratchFolder scratch_{"imin_hal_file"};
+  const std::filesystem::path& folder_ = scratch_.path();
 };
 
 TEST_F(HalFile, ReadsAWholeFile) {

@@ -9,15 +9,13 @@
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
+#include "support/test_files.hpp"
 
 namespace {
 
 class GoldenHelper : public testing::Test {
  protected:
   void SetUp() override {
-    root_ = std::filesystem::path(testing::TempDir()) / ("imin_golden_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(root_);
     std::filesystem::create_directories(root_ / "case");
     std::ofstream(root_ / "case" / "out.txt") << "alpha\nbeta\n";
     // These tests exercise both modes themselves, whatever mode the suite runs in.
@@ -28,7 +26,6 @@ class GoldenHelper : public testing::Test {
   }
   void TearDown() override {
     if (had_mode_) ::setenv("IMIN_UPDATE_GOLDEN", saved_mode_.c_str(), 1);
-    std::filesystem::remove_all(root_);
   }
   static std::string read(const std::filesystem::path& path) {
     std::ifstream in(path);
@@ -37,7 +34,8 @@ class GoldenHelper : public testing::Test {
     return text.str();
   }
 
-  std::filesystem::path root_;
+  imin_test::ScratchFolder scratch_{"imin_golden"};
+  const std::filesystem::path& root_ = scratch_.path();
   std::string saved_mode_;
   bool had_mode_ = false;
 };

@@ -4,26 +4,19 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "kernel/spec/cityflow_roadnet.hpp"
+#include "support/test_files.hpp"
 
 namespace {
 
+using imin_test::read_data_file;
 using kernel::spec::load_cityflow_flow;
 using kernel::spec::load_cityflow_roadnet;
 using kernel::spec::NetworkSpec;
 using nlohmann::json;
-
-std::string read_data_file(const std::string& relative) {
-  std::ifstream in(std::string(IMIN_SOURCE_DIR) + "/data/" + relative);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 NetworkSpec bundled_network(const std::string& folder) {
   auto loaded = load_cityflow_roadnet(read_data_file(folder + "/roadnet.json"), folder + "/roadnet.json");

@@ -4,23 +4,16 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
+#include "support/test_files.hpp"
 
 namespace {
 
+using imin_test::read_data_file;
 using kernel::spec::load_cityflow_roadnet;
 using kernel::spec::NetworkSpec;
 using nlohmann::json;
-
-std::string read_data_file(const std::string& relative) {
-  std::ifstream in(std::string(IMIN_SOURCE_DIR) + "/data/" + relative);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // One signalised intersection I between virtual boundaries A and B; one lane per road; two phases.
 json minimal_roadnet() {
@@ -44,6 +37,13 @@ void expect_refused(const json& document, const std::string& expected_message) {
   ASSERT_FALSE(loaded.ok()) << "accepted; expected: " << expected_message;
   EXPECT_EQ(loaded.error().message, expected_message);
   EXPECT_EQ(loaded.error().message.find('\n'), std::string::npos) << "an error is one line";
+}
+
+// Refuses the minimal roadnet with the value at JSON pointer `pointer` replaced by `value`.
+void expect_refused_after_setting(const char* pointer, const json& value, const std::string& expected_message) {
+  json document = minimal_roadnet();
+  document[json::json_pointer(pointer)] = value;
+  expect_refused(document, expected_message);
 }
 
 TEST(CityflowRoadnet, LoadsTheMinimalNetwork) {
@@ -109,77 +109,54 @@ TEST(CityflowRoadnet, RefusesAMissingField) {
 }
 
 TEST(CityflowRoadnet, RefusesAnIllTypedField) {
-  json document = minimal_roadnet();
-  document["roads"][0]["lanes"][0]["maxSpeed"] = "fast";
-  expect_refused(document, "net/roadnet.json: roads[0].lanes[0].maxSpeed: expected a number, got a string");
-  document = minimal_roadnet();
-  document["intersections"][0]["virtual"] = 1;
-  expect_refused(document, "net/roadnet.json: intersections[0].virtual: expected true or false, got a number");
-  document = minimal_roadnet();
-  document["roads"] = json::object();
-  expect_refused(document, "net/roadnet.json: roads: expected an array, got an object");
-  document = minimal_roadnet();
-  document["roads"][0]["id"] = "";
-  expect_refused(document, "net/roadnet.json: roads[0].id: expected a non-empty string");
+  expect_refused_after_setting("/roads/0/lanes/0/maxSpeed", "fast",
+                               "net/roadnet.json: roads[0].lanes[0].maxSpeed: expected a number, got a string");
+  expect_refused_after_setting("/intersections/0/virtual", 1,
+                               "net/roadnet.json: intersections[0].virtual: expected true or false, got a number");
+  expect_refused_after_setting("/roads", json::object(),
+                               "net/roadnet.json: roads: expected an array, got an object");
+  expect_refused_after_setting("/roads/0/id", "",
+                               "net/roadnet.json: roads[0].id: expected a non-empty string");
 }
 
 TEST(CityflowRoadnet, RefusesNegativeOrZeroSizesAndSpeeds) {
-  json document = minimal_roadnet();
-  document["roads"][0]["lanes"][0]["maxSpeed"] = -5;
-  expect_refused(document, "net/roadnet.json: roads[0].lanes[0].maxSpeed: expected a number > 0, got -5");
-  document = minimal_roadnet();
-  document["roads"][1]["lanes"][0]["width"] = 0;
-  expect_refused(document, "net/roadnet.json: roads[1].lanes[0].width: expected a number > 0, got 0");
-  document = minimal_roadnet();
-  document["intersections"][1]["width"] = -1.5;
-  expect_refused(document, "net/roadnet.json: intersections[1].width: expected a number >= 0, got -1.5");
-  document = minimal_roadnet();
-  document["intersections"][1]["trafficLight"]["lightphases"][0]["time"] = 0;
-  expect_refused(document,
-                 "net/roadnet.json: intersections[1].trafficLight.lightphases[0].time: expected a number > 0, got 0");
+  expect_refused_after_setting("/roads/0/lanes/0/maxSpeed", -5,
+                               "net/roadnet.json: roads[0].lanes[0].maxSpeed: expected a number > 0, got -5");
+  expect_refused_after_setting("/roads/1/lanes/0/width", 0,
+                               "net/roadnet.json: roads[1].lanes[0].width: expected a number > 0, got 0");
+  expect_refused_after_setting("/intersections/1/width", -1.5,
+                               "net/roadnet.json: intersections[1].width: expected a number >= 0, got -1.5");
+  expect_refused_after_setting("/intersections/1/trafficLight/lightphases/0/time", 0,
+                               "net/roadnet.json: intersections[1].trafficLight.lightphases[0].time: expected a number > 0, got 0");
 }
 
 TEST(CityflowRoadnet, RefusesUnknownAndDuplicateIds) {
-  json document = minimal_roadnet();
-  document["roads"][0]["startIntersection"] = "Z";
-  expect_refused(document, "net/roadnet.json: roads[0].startIntersection: unknown intersection id 'Z'");
-  document = minimal_roadnet();
-  document["intersections"][1]["roadLinks"][0]["endRoad"] = "nope";
-  expect_refused(document, "net/roadnet.json: intersections[1].roadLinks[0].endRoad: unknown road id 'nope'");
-  document = minimal_roadnet();
-  document["intersections"][2]["roads"][0] = "ghost";
-  expect_refused(document, "net/roadnet.json: intersections[2].roads[0]: unknown road id 'ghost'");
-  document = minimal_roadnet();
-  document["roads"][1]["id"] = "r_in";
-  expect_refused(document, "net/roadnet.json: roads[1].id: duplicate road id 'r_in'");
-  document = minimal_roadnet();
-  document["intersections"][2]["id"] = "A";
-  expect_refused(document, "net/roadnet.json: intersections[2].id: duplicate intersection id 'A'");
+  expect_refused_after_setting("/roads/0/startIntersection", "Z",
+                               "net/roadnet.json: roads[0].startIntersection: unknown intersection id 'Z'");
+  expect_refused_after_setting("/intersections/1/roadLinks/0/endRoad", "nope",
+                               "net/roadnet.json: intersections[1].roadLinks[0].endRoad: unknown road id 'nope'");
+  expect_refused_after_setting("/intersections/2/roads/0", "ghost",
+                               "net/roadnet.json: intersections[2].roads[0]: unknown road id 'ghost'");
+  expect_refused_after_setting("/roads/1/id", "r_in",
+                               "net/roadnet.json: roads[1].id: duplicate road id 'r_in'");
+  expect_refused_after_setting("/intersections/2/id", "A",
+                               "net/roadnet.json: intersections[2].id: duplicate intersection id 'A'");
 }
 
 TEST(CityflowRoadnet, RefusesLinksThatDoNotFitTheRoads) {
-  json document = minimal_roadnet();
-  document["intersections"][1]["roadLinks"][0]["laneLinks"][0]["startLaneIndex"] = 3;
-  expect_refused(document,
-                 "net/roadnet.json: intersections[1].roadLinks[0].laneLinks[0].startLaneIndex: expected a whole "
+  expect_refused_after_setting("/intersections/1/roadLinks/0/laneLinks/0/startLaneIndex", 3,
+                               "net/roadnet.json: intersections[1].roadLinks[0].laneLinks[0].startLaneIndex: expected a whole "
                  "number in [0, 0], got 3");
-  document = minimal_roadnet();
-  document["intersections"][1]["roadLinks"][0]["startRoad"] = "r_out";
-  expect_refused(document,
-                 "net/roadnet.json: intersections[1].roadLinks[0].startRoad: road does not end at this intersection");
-  document = minimal_roadnet();
-  document["intersections"][1]["roadLinks"][0]["type"] = "u_turn";
-  expect_refused(document,
-                 "net/roadnet.json: intersections[1].roadLinks[0].type: expected \"go_straight\", \"turn_left\" or "
+  expect_refused_after_setting("/intersections/1/roadLinks/0/startRoad", "r_out",
+                               "net/roadnet.json: intersections[1].roadLinks[0].startRoad: road does not end at this intersection");
+  expect_refused_after_setting("/intersections/1/roadLinks/0/type", "u_turn",
+                               "net/roadnet.json: intersections[1].roadLinks[0].type: expected \"go_straight\", \"turn_left\" or "
                  "\"turn_right\", got \"u_turn\"");
-  document = minimal_roadnet();
-  document["intersections"][1]["trafficLight"]["lightphases"][0]["availableRoadLinks"][0] = 1;
-  expect_refused(document,
-                 "net/roadnet.json: intersections[1].trafficLight.lightphases[0].availableRoadLinks[0]: expected a "
+  expect_refused_after_setting("/intersections/1/trafficLight/lightphases/0/availableRoadLinks/0", 1,
+                               "net/roadnet.json: intersections[1].trafficLight.lightphases[0].availableRoadLinks[0]: expected a "
                  "whole number in [0, 0], got 1");
-  document = minimal_roadnet();
-  document["roads"][0]["points"] = json::array({{{"x", 0}, {"y", 0}}});
-  expect_refused(document, "net/roadnet.json: roads[0].points: expected at least 2 points, got 1");
+  expect_refused_after_setting("/roads/0/points", json::array({{{"x", 0}, {"y", 0}}}),
+                               "net/roadnet.json: roads[0].points: expected at least 2 points, got 1");
 }
 
 }  // namespace

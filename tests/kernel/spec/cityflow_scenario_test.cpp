@@ -3,12 +3,13 @@
 #include "kernel/spec/cityflow_scenario.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "support/test_files.hpp"
 
 namespace {
 
@@ -19,12 +20,6 @@ const std::string kData = std::string(IMIN_SOURCE_DIR) + "/data/";
 
 class CityflowScenario : public testing::Test {
  protected:
-  void SetUp() override {
-    folder_ = std::filesystem::path(testing::TempDir()) / ("imin_scenario_" + std::to_string(getpid()));
-    std::filesystem::remove_all(folder_);
-    std::filesystem::create_directories(folder_);
-  }
-  void TearDown() override { std::filesystem::remove_all(folder_); }
 
   // A config for the paper's LA 1x4 with its signal plan, naming the bundled files through an absolute `dir`.
   static json la_config() {
@@ -46,7 +41,8 @@ class CityflowScenario : public testing::Test {
     ASSERT_FALSE(loaded.ok()) << "accepted; expected: " << message_after_path;
     EXPECT_EQ(loaded.error().message, path + ": " + message_after_path);
   }
-  std::filesystem::path folder_;
+  imin_test::ScratchFolder scratch_{"imin_scenario"};
+  const std::filesystem::path& folder_ = scratch_.path();
 };
 
 TEST_F(CityflowScenario, LoadsTheBundledCityflowExampleWhoseDirIsStale) {

@@ -3,23 +3,16 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "kernel/spec/cityflow_roadnet.hpp"
+#include "support/test_files.hpp"
 
 namespace {
 
+using imin_test::read_data_file;
 using kernel::spec::load_signal_plan;
 using kernel::spec::NetworkSpec;
-
-std::string read_data_file(const std::string& relative) {
-  std::ifstream in(std::string(IMIN_SOURCE_DIR) + "/data/" + relative);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 NetworkSpec la_network() {
   auto loaded = kernel::spec::load_cityflow_roadnet(read_data_file("imingail_paper/la_1x4/roadnet.json"), "roadnet.json");
