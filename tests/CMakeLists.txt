@@ -33,7 +33,7 @@ imin_add_gtest(kernel_tests LABELS kernel LIBRARIES imin::kernel
 
 imin_add_gtest(kernel_spec_tests LABELS kernel LIBRARIES imin::kernel_spec nlohmann_json::nlohmann_json
   SOURCES kernel/spec/cityflow_roadnet_test.cpp kernel/spec/cityflow_flow_test.cpp kernel/spec/signal_plan_test.cpp
-          kernel/spec/cityflow_scenario_test.cpp)
+          kernel/spec/cityflow_scenario_test.cpp kernel/spec/route_planner_test.cpp)
 
 imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner
   SOURCES learner/special_functions_test.cpp)

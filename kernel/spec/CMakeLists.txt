@@ -8,6 +8,7 @@ add_library(imin_kernel_spec STATIC
   src/cityflow_flow.cpp
   src/signal_plan.cpp
   src/cityflow_scenario.cpp
+  src/route_planner.cpp
 )
 add_library(imin::kernel_spec ALIAS imin_kernel_spec)
 target_include_directories(imin_kernel_spec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

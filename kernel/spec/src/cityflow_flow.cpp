@@ -6,6 +6,7 @@
 #include <string>
 
 #include "json_field.hpp"
+#include "kernel/spec/route_planner.hpp"
 
 namespace kernel::spec {
 namespace {
@@ -46,6 +47,14 @@ std::vector<FlowSpec> read_flows(const JsonField& root, const NetworkSpec& netwo
       if (found == road_index.end()) road.fail("unknown road id '" + id + "'");
       flow.route_anchors.push_back(found->second);
     }
+    std::size_t unreachable = 0;
+    auto planned = plan_route(network, flow.route_anchors, &unreachable);
+    if (!planned) {
+      route.element(unreachable)
+          .fail("road '" + network.roads[flow.route_anchors[unreachable]].id + "' cannot be reached from road '" +
+                network.roads[flow.route_anchors[unreachable - 1]].id + "' through the network's road links");
+    }
+    flow.route_roads = std::move(*planned);
     const JsonField interval = field.member("interval");
     const double interval_s = interval.non_negative_number(true);
     if (interval_s > static_cast<double>(kLatestSecond)) interval.fail("expected an interval of at most 1e8 s");

@@ -58,6 +58,7 @@ TEST(CityflowFlow, LoadsBundledFlowsWithTheirCountsAndUnits) {
   EXPECT_EQ(first.vehicle.max_accel_mps2, 4.83);
   EXPECT_EQ(first.vehicle.length_m, 5.64);
   EXPECT_EQ(first.route_anchors.size(), 5u);
+  EXPECT_EQ(first.route_roads, first.route_anchors) << "LA's routes list every road";
   EXPECT_EQ(la.roads[first.route_anchors[0]].id, "road_1_0_1");
   EXPECT_EQ(first.interval_ms, 1000);
   EXPECT_EQ(first.start_ms, 0);
@@ -109,6 +110,15 @@ TEST_F(CityflowFlowErrors, RefusesOutOfRangeNumbers) {
   document[0]["startTime"] = 50;
   document[0]["endTime"] = 10;
   expect_refused(document, network_, "net/flow.json: [0].endTime: expected endTime >= startTime (50) or -1");
+}
+
+TEST_F(CityflowFlowErrors, RefusesRoutesThatDoNotConnect) {
+  json document = minimal_flow();
+  // road_0_1_0 enters the junction and road_1_0_1 leaves it the other way: no road link joins them backwards.
+  document[0]["route"] = json::array({"road_1_1_0", "road_0_1_0"});
+  expect_refused(document, network_,
+                 "net/flow.json: [0].route[1]: road 'road_0_1_0' cannot be reached from road 'road_1_1_0' through "
+                 "the network's road links");
 }
 
 TEST_F(CityflowFlowErrors, RefusesUnknownAndEmptyRoutes) {

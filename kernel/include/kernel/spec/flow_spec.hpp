@@ -24,8 +24,8 @@ struct VehicleTypeSpec {
 // spawn time is <= end_ms (end_ms < 0: until the end of the simulation).
 struct FlowSpec {
   VehicleTypeSpec vehicle;
-  std::vector<std::uint32_t> route_anchors;  // indices into NetworkSpec::roads; consecutive anchors are joined
-                                             // by a shortest path when the model is built
+  std::vector<std::uint32_t> route_anchors;  // indices into NetworkSpec::roads, as the file lists them
+  std::vector<std::uint32_t> route_roads;    // the full road sequence: anchors joined by shortest linked paths
   std::int64_t interval_ms = 1000;
   std::int64_t start_ms = 0;
   std::int64_t end_ms = -1;
