@@ -8,7 +8,7 @@ include(GoogleTest)
 add_library(imin_test_support OBJECT support/allocation_counter.cpp support/golden.cpp support/test_files.cpp)
 target_include_directories(imin_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imin_test_support PUBLIC IMIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(imin_test_support PUBLIC GTest::gtest Eigen3::Eigen)
+target_link_libraries(imin_test_support PUBLIC GTest::gtest Eigen3::Eigen imin::hal)
 imin_target_defaults(imin_test_support)
 
 # Adds a GoogleTest binary whose tests ctest lists one by one, with the given labels.

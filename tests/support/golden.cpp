@@ -6,6 +6,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+
+#include "hal/file.hpp"
 
 namespace imin_test {
 namespace {
@@ -19,17 +22,11 @@ bool read_file(const std::filesystem::path& path, std::string& out) {
   return true;
 }
 
-// Writes `text` to a temporary file beside `path` and renames it over `path`, so readers never see half a file.
-void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
+// Creates the golden's folder if needed, then writes through the project's one atomic writer.
+void write_golden(const std::filesystem::path& path, std::string_view text) {
   std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write golden file " + temporary.string());
-  }
-  std::filesystem::rename(temporary, path);
+  const hal::FileResult result = hal::write_file_atomically(path.c_str(), text.data(), text.size());
+  if (!result.ok) throw std::runtime_error("cannot write golden file " + path.string() + ": " + result.reason);
 }
 
 // 1-based number of the first line where the texts differ, with that line of each text.
@@ -77,8 +74,8 @@ void expect_matches_golden(std::string_view relative_path, std::string_view actu
                            const std::filesystem::path& root) {
   const std::filesystem::path path = root / relative_path;
   if (golden_update_requested()) {
-    write_file_atomically(path, actual);
-    write_file_atomically(path.string() + ".manifest",
+    write_golden(path, actual);
+    write_golden(path.string() + ".manifest",
                           "golden: " + std::string(relative_path) + "\nmade by test: " + current_test_name() +
                               "\nremake with: tools/regen-golden (runs the test suite with IMIN_UPDATE_GOLDEN=1)\n");
     return;

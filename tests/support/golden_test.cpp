@@ -5,9 +5,11 @@
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "support/test_files.hpp"
 
@@ -67,7 +69,10 @@ TEST_F(GoldenHelper, UpdateModeWritesTheFileAndItsManifest) {
   const std::string manifest = read(root_ / "case" / "out.txt.manifest");
   EXPECT_NE(manifest.find("made by test: GoldenHelper.UpdateModeWritesTheFileAndItsManifest"), std::string::npos);
   EXPECT_NE(manifest.find("remake with: tools/regen-golden"), std::string::npos);
-  EXPECT_FALSE(std::filesystem::exists(root_ / "case" / "out.txt.tmp"));
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(root_ / "case")) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"out.txt", "out.txt.manifest"})) << "a temporary file was left behind";
   imin_test::expect_matches_golden("case/out.txt", "alpha\ngamma\n", root_);
 }
 

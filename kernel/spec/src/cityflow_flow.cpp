@@ -2,9 +2,9 @@
 #include "kernel/spec/cityflow_flow.hpp"
 
 #include <cmath>
-#include <map>
 #include <string>
 
+#include "id_index.hpp"
 #include "json_field.hpp"
 #include "kernel/spec/route_planner.hpp"
 
@@ -28,8 +28,8 @@ VehicleTypeSpec read_vehicle(const JsonField& field) {
 }
 
 std::vector<FlowSpec> read_flows(const JsonField& root, const NetworkSpec& network) {
-  std::map<std::string, std::uint32_t, std::less<>> road_index;
-  for (std::uint32_t road = 0; road < network.roads.size(); ++road) road_index.emplace(network.roads[road].id, road);
+  const IdIndex road_index = index_road_ids(network);
+  const RoutePlanner planner(network);
 
   std::vector<FlowSpec> flows;
   const std::size_t count = root.array_size();
@@ -43,12 +43,12 @@ std::vector<FlowSpec> read_flows(const JsonField& root, const NetworkSpec& netwo
     for (std::size_t k = 0; k < route.array_size(); ++k) {
       const JsonField road = route.element(k);
       const std::string id = road.text();
-      const auto found = road_index.find(id);
-      if (found == road_index.end()) road.fail("unknown road id '" + id + "'");
-      flow.route_anchors.push_back(found->second);
+      const std::optional<std::uint32_t> found = road_index.find(id);
+      if (!found) road.fail("unknown road id '" + id + "'");
+      flow.route_anchors.push_back(*found);
     }
     std::size_t unreachable = 0;
-    auto planned = plan_route(network, flow.route_anchors, &unreachable);
+    auto planned = planner.plan(flow.route_anchors, &unreachable);
     if (!planned) {
       route.element(unreachable)
           .fail("road '" + network.roads[flow.route_anchors[unreachable]].id + "' cannot be reached from road '" +

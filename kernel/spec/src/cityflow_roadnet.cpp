@@ -3,15 +3,13 @@
 #include "kernel/spec/cityflow_roadnet.hpp"
 
 #include <cmath>
-#include <map>
 #include <string>
 
+#include "id_index.hpp"
 #include "json_field.hpp"
 
 namespace kernel::spec {
 namespace {
-
-using IdIndex = std::map<std::string, std::uint32_t, std::less<>>;
 
 PointSpec read_point(const JsonField& field) { return {field.member("x").number(), field.member("y").number()}; }
 
@@ -26,9 +24,9 @@ std::vector<PointSpec> read_points(const JsonField& field, std::size_t minimum) 
 
 std::uint32_t lookup(const IdIndex& index, const JsonField& field, const char* what) {
   const std::string id = field.text();
-  const auto found = index.find(id);
-  if (found == index.end()) field.fail("unknown " + std::string(what) + " id '" + id + "'");
-  return found->second;
+  const std::optional<std::uint32_t> found = index.find(id);
+  if (!found) field.fail("unknown " + std::string(what) + " id '" + id + "'");
+  return *found;
 }
 
 TurnKind read_turn_kind(const JsonField& field) {
@@ -115,7 +113,7 @@ NetworkSpec read_network(const JsonField& root) {
     spec.id = id.text();
     spec.point = read_point(field.member("point"));
     spec.is_virtual = field.member("virtual").boolean();
-    if (!intersection_index.emplace(spec.id, static_cast<std::uint32_t>(i)).second) {
+    if (!intersection_index.add(spec.id, static_cast<std::uint32_t>(i))) {
       id.fail("duplicate intersection id '" + spec.id + "'");
     }
     network.intersections.push_back(std::move(spec));
@@ -125,7 +123,7 @@ NetworkSpec read_network(const JsonField& root) {
   const JsonField roads = root.member("roads");
   for (std::size_t i = 0; i < roads.array_size(); ++i) {
     RoadSpec road = read_road(roads.element(i), intersection_index);
-    if (!road_index.emplace(road.id, static_cast<std::uint32_t>(i)).second) {
+    if (!road_index.add(road.id, static_cast<std::uint32_t>(i))) {
       roads.element(i).member("id").fail("duplicate road id '" + road.id + "'");
     }
     network.roads.push_back(std::move(road));

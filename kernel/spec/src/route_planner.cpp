@@ -9,56 +9,6 @@
 #include <tuple>
 
 namespace kernel::spec {
-namespace {
-
-// successors[r] = roads reachable from the end of road r through one road link, sorted, without repeats.
-std::vector<std::vector<std::uint32_t>> road_successors(const NetworkSpec& network) {
-  std::vector<std::vector<std::uint32_t>> successors(network.roads.size());
-  for (const IntersectionSpec& intersection : network.intersections) {
-    for (const RoadLinkSpec& link : intersection.road_links) successors[link.start_road].push_back(link.end_road);
-  }
-  for (auto& list : successors) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-  return successors;
-}
-
-// Shortest path from road `from` to road `to` (both included), cost = driving length of every road after `from`.
-std::optional<std::vector<std::uint32_t>> shortest_path(const NetworkSpec& network,
-                                                        const std::vector<std::vector<std::uint32_t>>& successors,
-                                                        std::uint32_t from, std::uint32_t to) {
-  if (from == to) return std::vector<std::uint32_t>{from};
-  const std::size_t count = network.roads.size();
-  std::vector<double> cost(count, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> previous(count, static_cast<std::uint32_t>(count));
-  // (cost, road) pairs: equal costs pop the lower road index first, which makes ties deterministic.
-  using Entry = std::pair<double, std::uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
-  cost[from] = 0.0;
-  frontier.emplace(0.0, from);
-  while (!frontier.empty()) {
-    const auto [here_cost, here] = frontier.top();
-    frontier.pop();
-    if (here_cost > cost[here]) continue;
-    if (here == to) break;
-    for (std::uint32_t next : successors[here]) {
-      const double next_cost = here_cost + std::max(0.0, road_driving_length_m(network, next));
-      if (next_cost < cost[next]) {
-        cost[next] = next_cost;
-        previous[next] = here;
-        frontier.emplace(next_cost, next);
-      }
-    }
-  }
-  if (previous[to] == count) return std::nullopt;
-  std::vector<std::uint32_t> path;
-  for (std::uint32_t road = to; road != from; road = previous[road]) path.push_back(road);
-  path.push_back(from);
-  return std::vector<std::uint32_t>(path.rbegin(), path.rend());
-}
-
-}  // namespace
 
 double road_driving_length_m(const NetworkSpec& network, std::uint32_t road) {
   const RoadSpec& spec = network.roads[road];
@@ -73,15 +23,59 @@ double road_driving_length_m(const NetworkSpec& network, std::uint32_t road) {
   return length;
 }
 
-std::optional<std::vector<std::uint32_t>> plan_route(const NetworkSpec& network,
-                                                     const std::vector<std::uint32_t>& anchors,
-                                                     std::size_t* unreachable_anchor) {
-  const auto successors = road_successors(network);
+RoutePlanner::RoutePlanner(const NetworkSpec& network)
+    : network_(network), successors_(network.roads.size()), driving_length_m_(network.roads.size()) {
+  for (const IntersectionSpec& intersection : network.intersections) {
+    for (const RoadLinkSpec& link : intersection.road_links) successors_[link.start_road].push_back(link.end_road);
+  }
+  for (auto& list : successors_) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  for (std::uint32_t road = 0; road < network.roads.size(); ++road) {
+    driving_length_m_[road] = std::max(0.0, road_driving_length_m(network, road));
+  }
+}
+
+// Shortest path from road `from` to road `to` (both included), cost = driving length of every road after `from`.
+std::optional<std::vector<std::uint32_t>> RoutePlanner::shortest_path(std::uint32_t from, std::uint32_t to) const {
+  if (from == to) return std::vector<std::uint32_t>{from};
+  const std::size_t count = network_.roads.size();
+  std::vector<double> cost(count, std::numeric_limits<double>::infinity());
+  std::vector<std::uint32_t> previous(count, static_cast<std::uint32_t>(count));
+  // (cost, road) pairs: equal costs pop the lower road index first, which makes ties deterministic.
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
+  cost[from] = 0.0;
+  frontier.emplace(0.0, from);
+  while (!frontier.empty()) {
+    const auto [here_cost, here] = frontier.top();
+    frontier.pop();
+    if (here_cost > cost[here]) continue;
+    if (here == to) break;
+    for (std::uint32_t next : successors_[here]) {
+      const double next_cost = here_cost + driving_length_m_[next];
+      if (next_cost < cost[next]) {
+        cost[next] = next_cost;
+        previous[next] = here;
+        frontier.emplace(next_cost, next);
+      }
+    }
+  }
+  if (previous[to] == count) return std::nullopt;
+  std::vector<std::uint32_t> path;
+  for (std::uint32_t road = to; road != from; road = previous[road]) path.push_back(road);
+  path.push_back(from);
+  return std::vector<std::uint32_t>(path.rbegin(), path.rend());
+}
+
+std::optional<std::vector<std::uint32_t>> RoutePlanner::plan(const std::vector<std::uint32_t>& anchors,
+                                                             std::size_t* unreachable_anchor) const {
   std::vector<std::uint32_t> route;
   if (anchors.empty()) return route;
   route.push_back(anchors.front());
   for (std::size_t k = 1; k < anchors.size(); ++k) {
-    const auto leg = shortest_path(network, successors, anchors[k - 1], anchors[k]);
+    const auto leg = shortest_path(anchors[k - 1], anchors[k]);
     if (!leg) {
       if (unreachable_anchor != nullptr) *unreachable_anchor = k;
       return std::nullopt;

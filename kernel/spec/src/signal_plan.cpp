@@ -4,6 +4,8 @@
 #include <charconv>
 #include <string>
 
+#include "id_index.hpp"
+
 namespace kernel::spec {
 namespace {
 
@@ -34,6 +36,7 @@ Loaded<SignalPlanSpec> load_signal_plan(std::string_view text, std::string_view 
                      ": " + reason};
   };
   SignalPlanSpec plan;
+  const IdIndex intersection_index = index_intersection_ids(network);
   std::size_t row = 0;
   std::size_t line_start = 0;
   while (line_start < text.size()) {
@@ -49,11 +52,9 @@ Loaded<SignalPlanSpec> load_signal_plan(std::string_view text, std::string_view 
     if (row == 1) {
       for (std::size_t column = 0; column < cells.size(); ++column) {
         const std::string id = trimmed(cells[column]);
-        std::uint32_t found = static_cast<std::uint32_t>(network.intersections.size());
-        for (std::uint32_t k = 0; k < network.intersections.size(); ++k) {
-          if (network.intersections[k].id == id) found = k;
-        }
-        if (found == network.intersections.size()) return error_at(row, column + 1, "unknown intersection id '" + id + "'");
+        const std::optional<std::uint32_t> index = intersection_index.find(id);
+        if (!index) return error_at(row, column + 1, "unknown intersection id '" + id + "'");
+        const std::uint32_t found = *index;
         if (network.intersections[found].is_virtual) {
           return error_at(row, column + 1, "intersection '" + id + "' is virtual and has no signal");
         }
