@@ -10,6 +10,8 @@
 namespace imin_app {
 namespace {
 
+// Exit status of a command line CLI11 cannot parse.
+constexpr int kUsageError = 2;
 // Exit status of a subcommand that exists in the interface but not yet in this build.
 constexpr int kNotBuiltYet = 3;
 
@@ -58,10 +60,11 @@ int run_command_line(int argc, char** argv) {
   add_commands(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& stopped) {
+    return stopped.get_exit_code();  // a subcommand that already said why it stopped
   } catch (const CLI::ParseError& error) {
-    // CLI11 prints help/version itself (exit 0) and turns usage errors into a message plus status 2.
-    const int status = app.exit(error);
-    return status == 0 ? 0 : (error.get_exit_code() == kNotBuiltYet ? kNotBuiltYet : 2);
+    // CLI11 prints help or the version (success) or the usage error itself.
+    return app.exit(error) == 0 ? 0 : kUsageError;
   }
   if (app.get_subcommands().empty()) {
     std::fputs(app.help().c_str(), stdout);

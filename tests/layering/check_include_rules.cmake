@@ -7,13 +7,14 @@
 # Usage: cmake -DSOURCE_DIR=<repository> -P check_include_rules.cmake
 set(violations "")
 
-function(check_layer layer forbidden_regex reason)
+# Records every include line of `layer` that matches `forbidden_regex` unless it also matches `allowed_regex`.
+function(check_layer layer forbidden_regex allowed_regex reason)
   file(GLOB_RECURSE sources ${SOURCE_DIR}/${layer}/*.hpp ${SOURCE_DIR}/${layer}/*.h ${SOURCE_DIR}/${layer}/*.cpp
        ${SOURCE_DIR}/${layer}/*.c)
   foreach(source ${sources})
     file(STRINGS ${source} includes REGEX "^[ \t]*#[ \t]*include")
     foreach(line ${includes})
-      if(line MATCHES "${forbidden_regex}")
+      if(line MATCHES "${forbidden_regex}" AND NOT (allowed_regex AND line MATCHES "${allowed_regex}"))
         file(RELATIVE_PATH relative ${SOURCE_DIR} ${source})
         list(APPEND violations "${relative}: `${line}` (${reason})")
       endif()
@@ -25,13 +26,13 @@ endfunction()
 set(upper_layers "\"(learner|apps|imin_app)/")
 set(io_clock_thread "<(iostream|istream|ostream|fstream|sstream|chrono|thread|mutex|future|condition_variable|random|filesystem|ctime)>")
 
-check_layer(hal "\"(nn|kernel|learner|apps)/|<[a-z_]+>" "hal/ may include only C library headers")
-# C headers in the <cxxx> form are libc; anything else in angle brackets is the C++ library.
-list(FILTER violations EXCLUDE REGEX "hal/.*#include <c(stdarg|stddef|stdint|stdio|stdlib|string|math|limits)>")
-check_layer(nn "\"(kernel|learner|apps)/" "nn/ may include only hal/")
-check_layer(nn "${io_clock_thread}" "nn/ includes no I/O, clock, thread or random header")
-check_layer(kernel "${upper_layers}" "kernel/ may include only hal/, nn/, Eigen and SUNDIALS")
-check_layer(kernel "${io_clock_thread}" "kernel/ includes no I/O, clock, thread or random header")
+# In hal/, angle-bracket headers without a dot are the C++ library, except the <cxxx> wrappers of C headers.
+check_layer(hal "\"(nn|kernel|learner|apps)/|<[a-z_]+>" "<c(stdarg|stddef|stdint|stdio|stdlib|string|math|limits)>"
+            "hal/ may include only C library headers")
+check_layer(nn "\"(kernel|learner|apps)/" "" "nn/ may include only hal/")
+check_layer(nn "${io_clock_thread}" "" "nn/ includes no I/O, clock, thread or random header")
+check_layer(kernel "${upper_layers}" "" "kernel/ may include only hal/, nn/, Eigen and SUNDIALS")
+check_layer(kernel "${io_clock_thread}" "" "kernel/ includes no I/O, clock, thread or random header")
 
 # Project-wide determinism rules, on every source of ours.
 file(GLOB_RECURSE all_sources ${SOURCE_DIR}/hal/* ${SOURCE_DIR}/nn/* ${SOURCE_DIR}/kernel/* ${SOURCE_DIR}/learner/*
