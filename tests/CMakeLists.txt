@@ -83,3 +83,6 @@ add_test(NAME layering.include_rules_refuse_a_violating_tree
                  "-DOUTPUT_REGEX=hal/uses_cxx_library.hpp: `#include <vector>`.*nn/reaches_up.hpp: `#include \"kernel/model.hpp\"`.*kernel/src/reaches_up.cpp: `#include \"learner/trpo.hpp\"`.*kernel/src/reaches_up.cpp: `#include <iostream>`.*kernel/src/reaches_up.cpp: `#include <random>`.*std::uniform_real_distribution"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_command.cmake)
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
+
+imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec
+  SOURCES kernel/sim/cityflow_conformance_test.cpp)

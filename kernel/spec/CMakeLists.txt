@@ -9,8 +9,10 @@ add_library(imin_kernel_spec STATIC
   src/signal_plan.cpp
   src/cityflow_scenario.cpp
   src/route_planner.cpp
+  src/scenario_catalog.cpp
 )
 add_library(imin::kernel_spec ALIAS imin_kernel_spec)
 target_include_directories(imin_kernel_spec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(imin_kernel_spec PUBLIC imin::kernel PRIVATE nlohmann_json::nlohmann_json)
 imin_target_defaults(imin_kernel_spec)
+target_compile_definitions(imin_kernel_spec PRIVATE IMIN_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -43,6 +43,18 @@ T take(Loaded<T> loaded) {
   return std::move(loaded).value();
 }
 
+// Loads the roadnet, the flows and (when named) the signal plan at the paths already set in `scenario`.
+void load_files(ScenarioSpec& scenario) {
+  scenario.network =
+      take(load_cityflow_roadnet(take(read_text_file(scenario.roadnet_path)), scenario.roadnet_path));
+  scenario.flows =
+      take(load_cityflow_flow(take(read_text_file(scenario.flow_path)), scenario.flow_path, scenario.network));
+  if (!scenario.signal_plan_path.empty()) {
+    scenario.signal_plan = take(load_signal_plan(take(read_text_file(scenario.signal_plan_path)),
+                                                 scenario.signal_plan_path, scenario.network));
+  }
+}
+
 ScenarioSpec read_scenario(const JsonField& config, const std::string& config_path) {
   ScenarioSpec scenario;
   const JsonField interval = config.member("interval");
@@ -62,15 +74,10 @@ ScenarioSpec read_scenario(const JsonField& config, const std::string& config_pa
   const std::string config_folder = folder_of(config_path);
   scenario.roadnet_path = locate(config.member("roadnetFile"), dir, config_folder);
   scenario.flow_path = locate(config.member("flowFile"), dir, config_folder);
-  scenario.network =
-      take(load_cityflow_roadnet(take(read_text_file(scenario.roadnet_path)), scenario.roadnet_path));
-  scenario.flows =
-      take(load_cityflow_flow(take(read_text_file(scenario.flow_path)), scenario.flow_path, scenario.network));
   if (config.has("signalPlanFile")) {
     scenario.signal_plan_path = locate(config.member("signalPlanFile"), dir, config_folder);
-    scenario.signal_plan = take(load_signal_plan(take(read_text_file(scenario.signal_plan_path)),
-                                                 scenario.signal_plan_path, scenario.network));
   }
+  load_files(scenario);
   return scenario;
 }
 
@@ -90,7 +97,24 @@ Loaded<ScenarioSpec> load_cityflow_scenario(const std::string& config_path) {
   try {
     const std::string text = take(read_text_file(config_path));
     const nlohmann::json document = parse_json_document(text, config_path);
-    return read_scenario(JsonField(document, config_path), config_path);
+    ScenarioSpec scenario = read_scenario(JsonField(document, config_path), config_path);
+    scenario.name = config_path;
+    return scenario;
+  } catch (const SpecFailure& failure) {
+    return SpecError{failure.message};
+  }
+}
+
+Loaded<ScenarioSpec> load_cityflow_files(const std::string& name, const std::string& roadnet_path,
+                                         const std::string& flow_path, const std::string& signal_plan_path) {
+  try {
+    ScenarioSpec scenario;
+    scenario.name = name;
+    scenario.roadnet_path = roadnet_path;
+    scenario.flow_path = flow_path;
+    scenario.signal_plan_path = signal_plan_path;
+    load_files(scenario);
+    return scenario;
   } catch (const SpecFailure& failure) {
     return SpecError{failure.message};
   }

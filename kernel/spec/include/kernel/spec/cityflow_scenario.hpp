@@ -18,4 +18,9 @@ Loaded<std::string> read_text_file(const std::string& path);
 // folder, and an error names both places. `laneChange: true` is refused: imin has no lane-change model.
 Loaded<ScenarioSpec> load_cityflow_scenario(const std::string& config_path);
 
+// Loads a scenario from its roadnet and flow files (and a signal plan unless the path is empty) with CityFlow's
+// defaults for the rest: interval 1 s, seed 0, fixed-time signals. `name` is how messages refer to it.
+Loaded<ScenarioSpec> load_cityflow_files(const std::string& name, const std::string& roadnet_path,
+                                         const std::string& flow_path, const std::string& signal_plan_path);
+
 }  // namespace kernel::spec

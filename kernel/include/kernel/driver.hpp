@@ -1,0 +1,49 @@
+// Driver: the one interface every driver model implements. Given what the sense stage found (from the state as
+// committed at the end of the previous step), it returns each running vehicle's speed for the end of the
+// interval; a negative value means "stop within the interval" (the vehicle then brakes to rest at its maximum
+// deceleration, as CityFlow does).
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "kernel/driver_kind.hpp"
+#include "kernel/model.hpp"
+#include "kernel/state.hpp"
+
+namespace kernel {
+
+// What the sense stage found for every running vehicle (dense index), read-only for drivers.
+struct Sensed {
+  std::span<const std::uint32_t> leader;       // dense index of the vehicle ahead along the path, kNone if none
+  std::span<const double> gap_m;               // from my front to the leader's back, metres
+  std::span<const std::uint32_t> next_drivable;  // the drivable after the current one on the path, kNone at the end
+  std::span<const double> stop_distance_m;     // to a stop line I must stop at (red, or exit blocked); +inf if none
+  std::span<const std::uint8_t> green;         // my next movement is allowed now
+  // CityFlow's conflict points: per cross and side, the vehicle nearest to it and its distance (kNone: none).
+  std::span<const std::uint32_t> cross_vehicle;
+  std::span<const double> cross_distance_m;
+};
+
+// Everything a driver may read.
+struct DecideContext {
+  const Model& model;
+  const State& state;
+  const Sensed& sensed;
+  double interval_s;
+};
+
+// A driver model.
+class Driver {
+ public:
+  virtual ~Driver() = default;
+  // Writes the next speed (m/s, negative: stop within the step) of every running vehicle and, for models that
+  // yield at conflict points, the vehicle each one yields to (kNone otherwise).
+  virtual void decide(const DecideContext& context, std::span<double> next_speed_mps,
+                      std::span<std::uint32_t> blocker) const = 0;
+};
+
+// The driver of `kind`; a process-wide instance without state, so there is nothing to allocate or free.
+const Driver& driver_for(DriverKind kind);
+
+}  // namespace kernel

@@ -1,0 +1,69 @@
+// Simulator: steps a State of one Model through the six stages of DESIGN.md section 3 (spawn, sense, decide,
+// integrate, resolve, observe). It owns only scratch memory and the integrator, all allocated when it is built, so
+// step() never allocates. Any State of the same Model can be stepped by it; the State alone carries the run.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "kernel/driver.hpp"
+#include "kernel/model.hpp"
+#include "kernel/observation.hpp"
+#include "kernel/state.hpp"
+
+namespace kernel {
+
+class Integrator;
+
+// The step pipeline of one Model.
+class Simulator {
+ public:
+  // Prepares scratch memory and the integrator for `model` (which must outlive the simulator); this is where the
+  // integrator's first step, the one that allocates, is taken.
+  explicit Simulator(const Model& model);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  // Advances `state` by one control interval, reporting points and exits to `sink` (may be null).
+  void step(State& state, ObservationSink* sink);
+
+  // The model being simulated.
+  const Model& model() const { return model_; }
+
+ private:
+  void spawn(State& state);
+  void sense(State& state);
+  void notify_crosses(const State& state);
+  void decide(const State& state);
+  void integrate(State& state);
+  void resolve(State& state, ObservationSink* sink);
+  void observe(const State& state, ObservationSink* sink);
+  void advance_signals(State& state) const;
+
+  const Model& model_;
+  std::unique_ptr<Integrator> integrator_;
+  // Scratch, per running vehicle (dense index of the state being stepped):
+  std::vector<std::uint32_t> leader_;
+  std::vector<double> gap_;
+  std::vector<std::uint32_t> next_drivable_;
+  std::vector<double> stop_distance_;
+  std::vector<std::uint8_t> green_;
+  std::vector<double> next_speed_;
+  std::vector<double> displacement_;
+  std::vector<double> control_;
+  std::vector<std::uint32_t> new_blocker_;
+  std::vector<double> start_route_;
+  std::vector<std::uint8_t> removed_;
+  std::vector<std::uint32_t> remap_;
+  std::vector<std::pair<double, std::uint32_t>> moved_;  // (new position, dense index), then sorted
+  std::vector<std::uint32_t> sense_order_;               // dense indices, drivable by drivable, front to back
+  // Scratch, per cross and side:
+  std::vector<std::uint32_t> cross_vehicle_;
+  std::vector<double> cross_distance_;
+  std::vector<DensePoint> points_;
+  std::uint32_t points_count_ = 0;
+};
+
+}  // namespace kernel

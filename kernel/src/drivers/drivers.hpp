@@ -1,0 +1,22 @@
+// The driver models' instances, one function each, gathered by driver_for (driver_for.cpp).
+#pragma once
+
+#include "kernel/driver.hpp"
+
+namespace kernel {
+
+// CityFlow's default model.
+const Driver& cityflow_driver();
+// SUMO's Krauss model (Euler safe speed, dawdling).
+const Driver& krauss_driver();
+// The original Krauss (1998) safe speed.
+const Driver& krauss1998_driver();
+// The Intelligent Driver Model, per-vehicle parameters.
+const Driver& idm_driver();
+// Speeds from a recorded run.
+const Driver& replay_driver();
+
+// A stop line I must not pass, seen as a standing obstacle: the gap to it, or +inf when there is none.
+inline double stop_line_gap(const Sensed& sensed, std::uint32_t i) { return sensed.stop_distance_m[i]; }
+
+}  // namespace kernel

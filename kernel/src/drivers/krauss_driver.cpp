@@ -1,0 +1,112 @@
+// The `krauss` drivers: SUMO's Krauss model (Euler safe speed through maximumSafeStopSpeed, dawdling with
+// sigma) and the original Krauss (1998) form the paper's calibration baselines fit. A red light is a standing
+// obstacle at the stop line. The dawdling draw is keyed by (seed, vehicle, tick), so it needs no state.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "drivers/drivers.hpp"
+#include "kernel/random/random_stream.hpp"
+#include "kernel/random/samplers.hpp"
+
+namespace kernel {
+namespace {
+
+constexpr std::uint64_t kDawdleStream = 0x4b524155;  // "KRAU"
+constexpr double kEmergencyDecel = 9.0;              // SUMO's default emergencyDecel, m/s^2
+
+// SUMO's brakeGapEuler: distance covered while braking from `speed` at `decel` in steps of dt (no headway).
+double brake_gap_euler(double speed, double decel, double dt) {
+  const double per_step = decel * dt;
+  if (per_step <= 0.0) return 0.0;
+  const double steps = std::floor(speed / per_step);
+  return dt * (steps * speed - per_step * steps * (steps + 1.0) / 2.0);
+}
+
+// SUMO's maximumSafeStopSpeedEuler: the largest speed from which braking at `decel` stops within `gap`, reacting
+// after tau.
+double max_safe_stop_speed_euler(double gap, double decel, double tau, double dt) {
+  gap -= 1e-6;
+  if (gap <= 0.0) return 0.0;
+  const double b = decel * dt;
+  if (gap <= b) return std::min(b, gap / dt);
+  const double s = dt;
+  const double n = std::floor(0.5 - (tau - 0.5 * std::sqrt(s * s + 4.0 * (s * (2.0 * gap / b - tau) + tau * tau))) / s);
+  const double h = 0.5 * n * (n - 1.0) * b * s + n * b * tau;
+  const double r = (gap - h) / (n * s + tau);
+  return n * b + r;
+}
+
+// The original Krauss (1998) safe speed.
+double krauss1998_safe_speed(double leader_speed, double gap, double decel, double tau, double dt) {
+  if (leader_speed == 0.0 && gap < 0.01) return 0.0;
+  if (leader_speed == 0.0 && gap <= decel * dt) return std::min(decel * dt, gap / dt);
+  const double tb = tau * decel;
+  return -tb + std::sqrt(tb * tb + leader_speed * leader_speed + 2.0 * decel * std::max(0.0, gap));
+}
+
+template <bool kOriginal>
+class KraussDriver final : public Driver {
+ public:
+  void decide(const DecideContext& context, std::span<double> next_speed,
+              std::span<std::uint32_t> blocker) const override {
+    const Model& model = context.model;
+    const State& state = context.state;
+    const double dt = context.interval_s;
+    for (std::uint32_t i = 0; i < next_speed.size(); ++i) {
+      blocker[i] = kNone;
+      const std::uint32_t ordinal = state.ordinal()[i];
+      const DriverParams& p = model.driver_params[model.spawns[ordinal].driver_params];
+      const double v = state.speed_mps()[i];
+      double safe = std::numeric_limits<double>::infinity();
+      const std::uint32_t leader = context.sensed.leader[i];
+      if (leader != kNone && leader != i) {
+        const double gap = context.sensed.gap_m[i] - p.min_gap_m;
+        const double vl = state.speed_mps()[leader];
+        if constexpr (kOriginal) {
+          safe = krauss1998_safe_speed(vl, gap, p.decel_mps2, p.headway_s, dt);
+        } else {
+          const DriverParams& lp = model.driver_params[model.spawns[state.ordinal()[leader]].driver_params];
+          const double decel = std::max(p.decel_mps2, lp.decel_mps2);
+          safe = max_safe_stop_speed_euler(gap + brake_gap_euler(vl, decel, dt), p.decel_mps2, p.headway_s, dt);
+        }
+      }
+      const double stop_gap = stop_line_gap(context.sensed, i);
+      if (std::isfinite(stop_gap)) {
+        safe = std::min(safe, kOriginal ? krauss1998_safe_speed(0.0, stop_gap, p.decel_mps2, p.headway_s, dt)
+                                        : max_safe_stop_speed_euler(stop_gap, p.decel_mps2, p.headway_s, dt));
+      }
+      const double lane_limit = model.drivables[state.drivable()[i]].max_speed_mps;
+      double vmax = std::min({v + p.accel_mps2 * dt, p.max_speed_mps, lane_limit, safe});
+      if (p.sigma > 0.0) {
+        random::RandomStream stream(model.seed, kDawdleStream ^ (static_cast<std::uint64_t>(ordinal) << 32),
+                                    static_cast<std::uint64_t>(state.counters().tick));
+        const double eta = random::uniform01(stream);
+        if (!kOriginal && vmax < p.accel_mps2) {
+          vmax -= p.sigma * vmax * eta * dt;
+        } else {
+          vmax -= p.sigma * p.accel_mps2 * eta * dt;
+        }
+      }
+      const double vmin = std::max(0.0, v - kEmergencyDecel * dt);
+      next_speed[i] = std::max({vmin, vmax, 0.0});
+      // Braking harder than the emergency deceleration is not allowed, but it must never carry the vehicle
+      // past a stop line it can still stop at: the collision guard handles leaders; the line is absolute.
+      if (std::isfinite(stop_gap)) next_speed[i] = std::min(next_speed[i], std::max(0.0, 2.0 * stop_gap / dt - v));
+    }
+  }
+};
+
+}  // namespace
+
+const Driver& krauss_driver() {
+  static const KraussDriver<false> driver;
+  return driver;
+}
+
+const Driver& krauss1998_driver() {
+  static const KraussDriver<true> driver;
+  return driver;
+}
+
+}  // namespace kernel

@@ -1,0 +1,96 @@
+// Stages 3 and 4, decide and integrate: the driver model picks every vehicle's next speed; that speed becomes a
+// motion over the interval (CityFlow's: speed linear in time, or braking to rest inside it), which SUNDIALS then
+// integrates. The dense points of the step are assembled here, while the start-of-step state is at hand.
+#include <cmath>
+
+#include "dynamics/integrator.hpp"
+#include "kernel/random/random_stream.hpp"
+#include "kernel/random/samplers.hpp"
+#include "kernel/simulator.hpp"
+#include "step/path_walk.hpp"
+
+namespace kernel {
+namespace {
+
+constexpr std::uint64_t kCameraStream = 0x43414d31;  // "CAM1": rate cameras keep a point or not
+constexpr double kNoLeaderSpeed = 20.0;              // the paper's sentinels for "no leader"
+constexpr double kNoLeaderGap = 1000.0;
+
+}  // namespace
+
+void Simulator::decide(const State& state) {
+  const Sensed sensed{leader_, gap_, next_drivable_, stop_distance_, green_, cross_vehicle_, cross_distance_};
+  const DecideContext context{model_, state, sensed, static_cast<double>(model_.interval_ms) / 1000.0};
+  const std::uint32_t n = state.counters().running;
+  driver_for(model_.driver).decide(context, std::span<double>(next_speed_.data(), n),
+                                   std::span<std::uint32_t>(new_blocker_.data(), n));
+}
+
+void Simulator::integrate(State& state) {
+  const std::uint32_t n = state.counters().running;
+  const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
+  const std::int64_t now = state.counters().tick * model_.interval_ms;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const VehicleType& type = model_.vehicle_types[model_.spawns[state.ordinal()[i]].type];
+    const double v = state.speed_mps()[i];
+    double target = next_speed_[i];
+    double distance = 0.0;
+    if (target < 0.0) {  // stops inside the interval, braking at its maximum
+      target = 0.0;
+      distance = 0.5 * v * v / type.max_decel_mps2;
+    } else {
+      distance = (v + target) * dt / 2.0;
+    }
+    next_speed_[i] = target;
+    displacement_[i] = distance;
+    start_route_[i] = state.route_m()[i];
+    if (model_.dynamics == DynamicsMode::ideal) {
+      // The cubic motion with speed `target` and displacement `distance` at the end of the interval; jerk is 0
+      // for the trapezoid case, so RK4 reproduces s + (v + v')dt/2 to round-off.
+      const double dv = target - v;
+      const double excess = distance - v * dt;
+      const double jerk = (6.0 * dv * dt - 12.0 * excess) / (dt * dt * dt);
+      state.accel_mps2()[i] = (dv - jerk * dt * dt / 2.0) / dt;
+      control_[i] = jerk;
+    } else {
+      control_[i] = (target - v) / dt;
+    }
+    // The dense point of this vehicle at the start of the step.
+    DensePoint& point = points_[i];
+    const std::uint32_t d = state.drivable()[i];
+    const Drivable& on = model_.drivables[d];
+    point.ordinal = state.ordinal()[i];
+    point.time_ms = now;
+    point.drivable = d;
+    point.route_m = state.route_m()[i];
+    point.speed_mps = v;
+    point.position_m = state.position_m(i);
+    point.max_speed_mps = on.max_speed_mps;
+    const Path& path = model_.paths[state.path()[i]];
+    point.exit_lane = !path.loops && next_drivable_[i] == kNone;
+    point.distance_to_signal_m = on.length_m - point.position_m;
+    point.green = green_[i] != 0;
+    point.has_leader = leader_[i] != kNone && leader_[i] != i;
+    point.leader_speed_mps = point.has_leader ? state.speed_mps()[leader_[i]] : kNoLeaderSpeed;
+    point.gap_m = point.has_leader ? gap_[i] : kNoLeaderGap;
+    // Cameras: the first point always; a zone when the vehicle entered it since its previous point; or a coin.
+    bool sighted = state.steps_run()[i] == 0;
+    const double start = state.drivable_start_m()[i];
+    for (std::uint32_t z = model_.drivable_first_zone[d]; z < model_.drivable_first_zone[d + 1] && !sighted; ++z) {
+      const CameraZone& zone = model_.camera_zones[z];
+      sighted = point.position_m >= zone.from_m && point.position_m <= zone.to_m &&
+                state.previous_route_m()[i] < start + zone.from_m;
+    }
+    if (!sighted && model_.camera_keep_probability > 0.0) {
+      random::RandomStream coin(model_.seed, kCameraStream,
+                                (static_cast<std::uint64_t>(point.ordinal) << 32) |
+                                    static_cast<std::uint64_t>(state.counters().tick));
+      sighted = random::uniform01(coin) < model_.camera_keep_probability;
+    }
+    point.sighted = sighted;
+  }
+  integrator_->advance(state.dynamics(), n, control_, static_cast<double>(now) / 1000.0);
+  for (std::uint32_t i = 0; i < n; ++i) points_[i].next_speed_mps = state.speed_mps()[i];
+}
+
+}  // namespace kernel

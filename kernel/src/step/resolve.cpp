@@ -1,0 +1,173 @@
+// Stages 5 and 6, resolve and observe: the collision guard, moves across drivables along each path, exits with
+// travel times, the signal clock, and the step's points handed to the sink.
+#include <algorithm>
+#include <limits>
+
+#include "kernel/simulator.hpp"
+#include "step/path_walk.hpp"
+
+namespace kernel {
+namespace {
+
+// Removes running vehicle i from drivable d's list.
+void unlink_from(State& state, std::uint32_t d, std::uint32_t i) {
+  const std::uint32_t before = state.ahead()[i];
+  const std::uint32_t after = state.behind()[i];
+  if (before == kNone) {
+    state.head()[d] = after;
+  } else {
+    state.behind()[before] = after;
+  }
+  if (after == kNone) {
+    state.tail()[d] = before;
+  } else {
+    state.ahead()[after] = before;
+  }
+  state.ahead()[i] = kNone;
+  state.behind()[i] = kNone;
+}
+
+}  // namespace
+
+void Simulator::resolve(State& state, ObservationSink* sink) {
+  StateCounters& counters = state.counters();
+  const std::uint32_t n = counters.running;
+  const std::int64_t now = counters.tick * model_.interval_ms;
+  std::span<double> route = state.route_m();
+  std::span<double> speed = state.speed_mps();
+
+  // Collision guard: nobody ends the step closer than zero to the leader it sensed. Displacements only shrink,
+  // so repeating the pass until nothing changes terminates.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const std::uint32_t i : sense_order_) {
+      const std::uint32_t l = leader_[i];
+      if (l == kNone || l == i) continue;
+      const double leader_moved = route[l] - start_route_[l];
+      const double room = gap_[i] + leader_moved;
+      if (route[i] - start_route_[i] > room) {
+        route[i] = start_route_[i] + std::max(0.0, room);
+        speed[i] = std::min(speed[i], speed[l]);
+        ++counters.collision_interventions;
+        changed = true;
+      }
+    }
+  }
+  for (std::uint32_t i = 0; i < n; ++i) points_[i].next_speed_mps = speed[i];
+
+  // Moves along the path (CityFlow: past the end of a drivable means on the next one), and exits.
+  moved_.clear();
+  bool any_removed = false;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    removed_[i] = 0;
+    const std::uint32_t path = state.path()[i];
+    const std::uint32_t count = model_.paths[path].count;
+    std::uint32_t d = state.drivable()[i];
+    std::uint32_t cursor = state.cursor()[i];
+    double start = state.drivable_start_m()[i];
+    bool finished = false;
+    while (route[i] - start > model_.drivables[d].length_m) {
+      const std::uint32_t next = drivable_after(model_, path, cursor, 1);
+      if (next == kNone) {
+        finished = true;
+        break;
+      }
+      start += model_.drivables[d].length_m;
+      cursor = (cursor + 1) % count;
+      d = next;
+    }
+    if (finished) {
+      removed_[i] = 1;
+      any_removed = true;
+      unlink_from(state, state.drivable()[i], i);
+      const std::uint32_t ordinal = state.ordinal()[i];
+      state.status()[ordinal] = VehicleStatus::finished;
+      state.exit_ms()[ordinal] = now;
+      ++counters.finished;
+      counters.finished_travel_ms += now - state.entry_ms()[ordinal];
+      if (sink != nullptr) sink->on_exit(ordinal, state.entry_ms()[ordinal], now);
+      continue;
+    }
+    if (d != state.drivable()[i]) {
+      unlink_from(state, state.drivable()[i], i);
+      state.drivable()[i] = d;
+      state.cursor()[i] = cursor;
+      state.drivable_start_m()[i] = start;
+      state.link_entry_tick()[i] =
+          model_.is_link(d) ? counters.tick : std::numeric_limits<std::int64_t>::max();
+      moved_.emplace_back(route[i] - start, i);
+    }
+  }
+  // Newcomers join the back of their drivable, farthest first (CityFlow sorts them the same way); ties by
+  // spawn ordinal keep the order total.
+  std::sort(moved_.begin(), moved_.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first > b.first;
+    return state.ordinal()[a.second] < state.ordinal()[b.second];
+  });
+  for (const auto& [position, i] : moved_) {
+    const std::uint32_t d = state.drivable()[i];
+    const std::uint32_t last = state.tail()[d];
+    state.ahead()[i] = last;
+    state.behind()[i] = kNone;
+    if (last == kNone) {
+      state.head()[d] = i;
+    } else {
+      state.behind()[last] = i;
+    }
+    state.tail()[d] = i;
+  }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t b = new_blocker_[i];
+    state.blocker()[i] = (b != kNone && removed_[b] == 0) ? b : kNone;
+    state.previous_route_m()[i] = start_route_[i];
+    ++state.steps_run()[i];
+  }
+  if (any_removed) {
+    // Stable compaction of the dense arrays, then every cross-reference renumbered.
+    std::uint32_t kept = 0;
+    for (std::uint32_t i = 0; i < n; ++i) remap_[i] = removed_[i] ? kNone : kept++;
+    const auto compact = [&](auto span) {
+      for (std::uint32_t i = 0; i < n; ++i) {
+        if (remap_[i] != kNone) span[remap_[i]] = span[i];
+      }
+    };
+    compact(state.ordinal());
+    compact(state.path());
+    compact(state.cursor());
+    compact(state.drivable());
+    compact(state.drivable_start_m());
+    compact(state.route_m());
+    compact(state.speed_mps());
+    compact(state.accel_mps2());
+    compact(state.ahead());
+    compact(state.behind());
+    compact(state.blocker());
+    compact(state.link_entry_tick());
+    compact(state.steps_run());
+    compact(state.previous_route_m());
+    const auto renumber = [&](std::uint32_t& index) {
+      if (index != kNone) index = remap_[index];
+    };
+    for (std::uint32_t i = 0; i < kept; ++i) {
+      renumber(state.ahead()[i]);
+      renumber(state.behind()[i]);
+      renumber(state.blocker()[i]);
+    }
+    for (std::uint32_t d = 0; d < model_.drivables.size(); ++d) {
+      renumber(state.head()[d]);
+      renumber(state.tail()[d]);
+    }
+    counters.running = kept;
+  }
+  advance_signals(state);
+  ++counters.tick;
+  counters.vehicle_steps += counters.running;
+  points_count_ = n;
+}
+
+void Simulator::observe(const State&, ObservationSink* sink) {
+  if (sink == nullptr) return;
+  for (std::uint32_t i = 0; i < points_count_; ++i) sink->on_point(points_[i]);
+}
+
+}  // namespace kernel

@@ -1,0 +1,146 @@
+// Stage 2, sense: for every running vehicle, from the state as the previous step committed it, the leader along
+// its path and the gap to it, its next drivable, whether its next movement is green, where it must stop, and
+// (for CityFlow's conflict rules) which vehicle is nearest to each conflict point of each lane link.
+#include <limits>
+
+#include "kernel/simulator.hpp"
+#include "step/path_walk.hpp"
+
+namespace kernel {
+
+void Simulator::sense(State& state) {
+  const std::uint32_t n = state.counters().running;
+  const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
+  const auto length_of = [&](std::uint32_t i) {
+    return model_.vehicle_types[model_.spawns[state.ordinal()[i]].type].length_m;
+  };
+  sense_order_.clear();
+  for (std::uint32_t d = 0; d < model_.drivables.size(); ++d) {
+    for (std::uint32_t i = state.head()[d]; i != kNone; i = state.behind()[i]) {
+      sense_order_.push_back(i);
+      const std::uint32_t path = state.path()[i];
+      const std::uint32_t cursor = state.cursor()[i];
+      next_drivable_[i] = drivable_after(model_, path, cursor, 1);
+      const std::uint32_t ahead = state.ahead()[i];
+      if (ahead != kNone) {
+        leader_[i] = ahead;
+        gap_[i] = state.position_m(ahead) - length_of(ahead) - state.position_m(i);
+        continue;
+      }
+      // CityFlow's look-ahead: along the planned drivables, up to the vehicle's braking reach; on a lane link,
+      // the nearest last vehicle of every link leaving the same lane, since links overlap.
+      leader_[i] = kNone;
+      const VehicleType& type = model_.vehicle_types[model_.spawns[state.ordinal()[i]].type];
+      const double reach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
+                           type.max_speed_mps * dt * 2.0;
+      double distance = model_.drivables[d].length_m - state.position_m(i);
+      for (std::uint32_t k = 1;; ++k) {
+        const std::uint32_t next = drivable_after(model_, path, cursor, k);
+        if (next == kNone) break;
+        if (model_.is_link(next)) {
+          const Drivable& from = model_.drivables[model_.drivables[next].start_lane];
+          for (std::uint32_t j = 0; j < from.out_link_count; ++j) {
+            const std::uint32_t last = state.tail()[model_.out_links[from.first_out_link + j]];
+            if (last == kNone) continue;
+            const double candidate = distance + state.position_m(last) - length_of(last);
+            if (leader_[i] == kNone || candidate < gap_[i]) {
+              leader_[i] = last;
+              gap_[i] = candidate;
+            }
+          }
+          if (leader_[i] != kNone) break;
+        } else if (const std::uint32_t last = state.tail()[next]; last != kNone) {
+          leader_[i] = last;
+          gap_[i] = distance + state.position_m(last) - length_of(last);
+          break;
+        }
+        distance += model_.drivables[next].length_m;
+        if (distance > reach) break;
+      }
+    }
+  }
+  // Signals and stop lines.
+  const std::uint32_t* phase = state.phase().data();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t next = next_drivable_[i];
+    stop_distance_[i] = std::numeric_limits<double>::infinity();
+    green_[i] = 1;
+    if (next == kNone || !model_.is_link(next)) continue;
+    const bool green = link_is_green(model_, phase, next);
+    green_[i] = green ? 1 : 0;
+    // CityFlow also holds a vehicle at the stop line when the exit lane's last vehicle has not cleared room for
+    // it and is slower than 2 m/s.
+    bool can_enter = true;
+    const std::uint32_t last = state.tail()[model_.drivables[next].end_lane];
+    if (last != kNone) {
+      can_enter = state.position_m(last) > length_of(last) + length_of(i) || state.speed_mps()[last] >= 2.0;
+    }
+    if (!green || !can_enter) {
+      stop_distance_[i] = model_.drivables[state.drivable()[i]].length_m - state.position_m(i);
+    }
+  }
+  if (model_.driver == DriverKind::cityflow && !model_.crosses.empty()) notify_crosses(state);
+}
+
+void Simulator::notify_crosses(const State& state) {
+  std::fill(cross_vehicle_.begin(), cross_vehicle_.end(), kNone);
+  const auto length_of = [&](std::uint32_t i) {
+    return model_.vehicle_types[model_.spawns[state.ordinal()[i]].type].length_m;
+  };
+  const auto notify = [&](std::uint32_t cross, std::uint32_t link, std::uint32_t vehicle, double distance) {
+    const std::uint32_t side = model_.crosses[cross].link[0] == link ? 0u : 1u;
+    cross_vehicle_[2 * cross + side] = vehicle;
+    cross_distance_[2 * cross + side] = distance;
+  };
+  const auto distance_on = [&](std::uint32_t cross, std::uint32_t link) {
+    const Cross& c = model_.crosses[cross];
+    return c.distance_m[c.link[0] == link ? 0 : 1];
+  };
+  constexpr double kLeaveDistance = 0.0;  // CityFlow's Cross::leaveDistance
+  const std::uint32_t* phase = state.phase().data();
+  for (std::uint32_t link = model_.lane_count; link < model_.drivables.size(); ++link) {
+    const Drivable& d = model_.drivables[link];
+    if (d.cross_count == 0) continue;
+    // Crosses from the far end of the link backwards; each is claimed by the nearest vehicle before it.
+    std::int64_t next = static_cast<std::int64_t>(d.cross_count) - 1;
+    const auto cross_at = [&](std::int64_t k) { return model_.link_crosses[d.first_cross + k]; };
+    // The last vehicle of the exit lane, if it came through this link, still occupies the crosses it overlaps.
+    const std::uint32_t out = state.tail()[d.end_lane];
+    if (out != kNone && state.cursor()[out] > 0 &&
+        drivable_after(model_, state.path()[out], state.cursor()[out] - 1, 0) == link) {
+      const double rear = state.position_m(out) - length_of(out);
+      while (next >= 0) {
+        const double cross_distance = d.length_m - distance_on(cross_at(next), link);
+        if (cross_distance + rear < kLeaveDistance) {
+          notify(cross_at(next), link, out, -(state.position_m(out) + cross_distance));
+          --next;
+        } else {
+          break;
+        }
+      }
+    }
+    for (std::uint32_t i = state.head()[link]; i != kNone; i = state.behind()[i]) {
+      const double at = state.position_m(i);
+      while (next >= 0) {
+        const double cross_distance = distance_on(cross_at(next), link);
+        if (at > cross_distance) {
+          if (at - cross_distance - length_of(i) <= kLeaveDistance) {
+            notify(cross_at(next), link, i, cross_distance - at);
+          } else {
+            break;
+          }
+        } else {
+          notify(cross_at(next), link, i, cross_distance - at);
+        }
+        --next;
+      }
+    }
+    const std::uint32_t first = state.head()[d.start_lane];
+    if (first != kNone && next_drivable_[first] == link && link_is_green(model_, phase, link)) {
+      const double to_link = model_.drivables[d.start_lane].length_m - state.position_m(first);
+      for (; next >= 0; --next) notify(cross_at(next), link, first, to_link + distance_on(cross_at(next), link));
+    }
+  }
+}
+
+}  // namespace kernel

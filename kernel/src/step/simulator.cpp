@@ -1,0 +1,175 @@
+// The Simulator's construction, its step order, and stage 1 (spawn) plus the signal clock.
+#include "kernel/simulator.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "dynamics/integrator.hpp"
+#include "hal/fatal.hpp"
+#include "step/path_walk.hpp"
+
+namespace kernel {
+
+Simulator::Simulator(const Model& model)
+    : model_(model), integrator_(std::make_unique<Integrator>(model, model.max_running)) {
+  const std::size_t n = std::max<std::size_t>(1, model.max_running);
+  leader_.assign(n, kNone);
+  gap_.assign(n, 0.0);
+  next_drivable_.assign(n, kNone);
+  stop_distance_.assign(n, 0.0);
+  green_.assign(n, 0);
+  next_speed_.assign(n, 0.0);
+  displacement_.assign(n, 0.0);
+  control_.assign(n, 0.0);
+  new_blocker_.assign(n, kNone);
+  start_route_.assign(n, 0.0);
+  removed_.assign(n, 0);
+  remap_.assign(n, kNone);
+  moved_.reserve(n);
+  sense_order_.reserve(n);
+  cross_vehicle_.assign(2 * model.crosses.size(), kNone);
+  cross_distance_.assign(2 * model.crosses.size(), 0.0);
+  points_.assign(n, DensePoint{});
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::step(State& state, ObservationSink* sink) {
+  spawn(state);
+  sense(state);
+  decide(state);
+  integrate(state);
+  resolve(state, sink);
+  observe(state, sink);
+}
+
+namespace {
+
+// Appends running vehicle i at the back of drivable d's list.
+void append_to(State& state, std::uint32_t d, std::uint32_t i) {
+  const std::uint32_t last = state.tail()[d];
+  state.ahead()[i] = last;
+  state.behind()[i] = kNone;
+  if (last == kNone) {
+    state.head()[d] = i;
+  } else {
+    state.behind()[last] = i;
+  }
+  state.tail()[d] = i;
+}
+
+// Inserts running vehicle i into drivable d's list behind every vehicle at least as far along.
+void insert_by_position(State& state, std::uint32_t d, std::uint32_t i) {
+  std::uint32_t after = kNone;  // the vehicle i goes behind
+  std::uint32_t at = state.head()[d];
+  while (at != kNone && state.position_m(at) >= state.position_m(i)) {
+    after = at;
+    at = state.behind()[at];
+  }
+  state.ahead()[i] = after;
+  state.behind()[i] = at;
+  if (after == kNone) {
+    state.head()[d] = i;
+  } else {
+    state.behind()[after] = i;
+  }
+  if (at == kNone) {
+    state.tail()[d] = i;
+  } else {
+    state.ahead()[at] = i;
+  }
+}
+
+// Makes spawn `ordinal` a running vehicle at route distance `route_m` and speed `speed_mps`; returns its index.
+std::uint32_t start_running(const Model& model, State& state, std::uint32_t ordinal, double route_m,
+                            double speed_mps) {
+  StateCounters& counters = state.counters();
+  IMIN_ASSERT(counters.running < state.capacity(), "running vehicles exceed the capacity");
+  const std::uint32_t i = counters.running++;
+  const Spawn& spawn = model.spawns[ordinal];
+  const std::uint32_t path = model.spawn_paths[spawn.first_path];
+  state.ordinal()[i] = ordinal;
+  state.path()[i] = path;
+  state.cursor()[i] = 0;
+  state.drivable()[i] = model.path_drivables[model.paths[path].first];
+  state.drivable_start_m()[i] = 0.0;
+  state.route_m()[i] = route_m;
+  state.speed_mps()[i] = speed_mps;
+  state.accel_mps2()[i] = 0.0;
+  state.blocker()[i] = kNone;
+  state.link_entry_tick()[i] = std::numeric_limits<std::int64_t>::max();
+  state.steps_run()[i] = 0;
+  state.previous_route_m()[i] = -std::numeric_limits<double>::infinity();
+  state.status()[ordinal] = VehicleStatus::running;
+  state.entry_ms()[ordinal] = counters.tick * model.interval_ms;
+  ++counters.entered;
+  return i;
+}
+
+}  // namespace
+
+void Simulator::spawn(State& state) {
+  StateCounters& counters = state.counters();
+  const std::int64_t now = counters.tick * model_.interval_ms;
+  if (!model_.plan_phase_by_second.empty()) {
+    const std::size_t row = std::min<std::size_t>(static_cast<std::size_t>(now / 1000),
+                                                  model_.plan_phase_by_second.size() - 1);
+    for (std::uint32_t s = 0; s < model_.signals.size(); ++s) {
+      const std::uint32_t column = model_.signals[s].plan_column;
+      if (column != kNone) state.phase()[s] = model_.plan_phase_by_second[row][column];
+    }
+  }
+  while (counters.next_spawn < model_.spawns.size() && model_.spawns[counters.next_spawn].time_ms <= now) {
+    const std::uint32_t ordinal = counters.next_spawn++;
+    const Spawn& spawn = model_.spawns[ordinal];
+    if (spawn.placed) {
+      const std::uint32_t i = start_running(model_, state, ordinal, spawn.placed_position_m, spawn.placed_speed_mps);
+      insert_by_position(state, state.drivable()[i], i);
+      continue;
+    }
+    const std::uint32_t lane = model_.path_drivables[model_.paths[model_.spawn_paths[spawn.first_path]].first];
+    if (state.wait_tail()[lane] == kNone) {
+      state.wait_head()[lane] = ordinal;
+    } else {
+      state.wait_next()[state.wait_tail()[lane]] = ordinal;
+    }
+    state.wait_tail()[lane] = ordinal;
+    state.status()[ordinal] = VehicleStatus::waiting;
+    ++counters.waiting;
+  }
+  // CityFlow's rule: per lane, the first waiting vehicle enters if the lane's last vehicle has moved more than
+  // its own length plus the newcomer's minimum gap from the lane start; at most one per lane per step.
+  for (std::uint32_t lane = 0; lane < model_.lane_count; ++lane) {
+    const std::uint32_t ordinal = state.wait_head()[lane];
+    if (ordinal == kNone) continue;
+    const std::uint32_t last = state.tail()[lane];
+    if (last != kNone) {
+      const double last_length = model_.vehicle_types[model_.spawns[state.ordinal()[last]].type].length_m;
+      const double min_gap = model_.vehicle_types[model_.spawns[ordinal].type].min_gap_m;
+      if (!(state.position_m(last) > last_length + min_gap)) continue;
+    }
+    state.wait_head()[lane] = state.wait_next()[ordinal];
+    if (state.wait_head()[lane] == kNone) state.wait_tail()[lane] = kNone;
+    --counters.waiting;
+    const std::uint32_t i = start_running(model_, state, ordinal, 0.0, 0.0);
+    append_to(state, lane, i);
+  }
+}
+
+void Simulator::advance_signals(State& state) const {
+  if (model_.external_signal_control) return;
+  for (std::uint32_t s = 0; s < model_.signals.size(); ++s) {
+    const Signal& signal = model_.signals[s];
+    if (signal.plan_column != kNone) continue;
+    std::int64_t left = state.phase_left_ms()[s] - model_.interval_ms;
+    std::uint32_t phase = state.phase()[s];
+    while (left <= 0) {
+      phase = (phase + 1) % signal.phase_count;
+      left += model_.phases[signal.first_phase + phase].duration_ms;
+    }
+    state.phase()[s] = phase;
+    state.phase_left_ms()[s] = left;
+  }
+}
+
+}  // namespace kernel
