@@ -93,7 +93,7 @@ struct Spawn {
   std::uint32_t path_count = 0;
   std::uint32_t type = 0;          // index into Model::vehicle_types
   std::uint32_t driver_params = 0; // index into Model::driver_params
-  std::uint32_t priority = 0;      // distinct random rank, CityFlow's last tie-break at conflict points
+  std::int32_t priority = 0;       // CityFlow's random priority, the last tie-break at conflict points
   bool placed = false;             // a vehicle standing on the network at time 0 (the ring), not a flow vehicle
   double placed_position_m = 0.0;  // placed only: route distance on its path
   double placed_speed_mps = 0.0;

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "kernel/random/mt19937.hpp"
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
 #include "model/geometry.hpp"
@@ -18,9 +19,7 @@ using spec::Loaded;
 using spec::SpecError;
 
 // Random streams the build phase draws from (the run phase uses others, see state.hpp).
-constexpr std::uint64_t kLaneChoiceStream = 0x4c414e45;     // "LANE": first lane among equivalent ones
 constexpr std::uint64_t kDriverSpreadStream = 0x53505244;   // "SPRD": per-vehicle IDM parameters
-constexpr std::uint64_t kPriorityStream = 0x50524931;       // "PRI1": tie-break ranks at conflict points
 
 std::string fmt(double value) {
   char text[32];
@@ -349,33 +348,51 @@ std::optional<SpecError> Builder::build_spawns() {
     std::int64_t time_ms;
     std::uint32_t flow;
     std::uint32_t k;
+    std::int32_t priority = 0;
+    std::uint32_t lane_draw = 0;
   };
   std::vector<Pending> pending;
   const std::string flow_file = scenario_.flow_path.empty() ? "scenario " + scenario_.name : scenario_.flow_path;
-  for (std::uint32_t f = 0; f < scenario_.flows.size(); ++f) {
-    const spec::FlowSpec& flow = scenario_.flows[f];
-    // CityFlow's accumulator (flow.cpp), in integer milliseconds: a vehicle whenever the time since the last
-    // reaches the interval, while the flow's clock is within [startTime, endTime].
-    std::int64_t since_last = flow.interval_ms;
-    std::uint32_t k = 0;
-    for (std::int64_t step = 0; step < steps; ++step) {
-      const std::int64_t now = step * dt;
-      if (flow.end_ms >= 0 && now > flow.end_ms) break;
+  // CityFlow's flow clocks (flow.cpp), in integer milliseconds: a vehicle whenever the time since the last
+  // reaches the interval, while the flow's clock is within [startTime, endTime]. Its random draws come from one
+  // mt19937 seeded with the scenario seed, in its order: per new vehicle (flows in file order) a priority and a
+  // worker-thread pick; then per new vehicle, grouped by first road in road order, the first lane.
+  random::Mt19937 cityflow_random(static_cast<std::uint32_t>(model_.seed));
+  std::vector<std::int64_t> since_last(scenario_.flows.size());
+  std::vector<std::uint32_t> made(scenario_.flows.size(), 0);
+  for (std::uint32_t f = 0; f < scenario_.flows.size(); ++f) since_last[f] = scenario_.flows[f].interval_ms;
+  for (std::int64_t step = 0; step < steps; ++step) {
+    const std::int64_t now = step * dt;
+    const std::size_t first_of_step = pending.size();
+    for (std::uint32_t f = 0; f < scenario_.flows.size(); ++f) {
+      const spec::FlowSpec& flow = scenario_.flows[f];
+      if (flow.end_ms >= 0 && now > flow.end_ms) continue;
       if (now < flow.start_ms) continue;
-      while (since_last >= flow.interval_ms) {
-        pending.push_back({now, f, k++});
-        since_last -= flow.interval_ms;
+      while (since_last[f] >= flow.interval_ms) {
+        Pending p{now, f, made[f]++};
+        p.priority = static_cast<std::int32_t>(cityflow_random());
+        cityflow_random();  // CityFlow's worker-thread pick
+        pending.push_back(p);
+        since_last[f] -= flow.interval_ms;
         if (pending.size() > options_.max_vehicles) {
           return SpecError{flow_file + ": the flows create more than " + std::to_string(options_.max_vehicles) +
                            " vehicles in " + fmt(static_cast<double>(model_.duration_ms) / 1000.0) +
                            " s; expected at most the vehicle capacity (--max-vehicles)"};
         }
       }
-      since_last += dt;
+      since_last[f] += dt;
     }
+    std::stable_sort(pending.begin() + static_cast<std::ptrdiff_t>(first_of_step), pending.end(),
+                     [&](const Pending& x, const Pending& y) {
+                       return scenario_.flows[x.flow].route_roads.front() < scenario_.flows[y.flow].route_roads.front();
+                     });
+    for (std::size_t k = first_of_step; k < pending.size(); ++k) pending[k].lane_draw = cityflow_random();
   }
-  std::stable_sort(pending.begin(), pending.end(),
-                   [](const Pending& a, const Pending& b) { return a.time_ms < b.time_ms; });
+  // Back to spawn order within each step (flow order), as CityFlow queues them.
+  std::stable_sort(pending.begin(), pending.end(), [](const Pending& x, const Pending& y) {
+    if (x.time_ms != y.time_ms) return x.time_ms < y.time_ms;
+    return x.flow < y.flow;
+  });
   model_.flow_count = static_cast<std::uint32_t>(scenario_.flows.size());
 
   // Placed vehicles first (time 0), then flow vehicles in time order.
@@ -429,31 +446,19 @@ std::optional<SpecError> Builder::build_spawns() {
     spawn.flow = p.flow;
     spawn.index_in_flow = p.k;
     const std::vector<std::uint32_t>& candidates = flow_paths[p.flow];
-    // CityFlow draws the first lane at random among those that lead on; imin draws it from its own stream, keyed
-    // by the vehicle, so the choice is fixed at build time.
-    const auto ordinal = static_cast<std::uint64_t>(model_.spawns.size());
-    random::RandomStream stream(model_.seed, kLaneChoiceStream, ordinal);
-    const std::uint32_t pick = static_cast<std::uint32_t>(stream.next_u64() % candidates.size());
+    // CityFlow's first lane: its draw modulo the number of lanes that lead on.
+    const std::uint32_t pick = p.lane_draw % static_cast<std::uint32_t>(candidates.size());
     spawn.first_path = static_cast<std::uint32_t>(model_.spawn_paths.size());
     spawn.path_count = 1;
     model_.spawn_paths.push_back(candidates[pick]);
     spawn.type = vehicle_type(scenario_.flows[p.flow].vehicle);
+    spawn.priority = p.priority;
     model_.spawns.push_back(spawn);
   }
   if (model_.spawns.size() > options_.max_vehicles) {
     return SpecError{"scenario " + scenario_.name + ": " + std::to_string(model_.spawns.size()) +
                      " vehicles; expected at most the vehicle capacity " + std::to_string(options_.max_vehicles) +
                      " (--max-vehicles)"};
-  }
-  // Distinct priorities: a permutation of the ordinals, drawn from the seed (CityFlow draws unique random ints).
-  {
-    random::RandomStream stream(model_.seed, kPriorityStream, 0);
-    std::vector<std::uint32_t> ranks(model_.spawns.size());
-    for (std::uint32_t i = 0; i < ranks.size(); ++i) ranks[i] = i;
-    for (std::uint32_t i = static_cast<std::uint32_t>(ranks.size()); i > 1; --i) {
-      std::swap(ranks[i - 1], ranks[stream.next_u64() % i]);
-    }
-    for (std::uint32_t i = 0; i < ranks.size(); ++i) model_.spawns[i].priority = ranks[i];
   }
   // Driver parameters: one set per vehicle type, or one per vehicle when they are spread.
   const bool per_vehicle = options_.driver == DriverKind::idm && options_.idm_spread > 0.0;
