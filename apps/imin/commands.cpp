@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "simulate_command.hpp"
 #include "version.hpp"
 
 namespace imin_app {
@@ -23,10 +24,6 @@ struct PlannedCommand {
 
 // Subcommands of DESIGN.md section 1 whose implementation lands with a later issue; each one says so plainly.
 constexpr PlannedCommand kPlannedCommands[] = {
-    {"simulate", "Run a scenario with a driver model; write dense.csv, sparse.csv, summary.json, run.log",
-     "the simulation kernel (issue 3)"},
-    {"replay", "Re-run a recorded run.log and report 'identical' or the first differing step and field",
-     "the simulation kernel (issue 3)"},
     {"export", "Export a model as a C header of const arrays (float or quantized)", "the NN library (issue 4)"},
     {"train", "Train a policy (imin-gail, gail, bc, cfm-rs, cfm-ts, two-step variants)", "the learner"},
     {"eval", "Evaluate a model against expert trajectories (RMSE of position, travel time, speed)", "the learner"},
@@ -41,6 +38,8 @@ std::string version_line() {
 }
 
 void add_commands(CLI::App& app) {
+  add_simulate_command(app);
+  add_replay_command(app);
   for (const PlannedCommand& planned : kPlannedCommands) {
     CLI::App* command = app.add_subcommand(planned.name, planned.summary);
     // Until the command exists, accept and ignore its arguments so the message below is what the user sees.
@@ -65,6 +64,9 @@ int run_command_line(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     // CLI11 prints help or the version (success) or the usage error itself.
     return app.exit(error) == 0 ? 0 : kUsageError;
+  } catch (const std::runtime_error& error) {
+    std::fprintf(stderr, "imin: error: %s\n", error.what());
+    return 1;
   }
   if (app.get_subcommands().empty()) {
     std::fputs(app.help().c_str(), stdout);

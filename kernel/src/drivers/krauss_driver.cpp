@@ -1,5 +1,4 @@
-// The `krauss` drivers: SUMO's Krauss model (Euler safe speed through maximumSafeStopSpeed, dawdling with
-// sigma) and the original Krauss (1998) form the paper's calibration baselines fit. A red light is a standing
+// The `krauss` drivers: SUMO's Krauss model (its ballistic safe speed, dawdling with sigma) and the original Krauss (1998) form the paper's calibration baselines fit. A red light is a standing
 // obstacle at the stop line. The dawdling draw is keyed by (seed, vehicle, tick), so it needs no state.
 #include <algorithm>
 #include <cmath>
@@ -15,26 +14,18 @@ namespace {
 constexpr std::uint64_t kDawdleStream = 0x4b524155;  // "KRAU"
 constexpr double kEmergencyDecel = 9.0;              // SUMO's default emergencyDecel, m/s^2
 
-// SUMO's brakeGapEuler: distance covered while braking from `speed` at `decel` in steps of dt (no headway).
-double brake_gap_euler(double speed, double decel, double dt) {
-  const double per_step = decel * dt;
-  if (per_step <= 0.0) return 0.0;
-  const double steps = std::floor(speed / per_step);
-  return dt * (steps * speed - per_step * steps * (steps + 1.0) / 2.0);
-}
-
-// SUMO's maximumSafeStopSpeedEuler: the largest speed from which braking at `decel` stops within `gap`, reacting
-// after tau.
-double max_safe_stop_speed_euler(double gap, double decel, double tau, double dt) {
-  gap -= 1e-6;
-  if (gap <= 0.0) return 0.0;
-  const double b = decel * dt;
-  if (gap <= b) return std::min(b, gap / dt);
-  const double s = dt;
-  const double n = std::floor(0.5 - (tau - 0.5 * std::sqrt(s * s + 4.0 * (s * (2.0 * gap / b - tau) + tau * tau))) / s);
-  const double h = 0.5 * n * (n - 1.0) * b * s + n * b * tau;
-  const double r = (gap - h) / (n * s + tau);
-  return n * b + r;
+// SUMO's maximumSafeStopSpeedBallistic, the Krauss safe speed for a trapezoid position update (the kernel's
+// ideal dynamics): the largest v1 with tau (v0 + v1) / 2 + v1^2 / (2 decel) <= room, where room is the gap plus
+// the leader's braking distance. SUMO's default Euler form would let a vehicle that brakes move farther than it
+// planned here, so imin uses the ballistic one.
+double max_safe_stop_speed_ballistic(double room, double speed, double decel, double tau) {
+  if (room <= 0.0) return 0.0;
+  const double a = 0.5 / decel;
+  const double b = 0.5 * tau;
+  const double c = 0.5 * tau * speed - room;
+  const double discriminant = b * b - 4.0 * a * c;
+  if (discriminant < 0.0) return 0.0;
+  return std::max(0.0, (std::sqrt(discriminant) - b) / (2.0 * a));
 }
 
 // The original Krauss (1998) safe speed.
@@ -67,14 +58,16 @@ class KraussDriver final : public Driver {
           safe = krauss1998_safe_speed(vl, gap, p.decel_mps2, p.headway_s, dt);
         } else {
           const DriverParams& lp = model.driver_params[model.spawns[state.ordinal()[leader]].driver_params];
-          const double decel = std::max(p.decel_mps2, lp.decel_mps2);
-          safe = max_safe_stop_speed_euler(gap + brake_gap_euler(vl, decel, dt), p.decel_mps2, p.headway_s, dt);
+          const double leader_decel = std::max(p.decel_mps2, lp.decel_mps2);
+          safe = max_safe_stop_speed_ballistic(gap + vl * vl / (2.0 * leader_decel), v, p.decel_mps2,
+                                               std::max(p.headway_s, dt));
         }
       }
       const double stop_gap = stop_line_gap(context.sensed, i);
       if (std::isfinite(stop_gap)) {
         safe = std::min(safe, kOriginal ? krauss1998_safe_speed(0.0, stop_gap, p.decel_mps2, p.headway_s, dt)
-                                        : max_safe_stop_speed_euler(stop_gap, p.decel_mps2, p.headway_s, dt));
+                                        : max_safe_stop_speed_ballistic(stop_gap, v, p.decel_mps2,
+                                                                        std::max(p.headway_s, dt)));
       }
       const double lane_limit = model.drivables[state.drivable()[i]].max_speed_mps;
       double vmax = std::min({v + p.accel_mps2 * dt, p.max_speed_mps, lane_limit, safe});

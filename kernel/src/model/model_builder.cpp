@@ -65,6 +65,7 @@ class Builder {
   std::vector<std::vector<std::uint32_t>> intersection_links_;
   std::vector<std::vector<std::uint32_t>> lane_out_links_;
   std::map<std::pair<std::vector<std::uint32_t>, std::pair<std::uint32_t, bool>>, std::uint32_t> path_cache_;
+  std::string bad_link_;  // the first lane link without length, reported after build_links
 };
 
 std::optional<SpecError> Builder::build_lanes() {
@@ -131,6 +132,11 @@ void Builder::build_links() {
         link.id = model_.drivables[from].id + "_TO_" + model_.drivables[to].id;
         link.kind = DrivableKind::lane_link;
         link.length_m = model::polyline_length_m(points);
+        if (!(link.length_m > 0.0)) {
+          bad_link_ = "intersections[" + std::to_string(i) + "] (" + node.id + "): lane link " +
+                      model_.drivables[from].id + " -> " + model_.drivables[to].id +
+                      " has no length; expected points that do not all coincide";
+        }
         link.max_speed_mps = kLinkMaxSpeed;
         link.turn = road_link.kind;
         link.start_lane = from;
@@ -565,6 +571,7 @@ Loaded<Model> Builder::build() {
   }
   if (auto error = build_lanes()) return *error;
   build_links();
+  if (!bad_link_.empty()) return SpecError{roadnet_name(scenario_) + ": " + bad_link_};
   build_crosses();
   if (auto error = build_signals()) return *error;
   if (auto error = build_spawns()) return *error;

@@ -47,7 +47,7 @@ ScenarioSpec ring(std::uint32_t vehicles) {
   RoadSpec road;
   road.id = "ring";
   road.points = {{0, 0}, {side, 0}, {side, side}, {0, side}, {0, 0}};
-  road.lanes = {{kLaneWidth, 30.0}};
+  road.lanes = {{0.0, 30.0}};  // width 0: the lane is the polyline itself, exactly `length` long
   scenario.network.roads.push_back(road);
   VehicleTypeSpec idm;  // the paper's SUMO vType
   idm.length_m = 5.0;

@@ -36,17 +36,20 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
   std::span<double> route = state.route_m();
   std::span<double> speed = state.speed_mps();
 
-  // Collision guard: nobody ends the step closer than zero to the leader it sensed. Displacements only shrink,
-  // so repeating the pass until nothing changes terminates.
-  for (bool changed = true; changed;) {
+  // Collision guard: nobody ends the step closer than zero to the leader it sensed (within a nanometre of
+  // round-off). Displacements only shrink, so passes until nothing changes terminate; on a ring, where leaders
+  // form a cycle, a pass per vehicle bounds them.
+  constexpr double kTolerance = 1e-9;
+  std::uint32_t passes = 0;
+  for (bool changed = true; changed && passes <= n; ++passes) {
     changed = false;
     for (const std::uint32_t i : sense_order_) {
       const std::uint32_t l = leader_[i];
       if (l == kNone || l == i) continue;
       const double leader_moved = route[l] - start_route_[l];
-      const double room = gap_[i] + leader_moved;
-      if (route[i] - start_route_[i] > room) {
-        route[i] = start_route_[i] + std::max(0.0, room);
+      const double allowed = std::max(0.0, gap_[i] + leader_moved);  // never backwards
+      if (route[i] - start_route_[i] > allowed + kTolerance) {
+        route[i] = start_route_[i] + allowed;
         speed[i] = std::min(speed[i], speed[l]);
         ++counters.collision_interventions;
         changed = true;
@@ -88,7 +91,7 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
       if (sink != nullptr) sink->on_exit(ordinal, state.entry_ms()[ordinal], now);
       continue;
     }
-    if (d != state.drivable()[i]) {
+    if (start != state.drivable_start_m()[i]) {  // on a new drivable (or, on a ring, the same one again)
       unlink_from(state, state.drivable()[i], i);
       state.drivable()[i] = d;
       state.cursor()[i] = cursor;

@@ -1,0 +1,29 @@
+// run.log: the record of a simulation run that `imin replay` checks against. A text file of "key value" lines:
+// the format tag, the version, the RunSpec fields, one `input <hash> <path>` per file read, then one line per step
+// `step <k> <state hash> <field hashes...>` (after step k, field order of kernel::StateField), then `end`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kernel/spec/spec_error.hpp"
+#include "kernel/state_hash.hpp"
+#include "run_spec.hpp"
+
+namespace imin_app {
+
+// The content of a run.log.
+struct RunLog {
+  RunSpec spec;
+  std::string version;
+  std::vector<std::pair<std::string, std::uint64_t>> inputs;  // (path, hash)
+  std::vector<kernel::StateDigest> steps;                     // steps[k - 1]: after step k
+};
+
+// The text of `log`.
+std::string format_run_log(const RunLog& log);
+
+// Parses the run.log text read from `path`; the error names the path, the line and what was expected there.
+kernel::spec::Loaded<RunLog> parse_run_log(const std::string& text, const std::string& path);
+
+}  // namespace imin_app

@@ -1,0 +1,212 @@
+#include "simulate_command.hpp"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "hal/clock.hpp"
+#include "kernel/canonical_hash.hpp"
+#include "kernel/spec/cityflow_scenario.hpp"
+#include "hal/file.hpp"
+#include "kernel/simulator.hpp"
+#include "commands.hpp"
+#include "run_log.hpp"
+#include "trajectory_csv.hpp"
+#include "version.hpp"
+
+namespace imin_app {
+namespace {
+
+// Collects the dense and sparse CSV text of a run (points on lane links are not written, as in the paper's data).
+class CsvSink final : public kernel::ObservationSink {
+ public:
+  explicit CsvSink(const kernel::Model& model) : model_(model) {
+    dense_ = std::string(kTrajectoryHeader) + "\n";
+    sparse_ = dense_;
+  }
+  void on_point(const kernel::DensePoint& point) override {
+    if (model_.is_link(point.drivable)) return;
+    const std::size_t start = dense_.size();
+    append_trajectory_row(model_, point, dense_);
+    ++dense_rows_;
+    if (point.sighted) {
+      sparse_.append(dense_, start, std::string::npos);
+      ++sparse_rows_;
+    }
+  }
+  void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
+  const std::string& dense() const { return dense_; }
+  const std::string& sparse() const { return sparse_; }
+  std::size_t dense_rows() const { return dense_rows_; }
+  std::size_t sparse_rows() const { return sparse_rows_; }
+
+ private:
+  const kernel::Model& model_;
+  std::string dense_;
+  std::string sparse_;
+  std::size_t dense_rows_ = 0;
+  std::size_t sparse_rows_ = 0;
+};
+
+std::string hex(std::uint64_t value) {
+  char text[17];
+  kernel::format_hash_hex(value, text);
+  return text;
+}
+
+// Writes `text` to `path` atomically, or throws the one-line reason.
+void write_output(const std::string& path, const std::string& text) {
+  const hal::FileResult result = hal::write_file_atomically(path.c_str(), text.data(), text.size());
+  if (!result.ok) throw std::runtime_error(path + ": cannot write: " + result.reason);
+}
+
+// Prints a progress bar on stderr while stepping, when stderr is a terminal.
+class Progress {
+ public:
+  explicit Progress(std::int64_t total) : total_(total), enabled_(isatty(2) != 0) {}
+  void update(std::int64_t done) {
+    if (!enabled_ || total_ <= 0) return;
+    const int percent = static_cast<int>(done * 100 / total_);
+    if (percent == shown_) return;
+    shown_ = percent;
+    std::fprintf(stderr, "\r[%-40.*s] %3d%%", percent * 40 / 100, "========================================",
+                 percent);
+    if (done == total_) std::fputc('\n', stderr);
+  }
+
+ private:
+  std::int64_t total_;
+  bool enabled_;
+  int shown_ = -1;
+};
+
+}  // namespace
+
+RunOutcome run_steps(const PreparedRun& run, kernel::ObservationSink* sink,
+                     std::vector<kernel::StateDigest>* digests) {
+  kernel::Simulator simulator(run.model);
+  kernel::State state(run.model);
+  const std::int64_t steps = run.model.duration_ms / run.model.interval_ms;
+  Progress progress(steps);
+  for (std::int64_t k = 0; k < steps; ++k) {
+    simulator.step(state, sink);
+    if (digests != nullptr) digests->push_back(kernel::digest_state(state));
+    progress.update(k + 1);
+  }
+  return RunOutcome{kernel::digest_state(state), state.counters()};
+}
+
+void add_simulate_command(CLI::App& app) {
+  auto spec = std::make_shared<RunSpec>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand(
+      "simulate", "Run a scenario with a driver model; write dense.csv, sparse.csv, summary.json, run.log");
+  command->add_option("--scenario", spec->scenario,
+                      "ring, ring:N, intersection, grid:RxC, hangzhou_4x4, la_1x4, hangzhou_1x1, cityflow_example, "
+                      "or a CityFlow config.json")
+      ->required();
+  command->add_option("--driver", spec->driver, std::string("Driver model: ") + driver_names())
+      ->default_str("cityflow");
+  command->add_option("--seed", spec->seed, "Random seed")->default_str("0");
+  command->add_option("--duration", spec->duration_s, "Simulated seconds (default 300 built-in, 3600 from files)");
+  command->add_option("--cameras", spec->cameras,
+                      "none, signals, points:A,B,... (m) or rate:p (default: ring points, else signals)");
+  command->add_option("--dynamics", spec->dynamics, "ideal or lagged")->default_str("ideal");
+  command->add_option("--substeps", spec->substeps, "Integrator steps per interval (0: automatic)");
+  command->add_option("--idm-spread", spec->idm_spread, "Relative spread of per-vehicle IDM parameters");
+  command->add_option("--idm-noise", spec->idm_noise_mps2, "IDM acceleration noise, m/s^2");
+  command->add_option("--krauss-sigma", spec->krauss_sigma, "Krauss driver imperfection")->default_str("0.5");
+  command->add_flag("!--no-signal-plan", spec->signal_plan, "Use the roadnet's fixed phase times");
+  command->add_option("--max-vehicles", spec->max_vehicles, "Refuse scenarios creating more vehicles");
+  command->add_option("--out", *out, "Output folder")->required();
+  command->callback([spec, out] {
+    const std::uint64_t wall_start = hal::monotonic_ns();
+    kernel::spec::Loaded<PreparedRun> prepared = prepare_run(*spec);
+    if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
+    const PreparedRun& run = prepared.value();
+    std::error_code error;
+    std::filesystem::create_directories(*out, error);
+    if (error) throw std::runtime_error(*out + ": cannot create the output folder: " + error.message());
+    CsvSink sink(run.model);
+    RunLog log;
+    log.spec = *spec;
+    log.version = version_line();
+    log.inputs = run.input_hashes;
+    const RunOutcome outcome = run_steps(run, &sink, &log.steps);
+    const double wall_s = static_cast<double>(hal::monotonic_ns() - wall_start) / 1e9;
+
+    write_output(*out + "/dense.csv", sink.dense());
+    std::printf("wrote %s/dense.csv (%zu points)\n", out->c_str(), sink.dense_rows());
+    write_output(*out + "/sparse.csv", sink.sparse());
+    std::printf("wrote %s/sparse.csv (%zu points)\n", out->c_str(), sink.sparse_rows());
+    const kernel::StateCounters& c = outcome.counters;
+    nlohmann::ordered_json summary;
+    summary["scenario"] = spec->scenario;
+    summary["driver"] = spec->driver;
+    summary["seed"] = spec->seed;
+    summary["vehicles"] = c.entered;
+    summary["vehicles_finished"] = c.finished;
+    summary["mean_travel_time_s"] = c.finished == 0 ? 0.0 : static_cast<double>(c.finished_travel_ms) / 1000.0 / c.finished;
+    summary["vehicle_steps"] = c.vehicle_steps;
+    summary["sim_seconds"] = static_cast<double>(c.tick * run.model.interval_ms) / 1000.0;
+    summary["wall_seconds"] = wall_s;
+    summary["state_hash"] = hex(outcome.digest.total);
+    summary["collision_interventions"] = c.collision_interventions;
+    write_output(*out + "/summary.json", summary.dump(2) + "\n");
+    std::printf("wrote %s/summary.json (state_hash %s)\n", out->c_str(), hex(outcome.digest.total).c_str());
+    write_output(*out + "/run.log", format_run_log(log));
+    std::printf("wrote %s/run.log (%zu steps)\n", out->c_str(), log.steps.size());
+  });
+}
+
+void add_replay_command(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand(
+      "replay", "Re-run a recorded run.log and report 'identical' or the first differing step and field");
+  command->add_option("run_log", *path, "The run.log of an earlier `imin simulate`")->required();
+  command->callback([path] {
+    kernel::spec::Loaded<std::string> text = kernel::spec::read_text_file(*path);
+    if (!text.ok()) throw std::runtime_error(text.error().message);
+    kernel::spec::Loaded<RunLog> log = parse_run_log(text.value(), *path);
+    if (!log.ok()) throw std::runtime_error(log.error().message);
+    kernel::spec::Loaded<PreparedRun> prepared = prepare_run(log.value().spec);
+    if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
+    const RunLog& recorded = log.value();
+    for (const auto& [input, hash] : recorded.inputs) {
+      for (const auto& [now_path, now_hash] : prepared.value().input_hashes) {
+        if (now_path == input && now_hash != hash) {
+          std::printf("differs: input %s changed (recorded %s, now %s)\n", input.c_str(), hex(hash).c_str(),
+                      hex(now_hash).c_str());
+          throw CLI::RuntimeError(1);
+        }
+      }
+    }
+    std::vector<kernel::StateDigest> now;
+    run_steps(prepared.value(), nullptr, &now);
+    const std::size_t common = std::min(now.size(), recorded.steps.size());
+    for (std::size_t k = 0; k < common; ++k) {
+      if (now[k].total == recorded.steps[k].total && now[k].fields == recorded.steps[k].fields) continue;
+      for (std::size_t f = 0; f < kernel::kStateFieldCount; ++f) {
+        if (now[k].fields[f] == recorded.steps[k].fields[f]) continue;
+        std::printf("differs: step %zu, field %s (recorded %s, now %s)\n", k + 1,
+                    kernel::state_field_name(static_cast<kernel::StateField>(f)),
+                    hex(recorded.steps[k].fields[f]).c_str(), hex(now[k].fields[f]).c_str());
+        throw CLI::RuntimeError(1);
+      }
+      std::printf("differs: step %zu, state hash (recorded %s, now %s)\n", k + 1,
+                  hex(recorded.steps[k].total).c_str(), hex(now[k].total).c_str());
+      throw CLI::RuntimeError(1);
+    }
+    if (now.size() != recorded.steps.size()) {
+      std::printf("differs: the log records %zu steps, the run has %zu\n", recorded.steps.size(), now.size());
+      throw CLI::RuntimeError(1);
+    }
+    std::printf("identical: %zu steps, state_hash %s\n", now.size(),
+                now.empty() ? "-" : hex(now.back().total).c_str());
+  });
+}
+
+}  // namespace imin_app

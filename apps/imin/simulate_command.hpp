@@ -1,0 +1,34 @@
+// `imin simulate` and `imin replay`: run a scenario and write its outputs; re-run a run.log and compare.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kernel/observation.hpp"
+#include "kernel/state_hash.hpp"
+#include "run_spec.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace imin_app {
+
+// How a run ended.
+struct RunOutcome {
+  kernel::StateDigest digest;
+  kernel::StateCounters counters;
+};
+
+// Steps `run` to its duration from time 0, reporting to `sink` (may be null) and appending the digest after
+// every step to `digests` (may be null).
+RunOutcome run_steps(const PreparedRun& run, kernel::ObservationSink* sink,
+                     std::vector<kernel::StateDigest>* digests);
+
+// Registers `simulate` on `app`.
+void add_simulate_command(CLI::App& app);
+
+// Registers `replay` on `app`.
+void add_replay_command(CLI::App& app);
+
+}  // namespace imin_app
