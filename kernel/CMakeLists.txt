@@ -10,6 +10,7 @@ add_library(imin_kernel STATIC
   src/state_hash.cpp
   src/step/simulator.cpp
   src/step/sense.cpp
+  src/step/conflicts.cpp
   src/step/integrate.cpp
   src/step/resolve.cpp
   src/dynamics/integrator.cpp

@@ -20,9 +20,7 @@ struct Sensed {
   std::span<const std::uint32_t> next_drivable;  // the drivable after the current one on the path, kNone at the end
   std::span<const double> stop_distance_m;     // to a stop line I must stop at (red, or exit blocked); +inf if none
   std::span<const std::uint8_t> green;         // my next movement is allowed now
-  // CityFlow's conflict points: per cross and side, the vehicle nearest to it and its distance (kNone: none).
-  std::span<const std::uint32_t> cross_vehicle;
-  std::span<const double> cross_distance_m;
+  std::span<const double> yield_distance_m;    // to where I must wait for a conflicting vehicle; +inf if nowhere
 };
 
 // Everything a driver may read.
@@ -37,10 +35,8 @@ struct DecideContext {
 class Driver {
  public:
   virtual ~Driver() = default;
-  // Writes the next speed (m/s, negative: stop within the step) of every running vehicle and, for models that
-  // yield at conflict points, the vehicle each one yields to (kNone otherwise).
-  virtual void decide(const DecideContext& context, std::span<double> next_speed_mps,
-                      std::span<std::uint32_t> blocker) const = 0;
+  // Writes the next speed (m/s, negative: stop within the step) of every running vehicle.
+  virtual void decide(const DecideContext& context, std::span<double> next_speed_mps) const = 0;
 };
 
 // The driver of `kind`; a process-wide instance without state, so there is nothing to allocate or free.

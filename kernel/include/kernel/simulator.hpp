@@ -36,6 +36,7 @@ class Simulator {
   void spawn(State& state);
   void sense(State& state);
   void notify_crosses(const State& state);
+  void find_yield_points(const State& state);
   void decide(const State& state);
   void integrate(State& state);
   void resolve(State& state, ObservationSink* sink);
@@ -49,6 +50,7 @@ class Simulator {
   std::vector<double> gap_;
   std::vector<std::uint32_t> next_drivable_;
   std::vector<double> stop_distance_;
+  std::vector<double> yield_distance_;
   std::vector<std::uint8_t> green_;
   std::vector<double> next_speed_;
   std::vector<double> displacement_;

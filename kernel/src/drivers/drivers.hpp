@@ -16,7 +16,11 @@ const Driver& idm_driver();
 // Speeds from a recorded run.
 const Driver& replay_driver();
 
-// A stop line I must not pass, seen as a standing obstacle: the gap to it, or +inf when there is none.
-inline double stop_line_gap(const Sensed& sensed, std::uint32_t i) { return sensed.stop_distance_m[i]; }
+// Where I must stop, seen as a standing obstacle (a red or blocked stop line, or the point where I yield to a
+// conflicting vehicle): the gap to it, or +inf when there is none.
+inline double stop_line_gap(const Sensed& sensed, std::uint32_t i) {
+  return sensed.stop_distance_m[i] < sensed.yield_distance_m[i] ? sensed.stop_distance_m[i]
+                                                                 : sensed.yield_distance_m[i];
+}
 
 }  // namespace kernel

@@ -28,14 +28,12 @@ double idm_acceleration(const DriverParams& p, double desired, double v, double 
 
 class IdmDriver final : public Driver {
  public:
-  void decide(const DecideContext& context, std::span<double> next_speed,
-              std::span<std::uint32_t> blocker) const override {
+  void decide(const DecideContext& context, std::span<double> next_speed) const override {
     const Model& model = context.model;
     const State& state = context.state;
     const double dt = context.interval_s;
     const double h = dt / kSubsteps;
     for (std::uint32_t i = 0; i < next_speed.size(); ++i) {
-      blocker[i] = kNone;
       const std::uint32_t ordinal = state.ordinal()[i];
       const DriverParams& p = model.driver_params[model.spawns[ordinal].driver_params];
       const double desired = std::min(p.max_speed_mps, model.drivables[state.drivable()[i]].max_speed_mps);

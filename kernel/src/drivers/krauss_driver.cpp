@@ -39,13 +39,11 @@ double krauss1998_safe_speed(double leader_speed, double gap, double decel, doub
 template <bool kOriginal>
 class KraussDriver final : public Driver {
  public:
-  void decide(const DecideContext& context, std::span<double> next_speed,
-              std::span<std::uint32_t> blocker) const override {
+  void decide(const DecideContext& context, std::span<double> next_speed) const override {
     const Model& model = context.model;
     const State& state = context.state;
     const double dt = context.interval_s;
     for (std::uint32_t i = 0; i < next_speed.size(); ++i) {
-      blocker[i] = kNone;
       const std::uint32_t ordinal = state.ordinal()[i];
       const DriverParams& p = model.driver_params[model.spawns[ordinal].driver_params];
       const double v = state.speed_mps()[i];

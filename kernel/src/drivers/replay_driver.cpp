@@ -7,12 +7,10 @@ namespace {
 
 class ReplayDriver final : public Driver {
  public:
-  void decide(const DecideContext& context, std::span<double> next_speed,
-              std::span<std::uint32_t> blocker) const override {
+  void decide(const DecideContext& context, std::span<double> next_speed) const override {
     const Model& model = context.model;
     const State& state = context.state;
     for (std::uint32_t i = 0; i < next_speed.size(); ++i) {
-      blocker[i] = kNone;
       const std::uint32_t ordinal = state.ordinal()[i];
       const std::uint32_t first = model.replay_first[ordinal];
       const std::uint32_t index = first + state.steps_run()[i];

@@ -19,11 +19,10 @@ constexpr double kNoLeaderGap = 1000.0;
 }  // namespace
 
 void Simulator::decide(const State& state) {
-  const Sensed sensed{leader_, gap_, next_drivable_, stop_distance_, green_, cross_vehicle_, cross_distance_};
+  const Sensed sensed{leader_, gap_, next_drivable_, stop_distance_, green_, yield_distance_};
   const DecideContext context{model_, state, sensed, static_cast<double>(model_.interval_ms) / 1000.0};
   const std::uint32_t n = state.counters().running;
-  driver_for(model_.driver).decide(context, std::span<double>(next_speed_.data(), n),
-                                   std::span<std::uint32_t>(new_blocker_.data(), n));
+  driver_for(model_.driver).decide(context, std::span<double>(next_speed_.data(), n));
 }
 
 void Simulator::integrate(State& state) {

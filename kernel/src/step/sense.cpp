@@ -1,9 +1,12 @@
 // Stage 2, sense: for every running vehicle, from the state as the previous step committed it, the leader along
 // its path and the gap to it, its next drivable, whether its next movement is green, where it must stop, and
 // (for CityFlow's conflict rules) which vehicle is nearest to each conflict point of each lane link.
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "kernel/simulator.hpp"
+#include "step/conflicts.hpp"
 #include "step/path_walk.hpp"
 
 namespace kernel {
@@ -79,7 +82,47 @@ void Simulator::sense(State& state) {
       stop_distance_[i] = model_.drivables[state.drivable()[i]].length_m - state.position_m(i);
     }
   }
-  if (model_.driver == DriverKind::cityflow && !model_.crosses.empty()) notify_crosses(state);
+  find_yield_points(state);
+}
+
+void Simulator::find_yield_points(const State& state) {
+  const std::uint32_t n = state.counters().running;
+  const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
+  std::fill(yield_distance_.begin(), yield_distance_.begin() + n, std::numeric_limits<double>::infinity());
+  std::fill(new_blocker_.begin(), new_blocker_.begin() + n, kNone);
+  if (model_.crosses.empty()) return;
+  notify_crosses(state);
+  const CrossNotices notices{cross_vehicle_, cross_distance_};
+  for (std::uint32_t i = 0; i < n; ++i) {
+    // CityFlow looks at conflict points on a lane link, or within the approach distance of the link it takes
+    // next, unless it is already stopping for a red (or blocked) stop line.
+    const VehicleType& type = model_.vehicle_types[model_.spawns[state.ordinal()[i]].type];
+    const std::uint32_t d = state.drivable()[i];
+    const std::uint32_t next = next_drivable_[i];
+    const double to_end = model_.drivables[d].length_m - state.position_m(i);
+    std::uint32_t link = kNone;
+    double to_link_start = 0.0;
+    if (model_.is_link(d)) {
+      link = d;
+      to_link_start = state.position_m(i);
+    } else if (next != kNone && model_.is_link(next)) {
+      const double approach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
+                              type.max_speed_mps * dt * 2.0;
+      const bool stops_for_light =
+          std::isfinite(stop_distance_[i]) && min_brake_distance_m(type, state.speed_mps()[i]) <= to_end;
+      if (to_end <= approach && !stops_for_light) {
+        link = next;
+        to_link_start = -to_end;
+      }
+    }
+    if (link == kNone) continue;
+    double distance = 0.0;
+    std::uint32_t foe = kNone;
+    if (find_yield_point(model_, state, notices, i, link, to_link_start, dt, &distance, &foe)) {
+      yield_distance_[i] = distance;
+      new_blocker_[i] = foe;
+    }
+  }
 }
 
 void Simulator::notify_crosses(const State& state) {

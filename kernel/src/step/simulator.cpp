@@ -17,6 +17,7 @@ Simulator::Simulator(const Model& model)
   gap_.assign(n, 0.0);
   next_drivable_.assign(n, kNone);
   stop_distance_.assign(n, 0.0);
+  yield_distance_.assign(n, 0.0);
   green_.assign(n, 0);
   next_speed_.assign(n, 0.0);
   displacement_.assign(n, 0.0);
