@@ -85,4 +85,5 @@ add_test(NAME layering.include_rules_refuse_a_violating_tree
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
 
 imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec
-  SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp)
+  SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp
+          kernel/sim/physics_test.cpp)

@@ -40,6 +40,7 @@ class Simulator {
   void decide(const State& state);
   void integrate(State& state);
   void resolve(State& state, ObservationSink* sink);
+  void order_guard(State& state);
   void observe(const State& state, ObservationSink* sink);
   void advance_signals(State& state) const;
 

@@ -106,9 +106,9 @@ void CityflowDriver::decide(const DecideContext& context, std::span<double> next
 
 }  // namespace
 
-const Driver& cityflow_driver() {
-  static const CityflowDriver driver;
-  return driver;
-}
+// A namespace-scope instance: built before main, so the first step registers no destructor (which allocates).
+const CityflowDriver kCityflowDriver;
+
+const Driver& cityflow_driver() { return kCityflowDriver; }
 
 }  // namespace kernel

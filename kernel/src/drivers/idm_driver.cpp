@@ -66,9 +66,9 @@ class IdmDriver final : public Driver {
 
 }  // namespace
 
-const Driver& idm_driver() {
-  static const IdmDriver driver;
-  return driver;
-}
+// A namespace-scope instance: built before main, so the first step registers no destructor (which allocates).
+const IdmDriver kIdmDriver;
+
+const Driver& idm_driver() { return kIdmDriver; }
 
 }  // namespace kernel

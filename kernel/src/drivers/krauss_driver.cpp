@@ -81,23 +81,24 @@ class KraussDriver final : public Driver {
       }
       const double vmin = std::max(0.0, v - kEmergencyDecel * dt);
       next_speed[i] = std::max({vmin, vmax, 0.0});
-      // Braking harder than the emergency deceleration is not allowed, but it must never carry the vehicle
-      // past a stop line it can still stop at: the collision guard handles leaders; the line is absolute.
-      if (std::isfinite(stop_gap)) next_speed[i] = std::min(next_speed[i], std::max(0.0, 2.0 * stop_gap / dt - v));
+      // A stop line is absolute: if even the slowest speed the interval allows would carry the vehicle past it,
+      // it stops inside the interval (a negative decision: braking to rest at its maximum deceleration).
+      if (std::isfinite(stop_gap) && (v + next_speed[i]) * dt / 2.0 > stop_gap) {
+        next_speed[i] = std::max(0.0, 2.0 * stop_gap / dt - v);
+        if (v * dt / 2.0 > stop_gap) next_speed[i] = -1.0;
+      }
     }
   }
 };
 
 }  // namespace
 
-const Driver& krauss_driver() {
-  static const KraussDriver<false> driver;
-  return driver;
-}
+// Namespace-scope instances: built before main, so the first step registers no destructor (which allocates).
+const KraussDriver<false> kKraussDriver;
+const KraussDriver<true> kKrauss1998Driver;
 
-const Driver& krauss1998_driver() {
-  static const KraussDriver<true> driver;
-  return driver;
-}
+const Driver& krauss_driver() { return kKraussDriver; }
+
+const Driver& krauss1998_driver() { return kKrauss1998Driver; }
 
 }  // namespace kernel

@@ -21,9 +21,9 @@ class ReplayDriver final : public Driver {
 
 }  // namespace
 
-const Driver& replay_driver() {
-  static const ReplayDriver driver;
-  return driver;
-}
+// A namespace-scope instance: built before main, so the first step registers no destructor (which allocates).
+const ReplayDriver kReplayDriver;
+
+const Driver& replay_driver() { return kReplayDriver; }
 
 }  // namespace kernel

@@ -89,7 +89,12 @@ void Simulator::integrate(State& state) {
     point.sighted = sighted;
   }
   integrator_->advance(state.dynamics(), n, control_, static_cast<double>(now) / 1000.0);
-  for (std::uint32_t i = 0; i < n; ++i) points_[i].next_speed_mps = state.speed_mps()[i];
+  if (model_.dynamics == DynamicsMode::ideal) {
+    // A vehicle that decided to stop is at rest, not at a round-off residue of rest (RK4 leaves ~1e-16 m/s).
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (next_speed_[i] == 0.0 && std::abs(state.speed_mps()[i]) < 1e-9) state.speed_mps()[i] = 0.0;
+    }
+  }
 }
 
 }  // namespace kernel

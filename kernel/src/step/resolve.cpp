@@ -4,30 +4,10 @@
 #include <limits>
 
 #include "kernel/simulator.hpp"
+#include "step/lane_lists.hpp"
 #include "step/path_walk.hpp"
 
 namespace kernel {
-namespace {
-
-// Removes running vehicle i from drivable d's list.
-void unlink_from(State& state, std::uint32_t d, std::uint32_t i) {
-  const std::uint32_t before = state.ahead()[i];
-  const std::uint32_t after = state.behind()[i];
-  if (before == kNone) {
-    state.head()[d] = after;
-  } else {
-    state.behind()[before] = after;
-  }
-  if (after == kNone) {
-    state.tail()[d] = before;
-  } else {
-    state.ahead()[after] = before;
-  }
-  state.ahead()[i] = kNone;
-  state.behind()[i] = kNone;
-}
-
-}  // namespace
 
 void Simulator::resolve(State& state, ObservationSink* sink) {
   StateCounters& counters = state.counters();
@@ -107,18 +87,8 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
     if (a.first != b.first) return a.first > b.first;
     return state.ordinal()[a.second] < state.ordinal()[b.second];
   });
-  for (const auto& [position, i] : moved_) {
-    const std::uint32_t d = state.drivable()[i];
-    const std::uint32_t last = state.tail()[d];
-    state.ahead()[i] = last;
-    state.behind()[i] = kNone;
-    if (last == kNone) {
-      state.head()[d] = i;
-    } else {
-      state.behind()[last] = i;
-    }
-    state.tail()[d] = i;
-  }
+  for (const auto& [position, i] : moved_) append_to(state, state.drivable()[i], i);
+  order_guard(state);
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t b = new_blocker_[i];
     state.blocker()[i] = (b != kNone && removed_[b] == 0) ? b : kNone;
@@ -166,6 +136,46 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
   ++counters.tick;
   counters.vehicle_steps += counters.running;
   points_count_ = n;
+}
+
+void Simulator::order_guard(State& state) {
+  // The second half of the collision guard: vehicles that were not leader and follower when the step began
+  // (two lane links merging into one lane) may meet on the drivable they both moved onto. Each follower that
+  // overlaps the vehicle ahead is put right behind it, on the previous drivable of its path if need be.
+  constexpr double kTolerance = 1e-9;
+  std::span<double> route = state.route_m();
+  std::span<double> speed = state.speed_mps();
+  const auto length_of = [&](std::uint32_t i) {
+    return model_.vehicle_types[model_.spawns[state.ordinal()[i]].type].length_m;
+  };
+  for (std::uint32_t pass = 0; pass <= state.counters().running; ++pass) {
+    bool changed = false;
+    for (std::uint32_t d = 0; d < model_.drivables.size(); ++d) {
+      for (std::uint32_t i = state.head()[d]; i != kNone; i = state.behind()[i]) {
+        const std::uint32_t a = state.ahead()[i];
+        if (a == kNone) continue;
+        const double rear = state.position_m(a) - length_of(a);
+        if (state.position_m(i) <= rear + kTolerance) continue;
+        ++state.counters().collision_interventions;
+        changed = true;
+        speed[i] = std::min(speed[i], speed[a]);
+        if (rear >= 0.0 || state.cursor()[i] == 0) {
+          route[i] = state.drivable_start_m()[i] + std::max(rear, 0.0);
+          continue;
+        }
+        // Back onto the previous drivable, at the distance behind the leader's rear, as its front-most vehicle.
+        const std::uint32_t previous = drivable_after(model_, state.path()[i], state.cursor()[i] - 1, 0);
+        unlink_from(state, d, i);
+        --state.cursor()[i];
+        state.drivable()[i] = previous;
+        state.drivable_start_m()[i] -= model_.drivables[previous].length_m;
+        route[i] = state.drivable_start_m()[i] + model_.drivables[previous].length_m + rear;
+        insert_by_position(state, previous, i);
+        break;  // this drivable's list changed under the walk; the next pass looks again
+      }
+    }
+    if (!changed) break;
+  }
 }
 
 void Simulator::observe(const State&, ObservationSink* sink) {

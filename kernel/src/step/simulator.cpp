@@ -6,6 +6,7 @@
 
 #include "dynamics/integrator.hpp"
 #include "hal/fatal.hpp"
+#include "step/lane_lists.hpp"
 #include "step/path_walk.hpp"
 
 namespace kernel {
@@ -45,41 +46,6 @@ void Simulator::step(State& state, ObservationSink* sink) {
 }
 
 namespace {
-
-// Appends running vehicle i at the back of drivable d's list.
-void append_to(State& state, std::uint32_t d, std::uint32_t i) {
-  const std::uint32_t last = state.tail()[d];
-  state.ahead()[i] = last;
-  state.behind()[i] = kNone;
-  if (last == kNone) {
-    state.head()[d] = i;
-  } else {
-    state.behind()[last] = i;
-  }
-  state.tail()[d] = i;
-}
-
-// Inserts running vehicle i into drivable d's list behind every vehicle at least as far along.
-void insert_by_position(State& state, std::uint32_t d, std::uint32_t i) {
-  std::uint32_t after = kNone;  // the vehicle i goes behind
-  std::uint32_t at = state.head()[d];
-  while (at != kNone && state.position_m(at) >= state.position_m(i)) {
-    after = at;
-    at = state.behind()[at];
-  }
-  state.ahead()[i] = after;
-  state.behind()[i] = at;
-  if (after == kNone) {
-    state.head()[d] = i;
-  } else {
-    state.behind()[after] = i;
-  }
-  if (at == kNone) {
-    state.tail()[d] = i;
-  } else {
-    state.ahead()[at] = i;
-  }
-}
 
 // Makes spawn `ordinal` a running vehicle at route distance `route_m` and speed `speed_mps`; returns its index.
 std::uint32_t start_running(const Model& model, State& state, std::uint32_t ordinal, double route_m,
