@@ -65,8 +65,33 @@ imin_add_cli_test(help_lists_every_command 0
 imin_add_cli_test(no_arguments_prints_help 0 "Subcommands:")
 imin_add_cli_test(unknown_command_is_a_usage_error 2 "bogus" bogus)
 imin_add_cli_test(unknown_flag_is_a_usage_error 2 "--frobnicate" --frobnicate)
-imin_add_cli_test(unbuilt_command_says_so 3 "imin simulate: not available in imin ${PROJECT_VERSION}; it arrives with"
-  simulate --scenario ring)
+imin_add_cli_test(unbuilt_command_says_so 3 "imin train: not available in imin ${PROJECT_VERSION}; it arrives with"
+  train --method gail)
+imin_add_cli_test(simulate_refuses_an_unknown_scenario 1
+  "^imin: error: --scenario nowhere: unknown scenario; expected one of ring, ring:N, intersection, grid:RxC, hangzhou_4x4"
+  simulate --scenario nowhere --out unused)
+imin_add_cli_test(simulate_refuses_an_unknown_driver 1 "^imin: error: --driver bogus: unknown driver; expected one of"
+  simulate --scenario ring --driver bogus --out unused)
+imin_add_cli_test(simulate_refuses_a_bad_camera_preset 1 "^imin: error: --cameras rate:2: expected none, signals"
+  simulate --scenario ring --cameras rate:2 --out unused)
+imin_add_cli_test(simulate_refuses_too_many_vehicles 1
+  "^imin: error: .*flow.json: the flows create more than 100 vehicles in 3600 s; expected at most the vehicle capacity"
+  simulate --scenario hangzhou_4x4 --max-vehicles 100 --out unused)
+imin_add_cli_test(simulate_refuses_a_missing_config 1 "^imin: error: missing/config.json: cannot read: no such file"
+  simulate --scenario missing/config.json --out unused)
+imin_add_cli_test(replay_refuses_a_missing_log 1 "^imin: error: missing/run.log: cannot read: no such file"
+  replay missing/run.log)
+
+# simulate twice = same state_hash; replay says identical; an altered log names the step and the field.
+foreach(pair "ring;idm" "intersection;cityflow" "hangzhou_4x4;krauss")
+  list(GET pair 0 scenario)
+  list(GET pair 1 driver)
+  add_test(NAME cli.simulate_and_replay_${scenario}_${driver}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:imin> -DSCENARIO=${scenario} -DDRIVER=${driver}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/simulate_and_replay/${scenario}_${driver}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/simulate_and_replay.cmake)
+  set_tests_properties(cli.simulate_and_replay_${scenario}_${driver} PROPERTIES LABELS cli)
+endforeach()
 
 # hal/ and nn/ cross-compile for a Cortex-M4 (the `embedded` preset) without exceptions, RTTI or heap.
 find_program(IMIN_ARM_GXX arm-none-eabi-g++)
