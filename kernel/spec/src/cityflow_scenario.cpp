@@ -43,12 +43,16 @@ T take(Loaded<T> loaded) {
   return std::move(loaded).value();
 }
 
-// Loads the roadnet, the flows and (when named) the signal plan at the paths already set in `scenario`.
-void load_files(ScenarioSpec& scenario) {
+// Loads the roadnet and the flows at the paths already set in `scenario`.
+void load_network_and_flows(ScenarioSpec& scenario) {
   scenario.network =
       take(load_cityflow_roadnet(take(read_text_file(scenario.roadnet_path)), scenario.roadnet_path));
   scenario.flows =
       take(load_cityflow_flow(take(read_text_file(scenario.flow_path)), scenario.flow_path, scenario.network));
+}
+
+// Loads the signal plan at the path set in `scenario`, if any.
+void load_signal_plan_file(ScenarioSpec& scenario) {
   if (!scenario.signal_plan_path.empty()) {
     scenario.signal_plan = take(load_signal_plan(take(read_text_file(scenario.signal_plan_path)),
                                                  scenario.signal_plan_path, scenario.network));
@@ -74,10 +78,11 @@ ScenarioSpec read_scenario(const JsonField& config, const std::string& config_pa
   const std::string config_folder = folder_of(config_path);
   scenario.roadnet_path = locate(config.member("roadnetFile"), dir, config_folder);
   scenario.flow_path = locate(config.member("flowFile"), dir, config_folder);
+  load_network_and_flows(scenario);
   if (config.has("signalPlanFile")) {
     scenario.signal_plan_path = locate(config.member("signalPlanFile"), dir, config_folder);
   }
-  load_files(scenario);
+  load_signal_plan_file(scenario);
   return scenario;
 }
 
@@ -113,7 +118,8 @@ Loaded<ScenarioSpec> load_cityflow_files(const std::string& name, const std::str
     scenario.roadnet_path = roadnet_path;
     scenario.flow_path = flow_path;
     scenario.signal_plan_path = signal_plan_path;
-    load_files(scenario);
+    load_network_and_flows(scenario);
+    load_signal_plan_file(scenario);
     return scenario;
   } catch (const SpecFailure& failure) {
     return SpecError{failure.message};

@@ -10,7 +10,7 @@ std::string JsonField::type_name() const {
     case nlohmann::json::value_t::null: return "null";
     case nlohmann::json::value_t::object: return "an object";
     case nlohmann::json::value_t::array: return "an array";
-    case nlohmann::json::value_t::string: return "a string";
+    case nlohmann::json::value_t::string: return value_->get_ref<const std::string&>().empty() ? "an empty string" : "a string";
     case nlohmann::json::value_t::boolean: return "a boolean";
     case nlohmann::json::value_t::number_integer:
     case nlohmann::json::value_t::number_unsigned:
@@ -85,28 +85,46 @@ std::string JsonField::text() const {
   return value;
 }
 
+namespace {
+
+// "file:line:column" of byte `offset` (0-based) of `text`, as an editor counts them.
+std::string place_in(std::string_view text, std::string_view file, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1;
+  std::size_t column = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return std::string(file) + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+}  // namespace
+
 nlohmann::json parse_json_document(std::string_view text, std::string_view file) {
   try {
     return nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::parse_error& error) {
-    // The parser reports a 1-based byte offset; turn it into the line and column an editor shows.
-    const std::size_t offset = error.byte == 0 ? 0 : std::min<std::size_t>(error.byte - 1, text.size());
-    std::size_t line = 1;
-    std::size_t column = 1;
-    for (std::size_t i = 0; i < offset; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
+    // The parser reports a 1-based byte offset.
     std::string reason = error.what();
     // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line L, column C: ".
     const std::size_t colon = reason.find(": ");
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
-    throw SpecFailure{std::string(file) + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                      ": invalid JSON: " + reason};
+    throw SpecFailure{place_in(text, file, error.byte == 0 ? 0 : error.byte - 1) + ": invalid JSON: " + reason};
+  } catch (const nlohmann::json::out_of_range& error) {
+    // A number too large for a double ("number overflow parsing '1e999'"): name it and where it is.
+    const std::string reason = error.what();
+    const std::size_t open = reason.find('\'');
+    const std::size_t close = open == std::string::npos ? open : reason.find('\'', open + 1);
+    const std::string token =
+        close == std::string::npos ? std::string() : reason.substr(open + 1, close - open - 1);
+    const std::size_t at = token.empty() ? 0 : text.find(token);
+    throw SpecFailure{place_in(text, file, at == std::string_view::npos ? 0 : at) + ": invalid JSON: number " +
+                      token + " is not finite; expected a finite number"};
   }
 }
 

@@ -131,3 +131,37 @@ TEST_F(CityflowFlowErrors, RefusesUnknownAndEmptyRoutes) {
 }
 
 }  // namespace
+
+// One test per class of bad flow input; each message names the file, the JSON path and what was expected.
+TEST(CityflowFlow, RefusesEachClassOfBadInput) {
+  const NetworkSpec network = bundled_network("cityflow_example_1x1");
+  json missing = minimal_flow();
+  missing[0]["vehicle"].erase("minGap");
+  expect_refused(missing, network, "net/flow.json: [0].vehicle.minGap: missing (required field)");
+  json ill_typed = minimal_flow();
+  ill_typed[0]["interval"] = "5";
+  expect_refused(ill_typed, network, "net/flow.json: [0].interval: expected a number, got a string");
+  json empty_number = minimal_flow();
+  empty_number[0]["vehicle"]["maxSpeed"] = "";
+  expect_refused(empty_number, network, "net/flow.json: [0].vehicle.maxSpeed: expected a number, got an empty string");
+  json unknown_road = minimal_flow();
+  unknown_road[0]["route"][1] = "road_9_9_9";
+  expect_refused(unknown_road, network, "net/flow.json: [0].route[1]: unknown road id 'road_9_9_9'");
+  json disconnected = minimal_flow();
+  disconnected[0]["route"] = json::array({"road_1_1_0", "road_0_1_0"});
+  expect_refused(disconnected, network, "net/flow.json: [0].route[1]: road 'road_0_1_0' cannot be reached from road 'road_1_1_0' through the network's road links");
+  json negative = minimal_flow();
+  negative[0]["vehicle"]["maxSpeed"] = -3.0;
+  expect_refused(negative, network, "net/flow.json: [0].vehicle.maxSpeed: expected a number > 0, got -3.0");
+}
+
+TEST(CityflowFlow, RefusesANonFiniteNumber) {
+  const NetworkSpec network = bundled_network("cityflow_example_1x1");
+  std::string text = minimal_flow().dump();
+  const std::string finite = "\"interval\":5.0";
+  ASSERT_NE(text.find(finite), std::string::npos) << text;
+  text.replace(text.find(finite), finite.size(), "\"interval\":1e999");
+  const auto loaded = load_cityflow_flow(text, "net/flow.json", network);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.error().message, "net/flow.json:1:28: invalid JSON: number 1e999 is not finite; expected a finite number");
+}
