@@ -4,3 +4,9 @@ find_package(benchmark REQUIRED)
 add_executable(imin_micro_bench random_bench.cpp canonical_hash_bench.cpp)
 target_link_libraries(imin_micro_bench PRIVATE imin::kernel benchmark::benchmark_main)
 imin_target_defaults(imin_micro_bench)
+
+# The kernel: throughput on real and synthetic scenarios, and SUNDIALS against a hand-fused RK4 loop.
+add_executable(imin_kernel_bench kernel_bench.cpp integrator_bench.cpp)
+target_include_directories(imin_kernel_bench PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
+target_link_libraries(imin_kernel_bench PRIVATE imin::kernel_spec imin::kernel benchmark::benchmark_main)
+imin_target_defaults(imin_kernel_bench)

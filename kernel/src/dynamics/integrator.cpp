@@ -111,6 +111,10 @@ void scale(double c, N_Vector x, N_Vector z) {
   double* zd = data(z);
   if (xd == zd && c == 1.0) return;
   for_blocks(z, [&](sunindextype o, sunindextype n) {
+    if (c == 1.0 && xd != zd) {  // ERKStep's many copies
+      std::memcpy(zd + o, xd + o, static_cast<std::size_t>(n) * sizeof(double));
+      return;
+    }
     for (sunindextype i = o; i < o + n; ++i) zd[i] = c * xd[i];
   });
 }
@@ -198,18 +202,52 @@ booleantype inv_test(N_Vector x, N_Vector z) {
   });
   return ok ? SUNTRUE : SUNFALSE;
 }
-// z = sum_k c[k] * X[k], fused in one pass (the stage combinations of ERKStep).
+// z = sum_k c[k] * X[k], fused in one pass (the stage combinations of ERKStep). The operand pointers are
+// hoisted and the common term counts unrolled so that the loops vectorise.
 int linear_combination(int count, double* c, N_Vector* X, N_Vector z) {
+  constexpr int kMaxTerms = 8;
+  if (count > kMaxTerms) {
+    // Not used by classic RK4; kept general and simple.
+    linear_sum(c[0], X[0], 0.0, X[0], z);
+    for (int k = 1; k < count; ++k) linear_sum(1.0, z, c[k], X[k], z);
+    return 0;
+  }
+  const double* x[kMaxTerms];
+  for (int k = 0; k < count; ++k) x[k] = data(X[k]);
   double* zd = data(z);
   for_blocks(z, [&](sunindextype o, sunindextype n) {
-    for (sunindextype i = o; i < o + n; ++i) {
-      double sum = c[0] * data(X[0])[i];
-      for (int k = 1; k < count; ++k) sum += c[k] * data(X[k])[i];
-      zd[i] = sum;
+    const sunindextype end = o + n;
+    switch (count) {
+      case 1:
+        for (sunindextype i = o; i < end; ++i) zd[i] = c[0] * x[0][i];
+        break;
+      case 2:
+        for (sunindextype i = o; i < end; ++i) zd[i] = c[0] * x[0][i] + c[1] * x[1][i];
+        break;
+      case 3:
+        for (sunindextype i = o; i < end; ++i) zd[i] = c[0] * x[0][i] + c[1] * x[1][i] + c[2] * x[2][i];
+        break;
+      case 4:
+        for (sunindextype i = o; i < end; ++i) {
+          zd[i] = c[0] * x[0][i] + c[1] * x[1][i] + c[2] * x[2][i] + c[3] * x[3][i];
+        }
+        break;
+      case 5:
+        for (sunindextype i = o; i < end; ++i) {
+          zd[i] = c[0] * x[0][i] + c[1] * x[1][i] + c[2] * x[2][i] + c[3] * x[3][i] + c[4] * x[4][i];
+        }
+        break;
+      default:
+        for (sunindextype i = o; i < end; ++i) {
+          double sum = c[0] * x[0][i];
+          for (int k = 1; k < count; ++k) sum += c[k] * x[k][i];
+          zd[i] = sum;
+        }
     }
   });
   return 0;
 }
+
 // Z[k] = a[k] * x + Y[k], for every k, in one pass.
 int scale_add_multi(int count, double* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   const double* xd = data(x);
@@ -269,6 +307,7 @@ struct Integrator::Impl {
   const double* control = nullptr;   // per vehicle: jerk (ideal) or commanded acceleration (lagged)
   double* warmup_memory = nullptr;
   double step_s = 1.0;
+  bool weights_set = false;
 };
 
 namespace {
@@ -306,6 +345,20 @@ int right_hand_side(double, N_Vector y, N_Vector ydot, void* user) {
 }
 
 // After every step: speeds never go below zero (also the 6.4.1 FSAL workaround, see the file comment).
+// The error weights of an adaptive method, unused with a fixed step: set to one once, then left alone, which saves
+// ERKStep four passes over the vector per step.
+int unit_error_weights(N_Vector, N_Vector ewt, void* user) {
+  auto* impl = static_cast<Integrator::Impl*>(user);
+  if (!impl->weights_set) {
+    const std::uint32_t used = impl->count;
+    impl->count = impl->capacity;
+    const_fill(1.0, ewt);
+    impl->count = used;
+    impl->weights_set = true;
+  }
+  return 0;
+}
+
 int clamp_speed(double, N_Vector y, void* user) {
   const auto* impl = static_cast<const Integrator::Impl*>(user);
   double* v = data(y) + impl->capacity;
@@ -334,6 +387,10 @@ Integrator::Integrator(const Model& model, std::uint32_t capacity) : impl_(new I
   IMIN_ASSERT(ERKStepSetUserData(impl_->erk, impl_) == 0, "SUNDIALS call failed");
   IMIN_ASSERT(ERKStepSetPostprocessStepFn(impl_->erk, clamp_speed) == 0, "SUNDIALS call failed");
   IMIN_ASSERT(ERKStepSetMaxNumSteps(impl_->erk, -1) == 0, "SUNDIALS call failed");
+  IMIN_ASSERT(ERKStepWFtolerances(impl_->erk, unit_error_weights) == 0, "SUNDIALS call failed");
+  // The cheapest interpolant (nothing here asks for output between steps): Lagrange of degree 0.
+  IMIN_ASSERT(ERKStepSetInterpolantType(impl_->erk, ARK_INTERP_LAGRANGE) == 0, "SUNDIALS call failed");
+  IMIN_ASSERT(ERKStepSetInterpolantDegree(impl_->erk, 0) == 0, "SUNDIALS call failed");
   // The warm-up: one vehicle at rest, one step; this is the call that allocates SUNDIALS' workspace.
   impl_->count = 1;
   impl_->control = impl_->warmup_memory + 3 * impl_->capacity;
