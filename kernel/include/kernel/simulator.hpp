@@ -38,7 +38,8 @@ class Simulator {
   void notify_crosses(const State& state);
   void find_yield_points(const State& state);
   void decide(const State& state);
-  void integrate(State& state);
+  void integrate(State& state, bool observed);
+  void assemble_points(const State& state);
   void resolve(State& state, ObservationSink* sink);
   void order_guard(State& state);
   void observe(const State& state, ObservationSink* sink);
@@ -61,7 +62,10 @@ class Simulator {
   std::vector<std::uint8_t> removed_;
   std::vector<std::uint32_t> remap_;
   std::vector<std::pair<double, std::uint32_t>> moved_;  // (new position, dense index), then sorted
-  std::vector<std::uint32_t> sense_order_;               // dense indices, drivable by drivable, front to back
+  std::vector<std::uint32_t> sense_order_;
+  std::vector<std::uint32_t> guard_drivables_;           // drivables the order guard looks at this step
+  std::vector<std::uint8_t> guard_marked_;               // per drivable: already in guard_drivables_
+  std::vector<std::uint32_t> crosses_touched_;           // cross slots notified this step, to clear next step               // dense indices, drivable by drivable, front to back
   // Scratch, per cross and side:
   std::vector<std::uint32_t> cross_vehicle_;
   std::vector<double> cross_distance_;

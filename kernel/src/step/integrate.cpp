@@ -25,7 +25,7 @@ void Simulator::decide(const State& state) {
   driver_for(model_.driver).decide(context, std::span<double>(next_speed_.data(), n));
 }
 
-void Simulator::integrate(State& state) {
+void Simulator::integrate(State& state, bool observed) {
   const std::uint32_t n = state.counters().running;
   const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
   const std::int64_t now = state.counters().tick * model_.interval_ms;
@@ -54,6 +54,22 @@ void Simulator::integrate(State& state) {
     } else {
       control_[i] = (target - v) / dt;
     }
+  }
+  if (observed) assemble_points(state);
+  integrator_->advance(state.dynamics(), n, control_, static_cast<double>(now) / 1000.0);
+  if (model_.dynamics == DynamicsMode::ideal) {
+    // A vehicle that decided to stop is at rest, not at a round-off residue of rest (RK4 leaves ~1e-16 m/s).
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (next_speed_[i] == 0.0 && std::abs(state.speed_mps()[i]) < 1e-9) state.speed_mps()[i] = 0.0;
+    }
+  }
+}
+
+void Simulator::assemble_points(const State& state) {
+  const std::uint32_t n = state.counters().running;
+  const std::int64_t now = state.counters().tick * model_.interval_ms;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double v = state.speed_mps()[i];
     // The dense point of this vehicle at the start of the step.
     DensePoint& point = points_[i];
     const std::uint32_t d = state.drivable()[i];
@@ -87,13 +103,6 @@ void Simulator::integrate(State& state) {
       sighted = random::uniform01(coin) < model_.camera_keep_probability;
     }
     point.sighted = sighted;
-  }
-  integrator_->advance(state.dynamics(), n, control_, static_cast<double>(now) / 1000.0);
-  if (model_.dynamics == DynamicsMode::ideal) {
-    // A vehicle that decided to stop is at rest, not at a round-off residue of rest (RK4 leaves ~1e-16 m/s).
-    for (std::uint32_t i = 0; i < n; ++i) {
-      if (next_speed_[i] == 0.0 && std::abs(state.speed_mps()[i]) < 1e-9) state.speed_mps()[i] = 0.0;
-    }
   }
 }
 

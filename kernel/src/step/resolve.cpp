@@ -36,7 +36,9 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
       }
     }
   }
-  for (std::uint32_t i = 0; i < n; ++i) points_[i].next_speed_mps = speed[i];
+  if (sink != nullptr) {
+    for (std::uint32_t i = 0; i < n; ++i) points_[i].next_speed_mps = speed[i];
+  }
 
   // Moves along the path (CityFlow: past the end of a drivable means on the next one), and exits.
   moved_.clear();
@@ -135,7 +137,7 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
   advance_signals(state);
   ++counters.tick;
   counters.vehicle_steps += counters.running;
-  points_count_ = n;
+  points_count_ = sink != nullptr ? n : 0;
 }
 
 void Simulator::order_guard(State& state) {
@@ -148,9 +150,19 @@ void Simulator::order_guard(State& state) {
   const auto length_of = [&](std::uint32_t i) {
     return model_.vehicle_types[model_.spawns[state.ordinal()[i]].type].length_m;
   };
+  // Only drivables that received vehicles this step can hold a new pair; a follower put back onto its previous
+  // drivable adds that one to the list.
+  guard_drivables_.clear();
+  const auto look_at = [&](std::uint32_t d) {
+    if (guard_marked_[d] != 0) return;
+    guard_marked_[d] = 1;
+    guard_drivables_.push_back(d);
+  };
+  for (const auto& [position, i] : moved_) look_at(state.drivable()[i]);
   for (std::uint32_t pass = 0; pass <= state.counters().running; ++pass) {
     bool changed = false;
-    for (std::uint32_t d = 0; d < model_.drivables.size(); ++d) {
+    for (std::size_t g = 0; g < guard_drivables_.size(); ++g) {
+      const std::uint32_t d = guard_drivables_[g];
       for (std::uint32_t i = state.head()[d]; i != kNone; i = state.behind()[i]) {
         const std::uint32_t a = state.ahead()[i];
         if (a == kNone) continue;
@@ -171,11 +183,13 @@ void Simulator::order_guard(State& state) {
         state.drivable_start_m()[i] -= model_.drivables[previous].length_m;
         route[i] = state.drivable_start_m()[i] + model_.drivables[previous].length_m + rear;
         insert_by_position(state, previous, i);
+        look_at(previous);
         break;  // this drivable's list changed under the walk; the next pass looks again
       }
     }
     if (!changed) break;
   }
+  for (const std::uint32_t d : guard_drivables_) guard_marked_[d] = 0;
 }
 
 void Simulator::observe(const State&, ObservationSink* sink) {

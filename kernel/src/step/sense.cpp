@@ -126,12 +126,14 @@ void Simulator::find_yield_points(const State& state) {
 }
 
 void Simulator::notify_crosses(const State& state) {
-  std::fill(cross_vehicle_.begin(), cross_vehicle_.end(), kNone);
+  for (const std::uint32_t slot : crosses_touched_) cross_vehicle_[slot] = kNone;
+  crosses_touched_.clear();
   const auto length_of = [&](std::uint32_t i) {
     return model_.vehicle_types[model_.spawns[state.ordinal()[i]].type].length_m;
   };
   const auto notify = [&](std::uint32_t cross, std::uint32_t link, std::uint32_t vehicle, double distance) {
     const std::uint32_t side = model_.crosses[cross].link[0] == link ? 0u : 1u;
+    if (cross_vehicle_[2 * cross + side] == kNone) crosses_touched_.push_back(2 * cross + side);
     cross_vehicle_[2 * cross + side] = vehicle;
     cross_distance_[2 * cross + side] = distance;
   };

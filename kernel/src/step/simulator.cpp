@@ -29,6 +29,9 @@ Simulator::Simulator(const Model& model)
   remap_.assign(n, kNone);
   moved_.reserve(n);
   sense_order_.reserve(n);
+  guard_drivables_.reserve(model.drivables.size());
+  guard_marked_.assign(model.drivables.size(), 0);
+  crosses_touched_.reserve(2 * model.crosses.size());
   cross_vehicle_.assign(2 * model.crosses.size(), kNone);
   cross_distance_.assign(2 * model.crosses.size(), 0.0);
   points_.assign(n, DensePoint{});
@@ -40,7 +43,7 @@ void Simulator::step(State& state, ObservationSink* sink) {
   spawn(state);
   sense(state);
   decide(state);
-  integrate(state);
+  integrate(state, sink != nullptr);
   resolve(state, sink);
   observe(state, sink);
 }
