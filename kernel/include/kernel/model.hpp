@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kernel/driver_kind.hpp"
+#include "kernel/spec/flow_spec.hpp"
 #include "kernel/spec/network_spec.hpp"
 
 namespace kernel {
@@ -69,19 +70,10 @@ struct Path {
   double length_m = 0.0;  // one pass
 };
 
-// A vehicle type: CityFlow's vehicle fields plus the fixed turn speed and yield distance, SI units.
-struct VehicleType {
-  double length_m = 5.0;
-  double width_m = 2.0;
-  double max_accel_mps2 = 2.0;
-  double max_decel_mps2 = 4.5;
-  double usual_accel_mps2 = 2.0;
-  double usual_decel_mps2 = 4.5;
-  double min_gap_m = 2.5;
-  double max_speed_mps = 16.67;
-  double headway_s = 1.5;
-  double turn_speed_mps = 8.3333;
-  double yield_distance_m = 5.0;
+// A vehicle type: CityFlow's nine vehicle fields (SI units) plus the two CityFlow fixes for every vehicle.
+struct VehicleType : spec::VehicleTypeSpec {
+  double turn_speed_mps = 8.3333;   // speed cap before a turning lane link
+  double yield_distance_m = 5.0;    // how far before a conflict point a yielding vehicle stops
 };
 
 // One vehicle the scenario creates: when, which flow (or placement), its candidate first paths, its parameters.

@@ -301,26 +301,11 @@ std::optional<std::uint32_t> Builder::plan_path(const std::vector<std::uint32_t>
 }
 
 std::uint32_t Builder::vehicle_type(const spec::VehicleTypeSpec& spec) {
-  VehicleType type;
-  type.length_m = spec.length_m;
-  type.width_m = spec.width_m;
-  type.max_accel_mps2 = spec.max_accel_mps2;
-  type.max_decel_mps2 = spec.max_decel_mps2;
-  type.usual_accel_mps2 = spec.usual_accel_mps2;
-  type.usual_decel_mps2 = spec.usual_decel_mps2;
-  type.min_gap_m = spec.min_gap_m;
-  type.max_speed_mps = spec.max_speed_mps;
-  type.headway_s = spec.headway_s;
   for (std::uint32_t t = 0; t < model_.vehicle_types.size(); ++t) {
-    const VehicleType& known = model_.vehicle_types[t];
-    if (known.length_m == type.length_m && known.width_m == type.width_m &&
-        known.max_accel_mps2 == type.max_accel_mps2 && known.max_decel_mps2 == type.max_decel_mps2 &&
-        known.usual_accel_mps2 == type.usual_accel_mps2 && known.usual_decel_mps2 == type.usual_decel_mps2 &&
-        known.min_gap_m == type.min_gap_m && known.max_speed_mps == type.max_speed_mps &&
-        known.headway_s == type.headway_s) {
-      return t;
-    }
+    if (static_cast<const spec::VehicleTypeSpec&>(model_.vehicle_types[t]) == spec) return t;
   }
+  VehicleType type;
+  static_cast<spec::VehicleTypeSpec&>(type) = spec;
   model_.vehicle_types.push_back(type);
   return static_cast<std::uint32_t>(model_.vehicle_types.size() - 1);
 }

@@ -18,6 +18,8 @@ struct VehicleTypeSpec {
   double min_gap_m = 2.5;
   double max_speed_mps = 16.67;
   double headway_s = 1.5;
+
+  friend bool operator==(const VehicleTypeSpec&, const VehicleTypeSpec&) = default;
 };
 
 // A flow: vehicles of one type along one route, the first at start_ms, then one every interval_ms while the
