@@ -1,6 +1,7 @@
 // The step pipeline as a whole: determinism, snapshot and restore, conservation of vehicles, no overlaps.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <vector>
 
 #include "kernel/state_hash.hpp"
@@ -87,6 +88,10 @@ struct Case {
   DriverKind driver;
   int steps;
 };
+
+void PrintTo(const Case& c, std::ostream* out) {
+  *out << c.scenario << " / driver " << static_cast<int>(c.driver) << " / " << c.steps << " steps";
+}
 
 class EveryDriverOnEveryScenario : public ::testing::TestWithParam<Case> {};
 
