@@ -70,6 +70,7 @@ Loaded<PreparedRun> prepare_run(const RunSpec& spec) {
     return SpecError{"--dynamics " + spec.dynamics + ": expected ideal or lagged"};
   }
   const bool builtin = kernel::is_builtin_scenario(spec.scenario);
+  if (spec.duration_s < 0.0) return SpecError{"duration_s: expected a positive number of seconds"};
   run.duration_s = spec.duration_s > 0.0 ? spec.duration_s : (builtin ? 300.0 : 3600.0);
   if (!(run.duration_s <= 1e7)) return SpecError{"--duration: expected a positive number of seconds up to 1e7"};
   options.duration_ms = std::llround(run.duration_s * 1000.0);

@@ -111,7 +111,8 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--driver", spec->driver, std::string("Driver model: ") + driver_names())
       ->default_str("cityflow");
   command->add_option("--seed", spec->seed, "Random seed")->default_str("0");
-  command->add_option("--duration", spec->duration_s, "Simulated seconds (default 300 built-in, 3600 from files)");
+  command->add_option("--duration", spec->duration_s, "Simulated seconds (default 300 built-in, 3600 from files)")
+      ->check(CLI::Range(0.001, 1.0e7));
   command->add_option("--cameras", spec->cameras,
                       "none, signals, points:A,B,... (m) or rate:p (default: ring points, else signals)");
   command->add_option("--dynamics", spec->dynamics, "ideal or lagged")->default_str("ideal");
@@ -124,6 +125,10 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--out", *out, "Output folder")->required();
   command->callback([spec, out] {
     const std::uint64_t wall_start = hal::monotonic_ns();
+    // A config path is recorded absolute, so that `imin replay` finds it from any folder.
+    if (spec->scenario.size() > 5 && spec->scenario.ends_with(".json")) {
+      spec->scenario = std::filesystem::absolute(spec->scenario).lexically_normal().string();
+    }
     kernel::spec::Loaded<PreparedRun> prepared = prepare_run(*spec);
     if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
     const PreparedRun& run = prepared.value();
