@@ -64,4 +64,60 @@ void BM_HandFusedRk4(benchmark::State& bench) {
 }
 BENCHMARK(BM_HandFusedRk4)->Arg(100)->Arg(1000)->Arg(10000);
 
+// The lagged dynamics (first-order actuator lag, rolling resistance, air drag), 10 RK4 steps per 1 s interval:
+// a right-hand side with more arithmetic per vehicle, as a real vehicle model has.
+void BM_SundialsErkStepLagged(benchmark::State& bench) {
+  const auto n = static_cast<std::uint32_t>(bench.range(0));
+  kernel::Model model;
+  model.max_running = n;
+  model.dynamics = kernel::DynamicsMode::lagged;
+  model.substeps = 10;
+  kernel::Integrator integrator(model, n);
+  std::vector<double> y = initial_dynamics(n);
+  const std::vector<double> command(n, 0.2);
+  double t = 0.0;
+  for (auto _ : bench) {
+    integrator.advance(y, n, command, t);
+    t += 1.0;
+    benchmark::DoNotOptimize(y.data());
+  }
+  bench.SetItemsProcessed(bench.iterations() * n * 10);  // vehicle-steps of 0.1 s
+}
+BENCHMARK(BM_SundialsErkStepLagged)->Arg(1000);
+
+void BM_HandFusedRk4Lagged(benchmark::State& bench) {
+  const auto n = static_cast<std::size_t>(bench.range(0));
+  std::vector<double> y = initial_dynamics(n);
+  const std::vector<double> command(n, 0.2);
+  const kernel::LaggedDynamics lag;
+  const double h = 0.1;
+  const auto rhs = [&](double v, double a, double u, double* ds, double* dv, double* da) {
+    const double moving = v > 0.0 ? 1.0 : 0.0;
+    *ds = v;
+    *dv = a - moving * (lag.rolling_resistance_mps2 + lag.air_drag_per_m * v * v);
+    *da = (u - a) / lag.actuator_lag_s;
+  };
+  for (auto _ : bench) {
+    double* s = y.data();
+    double* v = s + n;
+    double* a = s + 2 * n;
+    for (int step = 0; step < 10; ++step) {
+      for (std::size_t i = 0; i < n; ++i) {
+        double s1, v1, a1, s2, v2, a2, s3, v3, a3, s4, v4, a4;
+        rhs(v[i], a[i], command[i], &s1, &v1, &a1);
+        rhs(v[i] + 0.5 * h * v1, a[i] + 0.5 * h * a1, command[i], &s2, &v2, &a2);
+        rhs(v[i] + 0.5 * h * v2, a[i] + 0.5 * h * a2, command[i], &s3, &v3, &a3);
+        rhs(v[i] + h * v3, a[i] + h * a3, command[i], &s4, &v4, &a4);
+        s[i] += h / 6.0 * (s1 + 2.0 * s2 + 2.0 * s3 + s4);
+        const double vn = v[i] + h / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+        v[i] = vn < 0.0 ? 0.0 : vn;
+        a[i] += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+      }
+    }
+    benchmark::DoNotOptimize(y.data());
+  }
+  bench.SetItemsProcessed(bench.iterations() * static_cast<std::int64_t>(n) * 10);
+}
+BENCHMARK(BM_HandFusedRk4Lagged)->Arg(1000);
+
 }  // namespace

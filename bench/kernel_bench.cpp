@@ -67,6 +67,6 @@ void BM_GridCityflow(benchmark::State& bench) {
   const kernel::Model model = model_for("grid:" + size, kernel::DriverKind::cityflow, 900);
   run(bench, model);
 }
-BENCHMARK(BM_GridCityflow)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GridCityflow)->Arg(1)->Arg(4)->Arg(24)->Unit(benchmark::kMillisecond);
 
 }  // namespace

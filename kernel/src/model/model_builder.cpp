@@ -348,42 +348,46 @@ std::optional<SpecError> Builder::build_spawns() {
   // reaches the interval, while the flow's clock is within [startTime, endTime]. Its random draws come from one
   // mt19937 seeded with the scenario seed, in its order: per new vehicle (flows in file order) a priority and a
   // worker-thread pick; then per new vehicle, grouped by first road in road order, the first lane.
-  random::Mt19937 cityflow_random(static_cast<std::uint32_t>(model_.seed));
-  std::vector<std::int64_t> since_last(scenario_.flows.size());
-  std::vector<std::uint32_t> made(scenario_.flows.size(), 0);
-  for (std::uint32_t f = 0; f < scenario_.flows.size(); ++f) since_last[f] = scenario_.flows[f].interval_ms;
-  for (std::int64_t step = 0; step < steps; ++step) {
-    const std::int64_t now = step * dt;
-    const std::size_t first_of_step = pending.size();
-    for (std::uint32_t f = 0; f < scenario_.flows.size(); ++f) {
-      const spec::FlowSpec& flow = scenario_.flows[f];
-      if (flow.end_ms >= 0 && now > flow.end_ms) continue;
-      if (now < flow.start_ms) continue;
-      while (since_last[f] >= flow.interval_ms) {
-        Pending p{now, f, made[f]++};
-        p.priority = static_cast<std::int32_t>(cityflow_random());
-        cityflow_random();  // CityFlow's worker-thread pick
-        pending.push_back(p);
-        since_last[f] -= flow.interval_ms;
+  // Each flow's clock on its own (only the steps where it is active), then the draws step by step.
+  for (std::uint32_t f = 0; f < scenario_.flows.size(); ++f) {
+    const spec::FlowSpec& flow = scenario_.flows[f];
+    std::int64_t since_last = flow.interval_ms;
+    std::uint32_t made = 0;
+    for (std::int64_t step = (flow.start_ms + dt - 1) / dt; step < steps; ++step) {
+      const std::int64_t now = step * dt;
+      if (flow.end_ms >= 0 && now > flow.end_ms) break;
+      for (; since_last >= flow.interval_ms; since_last -= flow.interval_ms) {
+        pending.push_back(Pending{now, f, made++});
         if (pending.size() > options_.max_vehicles) {
           return SpecError{flow_file + ": the flows create more than " + std::to_string(options_.max_vehicles) +
                            " vehicles in " + fmt(static_cast<double>(model_.duration_ms) / 1000.0) +
                            " s; expected at most the vehicle capacity (--max-vehicles)"};
         }
       }
-      since_last[f] += dt;
+      since_last += dt;
     }
-    std::stable_sort(pending.begin() + static_cast<std::ptrdiff_t>(first_of_step), pending.end(),
-                     [&](const Pending& x, const Pending& y) {
-                       return scenario_.flows[x.flow].route_roads.front() < scenario_.flows[y.flow].route_roads.front();
-                     });
-    for (std::size_t k = first_of_step; k < pending.size(); ++k) pending[k].lane_draw = cityflow_random();
   }
-  // Back to spawn order within each step (flow order), as CityFlow queues them.
   std::stable_sort(pending.begin(), pending.end(), [](const Pending& x, const Pending& y) {
     if (x.time_ms != y.time_ms) return x.time_ms < y.time_ms;
     return x.flow < y.flow;
   });
+  random::Mt19937 cityflow_random(static_cast<std::uint32_t>(model_.seed));
+  std::vector<std::size_t> by_first_road;
+  for (std::size_t first = 0; first < pending.size();) {
+    std::size_t end = first;
+    while (end < pending.size() && pending[end].time_ms == pending[first].time_ms) ++end;
+    for (std::size_t k = first; k < end; ++k) {
+      pending[k].priority = static_cast<std::int32_t>(cityflow_random());
+      cityflow_random();  // CityFlow's worker-thread pick
+    }
+    by_first_road.clear();
+    for (std::size_t k = first; k < end; ++k) by_first_road.push_back(k);
+    std::stable_sort(by_first_road.begin(), by_first_road.end(), [&](std::size_t x, std::size_t y) {
+      return scenario_.flows[pending[x].flow].route_roads.front() < scenario_.flows[pending[y].flow].route_roads.front();
+    });
+    for (const std::size_t k : by_first_road) pending[k].lane_draw = cityflow_random();
+    first = end;
+  }
   model_.flow_count = static_cast<std::uint32_t>(scenario_.flows.size());
 
   // Placed vehicles first (time 0), then flow vehicles in time order.

@@ -143,7 +143,28 @@ void Simulator::notify_crosses(const State& state) {
   };
   constexpr double kLeaveDistance = 0.0;  // CityFlow's Cross::leaveDistance
   const std::uint32_t* phase = state.phase().data();
+  // Only links something is near can notify a cross: links with vehicles on them, links the last vehicle of a
+  // lane came through, links the first vehicle of a lane heads into. Each link writes only its own side of its
+  // own crosses, so the order links are visited in does not matter.
+  links_to_notify_.clear();
+  const auto consider = [&](std::uint32_t link) {
+    if (link == kNone || !model_.is_link(link) || link_marked_[link] != 0) return;
+    link_marked_[link] = 1;
+    links_to_notify_.push_back(link);
+  };
+  for (std::uint32_t lane = 0; lane < model_.lane_count; ++lane) {
+    const std::uint32_t last = state.tail()[lane];
+    if (last != kNone && state.cursor()[last] > 0) {
+      consider(drivable_after(model_, state.path()[last], state.cursor()[last] - 1, 0));
+    }
+    const std::uint32_t first = state.head()[lane];
+    if (first != kNone) consider(next_drivable_[first]);
+  }
   for (std::uint32_t link = model_.lane_count; link < model_.drivables.size(); ++link) {
+    if (state.head()[link] != kNone) consider(link);
+  }
+  for (const std::uint32_t link : links_to_notify_) {
+    link_marked_[link] = 0;
     const Drivable& d = model_.drivables[link];
     if (d.cross_count == 0) continue;
     // Crosses from the far end of the link backwards; each is claimed by the nearest vehicle before it.

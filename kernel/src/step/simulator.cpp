@@ -32,6 +32,8 @@ Simulator::Simulator(const Model& model)
   guard_drivables_.reserve(model.drivables.size());
   guard_marked_.assign(model.drivables.size(), 0);
   crosses_touched_.reserve(2 * model.crosses.size());
+  links_to_notify_.reserve(model.drivables.size());
+  link_marked_.assign(model.drivables.size(), 0);
   cross_vehicle_.assign(2 * model.crosses.size(), kNone);
   cross_distance_.assign(2 * model.crosses.size(), 0.0);
   points_.assign(n, DensePoint{});
