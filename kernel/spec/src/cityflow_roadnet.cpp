@@ -92,6 +92,7 @@ std::vector<PhaseSpec> read_phases(const JsonField& light, std::size_t road_link
     const double seconds = time.non_negative_number(true);
     if (seconds > 1e9) time.fail("expected a phase time of at most 1e9 s");
     spec.duration_ms = std::llround(seconds * 1000.0);
+    if (spec.duration_ms < 1) time.fail("expected a phase time of at least 0.001 s");
     const JsonField green = phase.member("availableRoadLinks");
     for (std::size_t k = 0; k < green.array_size(); ++k) {
       spec.green_road_links.push_back(static_cast<std::uint32_t>(

@@ -18,7 +18,8 @@ constexpr double kMinGap = 1e-3;  // metres; IDM's interaction term diverges at 
 
 // IDM acceleration at speed v with a gap `gap` to a leader at speed `leader_speed` (no leader: gap infinite).
 double idm_acceleration(const DriverParams& p, double desired, double v, double gap, double leader_speed) {
-  const double free_term = 1.0 - std::pow(v / desired, p.delta);
+  const double r = v / desired;
+  const double free_term = 1.0 - (p.delta == 4.0 ? (r * r) * (r * r) : std::pow(r, p.delta));
   if (!std::isfinite(gap)) return p.accel_mps2 * free_term;
   const double dv = v - leader_speed;
   const double wanted = p.min_gap_m + std::max(0.0, v * p.headway_s + v * dv / (2.0 * std::sqrt(p.accel_mps2 * p.decel_mps2)));

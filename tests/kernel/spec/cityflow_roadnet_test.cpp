@@ -128,6 +128,9 @@ TEST(CityflowRoadnet, RefusesNegativeOrZeroSizesAndSpeeds) {
                                "net/roadnet.json: intersections[1].width: expected a number >= 0, got -1.5");
   expect_refused_after_setting("/intersections/1/trafficLight/lightphases/0/time", 0,
                                "net/roadnet.json: intersections[1].trafficLight.lightphases[0].time: expected a number > 0, got 0");
+  // A time that rounds to no milliseconds would make the light cycle forever without advancing.
+  expect_refused_after_setting("/intersections/1/trafficLight/lightphases/0/time", 0.0001,
+                               "net/roadnet.json: intersections[1].trafficLight.lightphases[0].time: expected a phase time of at least 0.001 s");
 }
 
 TEST(CityflowRoadnet, RefusesUnknownAndDuplicateIds) {
