@@ -79,7 +79,7 @@ imin_add_cli_test(simulate_refuses_too_many_vehicles 1
   simulate --scenario hangzhou_4x4 --max-vehicles 100 --out unused)
 imin_add_cli_test(simulate_refuses_a_negative_duration 2 "--duration: Value -5 not in range"
   simulate --scenario ring --duration -5 --out unused)
-imin_add_cli_test(simulate_refuses_a_missing_config 1 "^imin: error: missing/config.json: cannot read: no such file"
+imin_add_cli_test(simulate_refuses_a_missing_config 1 "^imin: error: /.*/missing/config.json: cannot read: no such file"
   simulate --scenario missing/config.json --out unused)
 imin_add_cli_test(replay_refuses_a_missing_log 1 "^imin: error: missing/run.log: cannot read: no such file"
   replay missing/run.log)
