@@ -1,0 +1,26 @@
+// Activation: the element-wise functions of a layer, in float32 and in the Q3.12 fixed-point format.
+#pragma once
+
+#include <cstdint>
+
+namespace nn {
+
+// The activation kinds; the numeric values are part of the .imn file format.
+enum class Activation : std::uint8_t { identity = 0, relu = 1, tanh = 2, sigmoid = 3, softplus = 4 };
+
+// Whether `code` is one of the Activation values (for file readers).
+constexpr bool is_activation(std::uint8_t code) { return code <= 4; }
+
+// The float32 activation of `x`; softplus is log(1 + e^x), computed without overflow.
+float activate(Activation kind, float x);
+
+// Fractional bits of every fixed-point activation: values are Q3.12 in int16 (range [-8, 8), step 1/4096).
+inline constexpr int kActivationFracBits = 12;
+
+// The Q3.12 activation of Q3.12 `x`: relu exactly; tanh, sigmoid and softplus by linear interpolation in a
+// 257-knot table over [-8, 8] (tools/gen-activation-tables.py), saturated outside it. Worst-case errors against
+// double precision over all 65,536 inputs, held by tests/nn/activation_test.cpp: tanh 3, sigmoid 2 and softplus 3
+// units of 2^-12 (7.3e-4, 4.9e-4, 7.3e-4).
+std::int16_t activate_q12(Activation kind, std::int16_t x);
+
+}  // namespace nn

@@ -1,0 +1,46 @@
+#include "nn/activation.hpp"
+
+#include <cmath>
+
+namespace nn {
+namespace {
+
+#include "activation_tables.inc"
+
+// Linear interpolation in a 257-knot table with knots every 1/16 (256 Q12 units) from -8.
+std::int16_t interpolate(const std::int16_t (&table)[257], std::int16_t x) {
+  const std::int32_t offset = static_cast<std::int32_t>(x) + 32768;  // 0 .. 65535
+  const std::int32_t knot = offset >> 8;                            // 0 .. 255
+  const std::int32_t fraction = offset & 0xFF;                      // 0 .. 255 of 256
+  const std::int32_t a = table[knot];
+  const std::int32_t b = table[knot + 1];
+  // Rounded half up: floor((a * 256 + (b - a) * fraction + 128) / 256).
+  const std::int32_t scaled = a * 256 + (b - a) * fraction;
+  return static_cast<std::int16_t>((scaled + 128) >> 8);
+}
+
+}  // namespace
+
+float activate(Activation kind, float x) {
+  switch (kind) {
+    case Activation::identity: return x;
+    case Activation::relu: return x > 0.0f ? x : 0.0f;
+    case Activation::tanh: return std::tanh(x);
+    case Activation::sigmoid: return 1.0f / (1.0f + std::exp(-x));
+    case Activation::softplus: return std::log1p(std::exp(-std::fabs(x))) + (x > 0.0f ? x : 0.0f);
+  }
+  return x;
+}
+
+std::int16_t activate_q12(Activation kind, std::int16_t x) {
+  switch (kind) {
+    case Activation::identity: return x;
+    case Activation::relu: return x > 0 ? x : std::int16_t{0};
+    case Activation::tanh: return interpolate(kTanhQ12, x);
+    case Activation::sigmoid: return interpolate(kSigmoidQ12, x);
+    case Activation::softplus: return interpolate(kSoftplusQ12, x);
+  }
+  return x;
+}
+
+}  // namespace nn

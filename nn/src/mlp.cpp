@@ -1,0 +1,84 @@
+#include "nn/mlp.hpp"
+
+namespace nn {
+namespace {
+
+template <class Mlp>
+std::size_t widest_hidden(const Mlp& mlp) {
+  std::size_t widest = 0;
+  for (std::uint32_t k = 0; k + 1 < mlp.layer_count; ++k) {
+    if (mlp.layers[k].outputs > widest) widest = mlp.layers[k].outputs;
+  }
+  return widest;
+}
+
+void dense(const DenseF32& layer, const float* in, std::uint32_t batch, float* out) {
+  for (std::uint32_t r = 0; r < batch; ++r) {
+    const float* x = in + static_cast<std::size_t>(r) * layer.inputs;
+    float* y = out + static_cast<std::size_t>(r) * layer.outputs;
+    for (std::uint32_t o = 0; o < layer.outputs; ++o) {
+      const float* w = layer.weights + static_cast<std::size_t>(o) * layer.inputs;
+      float sum = layer.bias[o];
+      for (std::uint32_t i = 0; i < layer.inputs; ++i) sum += w[i] * x[i];
+      y[o] = activate(layer.activation, sum);
+    }
+  }
+}
+
+void dense(const DenseQ16& layer, const std::int16_t* in, std::uint32_t batch, std::int16_t* out) {
+  const std::int32_t half = layer.weight_frac_bits == 0 ? 0 : (std::int32_t{1} << (layer.weight_frac_bits - 1));
+  for (std::uint32_t r = 0; r < batch; ++r) {
+    const std::int16_t* x = in + static_cast<std::size_t>(r) * layer.inputs;
+    std::int16_t* y = out + static_cast<std::size_t>(r) * layer.outputs;
+    for (std::uint32_t o = 0; o < layer.outputs; ++o) {
+      const std::int16_t* w = layer.weights + static_cast<std::size_t>(o) * layer.inputs;
+      std::int32_t acc = layer.bias[o];
+      for (std::uint32_t i = 0; i < layer.inputs; ++i) acc += static_cast<std::int32_t>(w[i]) * x[i];
+      std::int32_t scaled = (acc + half) >> layer.weight_frac_bits;  // arithmetic shift (C++20)
+      if (scaled > 32767) scaled = 32767;
+      if (scaled < -32768) scaled = -32768;
+      y[o] = activate_q12(layer.activation, static_cast<std::int16_t>(scaled));
+    }
+  }
+}
+
+template <class Mlp, class T>
+void run(const Mlp& mlp, const T* input, std::uint32_t batch, T* output, T* scratch) {
+  const std::size_t half = widest_hidden(mlp) * batch;
+  const T* in = input;
+  for (std::uint32_t k = 0; k < mlp.layer_count; ++k) {
+    T* out = k + 1 == mlp.layer_count ? output : scratch + (k % 2) * half;
+    dense(mlp.layers[k], in, batch, out);
+    in = out;
+  }
+}
+
+}  // namespace
+
+std::size_t scratch_elements(const MlpF32& mlp, std::uint32_t batch) { return 2 * widest_hidden(mlp) * batch; }
+std::size_t scratch_elements(const MlpQ16& mlp, std::uint32_t batch) { return 2 * widest_hidden(mlp) * batch; }
+
+void forward(const MlpF32& mlp, const float* input, std::uint32_t batch, float* output, float* scratch) {
+  run(mlp, input, batch, output, scratch);
+}
+
+void forward(const MlpQ16& mlp, const std::int16_t* input, std::uint32_t batch, std::int16_t* output,
+             std::int16_t* scratch) {
+  run(mlp, input, batch, output, scratch);
+}
+
+std::int64_t worst_case_accumulator(const DenseQ16& layer) {
+  std::int64_t worst = 0;
+  for (std::uint32_t o = 0; o < layer.outputs; ++o) {
+    std::int64_t sum = layer.bias[o] < 0 ? -static_cast<std::int64_t>(layer.bias[o]) : layer.bias[o];
+    for (std::uint32_t i = 0; i < layer.inputs; ++i) {
+      const std::int64_t w = layer.weights[static_cast<std::size_t>(o) * layer.inputs + i];
+      sum += (w < 0 ? -w : w) * 32768;
+    }
+    sum += layer.weight_frac_bits == 0 ? 0 : (std::int64_t{1} << (layer.weight_frac_bits - 1));
+    if (sum > worst) worst = sum;
+  }
+  return worst;
+}
+
+}  // namespace nn
