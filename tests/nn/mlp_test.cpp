@@ -1,0 +1,179 @@
+// MLPs: float32 forward against a naive double evaluation (1e-6 relative), fixed-point forward against an
+// independent int64 reference of the documented arithmetic (bit for bit), batches against single rows, and the
+// accumulator bound.
+#include "nn/mlp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "nn/beta_head.hpp"
+
+namespace {
+
+// A small deterministic generator for test weights (not the project RNG: these are fixtures).
+struct Lcg {
+  std::uint64_t state;
+  double uniform() {  // [-1, 1)
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1.0p-53 * 2.0 - 1.0;
+  }
+};
+
+struct FloatNet {
+  std::vector<std::vector<float>> weights, biases;
+  std::vector<nn::DenseF32> layers;
+  nn::MlpF32 mlp() const { return {layers.data(), static_cast<std::uint32_t>(layers.size())}; }
+};
+
+// 11-32-32-2 with tanh, relu and identity: the paper's policy shape.
+FloatNet policy_net(std::uint64_t seed) {
+  FloatNet net;
+  const std::uint32_t sizes[] = {11, 32, 32, 2};
+  const nn::Activation acts[] = {nn::Activation::tanh, nn::Activation::relu, nn::Activation::identity};
+  Lcg lcg{seed};
+  for (int k = 0; k < 3; ++k) {
+    std::vector<float> w(sizes[k] * sizes[k + 1]), b(sizes[k + 1]);
+    for (float& v : w) v = static_cast<float>(lcg.uniform() / std::sqrt(sizes[k]));
+    for (float& v : b) v = static_cast<float>(0.1 * lcg.uniform());
+    net.weights.push_back(std::move(w));
+    net.biases.push_back(std::move(b));
+  }
+  for (int k = 0; k < 3; ++k) {
+    net.layers.push_back({sizes[k], sizes[k + 1], net.weights[k].data(), net.biases[k].data(), acts[k]});
+  }
+  return net;
+}
+
+double act_double(nn::Activation kind, double x) {
+  switch (kind) {
+    case nn::Activation::identity: return x;
+    case nn::Activation::relu: return x > 0 ? x : 0;
+    case nn::Activation::tanh: return std::tanh(x);
+    case nn::Activation::sigmoid: return 1 / (1 + std::exp(-x));
+    case nn::Activation::softplus: return std::log1p(std::exp(-std::fabs(x))) + std::fmax(x, 0.0);
+  }
+  return x;
+}
+
+std::vector<double> naive_double(const FloatNet& net, const std::vector<double>& input) {
+  std::vector<double> x = input;
+  for (const nn::DenseF32& layer : net.layers) {
+    std::vector<double> y(layer.outputs);
+    for (std::uint32_t o = 0; o < layer.outputs; ++o) {
+      double sum = layer.bias[o];
+      for (std::uint32_t i = 0; i < layer.inputs; ++i) sum += static_cast<double>(layer.weights[o * layer.inputs + i]) * x[i];
+      y[o] = act_double(layer.activation, sum);
+    }
+    x = y;
+  }
+  return x;
+}
+
+TEST(MlpF32, MatchesANaiveDoubleEvaluation) {
+  const FloatNet net = policy_net(1);
+  const nn::MlpF32 mlp = net.mlp();
+  std::vector<float> scratch(nn::scratch_elements(mlp, 1));
+  Lcg lcg{7};
+  double worst = 0.0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<float> in(11);
+    std::vector<double> in_d(11);
+    for (int i = 0; i < 11; ++i) in_d[i] = in[i] = static_cast<float>(2.0 * lcg.uniform());
+    float out[2];
+    nn::forward(mlp, in.data(), 1, out, scratch.data());
+    const std::vector<double> expected = naive_double(net, in_d);
+    for (int o = 0; o < 2; ++o) {
+      // Relative to the output, or to 1 for outputs near zero (float32 rounding is relative to the terms summed).
+      worst = std::max(worst, std::fabs(out[o] - expected[o]) / std::fmax(std::fabs(expected[o]), 1.0));
+    }
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(MlpF32, ABatchEqualsItsRowsOneByOne) {
+  const FloatNet net = policy_net(2);
+  const nn::MlpF32 mlp = net.mlp();
+  constexpr std::uint32_t kBatch = 37;
+  std::vector<float> in(11 * kBatch), out(2 * kBatch), scratch(nn::scratch_elements(mlp, kBatch));
+  Lcg lcg{3};
+  for (float& v : in) v = static_cast<float>(lcg.uniform());
+  nn::forward(mlp, in.data(), kBatch, out.data(), scratch.data());
+  std::vector<float> one(2), scratch1(nn::scratch_elements(mlp, 1));
+  for (std::uint32_t r = 0; r < kBatch; ++r) {
+    nn::forward(mlp, in.data() + 11 * r, 1, one.data(), scratch1.data());
+    EXPECT_EQ(one[0], out[2 * r]);
+    EXPECT_EQ(one[1], out[2 * r + 1]);
+  }
+  EXPECT_EQ(nn::scratch_bytes(mlp, kBatch), 2u * 32 * kBatch * sizeof(float));
+}
+
+TEST(MlpQ16, MatchesAnIndependentReferenceOfTheDocumentedArithmetic) {
+  Lcg lcg{11};
+  const std::uint32_t in = 11, hidden = 32, out = 2;
+  std::vector<std::int16_t> w0(in * hidden), w1(hidden * out);
+  std::vector<std::int32_t> b0(hidden), b1(out);
+  // |w| < 0.25 (Q14) and inputs over the whole int16 range: the accumulators stay within int32.
+  for (auto& v : w0) v = static_cast<std::int16_t>(lcg.uniform() * 4096);
+  for (auto& v : w1) v = static_cast<std::int16_t>(lcg.uniform() * 1024);
+  for (auto& v : b0) v = static_cast<std::int32_t>(lcg.uniform() * (1 << 24));
+  for (auto& v : b1) v = static_cast<std::int32_t>(lcg.uniform() * (1 << 24));
+  const nn::DenseQ16 layers[] = {{in, hidden, w0.data(), b0.data(), 14, nn::Activation::relu},
+                                 {hidden, out, w1.data(), b1.data(), 14, nn::Activation::identity}};
+  const nn::MlpQ16 mlp{layers, 2};
+  for (const nn::DenseQ16& layer : layers) EXPECT_LT(nn::worst_case_accumulator(layer), std::int64_t{1} << 31);
+  std::vector<std::int16_t> scratch(nn::scratch_elements(mlp, 1));
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::int16_t x[11];
+    for (auto& v : x) v = static_cast<std::int16_t>(lcg.uniform() * 32767);
+    std::int16_t y[2];
+    nn::forward(mlp, x, 1, y, scratch.data());
+    // Reference: int64 sums, round half up by adding 2^13 and flooring the division by 2^14, saturate.
+    std::int64_t h[32];
+    for (std::uint32_t o = 0; o < hidden; ++o) {
+      std::int64_t acc = b0[o];
+      for (std::uint32_t i = 0; i < in; ++i) acc += static_cast<std::int64_t>(w0[o * in + i]) * x[i];
+      std::int64_t q = static_cast<std::int64_t>(std::floor((acc + 8192) / 16384.0));
+      q = std::min<std::int64_t>(32767, std::max<std::int64_t>(-32768, q));
+      h[o] = q > 0 ? q : 0;
+    }
+    for (std::uint32_t o = 0; o < out; ++o) {
+      std::int64_t acc = b1[o];
+      for (std::uint32_t i = 0; i < hidden; ++i) acc += static_cast<std::int64_t>(w1[o * hidden + i]) * h[i];
+      std::int64_t q = static_cast<std::int64_t>(std::floor((acc + 8192) / 16384.0));
+      q = std::min<std::int64_t>(32767, std::max<std::int64_t>(-32768, q));
+      ASSERT_EQ(y[o], q) << "trial " << trial << " output " << o;
+    }
+  }
+}
+
+TEST(BetaHead, ParametersExceedOneAndTheMeanIsTheirRatio) {
+  for (const float z0 : {-20.0f, -1.0f, 0.0f, 0.5f, 30.0f}) {
+    for (const float z1 : {-20.0f, 0.0f, 2.0f, 30.0f}) {
+      const nn::BetaParams p = nn::beta_head(z0, z1);
+      EXPECT_GE(p.alpha, 1.0f);  // 1 + softplus(-20) = 1 + 2e-9 rounds to 1 in float32
+      EXPECT_GE(p.beta, 1.0f);
+      EXPECT_FLOAT_EQ(p.mean, p.alpha / (p.alpha + p.beta));
+      EXPECT_GT(p.mean, 0.0f);
+      EXPECT_LT(p.mean, 1.0f);
+    }
+  }
+  EXPECT_FLOAT_EQ(nn::beta_head(0.0f, 0.0f).mean, 0.5f);
+}
+
+TEST(BetaHead, TheFixedPointMeanFollowsTheFloatMean) {
+  int worst = 0;
+  for (int a = -32768; a <= 32767; a += 257) {
+    for (int b = -32768; b <= 32767; b += 263) {
+      const float exact = nn::beta_head(a / 4096.0f, b / 4096.0f).mean;
+      const int fixed = nn::beta_mean_q15(static_cast<std::int16_t>(a), static_cast<std::int16_t>(b));
+      worst = std::max(worst, static_cast<int>(std::ceil(std::fabs(fixed - exact * 32768.0f))));
+    }
+  }
+  std::printf("Beta mean, Q1.15 against float: worst %d units of 2^-15\n", worst);
+  EXPECT_LE(worst, 4);  // measured: the Q12 softplus errors (3 units each) propagate through the ratio
+}
+
+}  // namespace
