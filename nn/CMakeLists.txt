@@ -4,6 +4,7 @@ add_library(imin_nn STATIC
   src/activation.cpp
   src/mlp.cpp
   src/beta_head.cpp
+  src/model_file.cpp
 )
 add_library(imin::nn ALIAS imin_nn)
 target_include_directories(imin_nn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

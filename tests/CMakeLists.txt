@@ -117,4 +117,4 @@ imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec
           kernel/sim/golden_runs_test.cpp kernel/sim/la_floor_test.cpp)
 
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
-  SOURCES nn/activation_test.cpp nn/mlp_test.cpp)
+  SOURCES nn/activation_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp)

@@ -1,0 +1,159 @@
+// The .imn reader: round trips in both number formats, and a one-line refusal for a wrong magic or version, every
+// single flipped bit, every truncation length, trailing bytes, impossible shapes and overflowing accumulators.
+#include "nn/model_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct SmallQ16 {
+  std::vector<std::int16_t> w0 = std::vector<std::int16_t>(3 * 4), w1 = std::vector<std::int16_t>(4 * 2);
+  std::vector<std::int32_t> b0 = std::vector<std::int32_t>(4), b1 = std::vector<std::int32_t>(2);
+  nn::DenseQ16 layers[2];
+  SmallQ16() {
+    for (std::size_t i = 0; i < w0.size(); ++i) w0[i] = static_cast<std::int16_t>(100 * i - 500);
+    for (std::size_t i = 0; i < w1.size(); ++i) w1[i] = static_cast<std::int16_t>(-300 * i + 900);
+    b0 = {1, -2, 300, -4000};
+    b1 = {12345, -54321};
+    layers[0] = {3, 4, w0.data(), b0.data(), 13, nn::Activation::tanh};
+    layers[1] = {4, 2, w1.data(), b1.data(), 12, nn::Activation::identity};
+  }
+  nn::MlpQ16 mlp() const { return {layers, 2}; }
+};
+
+std::vector<std::uint8_t> file_of(const nn::MlpQ16& mlp) {
+  std::vector<std::uint8_t> bytes(nn::model_file_bytes(mlp));
+  EXPECT_EQ(nn::write_model(mlp, 20.0f, bytes.data(), bytes.size()), bytes.size());
+  return bytes;
+}
+
+std::string refusal(const std::vector<std::uint8_t>& bytes) {
+  std::vector<std::uint32_t> storage(bytes.size() / 4 + 4);
+  nn::Model model;
+  nn::ModelError error;
+  if (nn::read_model(bytes.data(), bytes.size(), storage.data(), storage.size() * 4, &model, &error)) return "";
+  return error.message;
+}
+
+// Rewrites the CRC so that a structural change is judged by the structure checks, not by the checksum.
+void reseal(std::vector<std::uint8_t>& bytes) {
+  const std::uint32_t crc = nn::crc32(bytes.data(), bytes.size() - 4);
+  for (int k = 0; k < 4; ++k) bytes[bytes.size() - 4 + k] = static_cast<std::uint8_t>(crc >> (8 * k));
+}
+
+TEST(Crc32, MatchesTheStandardCheckValue) {
+  const char* text = "123456789";
+  EXPECT_EQ(nn::crc32(reinterpret_cast<const std::uint8_t*>(text), 9), 0xCBF43926u);
+}
+
+TEST(ModelFile, Q16RoundTripIsExact) {
+  const SmallQ16 net;
+  const std::vector<std::uint8_t> bytes = file_of(net.mlp());
+  std::vector<std::uint32_t> storage(nn::model_storage_bytes(bytes.data(), bytes.size()) / 4);
+  nn::Model model;
+  nn::ModelError error;
+  ASSERT_TRUE(nn::read_model(bytes.data(), bytes.size(), storage.data(), storage.size() * 4, &model, &error))
+      << error.message;
+  ASSERT_EQ(model.format, nn::NumberFormat::q16);
+  EXPECT_EQ(model.output_scale, 20.0f);
+  ASSERT_EQ(model.layer_count, 2u);
+  for (int k = 0; k < 2; ++k) {
+    const nn::DenseQ16& a = model.q16[k];
+    const nn::DenseQ16& b = net.layers[k];
+    EXPECT_EQ(a.inputs, b.inputs);
+    EXPECT_EQ(a.outputs, b.outputs);
+    EXPECT_EQ(a.weight_frac_bits, b.weight_frac_bits);
+    EXPECT_EQ(a.activation, b.activation);
+    EXPECT_EQ(std::memcmp(a.weights, b.weights, 2u * a.inputs * a.outputs), 0);
+    EXPECT_EQ(std::memcmp(a.bias, b.bias, 4u * a.outputs), 0);
+  }
+}
+
+TEST(ModelFile, Float32RoundTripIsExact) {
+  std::vector<float> w = {0.5f, -1.25f, 3e-8f, 7.0f, -0.0f, 1e30f}, b = {0.1f, -0.2f};
+  const nn::DenseF32 layer{3, 2, w.data(), b.data(), nn::Activation::softplus};
+  const nn::MlpF32 mlp{&layer, 1};
+  std::vector<std::uint8_t> bytes(nn::model_file_bytes(mlp));
+  ASSERT_EQ(nn::write_model(mlp, 1.5f, bytes.data(), bytes.size()), bytes.size());
+  std::vector<std::uint32_t> storage(nn::model_storage_bytes(bytes.data(), bytes.size()) / 4);
+  nn::Model model;
+  nn::ModelError error;
+  ASSERT_TRUE(nn::read_model(bytes.data(), bytes.size(), storage.data(), storage.size() * 4, &model, &error));
+  EXPECT_EQ(std::memcmp(model.f32[0].weights, w.data(), w.size() * 4), 0);
+  EXPECT_EQ(std::memcmp(model.f32[0].bias, b.data(), b.size() * 4), 0);
+  EXPECT_EQ(model.f32[0].activation, nn::Activation::softplus);
+}
+
+TEST(ModelFile, RefusesAWrongMagicOrVersion) {
+  std::vector<std::uint8_t> bytes = file_of(SmallQ16().mlp());
+  std::vector<std::uint8_t> magic = bytes;
+  magic[0] = 'X';
+  EXPECT_EQ(refusal(magic), "not an imin model: the file does not start with the magic IMN1");
+  std::vector<std::uint8_t> version = bytes;
+  version[4] = 2;
+  reseal(version);
+  EXPECT_EQ(refusal(version), "format version 2, expected 1");
+}
+
+TEST(ModelFile, RefusesEverySingleFlippedBit) {
+  const std::vector<std::uint8_t> bytes = file_of(SmallQ16().mlp());
+  for (std::size_t byte = 0; byte < bytes.size(); ++byte) {
+    for (int bit = 0; bit < 8; ++bit) {
+      std::vector<std::uint8_t> damaged = bytes;
+      damaged[byte] ^= static_cast<std::uint8_t>(1u << bit);
+      EXPECT_NE(refusal(damaged), "") << "byte " << byte << " bit " << bit << " was accepted";
+    }
+  }
+  std::vector<std::uint8_t> payload = bytes;
+  payload[40] ^= 0x10;  // inside the weights: only the CRC can tell
+  EXPECT_EQ(refusal(payload).rfind("CRC-32 mismatch (stored ", 0), 0u) << refusal(payload);
+}
+
+TEST(ModelFile, RefusesEveryTruncationAndTrailingBytes) {
+  const std::vector<std::uint8_t> bytes = file_of(SmallQ16().mlp());
+  for (std::size_t length = 0; length < bytes.size(); ++length) {
+    const std::vector<std::uint8_t> cut(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(length));
+    EXPECT_EQ(refusal(cut).rfind("truncated: ", 0), 0u) << length << " bytes: " << refusal(cut);
+  }
+  std::vector<std::uint8_t> longer = bytes;
+  longer.push_back(0);
+  EXPECT_EQ(refusal(longer), "105 bytes, expected 104 (trailing bytes)");
+}
+
+TEST(ModelFile, RefusesImpossibleShapes) {
+  const std::vector<std::uint8_t> bytes = file_of(SmallQ16().mlp());
+  std::vector<std::uint8_t> zero = bytes;
+  zero[12] = 0;  // layer 0 inputs
+  reseal(zero);
+  EXPECT_EQ(refusal(zero), "layer 0: shape 0 x 4, expected 1 to 4096 each");
+  std::vector<std::uint8_t> unchained = bytes;
+  unchained[24] = 5;  // layer 1 inputs
+  reseal(unchained);
+  EXPECT_EQ(refusal(unchained), "layer 1: 5 inputs, expected 4 (the outputs of the layer before)");
+  std::vector<std::uint8_t> activation = bytes;
+  activation[20] = 9;
+  reseal(activation);
+  EXPECT_EQ(refusal(activation), "layer 0: activation 9, expected 0 to 4");
+  std::vector<std::uint8_t> layers = bytes;
+  layers[7] = 0;
+  reseal(layers);
+  EXPECT_EQ(refusal(layers), "0 layers, expected 1 to 8");
+  std::vector<std::uint8_t> frac = bytes;
+  frac[21] = 16;
+  reseal(frac);
+  EXPECT_EQ(refusal(frac), "layer 0: 16 weight fractional bits, expected 0 to 15 (0 for float32)");
+}
+
+TEST(ModelFile, RefusesALayerWhoseAccumulatorCanOverflow) {
+  std::vector<std::int16_t> w(64 * 2, 32767);
+  std::vector<std::int32_t> b(2, 0);
+  const nn::DenseQ16 layer{64, 2, w.data(), b.data(), 12, nn::Activation::identity};
+  const std::vector<std::uint8_t> bytes = file_of({&layer, 1});
+  EXPECT_EQ(refusal(bytes).rfind("layer 0: its int32 accumulator can overflow", 0), 0u) << refusal(bytes);
+}
+
+}  // namespace
