@@ -1,6 +1,8 @@
 # learner: training and evaluation (may allocate). Sees everything below it; nothing below sees it.
 add_library(imin_learner STATIC
   src/special_functions.cpp
+  src/quantizer.cpp
+  src/float_mlp.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

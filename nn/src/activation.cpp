@@ -32,6 +32,13 @@ float activate(Activation kind, float x) {
   return x;
 }
 
+std::int16_t to_q12(float x) {
+  const float scaled = std::floor(x * 4096.0f + 0.5f);
+  if (!(scaled < 32767.0f)) return 32767;
+  if (!(scaled > -32768.0f)) return -32768;
+  return static_cast<std::int16_t>(scaled);
+}
+
 std::int16_t activate_q12(Activation kind, std::int16_t x) {
   switch (kind) {
     case Activation::identity: return x;

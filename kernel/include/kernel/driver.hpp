@@ -9,6 +9,8 @@
 
 #include "kernel/driver_kind.hpp"
 #include "kernel/model.hpp"
+#include "kernel/observation.hpp"
+#include "nn/model_file.hpp"
 #include "kernel/state.hpp"
 
 namespace kernel {
@@ -23,12 +25,25 @@ struct Sensed {
   std::span<const double> yield_distance_m;    // to where I must wait for a conflicting vehicle; +inf if nowhere
 };
 
+// The policy driver's network and the scratch its batched inference uses (owned by the Simulator).
+struct PolicyWorkspace {
+  nn::Model network;               // read from Model::policy_file at Simulator construction
+  std::span<const DensePoint> points;  // this step's points (features at the start of the step)
+  float* features = nullptr;       // running x kFeatureCount
+  float* outputs = nullptr;        // running x 2
+  float* scratch = nullptr;        // nn::scratch_elements(float network, running)
+  std::int16_t* features_q12 = nullptr;
+  std::int16_t* outputs_q12 = nullptr;
+  std::int16_t* scratch_q12 = nullptr;
+};
+
 // Everything a driver may read.
 struct DecideContext {
   const Model& model;
   const State& state;
   const Sensed& sensed;
   double interval_s;
+  PolicyWorkspace* policy = nullptr;  // only for the policy driver
 };
 
 // A driver model.

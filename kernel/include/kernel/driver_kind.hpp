@@ -6,8 +6,8 @@
 
 namespace kernel {
 
-// The driver models of DESIGN.md section 3; `policy` (the learned network) joins with the NN library.
-enum class DriverKind : std::uint8_t { cityflow, krauss, krauss1998, idm, replay };
+// The driver models of DESIGN.md section 3.
+enum class DriverKind : std::uint8_t { cityflow, krauss, krauss1998, idm, replay, policy };
 
 // One vehicle's driver parameters, SI units. Every driver reads the fields it needs; the builder fills them from
 // the vehicle type (and, for IDM with a spread, from a per-vehicle draw).

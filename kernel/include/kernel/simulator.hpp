@@ -38,7 +38,7 @@ class Simulator {
   void notify_crosses(const State& state);
   void find_yield_points(const State& state);
   void decide(const State& state);
-  void integrate(State& state, bool observed);
+  void integrate(State& state);
   void assemble_points(const State& state);
   void resolve(State& state, ObservationSink* sink);
   void order_guard(State& state);
@@ -71,6 +71,11 @@ class Simulator {
   // Scratch, per cross and side:
   std::vector<std::uint32_t> cross_vehicle_;
   std::vector<double> cross_distance_;
+  // The policy driver's network storage and batch buffers.
+  std::vector<std::uint32_t> policy_storage_;
+  std::vector<float> policy_floats_;
+  std::vector<std::int16_t> policy_fixed_;
+  PolicyWorkspace policy_;
   std::vector<DensePoint> points_;
   std::uint32_t points_count_ = 0;
 };

@@ -9,6 +9,7 @@ const Driver& driver_for(DriverKind kind) {
     case DriverKind::krauss1998: return krauss1998_driver();
     case DriverKind::idm: return idm_driver();
     case DriverKind::replay: return replay_driver();
+    case DriverKind::policy: return policy_driver();
   }
   return cityflow_driver();
 }

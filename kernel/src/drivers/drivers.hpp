@@ -15,6 +15,8 @@ const Driver& krauss1998_driver();
 const Driver& idm_driver();
 // Speeds from a recorded run.
 const Driver& replay_driver();
+// The learned policy (a network through nn/, its Beta head sampled or averaged).
+const Driver& policy_driver();
 
 // Where I must stop, seen as a standing obstacle (a red or blocked stop line, or the point where I yield to a
 // conflicting vehicle): the gap to it, or +inf when there is none.

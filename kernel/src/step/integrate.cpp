@@ -20,12 +20,13 @@ constexpr double kNoLeaderGap = 1000.0;
 
 void Simulator::decide(const State& state) {
   const Sensed sensed{leader_, gap_, next_drivable_, stop_distance_, green_, yield_distance_};
-  const DecideContext context{model_, state, sensed, static_cast<double>(model_.interval_ms) / 1000.0};
   const std::uint32_t n = state.counters().running;
+  policy_.points = std::span<const DensePoint>(points_.data(), n);
+  const DecideContext context{model_, state, sensed, static_cast<double>(model_.interval_ms) / 1000.0, &policy_};
   driver_for(model_.driver).decide(context, std::span<double>(next_speed_.data(), n));
 }
 
-void Simulator::integrate(State& state, bool observed) {
+void Simulator::integrate(State& state) {
   const std::uint32_t n = state.counters().running;
   const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
   const std::int64_t now = state.counters().tick * model_.interval_ms;
@@ -55,7 +56,6 @@ void Simulator::integrate(State& state, bool observed) {
       control_[i] = (target - v) / dt;
     }
   }
-  if (observed) assemble_points(state);
   integrator_->advance(state.dynamics(), n, control_, static_cast<double>(now) / 1000.0);
   if (model_.dynamics == DynamicsMode::ideal) {
     // A vehicle that decided to stop is at rest, not at a round-off residue of rest (RK4 leaves ~1e-16 m/s).

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "dynamics/integrator.hpp"
+#include "kernel/observation_features.hpp"
+#include "nn/mlp.hpp"
 #include "hal/fatal.hpp"
 #include "step/lane_lists.hpp"
 #include "step/path_walk.hpp"
@@ -37,6 +39,25 @@ Simulator::Simulator(const Model& model)
   cross_vehicle_.assign(2 * model.crosses.size(), kNone);
   cross_distance_.assign(2 * model.crosses.size(), 0.0);
   points_.assign(n, DensePoint{});
+  if (model.driver == DriverKind::policy) {
+    // The builder has checked the file; reading it again cannot fail.
+    policy_storage_.assign(model.policy_file.size() / 4 + 1, 0);
+    nn::ModelError error;
+    IMIN_ASSERT(nn::read_model(model.policy_file.data(), model.policy_file.size(), policy_storage_.data(),
+                               policy_storage_.size() * 4, &policy_.network, &error),
+                "the policy model was checked by build_model");
+    const std::size_t batch_scratch = policy_.network.format == nn::NumberFormat::float32
+                                          ? nn::scratch_elements(policy_.network.mlp_f32(), static_cast<std::uint32_t>(n))
+                                          : nn::scratch_elements(policy_.network.mlp_q16(), static_cast<std::uint32_t>(n));
+    policy_floats_.assign(n * kFeatureCount + 2 * n + batch_scratch, 0.0f);
+    policy_.features = policy_floats_.data();
+    policy_.outputs = policy_.features + n * kFeatureCount;
+    policy_.scratch = policy_.outputs + 2 * n;
+    policy_fixed_.assign(n * kFeatureCount + 2 * n + batch_scratch, 0);
+    policy_.features_q12 = policy_fixed_.data();
+    policy_.outputs_q12 = policy_.features_q12 + n * kFeatureCount;
+    policy_.scratch_q12 = policy_.outputs_q12 + 2 * n;
+  }
 }
 
 Simulator::~Simulator() = default;
@@ -44,8 +65,9 @@ Simulator::~Simulator() = default;
 void Simulator::step(State& state, ObservationSink* sink) {
   spawn(state);
   sense(state);
+  if (sink != nullptr || model_.driver == DriverKind::policy) assemble_points(state);
   decide(state);
-  integrate(state, sink != nullptr);
+  integrate(state);
   resolve(state, sink);
   observe(state, sink);
 }

@@ -17,6 +17,9 @@ float activate(Activation kind, float x);
 // Fractional bits of every fixed-point activation: values are Q3.12 in int16 (range [-8, 8), step 1/4096).
 inline constexpr int kActivationFracBits = 12;
 
+// The Q3.12 value nearest to float `x` (round half up), saturated to the int16 range.
+std::int16_t to_q12(float x);
+
 // The Q3.12 activation of Q3.12 `x`: relu exactly; tanh, sigmoid and softplus by linear interpolation in a
 // 257-knot table over [-8, 8] (tools/gen-activation-tables.py), saturated outside it. Worst-case errors against
 // double precision over all 65,536 inputs, held by tests/nn/activation_test.cpp: tanh 3, sigmoid 2 and softplus 3

@@ -1,0 +1,26 @@
+// FloatMlp: a float32 MLP that owns its weights (the learner's working form of a policy or discriminator), and
+// its deterministic initialisation from the project RNG.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "nn/mlp.hpp"
+
+namespace learner {
+
+// An MLP with its own storage.
+struct FloatMlp {
+  std::vector<std::vector<float>> weights;  // per layer, outputs x inputs
+  std::vector<std::vector<float>> biases;
+  std::vector<nn::DenseF32> layers;
+  // The network (valid while this object lives and is not resized).
+  nn::MlpF32 mlp() const { return {layers.data(), static_cast<std::uint32_t>(layers.size())}; }
+};
+
+// An MLP of the given widths (widths[0] inputs ... widths.back() outputs) with `hidden` activations on every layer
+// but the last (identity), weights N(0, 1 / fan_in) and biases 0, drawn from RandomStream(seed, stream).
+FloatMlp initial_mlp(const std::vector<std::uint32_t>& widths, nn::Activation hidden, std::uint64_t seed,
+                     std::uint64_t stream);
+
+}  // namespace learner
