@@ -111,10 +111,10 @@ add_test(NAME layering.include_rules_refuse_a_violating_tree
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_command.cmake)
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
 
-imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec
+imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::learner
   SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp
           kernel/sim/physics_test.cpp kernel/sim/model_builder_test.cpp
-          kernel/sim/golden_runs_test.cpp kernel/sim/la_floor_test.cpp)
+          kernel/sim/golden_runs_test.cpp kernel/sim/la_floor_test.cpp kernel/sim/policy_driver_test.cpp)
 
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
   SOURCES nn/activation_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp)
