@@ -118,3 +118,15 @@ imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::
 
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
   SOURCES nn/activation_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp)
+
+# The exported fixed-point policy on a Cortex-M4 (QEMU mps2-an386) against the host, bit for bit.
+add_executable(make_test_policy embedded/policy/make_test_policy.cpp)
+target_link_libraries(make_test_policy PRIVATE imin::learner imin::hal)
+imin_target_defaults(make_test_policy)
+find_program(IMIN_QEMU_ARM qemu-system-arm)
+add_test(NAME embedded.policy_on_cortex_m4_matches_the_host
+         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_POLICY=$<TARGET_FILE:make_test_policy>
+                 -DHOST_CXX=${CMAKE_CXX_COMPILER} -DARM_GXX=${IMIN_ARM_GXX} -DQEMU=${IMIN_QEMU_ARM}
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedded/policy -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded_policy
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_policy_on_cortex_m4.cmake)
+set_tests_properties(embedded.policy_on_cortex_m4_matches_the_host PROPERTIES LABELS "embedded;toolchain" TIMEOUT 600)

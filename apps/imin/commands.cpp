@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "export_command.hpp"
 #include "simulate_command.hpp"
 #include "version.hpp"
 
@@ -24,7 +25,6 @@ struct PlannedCommand {
 
 // Subcommands of DESIGN.md section 1 whose implementation lands with a later issue; each one says so plainly.
 constexpr PlannedCommand kPlannedCommands[] = {
-    {"export", "Export a model as a C header of const arrays (float or quantized)", "the NN library (issue 4)"},
     {"train", "Train a policy (imin-gail, gail, bc, cfm-rs, cfm-ts, two-step variants)", "the learner"},
     {"eval", "Evaluate a model against expert trajectories (RMSE of position, travel time, speed)", "the learner"},
     {"interpolate", "Fill the gaps of sparse trajectories (linear, pchip, kalman, indnet)", "the learner"},
@@ -40,6 +40,7 @@ std::string version_line() {
 void add_commands(CLI::App& app) {
   add_simulate_command(app);
   add_replay_command(app);
+  add_export_command(app);
   for (const PlannedCommand& planned : kPlannedCommands) {
     CLI::App* command = app.add_subcommand(planned.name, planned.summary);
     // Until the command exists, accept and ignore its arguments so the message below is what the user sees.

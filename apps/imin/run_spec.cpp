@@ -19,6 +19,7 @@ bool parse_driver(const std::string& name, kernel::DriverKind* kind) {
   else if (name == "krauss") *kind = kernel::DriverKind::krauss;
   else if (name == "krauss1998") *kind = kernel::DriverKind::krauss1998;
   else if (name == "idm") *kind = kernel::DriverKind::idm;
+  else if (name == "policy") *kind = kernel::DriverKind::policy;
   else return false;
   return true;
 }
@@ -51,7 +52,7 @@ std::uint64_t hash_file(const std::string& path, bool* ok) {
 
 }  // namespace
 
-const char* driver_names() { return "cityflow, krauss, krauss1998, idm"; }
+const char* driver_names() { return "cityflow, krauss, krauss1998, idm, policy (with --model)"; }
 
 Loaded<PreparedRun> prepare_run(const RunSpec& spec) {
   PreparedRun run;
@@ -89,11 +90,23 @@ Loaded<PreparedRun> prepare_run(const RunSpec& spec) {
   if (spec.krauss_sigma < 0.0 || spec.krauss_sigma > 1.0) return SpecError{"--krauss-sigma: expected 0 to 1"};
   if (spec.idm_spread < 0.0 || spec.idm_spread > 0.5) return SpecError{"--idm-spread: expected 0 to 0.5"};
   if (spec.idm_noise_mps2 < 0.0) return SpecError{"--idm-noise: expected a non-negative acceleration"};
+  if (options.driver == kernel::DriverKind::policy) {
+    if (spec.model.empty()) return SpecError{"--driver policy: expected --model with the policy's .imn file"};
+    Loaded<std::string> bytes = kernel::spec::read_text_file(spec.model);
+    if (!bytes.ok()) return bytes.error();
+    options.policy_file.assign(bytes.value().begin(), bytes.value().end());
+    options.policy_samples = spec.policy_sample;
+  }
   Loaded<kernel::Model> model = kernel::build_model(run.scenario, options);
+  if (!model.ok() && options.driver == kernel::DriverKind::policy &&
+      model.error().message.rfind("policy model: ", 0) == 0) {
+    return SpecError{spec.model + ": " + model.error().message.substr(14)};
+  }
   if (!model.ok()) return model.error();
   run.model = std::move(model).value();
-  for (const std::string* path : {&run.scenario.roadnet_path, &run.scenario.flow_path,
-                                  &run.scenario.signal_plan_path}) {
+  for (const std::string* path : {static_cast<const std::string*>(&run.scenario.roadnet_path),
+                                  static_cast<const std::string*>(&run.scenario.flow_path),
+                                  static_cast<const std::string*>(&run.scenario.signal_plan_path), &spec.model}) {
     if (path->empty()) continue;
     bool ok = false;
     const std::uint64_t hash = hash_file(*path, &ok);
@@ -114,7 +127,9 @@ std::vector<std::pair<std::string, std::string>> run_spec_fields(const RunSpec& 
           {"idm_noise_mps2", format_double(spec.idm_noise_mps2)},
           {"krauss_sigma", format_double(spec.krauss_sigma)},
           {"signal_plan", spec.signal_plan ? "yes" : "no"},
-          {"max_vehicles", std::to_string(spec.max_vehicles)}};
+          {"max_vehicles", std::to_string(spec.max_vehicles)},
+          {"model", spec.model.empty() ? "none" : spec.model},
+          {"policy_sample", spec.policy_sample ? "yes" : "no"}};
 }
 
 bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string& value) {
@@ -132,6 +147,11 @@ bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string
     if (value != "yes" && value != "no") return false;
     spec.signal_plan = value == "yes";
   } else if (key == "max_vehicles") return parse_unsigned(value, &spec.max_vehicles);
+  else if (key == "model") spec.model = value == "none" ? "" : value;
+  else if (key == "policy_sample") {
+    if (value != "yes" && value != "no") return false;
+    spec.policy_sample = value == "yes";
+  }
   else return false;
   return true;
 }

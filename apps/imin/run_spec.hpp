@@ -27,6 +27,8 @@ struct RunSpec {
   double krauss_sigma = 0.5;
   bool signal_plan = true;
   std::uint32_t max_vehicles = 1u << 22;
+  std::string model;            // policy driver: the .imn file
+  bool policy_sample = false;   // policy driver: sample the Beta head instead of taking its mean
 };
 
 // A run ready to step: the loaded scenario, its compiled Model, and the hashes of the files it read.

@@ -122,6 +122,8 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--krauss-sigma", spec->krauss_sigma, "Krauss driver imperfection")->default_str("0.5");
   command->add_flag("!--no-signal-plan", spec->signal_plan, "Use the roadnet's fixed phase times");
   command->add_option("--max-vehicles", spec->max_vehicles, "Refuse scenarios creating more vehicles");
+  command->add_option("--model", spec->model, "The policy's .imn model (--driver policy)");
+  command->add_flag("--policy-sample", spec->policy_sample, "Sample the policy's Beta head instead of its mean");
   command->add_option("--out", *out, "Output folder")->required();
   command->callback([spec, out] {
     const std::uint64_t wall_start = hal::monotonic_ns();
@@ -129,6 +131,7 @@ void add_simulate_command(CLI::App& app) {
     if (spec->scenario.size() > 5 && spec->scenario.ends_with(".json")) {
       spec->scenario = std::filesystem::absolute(spec->scenario).lexically_normal().string();
     }
+    if (!spec->model.empty()) spec->model = std::filesystem::absolute(spec->model).lexically_normal().string();
     kernel::spec::Loaded<PreparedRun> prepared = prepare_run(*spec);
     if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
     const PreparedRun& run = prepared.value();

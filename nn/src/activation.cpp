@@ -32,6 +32,17 @@ float activate(Activation kind, float x) {
   return x;
 }
 
+const std::int16_t* activation_table_q12(Activation kind) {
+  switch (kind) {
+    case Activation::tanh: return kTanhQ12;
+    case Activation::sigmoid: return kSigmoidQ12;
+    case Activation::softplus: return kSoftplusQ12;
+    case Activation::identity:
+    case Activation::relu: break;
+  }
+  return nullptr;
+}
+
 std::int16_t to_q12(float x) {
   const float scaled = std::floor(x * 4096.0f + 0.5f);
   if (!(scaled < 32767.0f)) return 32767;

@@ -20,6 +20,9 @@ inline constexpr int kActivationFracBits = 12;
 // The Q3.12 value nearest to float `x` (round half up), saturated to the int16 range.
 std::int16_t to_q12(float x);
 
+// The 257 Q3.12 knots (x = -8 + k/16) that activate_q12 interpolates for `kind`; nullptr for identity and relu.
+const std::int16_t* activation_table_q12(Activation kind);
+
 // The Q3.12 activation of Q3.12 `x`: relu exactly; tanh, sigmoid and softplus by linear interpolation in a
 // 257-knot table over [-8, 8] (tools/gen-activation-tables.py), saturated outside it. Worst-case errors against
 // double precision over all 65,536 inputs, held by tests/nn/activation_test.cpp: tanh 3, sigmoid 2 and softplus 3

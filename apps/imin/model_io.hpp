@@ -1,0 +1,24 @@
+// Reading .imn model files from disk for the command line: the bytes, checked by nn's reader, with errors that
+// name the file.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "kernel/spec/spec_error.hpp"
+#include "nn/model_file.hpp"
+
+namespace imin_app {
+
+// A model file read and checked, with the storage its layers point into.
+struct LoadedModelFile {
+  std::vector<std::uint8_t> bytes;
+  std::vector<std::uint32_t> storage;
+  nn::Model model;
+};
+
+// Reads and checks the .imn file at `path`; the error is "<path>: <reason>".
+kernel::spec::Loaded<LoadedModelFile> load_model_file(const std::string& path);
+
+}  // namespace imin_app
