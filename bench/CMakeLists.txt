@@ -10,3 +10,8 @@ add_executable(imin_kernel_bench kernel_bench.cpp integrator_bench.cpp)
 target_include_directories(imin_kernel_bench PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
 target_link_libraries(imin_kernel_bench PRIVATE imin::kernel_spec imin::kernel benchmark::benchmark_main)
 imin_target_defaults(imin_kernel_bench)
+
+# Policy inference: decisions per second, float32 and int16, batch 1 and 1,000.
+add_executable(imin_nn_bench nn_bench.cpp)
+target_link_libraries(imin_nn_bench PRIVATE imin::learner imin::nn benchmark::benchmark_main)
+imin_target_defaults(imin_nn_bench)

@@ -63,6 +63,9 @@ std::string c_header(const nn::Model& model, const std::string& p) {
          ".\n   No heap, no exceptions, no RTTI; C99 or C++. Right shifts of negative values are arithmetic, as GCC and\n"
          "   Clang do on every target (and C++20 requires). */\n";
   out += "#ifndef " + guard + "_H\n#define " + guard + "_H\n\n#include <stdint.h>\n";
+  if (fixed) {
+    out += "#if defined(__ARM_FEATURE_DSP)\n#include <arm_acle.h>\n#include <string.h>\n#endif\n";
+  }
   if (!fixed) out += "#include <math.h>\n";
   out += "\n#define " + guard + "_INPUTS " + std::to_string(inputs) + "\n#define " + guard + "_OUTPUTS " +
          std::to_string(outputs) + "\n#define " + guard + "_OUTPUT_SCALE " + float_literal(model.output_scale) + "\n\n";
@@ -96,7 +99,17 @@ std::string c_header(const nn::Model& model, const std::string& p) {
            "  const int32_t half = frac == 0 ? 0 : ((int32_t)1 << (frac - 1));\n"
            "  for (int o = 0; o < outputs; ++o) {\n"
            "    int32_t acc = b[o];\n"
-           "    for (int i = 0; i < inputs; ++i) acc += (int32_t)w[o * inputs + i] * x[i];\n"
+           "    int i = 0;\n"
+           "#if defined(__ARM_FEATURE_DSP)\n"
+           "    /* Two 16-bit products per SMLAD; integer sums without overflow, so the result is the same. */\n"
+           "    for (; i + 1 < inputs; i += 2) {\n"
+           "      int32_t wp, xp;\n"
+           "      memcpy(&wp, w + o * inputs + i, 4);\n"
+           "      memcpy(&xp, x + i, 4);\n"
+           "      acc = __smlad(wp, xp, acc);\n"
+           "    }\n"
+           "#endif\n"
+           "    for (; i < inputs; ++i) acc += (int32_t)w[o * inputs + i] * x[i];\n"
            "    int32_t s = (acc + half) >> frac;\n"
            "    int16_t v = (int16_t)(s > 32767 ? 32767 : (s < -32768 ? -32768 : s));\n"
            "    if (table) v = " + p + "_interpolate(table, v);\n"

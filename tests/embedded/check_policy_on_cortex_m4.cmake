@@ -68,5 +68,13 @@ if(altered_target STREQUAL host)
   message(FATAL_ERROR "negative control failed: an image with a changed weight gives the host's outputs")
 endif()
 
+# Instructions per inference (reported, not judged): the same policy with a SysTick count under -icount shift=0.
+run(${ARM_GXX} ${arm_flags} -DIMIN_COUNT_INSTRUCTIONS -I "${WORK_DIR}" "${SOURCE}/policy_check.cpp" "${SOURCE}/startup.cpp"
+    -o "${WORK_DIR}/policy_count.elf")
+execute_process(COMMAND ${QEMU} -M mps2-an386 -nographic -monitor none -serial none -icount shift=0
+                        -semihosting-config enable=on,target=native -kernel "${WORK_DIR}/policy_count.elf"
+                RESULT_VARIABLE status ERROR_VARIABLE counted TIMEOUT 120)
+string(STRIP "${counted}" counted)
+
 execute_process(COMMAND ${arm_bin}/arm-none-eabi-size "${WORK_DIR}/policy.elf" OUTPUT_VARIABLE size)
-message(STATUS "ok: Cortex-M4 == host (${hash}); a changed weight in the image changes its outputs\n${size}")
+message(STATUS "ok: Cortex-M4 == host (${hash}); a changed weight in the image changes its outputs; ${counted}\n${size}")

@@ -55,7 +55,7 @@ char* append_text(char* at, const char* text) {
   return at;
 }
 
-char* append_hex(char* at, uint32_t value) {
+[[maybe_unused]] char* append_hex(char* at, uint32_t value) {
   for (int shift = 28; shift >= 0; shift -= 4) *at++ = "0123456789abcdef"[(value >> shift) & 0xF];
   return at;
 }
@@ -69,6 +69,41 @@ uint32_t xorshift(uint32_t& state) {
 
 }  // namespace
 
+#if defined(__arm__) && defined(IMIN_COUNT_INSTRUCTIONS)
+// Instruction count per inference: SysTick runs at the 25 MHz core clock of mps2-an386; under
+// `qemu-system-arm -icount shift=0` each instruction takes 1 ns, so one tick is 40 instructions.
+int main() {
+  volatile uint32_t* const csr = reinterpret_cast<volatile uint32_t*>(0xE000E010u);
+  volatile uint32_t* const rvr = reinterpret_cast<volatile uint32_t*>(0xE000E014u);
+  volatile uint32_t* const cvr = reinterpret_cast<volatile uint32_t*>(0xE000E018u);
+  int16_t in[IMIN_POLICY_INPUTS];
+  int16_t out[IMIN_POLICY_OUTPUTS];
+  uint32_t state = 2463534242u;
+  for (int i = 0; i < IMIN_POLICY_INPUTS; ++i) in[i] = static_cast<int16_t>(static_cast<int32_t>(xorshift(state) % 12288u) - 6144);
+  constexpr int kRuns[2] = {0, 1000};
+  uint32_t ticks[2];
+  int32_t sink = 0;
+  for (int r = 0; r < 2; ++r) {
+    *rvr = 0xFFFFFFu;
+    *cvr = 0;
+    *csr = 5u;  // enable, processor clock, no interrupt
+    const uint32_t start = *cvr;
+    for (int k = 0; k < kRuns[r]; ++k) {
+      in[k % IMIN_POLICY_INPUTS] = static_cast<int16_t>(in[k % IMIN_POLICY_INPUTS] ^ 1);
+      imin_policy_infer(in, out);
+      sink += out[0];
+    }
+    ticks[r] = (start - *cvr) & 0xFFFFFFu;  // 24-bit down-counter; it reloads from 0 at the first tick
+    *csr = 0;
+  }
+  char* at = append_text(line, "instructions per inference ");
+  at = append_int(at, static_cast<int32_t>((ticks[1] - ticks[0]) * 40u / 1000u));
+  at = append_text(at, sink == 12345 ? " \n" : "\n");
+  *at = '\0';
+  put(line);
+  stop(0);
+}
+#else
 int main() {
   uint32_t hash = 2166136261u;
   uint32_t state = 2463534242u;
@@ -107,3 +142,4 @@ int main() {
   put(line);
   stop(0);
 }
+#endif
