@@ -130,3 +130,8 @@ add_test(NAME embedded.policy_on_cortex_m4_matches_the_host
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedded/policy -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded_policy
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_policy_on_cortex_m4.cmake)
 set_tests_properties(embedded.policy_on_cortex_m4_matches_the_host PROPERTIES LABELS "embedded;toolchain" TIMEOUT 600)
+add_test(NAME cli.export_and_policy_driver
+         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_POLICY=$<TARGET_FILE:make_test_policy>
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_and_policy
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/export_and_policy.cmake)
+set_tests_properties(cli.export_and_policy_driver PROPERTIES LABELS cli)
