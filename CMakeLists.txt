@@ -23,6 +23,13 @@ include(cmake/ProjectOptions.cmake)
 add_subdirectory(hal)
 add_subdirectory(nn)
 
+# On the controller: the exported policy's check image, when a folder with an exported policy.h is given
+# (`imin export --format c-header`; the embedded test passes it).
+set(IMIN_POLICY_HEADER_DIR "" CACHE PATH "Folder of an exported policy.h to build the Cortex-M4 check image from")
+if(IMIN_EMBEDDED AND IMIN_POLICY_HEADER_DIR)
+  add_subdirectory(tests/embedded/policy)
+endif()
+
 if(NOT IMIN_EMBEDDED)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   add_subdirectory(kernel)

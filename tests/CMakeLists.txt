@@ -127,7 +127,8 @@ find_program(IMIN_QEMU_ARM qemu-system-arm)
 add_test(NAME embedded.policy_on_cortex_m4_matches_the_host
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_POLICY=$<TARGET_FILE:make_test_policy>
                  -DHOST_CXX=${CMAKE_CXX_COMPILER} -DARM_GXX=${IMIN_ARM_GXX} -DQEMU=${IMIN_QEMU_ARM}
-                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedded/policy -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded_policy
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedded/policy -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded_policy
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_policy_on_cortex_m4.cmake)
 set_tests_properties(embedded.policy_on_cortex_m4_matches_the_host PROPERTIES LABELS "embedded;toolchain" TIMEOUT 600)
 add_test(NAME cli.export_and_policy_driver

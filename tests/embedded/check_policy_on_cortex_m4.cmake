@@ -3,6 +3,7 @@
 # `qemu-system-arm -M mps2-an386` with semihosting; the two outputs must be identical, bit for bit. The negative
 # control changes one weight in the embedded image only and requires the outputs to differ.
 # Usage: cmake -DIMIN=... -DMAKE_POLICY=... -DHOST_CXX=... -DARM_GXX=... -DQEMU=... -DSOURCE=<tests/embedded/policy>
+#              -DSOURCE_DIR=<repository root>
 #              -DWORK_DIR=... -P check_policy_on_cortex_m4.cmake
 foreach(tool IMIN MAKE_POLICY HOST_CXX ARM_GXX QEMU)
   if(NOT ${tool} OR NOT EXISTS "${${tool}}")
@@ -30,13 +31,17 @@ run("${WORK_DIR}/policy_host")
 set(host "${output}")
 
 get_filename_component(arm_bin ${ARM_GXX} DIRECTORY)
-set(arm_flags -std=c++20 -O2 -Wall -Wextra -Werror -mcpu=cortex-m4 -mthumb -mfloat-abi=soft -fno-exceptions -fno-rtti
-              -fno-threadsafe-statics -fno-use-cxa-atexit -ffunction-sections -fdata-sections -nostartfiles
-              -T "${SOURCE}/cm4.ld" -Wl,--gc-sections --specs=nano.specs --specs=nosys.specs)
-function(run_on_cortex_m4 header_dir elf result)
-  run(${ARM_GXX} ${arm_flags} -I "${header_dir}" "${SOURCE}/policy_check.cpp" "${SOURCE}/startup.cpp" -o "${elf}")
+# The images come from the embedded preset's toolchain (Cortex-M4, Thumb, soft float, no exceptions, no RTTI),
+# given the folder of the exported header.
+function(build_images header_dir build_dir)
+  run(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${build_dir}" -G Ninja
+      -DCMAKE_TOOLCHAIN_FILE=${SOURCE_DIR}/cmake/toolchain-arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
+      -DIMIN_POLICY_HEADER_DIR=${header_dir})
+  run(${CMAKE_COMMAND} --build "${build_dir}" --target policy_check policy_count)
+endfunction()
+function(run_on_cortex_m4 elf result)
   # Semihosting output goes to QEMU's stderr with target=native.
-  execute_process(COMMAND ${QEMU} -M mps2-an386 -nographic -monitor none -serial none
+  execute_process(COMMAND ${QEMU} -M mps2-an386 -nographic -monitor none -serial none ${ARGN}
                           -semihosting-config enable=on,target=native -kernel "${elf}"
                   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
   if(NOT status EQUAL 0)
@@ -45,7 +50,8 @@ function(run_on_cortex_m4 header_dir elf result)
   set(${result} "${err}" PARENT_SCOPE)
 endfunction()
 
-run_on_cortex_m4("${WORK_DIR}" "${WORK_DIR}/policy.elf" target)
+build_images("${WORK_DIR}" "${WORK_DIR}/build")
+run_on_cortex_m4("${WORK_DIR}/build/tests/embedded/policy/policy_check.elf" target)
 if(NOT host STREQUAL target)
   file(WRITE "${WORK_DIR}/host.txt" "${host}")
   file(WRITE "${WORK_DIR}/target.txt" "${target}")
@@ -63,18 +69,16 @@ math(EXPR changed "${CMAKE_MATCH_1} + 1")
 string(REPLACE "${first}" "imin_policy_w0[352] = {\n    ${changed}" altered "${header}")
 string(REGEX REPLACE "imin_policy_w0\\[352\\] = {\n    ${changed}" "&" check "${altered}")
 file(WRITE "${WORK_DIR}/altered/policy.h" "${altered}")
-run_on_cortex_m4("${WORK_DIR}/altered" "${WORK_DIR}/altered/policy.elf" altered_target)
+build_images("${WORK_DIR}/altered" "${WORK_DIR}/altered/build")
+run_on_cortex_m4("${WORK_DIR}/altered/build/tests/embedded/policy/policy_check.elf" altered_target)
 if(altered_target STREQUAL host)
   message(FATAL_ERROR "negative control failed: an image with a changed weight gives the host's outputs")
 endif()
 
-# Instructions per inference (reported, not judged): the same policy with a SysTick count under -icount shift=0.
-run(${ARM_GXX} ${arm_flags} -DIMIN_COUNT_INSTRUCTIONS -I "${WORK_DIR}" "${SOURCE}/policy_check.cpp" "${SOURCE}/startup.cpp"
-    -o "${WORK_DIR}/policy_count.elf")
-execute_process(COMMAND ${QEMU} -M mps2-an386 -nographic -monitor none -serial none -icount shift=0
-                        -semihosting-config enable=on,target=native -kernel "${WORK_DIR}/policy_count.elf"
-                RESULT_VARIABLE status ERROR_VARIABLE counted TIMEOUT 120)
+# Instructions per inference (reported, not judged): SysTick under -icount shift=0 (40 instructions a tick).
+run_on_cortex_m4("${WORK_DIR}/build/tests/embedded/policy/policy_count.elf" counted -icount shift=0)
 string(STRIP "${counted}" counted)
 
-execute_process(COMMAND ${arm_bin}/arm-none-eabi-size "${WORK_DIR}/policy.elf" OUTPUT_VARIABLE size)
+execute_process(COMMAND ${arm_bin}/arm-none-eabi-size "${WORK_DIR}/build/tests/embedded/policy/policy_check.elf"
+                OUTPUT_VARIABLE size)
 message(STATUS "ok: Cortex-M4 == host (${hash}); a changed weight in the image changes its outputs; ${counted}\n${size}")
