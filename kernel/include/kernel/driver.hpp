@@ -23,6 +23,8 @@ struct Sensed {
   std::span<const double> stop_distance_m;     // to a stop line I must stop at (red, or exit blocked); +inf if none
   std::span<const std::uint8_t> green;         // my next movement is allowed now
   std::span<const double> yield_distance_m;    // to where I must wait for a conflicting vehicle; +inf if nowhere
+  std::span<const std::uint8_t> near_junction;  // on a lane link, or within the approach distance of the next one
+  std::span<const std::uint8_t> holds_at_line;  // near a stop line it must stop at, and able to stop there
 };
 
 // The policy driver's network and the scratch its batched inference uses (owned by the Simulator).

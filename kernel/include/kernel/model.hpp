@@ -67,7 +67,6 @@ struct Path {
   std::uint32_t first = 0;
   std::uint32_t count = 0;
   bool loops = false;
-  double length_m = 0.0;  // one pass
 };
 
 // A vehicle type: CityFlow's nine vehicle fields (SI units) plus the two CityFlow fixes for every vehicle.
@@ -76,13 +75,12 @@ struct VehicleType : spec::VehicleTypeSpec {
   double yield_distance_m = 5.0;    // how far before a conflict point a yielding vehicle stops
 };
 
-// One vehicle the scenario creates: when, which flow (or placement), its candidate first paths, its parameters.
+// One vehicle the scenario creates: when, which flow (or placement), the lane path it drives, its parameters.
 struct Spawn {
   std::int64_t time_ms = 0;
   std::uint32_t flow = 0;          // index into the flows (or placements, when placed)
   std::uint32_t index_in_flow = 0; // k of CityFlow's id `flow_<flow>_<k>`
-  std::uint32_t first_path = 0;    // candidate paths Model::spawn_paths[first_path, first_path + path_count)
-  std::uint32_t path_count = 0;
+  std::uint32_t path = 0;          // index into Model::paths (the first lane is chosen at build time)
   std::uint32_t type = 0;          // index into Model::vehicle_types
   std::uint32_t driver_params = 0; // index into Model::driver_params
   std::int32_t priority = 0;       // CityFlow's random priority, the last tie-break at conflict points
@@ -137,13 +135,10 @@ struct Model {
   std::vector<Path> paths;
   std::vector<std::uint32_t> path_drivables;
   std::vector<double> path_start_m;
-  std::vector<std::uint32_t> spawn_paths;   // candidate paths of the spawns
 
   std::vector<VehicleType> vehicle_types;
-  std::vector<std::uint32_t> driver_params_type;  // per driver parameter set: the vehicle type it derives from
   std::vector<DriverParams> driver_params;
   std::vector<Spawn> spawns;                 // sorted by time, then flow order: ordinal = index here
-  std::uint32_t flow_count = 0;              // spawns with placed == false come from flows [0, flow_count)
 
   std::vector<CameraZone> camera_zones;
   std::vector<std::uint32_t> drivable_first_zone;  // per drivable + 1 sentinel: range into camera_zones
@@ -155,7 +150,9 @@ struct Model {
   std::vector<double> replay_speeds;        // recorded next speeds, m/s, one per running step of each vehicle
 
   std::uint32_t max_running = 0;   // capacity: vehicles that can be on the network at once
-  std::uint32_t max_waiting = 0;   // vehicles that can wait to enter at once
+
+  // The vehicle type of spawn `ordinal`.
+  const VehicleType& type_of(std::uint32_t ordinal) const { return vehicle_types[spawns[ordinal].type]; }
 
   // Whether drivable d is a lane link.
   bool is_link(std::uint32_t d) const { return d >= lane_count; }

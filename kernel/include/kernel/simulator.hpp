@@ -53,9 +53,10 @@ class Simulator {
   std::vector<std::uint32_t> next_drivable_;
   std::vector<double> stop_distance_;
   std::vector<double> yield_distance_;
+  std::vector<std::uint8_t> near_junction_;
+  std::vector<std::uint8_t> holds_at_line_;
   std::vector<std::uint8_t> green_;
   std::vector<double> next_speed_;
-  std::vector<double> displacement_;
   std::vector<double> control_;
   std::vector<std::uint32_t> new_blocker_;
   std::vector<double> start_route_;

@@ -65,7 +65,7 @@ void CityflowDriver::decide(const DecideContext& context, std::span<double> next
     // Car following.
     const std::uint32_t leader = sensed.leader[i];
     if (leader != kNone) {
-      const VehicleType& lt = model.vehicle_types[model.spawns[state.ordinal()[leader]].type];
+      const VehicleType& lt = model.type_of(state.ordinal()[leader]);
       const double vl = state.speed_mps()[leader];
       const double gap = sensed.gap_m[i];
       double follow = no_collision_speed(vl, lt.max_decel_mps2, me.speed, type.max_decel_mps2, gap, dt, 0.0);
@@ -76,27 +76,21 @@ void CityflowDriver::decide(const DecideContext& context, std::span<double> next
                                     (type.headway_s + dt / 2.0));
       v = std::min(v, follow);
     }
-    // Intersection logic: on a link, or on a lane within the approach distance of the link it takes next.
-    const std::uint32_t next = sensed.next_drivable[i];
-    const bool on_link = model.is_link(d);
-    const double approach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
-                            type.max_speed_mps * dt * 2.0;
-    const bool next_is_link = next != kNone && model.is_link(next);
-    if (on_link || (next_is_link && on.length_m - position <= approach)) {
+    // Intersection logic, where sensing found the vehicle near a junction (on a link, or close to the one next).
+    if (sensed.near_junction[i] != 0) {
+      const std::uint32_t next = sensed.next_drivable[i];
       double limit = type.max_speed_mps;
-      bool stopped = false;
-      if (next_is_link) {
-        const double to_end = on.length_m - position;
-        if (std::isfinite(sensed.stop_distance_m[i]) && min_brake_distance_m(type, me.speed) <= to_end) {
-          limit = std::min(limit, stop_before_speed(me, to_end, dt));
-          stopped = true;  // CityFlow returns here; a vehicle that cannot stop drives on
-        } else if (model.drivables[next].turn != spec::TurnKind::go_straight) {
+      if (sensed.holds_at_line[i] != 0) {
+        limit = std::min(limit, stop_before_speed(me, on.length_m - position, dt));
+      } else {
+        // A vehicle that cannot stop for a red line drives on (CityFlow), capped before a turn.
+        if (next != kNone && model.is_link(next) && model.drivables[next].turn != spec::TurnKind::go_straight) {
           limit = std::min(limit, type.turn_speed_mps);
         }
-      }
-      // Conflict points: sensing found where this vehicle must yield, if anywhere.
-      if (!stopped && std::isfinite(sensed.yield_distance_m[i])) {
-        limit = std::min(limit, stop_before_speed(me, std::max(0.0, sensed.yield_distance_m[i]), dt));
+        // Conflict points: sensing found where this vehicle must yield, if anywhere.
+        if (std::isfinite(sensed.yield_distance_m[i])) {
+          limit = std::min(limit, stop_before_speed(me, std::max(0.0, sensed.yield_distance_m[i]), dt));
+        }
       }
       v = std::min(v, limit);
     }

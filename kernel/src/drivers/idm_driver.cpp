@@ -6,13 +6,12 @@
 #include <cmath>
 
 #include "drivers/drivers.hpp"
-#include "kernel/random/random_stream.hpp"
+#include "kernel/random/vehicle_stream.hpp"
 #include "kernel/random/samplers.hpp"
 
 namespace kernel {
 namespace {
 
-constexpr std::uint64_t kNoiseStream = 0x49444d4e;  // "IDMN"
 constexpr int kSubsteps = 4;
 constexpr double kMinGap = 1e-3;  // metres; IDM's interaction term diverges at zero gap
 
@@ -46,8 +45,8 @@ class IdmDriver final : public Driver {
       double stop_gap = stop_line_gap(context.sensed, i);
       double noise = 0.0;
       if (p.accel_noise_mps2 > 0.0) {
-        random::RandomStream stream(model.seed, kNoiseStream ^ (static_cast<std::uint64_t>(ordinal) << 32),
-                                    static_cast<std::uint64_t>(state.counters().tick) * 2u);
+        random::RandomStream stream =
+            random::vehicle_stream(model.seed, random::VehiclePurpose::idm_noise, ordinal, state.counters().tick);
         noise = p.accel_noise_mps2 * random::standard_normal(stream);
       }
       for (int k = 0; k < kSubsteps; ++k) {

@@ -5,13 +5,12 @@
 #include <limits>
 
 #include "drivers/drivers.hpp"
-#include "kernel/random/random_stream.hpp"
+#include "kernel/random/vehicle_stream.hpp"
 #include "kernel/random/samplers.hpp"
 
 namespace kernel {
 namespace {
 
-constexpr std::uint64_t kDawdleStream = 0x4b524155;  // "KRAU"
 constexpr double kEmergencyDecel = 9.0;              // SUMO's default emergencyDecel, m/s^2
 
 // SUMO's maximumSafeStopSpeedBallistic, the Krauss safe speed for a trapezoid position update (the kernel's
@@ -70,8 +69,8 @@ class KraussDriver final : public Driver {
       const double lane_limit = model.drivables[state.drivable()[i]].max_speed_mps;
       double vmax = std::min({v + p.accel_mps2 * dt, p.max_speed_mps, lane_limit, safe});
       if (p.sigma > 0.0) {
-        random::RandomStream stream(model.seed, kDawdleStream ^ (static_cast<std::uint64_t>(ordinal) << 32),
-                                    static_cast<std::uint64_t>(state.counters().tick));
+        random::RandomStream stream =
+            random::vehicle_stream(model.seed, random::VehiclePurpose::krauss_dawdle, ordinal, state.counters().tick);
         const double eta = random::uniform01(stream);
         if (!kOriginal && vmax < p.accel_mps2) {
           vmax -= p.sigma * vmax * eta * dt;

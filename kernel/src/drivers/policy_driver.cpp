@@ -7,7 +7,7 @@
 
 #include "drivers/drivers.hpp"
 #include "kernel/observation_features.hpp"
-#include "kernel/random/random_stream.hpp"
+#include "kernel/random/vehicle_stream.hpp"
 #include "kernel/random/samplers.hpp"
 #include "nn/beta_head.hpp"
 #include "nn/mlp.hpp"
@@ -15,7 +15,6 @@
 namespace kernel {
 namespace {
 
-constexpr std::uint64_t kPolicyStream = 0x504f4c49;  // "POLI"
 
 class PolicyDriver final : public Driver {
  public:
@@ -41,8 +40,8 @@ class PolicyDriver final : public Driver {
         const float z1 = fixed ? static_cast<float>(w.outputs_q12[2 * i + 1]) / 4096.0f : w.outputs[2 * i + 1];
         const nn::BetaParams head = nn::beta_head(z0, z1);
         if (model.policy_samples) {
-          random::RandomStream stream(model.seed, kPolicyStream ^ (static_cast<std::uint64_t>(w.points[i].ordinal) << 32),
-                                      static_cast<std::uint64_t>(context.state.counters().tick) << 8);
+          random::RandomStream stream = random::vehicle_stream(model.seed, random::VehiclePurpose::policy_sample,
+                                                               w.points[i].ordinal, context.state.counters().tick);
           action = random::beta_variate(stream, head.alpha, head.beta);
         } else {
           action = head.mean;

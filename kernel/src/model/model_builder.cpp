@@ -295,7 +295,6 @@ std::optional<std::uint32_t> Builder::plan_path(const std::vector<std::uint32_t>
     start += model_.drivables[d].length_m;
   }
   path.count = static_cast<std::uint32_t>(drivables.size());
-  path.length_m = start;
   const auto index = static_cast<std::uint32_t>(model_.paths.size());
   model_.paths.push_back(path);
   path_cache_.emplace(key, index);
@@ -390,7 +389,6 @@ std::optional<SpecError> Builder::build_spawns() {
     for (const std::size_t k : by_first_road) pending[k].lane_draw = cityflow_random();
     first = end;
   }
-  model_.flow_count = static_cast<std::uint32_t>(scenario_.flows.size());
 
   // Placed vehicles first (time 0), then flow vehicles in time order.
   for (std::uint32_t p = 0; p < scenario_.placed_vehicles.size(); ++p) {
@@ -405,9 +403,7 @@ std::optional<SpecError> Builder::build_spawns() {
     spawn.time_ms = 0;
     spawn.flow = p;
     spawn.index_in_flow = 0;
-    spawn.first_path = static_cast<std::uint32_t>(model_.spawn_paths.size());
-    spawn.path_count = 1;
-    model_.spawn_paths.push_back(*path);
+    spawn.path = *path;
     spawn.type = vehicle_type(placed.vehicle);
     spawn.placed = true;
     spawn.placed_position_m = placed.position_m;
@@ -445,9 +441,7 @@ std::optional<SpecError> Builder::build_spawns() {
     const std::vector<std::uint32_t>& candidates = flow_paths[p.flow];
     // CityFlow's first lane: its draw modulo the number of lanes that lead on.
     const std::uint32_t pick = p.lane_draw % static_cast<std::uint32_t>(candidates.size());
-    spawn.first_path = static_cast<std::uint32_t>(model_.spawn_paths.size());
-    spawn.path_count = 1;
-    model_.spawn_paths.push_back(candidates[pick]);
+    spawn.path = candidates[pick];
     spawn.type = vehicle_type(scenario_.flows[p.flow].vehicle);
     spawn.priority = p.priority;
     model_.spawns.push_back(spawn);
@@ -462,14 +456,12 @@ std::optional<SpecError> Builder::build_spawns() {
   if (per_vehicle) {
     for (std::uint32_t i = 0; i < model_.spawns.size(); ++i) {
       model_.spawns[i].driver_params = i;
-      model_.driver_params.push_back(driver_params(model_.vehicle_types[model_.spawns[i].type], i));
-      model_.driver_params_type.push_back(model_.spawns[i].type);
+      model_.driver_params.push_back(driver_params(model_.type_of(i), i));
     }
   } else {
     for (Spawn& spawn : model_.spawns) spawn.driver_params = spawn.type;
     for (std::uint32_t t = 0; t < model_.vehicle_types.size(); ++t) {
       model_.driver_params.push_back(driver_params(model_.vehicle_types[t], t));
-      model_.driver_params_type.push_back(t);
     }
   }
   return std::nullopt;
@@ -511,7 +503,7 @@ std::optional<SpecError> Builder::check_capacity() {
   std::vector<std::uint32_t> count(model_.drivables.size(), 0);
   for (const Spawn& spawn : model_.spawns) {
     if (!spawn.placed) continue;
-    const std::uint32_t lane = model_.path_drivables[model_.paths[model_.spawn_paths[spawn.first_path]].first];
+    const std::uint32_t lane = model_.path_drivables[model_.paths[spawn.path].first];
     const VehicleType& type = model_.vehicle_types[spawn.type];
     needed[lane] += type.length_m + type.min_gap_m;
     ++count[lane];
@@ -533,11 +525,8 @@ std::optional<SpecError> Builder::check_capacity() {
   for (const Drivable& d : model_.drivables) {
     network_capacity += static_cast<std::uint64_t>(d.length_m / std::max(shortest, 0.1)) + 1;
   }
-  std::uint32_t flow_vehicles = 0;
-  for (const Spawn& spawn : model_.spawns) flow_vehicles += spawn.placed ? 0u : 1u;
   model_.max_running = static_cast<std::uint32_t>(
       std::min<std::uint64_t>(network_capacity, model_.spawns.size()));
-  model_.max_waiting = flow_vehicles;
   return std::nullopt;
 }
 

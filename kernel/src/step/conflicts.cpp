@@ -55,8 +55,8 @@ bool can_pass(const Model& model, const State& state, const CrossNotices& notice
   const auto t2 = static_cast<int>(theirs.turn);
   const double d1 = cross.distance_m[side] - to_link_start;
   const double d2 = notices.distance_m[2 * cross_index + (1 - side)];
-  const Vehicle me{model.vehicle_types[model.spawns[state.ordinal()[i]].type], state.speed_mps()[i]};
-  const Vehicle other{model.vehicle_types[model.spawns[state.ordinal()[foe]].type], state.speed_mps()[foe]};
+  const Vehicle me{model.type_of(state.ordinal()[i]), state.speed_mps()[i]};
+  const Vehicle other{model.type_of(state.ordinal()[foe]), state.speed_mps()[foe]};
   if (!can_yield(me, d1)) return true;
   int yield = can_yield(other, d2) ? 0 : 1;
   if (yield == 0) {
@@ -119,7 +119,7 @@ bool find_yield_point(const Model& model, const State& state, const CrossNotices
                       std::uint32_t link, double to_link_start_m, double interval_s, double* distance_m,
                       std::uint32_t* foe) {
   const Drivable& l = model.drivables[link];
-  const VehicleType& type = model.vehicle_types[model.spawns[state.ordinal()[i]].type];
+  const VehicleType& type = model.type_of(state.ordinal()[i]);
   for (std::uint32_t k = 0; k < l.cross_count; ++k) {
     const std::uint32_t cross = model.link_crosses[l.first_cross + k];
     const Cross& c = model.crosses[cross];

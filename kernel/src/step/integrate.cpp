@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "dynamics/integrator.hpp"
-#include "kernel/random/random_stream.hpp"
+#include "kernel/random/vehicle_stream.hpp"
 #include "kernel/random/samplers.hpp"
 #include "kernel/simulator.hpp"
 #include "step/path_walk.hpp"
@@ -12,14 +12,14 @@
 namespace kernel {
 namespace {
 
-constexpr std::uint64_t kCameraStream = 0x43414d31;  // "CAM1": rate cameras keep a point or not
 constexpr double kNoLeaderSpeed = 20.0;              // the paper's sentinels for "no leader"
 constexpr double kNoLeaderGap = 1000.0;
 
 }  // namespace
 
 void Simulator::decide(const State& state) {
-  const Sensed sensed{leader_, gap_, next_drivable_, stop_distance_, green_, yield_distance_};
+  const Sensed sensed{leader_, gap_, next_drivable_, stop_distance_, green_, yield_distance_, near_junction_,
+                      holds_at_line_};
   const std::uint32_t n = state.counters().running;
   policy_.points = std::span<const DensePoint>(points_.data(), n);
   const DecideContext context{model_, state, sensed, static_cast<double>(model_.interval_ms) / 1000.0, &policy_};
@@ -31,7 +31,7 @@ void Simulator::integrate(State& state) {
   const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
   const std::int64_t now = state.counters().tick * model_.interval_ms;
   for (std::uint32_t i = 0; i < n; ++i) {
-    const VehicleType& type = model_.vehicle_types[model_.spawns[state.ordinal()[i]].type];
+    const VehicleType& type = model_.type_of(state.ordinal()[i]);
     const double v = state.speed_mps()[i];
     double target = next_speed_[i];
     double distance = 0.0;
@@ -42,7 +42,6 @@ void Simulator::integrate(State& state) {
       distance = (v + target) * dt / 2.0;
     }
     next_speed_[i] = target;
-    displacement_[i] = distance;
     start_route_[i] = state.route_m()[i];
     if (model_.dynamics == DynamicsMode::ideal) {
       // The cubic motion with speed `target` and displacement `distance` at the end of the interval; jerk is 0
@@ -97,9 +96,8 @@ void Simulator::assemble_points(const State& state) {
                 state.previous_route_m()[i] < start + zone.from_m;
     }
     if (!sighted && model_.camera_keep_probability > 0.0) {
-      random::RandomStream coin(model_.seed, kCameraStream,
-                                (static_cast<std::uint64_t>(point.ordinal) << 32) |
-                                    static_cast<std::uint64_t>(state.counters().tick));
+      random::RandomStream coin = random::vehicle_stream(model_.seed, random::VehiclePurpose::camera_rate,
+                                                         point.ordinal, state.counters().tick);
       sighted = random::uniform01(coin) < model_.camera_keep_probability;
     }
     point.sighted = sighted;

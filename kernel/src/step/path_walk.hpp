@@ -1,9 +1,11 @@
-// Walking a vehicle's planned path: the drivable k places after its current one (a looping path wraps around).
+// Small helpers of the step stages: walking a vehicle's planned path (the drivable k places after its current one;
+// a looping path wraps around), a vehicle's length, whether a lane link is green.
 #pragma once
 
 #include <cstdint>
 
 #include "kernel/model.hpp"
+#include "kernel/state.hpp"
 
 namespace kernel {
 
@@ -17,6 +19,11 @@ inline std::uint32_t drivable_after(const Model& model, std::uint32_t path, std:
     index %= p.count;
   }
   return model.path_drivables[p.first + index];
+}
+
+// Length of running vehicle i, metres.
+inline double vehicle_length_m(const Model& model, const State& state, std::uint32_t i) {
+  return model.type_of(state.ordinal()[i]).length_m;
 }
 
 // Whether a signal lets lane link `link` go now (links of intersections without a light always may).

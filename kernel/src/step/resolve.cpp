@@ -147,9 +147,6 @@ void Simulator::order_guard(State& state) {
   constexpr double kTolerance = 1e-9;
   std::span<double> route = state.route_m();
   std::span<double> speed = state.speed_mps();
-  const auto length_of = [&](std::uint32_t i) {
-    return model_.vehicle_types[model_.spawns[state.ordinal()[i]].type].length_m;
-  };
   // Only drivables that received vehicles this step can hold a new pair; a follower put back onto its previous
   // drivable adds that one to the list.
   guard_drivables_.clear();
@@ -166,7 +163,7 @@ void Simulator::order_guard(State& state) {
       for (std::uint32_t i = state.head()[d]; i != kNone; i = state.behind()[i]) {
         const std::uint32_t a = state.ahead()[i];
         if (a == kNone) continue;
-        const double rear = state.position_m(a) - length_of(a);
+        const double rear = state.position_m(a) - vehicle_length_m(model_, state, a);
         if (state.position_m(i) <= rear + kTolerance) continue;
         ++state.counters().collision_interventions;
         changed = true;

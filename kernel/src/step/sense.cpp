@@ -14,9 +14,6 @@ namespace kernel {
 void Simulator::sense(State& state) {
   const std::uint32_t n = state.counters().running;
   const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
-  const auto length_of = [&](std::uint32_t i) {
-    return model_.vehicle_types[model_.spawns[state.ordinal()[i]].type].length_m;
-  };
   sense_order_.clear();
   for (std::uint32_t d = 0; d < model_.drivables.size(); ++d) {
     for (std::uint32_t i = state.head()[d]; i != kNone; i = state.behind()[i]) {
@@ -27,13 +24,13 @@ void Simulator::sense(State& state) {
       const std::uint32_t ahead = state.ahead()[i];
       if (ahead != kNone) {
         leader_[i] = ahead;
-        gap_[i] = state.position_m(ahead) - length_of(ahead) - state.position_m(i);
+        gap_[i] = state.position_m(ahead) - vehicle_length_m(model_, state, ahead) - state.position_m(i);
         continue;
       }
       // CityFlow's look-ahead: along the planned drivables, up to the vehicle's braking reach; on a lane link,
       // the nearest last vehicle of every link leaving the same lane, since links overlap.
       leader_[i] = kNone;
-      const VehicleType& type = model_.vehicle_types[model_.spawns[state.ordinal()[i]].type];
+      const VehicleType& type = model_.type_of(state.ordinal()[i]);
       const double reach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
                            type.max_speed_mps * dt * 2.0;
       double distance = model_.drivables[d].length_m - state.position_m(i);
@@ -45,7 +42,7 @@ void Simulator::sense(State& state) {
           for (std::uint32_t j = 0; j < from.out_link_count; ++j) {
             const std::uint32_t last = state.tail()[model_.out_links[from.first_out_link + j]];
             if (last == kNone) continue;
-            const double candidate = distance + state.position_m(last) - length_of(last);
+            const double candidate = distance + state.position_m(last) - vehicle_length_m(model_, state, last);
             if (leader_[i] == kNone || candidate < gap_[i]) {
               leader_[i] = last;
               gap_[i] = candidate;
@@ -54,7 +51,7 @@ void Simulator::sense(State& state) {
           if (leader_[i] != kNone) break;
         } else if (const std::uint32_t last = state.tail()[next]; last != kNone) {
           leader_[i] = last;
-          gap_[i] = distance + state.position_m(last) - length_of(last);
+          gap_[i] = distance + state.position_m(last) - vehicle_length_m(model_, state, last);
           break;
         }
         distance += model_.drivables[next].length_m;
@@ -62,13 +59,21 @@ void Simulator::sense(State& state) {
       }
     }
   }
-  // Signals and stop lines.
+  // Signals, stop lines, and CityFlow's "intersection related": on a lane link, or on a lane within the approach
+  // distance (braking reach at usual deceleration plus two intervals at maximum speed) of the link it takes next.
   const std::uint32_t* phase = state.phase().data();
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t next = next_drivable_[i];
+    const double to_end = model_.drivables[state.drivable()[i]].length_m - state.position_m(i);
     stop_distance_[i] = std::numeric_limits<double>::infinity();
     green_[i] = 1;
+    holds_at_line_[i] = 0;
+    near_junction_[i] = model_.is_link(state.drivable()[i]) ? 1 : 0;
     if (next == kNone || !model_.is_link(next)) continue;
+    const VehicleType& type = model_.type_of(state.ordinal()[i]);
+    const double approach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
+                            type.max_speed_mps * dt * 2.0;
+    near_junction_[i] = to_end <= approach ? 1 : 0;
     const bool green = link_is_green(model_, phase, next);
     green_[i] = green ? 1 : 0;
     // CityFlow also holds a vehicle at the stop line when the exit lane's last vehicle has not cleared room for
@@ -76,10 +81,12 @@ void Simulator::sense(State& state) {
     bool can_enter = true;
     const std::uint32_t last = state.tail()[model_.drivables[next].end_lane];
     if (last != kNone) {
-      can_enter = state.position_m(last) > length_of(last) + length_of(i) || state.speed_mps()[last] >= 2.0;
+      can_enter = state.position_m(last) > vehicle_length_m(model_, state, last) + vehicle_length_m(model_, state, i) || state.speed_mps()[last] >= 2.0;
     }
     if (!green || !can_enter) {
-      stop_distance_[i] = model_.drivables[state.drivable()[i]].length_m - state.position_m(i);
+      stop_distance_[i] = to_end;
+      // It stops there if it can; one that cannot brake in time drives on (CityFlow).
+      holds_at_line_[i] = near_junction_[i] != 0 && min_brake_distance_m(type, state.speed_mps()[i]) <= to_end ? 1 : 0;
     }
   }
   find_yield_points(state);
@@ -94,28 +101,13 @@ void Simulator::find_yield_points(const State& state) {
   notify_crosses(state);
   const CrossNotices notices{cross_vehicle_, cross_distance_};
   for (std::uint32_t i = 0; i < n; ++i) {
-    // CityFlow looks at conflict points on a lane link, or within the approach distance of the link it takes
-    // next, unless it is already stopping for a red (or blocked) stop line.
-    const VehicleType& type = model_.vehicle_types[model_.spawns[state.ordinal()[i]].type];
+    // CityFlow looks at conflict points near a junction, unless the vehicle is stopping at its stop line.
+    if (near_junction_[i] == 0 || holds_at_line_[i] != 0) continue;
     const std::uint32_t d = state.drivable()[i];
-    const std::uint32_t next = next_drivable_[i];
-    const double to_end = model_.drivables[d].length_m - state.position_m(i);
-    std::uint32_t link = kNone;
-    double to_link_start = 0.0;
-    if (model_.is_link(d)) {
-      link = d;
-      to_link_start = state.position_m(i);
-    } else if (next != kNone && model_.is_link(next)) {
-      const double approach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
-                              type.max_speed_mps * dt * 2.0;
-      const bool stops_for_light =
-          std::isfinite(stop_distance_[i]) && min_brake_distance_m(type, state.speed_mps()[i]) <= to_end;
-      if (to_end <= approach && !stops_for_light) {
-        link = next;
-        to_link_start = -to_end;
-      }
-    }
-    if (link == kNone) continue;
+    const bool on_link = model_.is_link(d);
+    const std::uint32_t link = on_link ? d : next_drivable_[i];
+    const double to_link_start =
+        on_link ? state.position_m(i) : -(model_.drivables[d].length_m - state.position_m(i));
     double distance = 0.0;
     std::uint32_t foe = kNone;
     if (find_yield_point(model_, state, notices, i, link, to_link_start, dt, &distance, &foe)) {
@@ -128,9 +120,6 @@ void Simulator::find_yield_points(const State& state) {
 void Simulator::notify_crosses(const State& state) {
   for (const std::uint32_t slot : crosses_touched_) cross_vehicle_[slot] = kNone;
   crosses_touched_.clear();
-  const auto length_of = [&](std::uint32_t i) {
-    return model_.vehicle_types[model_.spawns[state.ordinal()[i]].type].length_m;
-  };
   const auto notify = [&](std::uint32_t cross, std::uint32_t link, std::uint32_t vehicle, double distance) {
     const std::uint32_t side = model_.crosses[cross].link[0] == link ? 0u : 1u;
     if (cross_vehicle_[2 * cross + side] == kNone) crosses_touched_.push_back(2 * cross + side);
@@ -174,7 +163,7 @@ void Simulator::notify_crosses(const State& state) {
     const std::uint32_t out = state.tail()[d.end_lane];
     if (out != kNone && state.cursor()[out] > 0 &&
         drivable_after(model_, state.path()[out], state.cursor()[out] - 1, 0) == link) {
-      const double rear = state.position_m(out) - length_of(out);
+      const double rear = state.position_m(out) - vehicle_length_m(model_, state, out);
       while (next >= 0) {
         const double cross_distance = d.length_m - distance_on(cross_at(next), link);
         if (cross_distance + rear < kLeaveDistance) {
@@ -190,7 +179,7 @@ void Simulator::notify_crosses(const State& state) {
       while (next >= 0) {
         const double cross_distance = distance_on(cross_at(next), link);
         if (at > cross_distance) {
-          if (at - cross_distance - length_of(i) <= kLeaveDistance) {
+          if (at - cross_distance - vehicle_length_m(model_, state, i) <= kLeaveDistance) {
             notify(cross_at(next), link, i, cross_distance - at);
           } else {
             break;

@@ -21,9 +21,10 @@ Simulator::Simulator(const Model& model)
   next_drivable_.assign(n, kNone);
   stop_distance_.assign(n, 0.0);
   yield_distance_.assign(n, 0.0);
+  near_junction_.assign(n, 0);
+  holds_at_line_.assign(n, 0);
   green_.assign(n, 0);
   next_speed_.assign(n, 0.0);
-  displacement_.assign(n, 0.0);
   control_.assign(n, 0.0);
   new_blocker_.assign(n, kNone);
   start_route_.assign(n, 0.0);
@@ -81,7 +82,7 @@ std::uint32_t start_running(const Model& model, State& state, std::uint32_t ordi
   IMIN_ASSERT(counters.running < state.capacity(), "running vehicles exceed the capacity");
   const std::uint32_t i = counters.running++;
   const Spawn& spawn = model.spawns[ordinal];
-  const std::uint32_t path = model.spawn_paths[spawn.first_path];
+  const std::uint32_t path = spawn.path;
   state.ordinal()[i] = ordinal;
   state.path()[i] = path;
   state.cursor()[i] = 0;
@@ -121,7 +122,7 @@ void Simulator::spawn(State& state) {
       insert_by_position(state, state.drivable()[i], i);
       continue;
     }
-    const std::uint32_t lane = model_.path_drivables[model_.paths[model_.spawn_paths[spawn.first_path]].first];
+    const std::uint32_t lane = model_.path_drivables[model_.paths[spawn.path].first];
     if (state.wait_tail()[lane] == kNone) {
       state.wait_head()[lane] = ordinal;
     } else {
@@ -138,8 +139,8 @@ void Simulator::spawn(State& state) {
     if (ordinal == kNone) continue;
     const std::uint32_t last = state.tail()[lane];
     if (last != kNone) {
-      const double last_length = model_.vehicle_types[model_.spawns[state.ordinal()[last]].type].length_m;
-      const double min_gap = model_.vehicle_types[model_.spawns[ordinal].type].min_gap_m;
+      const double last_length = model_.type_of(state.ordinal()[last]).length_m;
+      const double min_gap = model_.type_of(ordinal).min_gap_m;
       if (!(state.position_m(last) > last_length + min_gap)) continue;
     }
     state.wait_head()[lane] = state.wait_next()[ordinal];

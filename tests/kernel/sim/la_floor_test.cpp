@@ -44,7 +44,7 @@ TEST(LaFloor, OurCityflowDriverAgainstThePapersLaExpert) {
   // Where each road starts on each vehicle's path, to turn the expert's (lane, position) into a route distance.
   std::map<std::string, std::map<std::string, double>> road_start;
   for (std::uint32_t o = 0; o < model.spawns.size(); ++o) {
-    const Path& path = model.paths[model.spawn_paths[model.spawns[o].first_path]];
+    const Path& path = model.paths[model.spawns[o].path];
     auto& starts = road_start[id_of(model, o)];
     for (std::uint32_t k = 0; k < path.count; ++k) {
       const std::uint32_t d = model.path_drivables[path.first + k];

@@ -39,7 +39,7 @@ inline double smallest_gap_m(const kernel::Model& model, const kernel::State& st
     for (std::uint32_t i = state.head()[d]; i != kernel::kNone; i = state.behind()[i]) {
       const std::uint32_t ahead = state.ahead()[i];
       if (ahead == kernel::kNone) continue;
-      const double length = model.vehicle_types[model.spawns[state.ordinal()[ahead]].type].length_m;
+      const double length = model.type_of(state.ordinal()[ahead]).length_m;
       smallest = std::min(smallest, state.position_m(ahead) - length - state.position_m(i));
     }
   }
