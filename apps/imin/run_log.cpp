@@ -11,12 +11,6 @@ namespace {
 
 constexpr const char* kFormatTag = "imin-run-log 1";
 
-std::string hex(std::uint64_t value) {
-  char text[17];
-  kernel::format_hash_hex(value, text);
-  return text;
-}
-
 bool parse_hex(const std::string& text, std::uint64_t* value) {
   if (text.size() != 16) return false;
   const auto result = std::from_chars(text.data(), text.data() + text.size(), *value, 16);
@@ -24,6 +18,12 @@ bool parse_hex(const std::string& text, std::uint64_t* value) {
 }
 
 }  // namespace
+
+std::string hex(std::uint64_t value) {
+  char text[17];
+  kernel::format_hash_hex(value, text);
+  return text;
+}
 
 std::string format_run_log(const RunLog& log) {
   std::string out;

@@ -20,6 +20,9 @@ struct RunLog {
   std::vector<kernel::StateDigest> steps;                     // steps[k - 1]: after step k
 };
 
+// A hash as run.log and summary.json write it: 16 lower-case hex digits.
+std::string hex(std::uint64_t value);
+
 // The text of `log`.
 std::string format_run_log(const RunLog& log);
 

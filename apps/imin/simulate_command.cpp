@@ -51,12 +51,6 @@ class CsvSink final : public kernel::ObservationSink {
   std::size_t sparse_rows_ = 0;
 };
 
-std::string hex(std::uint64_t value) {
-  char text[17];
-  kernel::format_hash_hex(value, text);
-  return text;
-}
-
 // Writes `text` to `path` atomically, or throws the one-line reason.
 void write_output(const std::string& path, const std::string& text) {
   const hal::FileResult result = hal::write_file_atomically(path.c_str(), text.data(), text.size());

@@ -85,51 +85,54 @@ std::uint32_t crc32(const std::uint8_t* bytes, std::size_t size) {
 std::size_t model_file_bytes(const MlpF32& mlp) { return file_bytes(NumberFormat::float32, mlp.layers, mlp.layer_count); }
 std::size_t model_file_bytes(const MlpQ16& mlp) { return file_bytes(NumberFormat::q16, mlp.layers, mlp.layer_count); }
 
-std::size_t write_model(const MlpF32& mlp, float output_scale, std::uint8_t* out, std::size_t capacity) {
-  const std::size_t total = model_file_bytes(mlp);
+namespace {
+
+void put_weight(std::uint8_t* p, float w) { put_u32(p, float_bits(w)); }
+void put_weight(std::uint8_t* p, std::int16_t w) {
+  const auto bits = static_cast<std::uint16_t>(w);
+  p[0] = static_cast<std::uint8_t>(bits & 0xFF);
+  p[1] = static_cast<std::uint8_t>(bits >> 8);
+}
+void put_bias(std::uint8_t* p, float b) { put_u32(p, float_bits(b)); }
+void put_bias(std::uint8_t* p, std::int32_t b) { put_u32(p, static_cast<std::uint32_t>(b)); }
+std::uint8_t frac_bits_of(const DenseF32&) { return 0; }
+std::uint8_t frac_bits_of(const DenseQ16& layer) { return layer.weight_frac_bits; }
+
+// Both number formats: header, layer records, each layer's weights then biases (padded), CRC.
+template <class Mlp>
+std::size_t write_any(NumberFormat format, const Mlp& mlp, float output_scale, std::uint8_t* out,
+                      std::size_t capacity) {
+  const std::size_t total = file_bytes(format, mlp.layers, mlp.layer_count);
   if (capacity < total || mlp.layer_count == 0 || mlp.layer_count > kMaxLayers) return 0;
   std::memset(out, 0, total);
-  write_header(out, NumberFormat::float32, mlp.layer_count, output_scale);
+  write_header(out, format, mlp.layer_count, output_scale);
   std::uint8_t* p = out + kHeaderBytes;
   for (std::uint32_t k = 0; k < mlp.layer_count; ++k, p += kLayerBytes) {
-    write_layer_record(p, mlp.layers[k].inputs, mlp.layers[k].outputs, mlp.layers[k].activation, 0);
+    write_layer_record(p, mlp.layers[k].inputs, mlp.layers[k].outputs, mlp.layers[k].activation,
+                       frac_bits_of(mlp.layers[k]));
   }
+  const std::size_t element = format == NumberFormat::float32 ? 4 : 2;
   for (std::uint32_t k = 0; k < mlp.layer_count; ++k) {
-    const DenseF32& layer = mlp.layers[k];
+    const auto& layer = mlp.layers[k];
     for (std::size_t i = 0; i < static_cast<std::size_t>(layer.inputs) * layer.outputs; ++i) {
-      put_u32(p + 4 * i, float_bits(layer.weights[i]));
+      put_weight(p + element * i, layer.weights[i]);
     }
-    p += weight_bytes(NumberFormat::float32, layer.inputs, layer.outputs);
-    for (std::uint32_t o = 0; o < layer.outputs; ++o) put_u32(p + 4 * o, float_bits(layer.bias[o]));
+    p += weight_bytes(format, layer.inputs, layer.outputs);
+    for (std::uint32_t o = 0; o < layer.outputs; ++o) put_bias(p + 4 * o, layer.bias[o]);
     p += bias_bytes(layer.outputs);
   }
   put_u32(p, crc32(out, static_cast<std::size_t>(p - out)));
   return total;
 }
 
+}  // namespace
+
+std::size_t write_model(const MlpF32& mlp, float output_scale, std::uint8_t* out, std::size_t capacity) {
+  return write_any(NumberFormat::float32, mlp, output_scale, out, capacity);
+}
+
 std::size_t write_model(const MlpQ16& mlp, float output_scale, std::uint8_t* out, std::size_t capacity) {
-  const std::size_t total = model_file_bytes(mlp);
-  if (capacity < total || mlp.layer_count == 0 || mlp.layer_count > kMaxLayers) return 0;
-  std::memset(out, 0, total);
-  write_header(out, NumberFormat::q16, mlp.layer_count, output_scale);
-  std::uint8_t* p = out + kHeaderBytes;
-  for (std::uint32_t k = 0; k < mlp.layer_count; ++k, p += kLayerBytes) {
-    write_layer_record(p, mlp.layers[k].inputs, mlp.layers[k].outputs, mlp.layers[k].activation,
-                       mlp.layers[k].weight_frac_bits);
-  }
-  for (std::uint32_t k = 0; k < mlp.layer_count; ++k) {
-    const DenseQ16& layer = mlp.layers[k];
-    for (std::size_t i = 0; i < static_cast<std::size_t>(layer.inputs) * layer.outputs; ++i) {
-      const auto bits = static_cast<std::uint16_t>(layer.weights[i]);
-      p[2 * i] = static_cast<std::uint8_t>(bits & 0xFF);
-      p[2 * i + 1] = static_cast<std::uint8_t>(bits >> 8);
-    }
-    p += weight_bytes(NumberFormat::q16, layer.inputs, layer.outputs);
-    for (std::uint32_t o = 0; o < layer.outputs; ++o) put_u32(p + 4 * o, static_cast<std::uint32_t>(layer.bias[o]));
-    p += bias_bytes(layer.outputs);
-  }
-  put_u32(p, crc32(out, static_cast<std::size_t>(p - out)));
-  return total;
+  return write_any(NumberFormat::q16, mlp, output_scale, out, capacity);
 }
 
 namespace {

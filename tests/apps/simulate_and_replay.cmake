@@ -2,13 +2,8 @@
 # field hash altered at step 5 makes replay name step 5 and that field, and exit 1.
 # Usage: cmake -DPROGRAM=imin -DWORK_DIR=dir -DSCENARIO=name -DDRIVER=name -P this
 file(REMOVE_RECURSE "${WORK_DIR}")
-function(run_imin expected_status)
-  execute_process(COMMAND ${PROGRAM} ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT "${status}" STREQUAL "${expected_status}")
-    message(FATAL_ERROR "`imin ${ARGN}` exited with ${status}, expected ${expected_status}:\n${out}${err}")
-  endif()
-  set(output "${out}${err}" PARENT_SCOPE)
-endfunction()
+set(IMIN ${PROGRAM})
+include(${CMAKE_CURRENT_LIST_DIR}/run_imin.cmake)
 function(state_hash_of folder result)
   file(READ "${folder}/summary.json" summary)
   string(JSON hash GET "${summary}" state_hash)

@@ -58,13 +58,21 @@ double act_double(nn::Activation kind, double x) {
   return x;
 }
 
-std::vector<double> naive_double(const FloatNet& net, const std::vector<double>& input) {
+// The naive double evaluation of `net`; `magnitude` receives, per output, |b| + sum |w h| of the last layer (the
+// size of the terms whose sum the output is).
+std::vector<double> naive_double(const FloatNet& net, const std::vector<double>& input, std::vector<double>* magnitude) {
   std::vector<double> x = input;
   for (const nn::DenseF32& layer : net.layers) {
     std::vector<double> y(layer.outputs);
+    magnitude->assign(layer.outputs, 0.0);
     for (std::uint32_t o = 0; o < layer.outputs; ++o) {
       double sum = layer.bias[o];
-      for (std::uint32_t i = 0; i < layer.inputs; ++i) sum += static_cast<double>(layer.weights[o * layer.inputs + i]) * x[i];
+      (*magnitude)[o] = std::fabs(layer.bias[o]);
+      for (std::uint32_t i = 0; i < layer.inputs; ++i) {
+        const double term = static_cast<double>(layer.weights[o * layer.inputs + i]) * x[i];
+        sum += term;
+        (*magnitude)[o] += std::fabs(term);
+      }
       y[o] = act_double(layer.activation, sum);
     }
     x = y;
@@ -78,18 +86,25 @@ TEST(MlpF32, MatchesANaiveDoubleEvaluation) {
   std::vector<float> scratch(nn::scratch_elements(mlp, 1));
   Lcg lcg{7};
   double worst = 0.0;
+  double worst_plain = 0.0;
   for (int trial = 0; trial < 2000; ++trial) {
     std::vector<float> in(11);
     std::vector<double> in_d(11);
     for (int i = 0; i < 11; ++i) in_d[i] = in[i] = static_cast<float>(2.0 * lcg.uniform());
     float out[2];
     nn::forward(mlp, in.data(), 1, out, scratch.data());
-    const std::vector<double> expected = naive_double(net, in_d);
+    std::vector<double> magnitude;
+    const std::vector<double> expected = naive_double(net, in_d, &magnitude);
     for (int o = 0; o < 2; ++o) {
-      // Relative to the output, or to 1 for outputs near zero (float32 rounding is relative to the terms summed).
-      worst = std::max(worst, std::fabs(out[o] - expected[o]) / std::fmax(std::fabs(expected[o]), 1.0));
+      // Relative to the terms summed: float32 rounding is relative to them, so an output that cancels to near
+      // zero has a large error relative to itself (the plain relative error is printed for the record).
+      const double error = std::fabs(out[o] - expected[o]);
+      worst = std::max(worst, error / std::fmax(std::fabs(expected[o]), magnitude[o]));
+      worst_plain = std::max(worst_plain, error / std::fabs(expected[o]));
     }
   }
+  std::printf("float32 vs double: worst error %.2e relative to the terms summed, %.2e relative to the output\n",
+              worst, worst_plain);
   EXPECT_LT(worst, 1e-6);
 }
 
