@@ -101,6 +101,11 @@ add_test(NAME embedded.hal_and_nn_build_for_cortex_m4
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded
                  -DARM_GXX=${IMIN_ARM_GXX} -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_embedded_build.cmake)
 set_tests_properties(embedded.hal_and_nn_build_for_cortex_m4 PROPERTIES LABELS "embedded;toolchain" TIMEOUT 600)
+add_test(NAME embedded.symbol_rules_refuse_a_violating_library
+         COMMAND ${CMAKE_COMMAND} -DARM_GXX=${IMIN_ARM_GXX} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedded
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded_violating
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_forbidden_symbols_refuse.cmake)
+set_tests_properties(embedded.symbol_rules_refuse_a_violating_library PROPERTIES LABELS "embedded;toolchain")
 
 # The negative control of layering.include_rules: a tree that breaks each rule once must be refused, naming each.
 add_test(NAME layering.include_rules_refuse_a_violating_tree
@@ -119,16 +124,34 @@ imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
   SOURCES nn/activation_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp)
 
-# The exported fixed-point policy on a Cortex-M4 (QEMU mps2-an386) against the host, bit for bit.
+# The int16 policy on a Cortex-M4 (QEMU mps2-an386) against the host, bit for bit, through the exported header
+# and through nn/ itself. The inputs are made at build time: the test policy and real observations
+# (make_test_policy), its int16 .imn and C header (`imin export`, as a user makes them), the .imn as a C array.
 add_executable(make_test_policy embedded/policy/make_test_policy.cpp)
-target_link_libraries(make_test_policy PRIVATE imin::learner imin::hal)
+target_link_libraries(make_test_policy PRIVATE imin::learner imin::kernel_spec imin::hal)
 imin_target_defaults(make_test_policy)
+set(policy_dir ${CMAKE_CURRENT_BINARY_DIR}/embedded_policy/generated)
+add_custom_command(
+  OUTPUT ${policy_dir}/policy.h ${policy_dir}/policy_model.h ${policy_dir}/policy_observations.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${policy_dir}
+  COMMAND make_test_policy ${policy_dir}/policy.imn ${policy_dir}/policy_observations.h
+  COMMAND imin export --model ${policy_dir}/policy.imn --quantize int16 --format imn --out ${policy_dir}/policy_q16.imn
+  COMMAND imin export --model ${policy_dir}/policy_q16.imn --format c-header --out ${policy_dir}/policy.h
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${policy_dir}/policy_q16.imn -DOUTPUT=${policy_dir}/policy_model.h
+          -DNAME=imin_policy_model -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/embed_file.cmake
+  DEPENDS make_test_policy imin ${CMAKE_CURRENT_SOURCE_DIR}/embedded/embed_file.cmake
+  COMMENT "Exporting the embedded check's policy" VERBATIM)
+# The host side of the check: the same program, compiled with this tree's flags (sanitizers included) and nn/.
+add_executable(policy_check_host embedded/policy/policy_check.cpp ${policy_dir}/policy.h ${policy_dir}/policy_model.h
+               ${policy_dir}/policy_observations.h)
+target_include_directories(policy_check_host PRIVATE ${policy_dir})
+target_link_libraries(policy_check_host PRIVATE imin::nn)
+target_compile_options(policy_check_host PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
 find_program(IMIN_QEMU_ARM qemu-system-arm)
 add_test(NAME embedded.policy_on_cortex_m4_matches_the_host
-         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_POLICY=$<TARGET_FILE:make_test_policy>
-                 -DHOST_CXX=${CMAKE_CXX_COMPILER} -DARM_GXX=${IMIN_ARM_GXX} -DQEMU=${IMIN_QEMU_ARM}
-                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedded/policy -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded_policy
+         COMMAND ${CMAKE_COMMAND} -DHOST_CHECK=$<TARGET_FILE:policy_check_host> -DPOLICY_DIR=${policy_dir}
+                 -DARM_GXX=${IMIN_ARM_GXX} -DQEMU=${IMIN_QEMU_ARM} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded_policy/run
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_policy_on_cortex_m4.cmake)
 set_tests_properties(embedded.policy_on_cortex_m4_matches_the_host PROPERTIES LABELS "embedded;toolchain" TIMEOUT 600)
 add_test(NAME cli.export_and_policy_driver

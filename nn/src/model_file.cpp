@@ -1,6 +1,5 @@
 #include "nn/model_file.hpp"
 
-#include <cstdio>
 #include <cstring>
 
 namespace nn {
@@ -66,9 +65,39 @@ void write_layer_record(std::uint8_t* p, std::uint32_t inputs, std::uint32_t out
   p[11] = 0;
 }
 
+// Writes `format` with up to three numbers into error->message, truncating at its size. Only the two
+// conversions the reasons use, "%lu" and "%08lx": the C library's snprintf would link a heap on newlib-nano.
 void refuse(ModelError* error, const char* format, unsigned long a = 0, unsigned long b = 0,
             unsigned long c = 0) {
-  if (error != nullptr) std::snprintf(error->message, sizeof error->message, format, a, b, c);
+  if (error == nullptr) return;
+  const unsigned long values[3] = {a, b, c};
+  int next = 0;
+  std::size_t at = 0;
+  const std::size_t last = sizeof error->message - 1;
+  auto put = [&](char ch) {
+    if (at < last) error->message[at++] = ch;
+  };
+  for (const char* f = format; *f != '\0'; ++f) {
+    const bool decimal = std::strncmp(f, "%lu", 3) == 0;
+    const bool hex8 = std::strncmp(f, "%08lx", 5) == 0;
+    if (!decimal && !hex8) {
+      put(*f);
+      continue;
+    }
+    unsigned long v = next < 3 ? values[next] : 0;
+    ++next;
+    char digits[24];
+    int n = 0;
+    const unsigned long base = decimal ? 10 : 16;
+    do {
+      digits[n++] = "0123456789abcdef"[v % base];
+      v /= base;
+    } while (v != 0);
+    while (hex8 && n < 8) digits[n++] = '0';
+    while (n > 0) put(digits[--n]);
+    f += decimal ? 2 : 4;
+  }
+  error->message[at] = '\0';
 }
 
 }  // namespace

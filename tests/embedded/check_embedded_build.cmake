@@ -1,5 +1,6 @@
 # Configures and builds the tree with the Cortex-M4 toolchain (what the `embedded` preset does) into WORK_DIR,
-# then checks that the hal/ library is Thumb code for ARM and references no heap, exception or RTTI symbol.
+# then checks that the hal/ library is Thumb code for ARM and that hal/ and nn/ reference no heap, exception or RTTI
+# symbol (forbidden_symbols.cmake; nn/ no printf either).
 # Usage: cmake -DSOURCE_DIR=... -DWORK_DIR=... -DARM_GXX=<arm-none-eabi-g++> -P check_embedded_build.cmake
 if(NOT ARM_GXX OR NOT EXISTS "${ARM_GXX}")
   message(FATAL_ERROR "arm-none-eabi-g++ not found: run tools/install-deps (package gcc-arm-none-eabi)")
@@ -27,14 +28,17 @@ if(NOT header MATCHES "Machine:[ \t]+ARM" OR NOT header MATCHES "Tag_CPU_arch: v
    OR NOT header MATCHES "Tag_CPU_arch_profile: Microcontroller" OR NOT header MATCHES "Tag_THUMB_ISA_use: Thumb-2")
   message(FATAL_ERROR "${library} is not Cortex-M4 Thumb code:\n${header}")
 endif()
-foreach(library ${WORK_DIR}/hal/libimin_hal.a ${WORK_DIR}/nn/libimin_nn.a)
-  if(NOT EXISTS ${library})
-    message(FATAL_ERROR "embedded build did not produce ${library}")
+include(${CMAKE_CURRENT_LIST_DIR}/forbidden_symbols.cmake)
+# nn/ may not reach printf either (newlib-nano's links the heap); hal/'s log formats with vsnprintf, by design.
+foreach(entry "hal/libimin_hal.a;OFF" "nn/libimin_nn.a;ON")
+  list(GET entry 0 library)
+  list(GET entry 1 printf)
+  if(NOT EXISTS ${WORK_DIR}/${library})
+    message(FATAL_ERROR "embedded build did not produce ${WORK_DIR}/${library}")
   endif()
-  execute_process(COMMAND ${toolchain_bin}/arm-none-eabi-nm -u ${library} OUTPUT_VARIABLE undefined)
-  string(REGEX MATCHALL "[^\n]*(malloc|calloc|realloc|_Znw|_Zna|__cxa_throw|__cxa_allocate_exception|_ZTI|__gxx_personality)[^\n]*" bad "${undefined}")
+  imin_forbidden_symbols(${toolchain_bin}/arm-none-eabi-nm ${WORK_DIR}/${library} ${printf} bad)
   if(bad)
-    message(FATAL_ERROR "${library} references heap, exception or RTTI symbols:\n${bad}")
+    message(FATAL_ERROR "${library} references heap, exception, RTTI or printf symbols:\n${bad}")
   endif()
 endforeach()
-message(STATUS "ok: hal/ and nn/ build for Cortex-M4 Thumb without heap, exceptions or RTTI")
+message(STATUS "ok: hal/ and nn/ build for Cortex-M4 Thumb without heap, exceptions or RTTI (nn/ without printf)")

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cstring>
 #include <string>
 #include <vector>
@@ -99,6 +101,8 @@ TEST(ModelFile, RefusesAWrongMagicOrVersion) {
   EXPECT_EQ(refusal(version), "format version 2, expected 1");
 }
 
+constexpr std::size_t ModelErrorBytes() { return sizeof(nn::ModelError::message); }
+
 TEST(ModelFile, RefusesEverySingleFlippedBit) {
   const std::vector<std::uint8_t> bytes = file_of(SmallQ16().mlp());
   for (std::size_t byte = 0; byte < bytes.size(); ++byte) {
@@ -111,6 +115,14 @@ TEST(ModelFile, RefusesEverySingleFlippedBit) {
   std::vector<std::uint8_t> payload = bytes;
   payload[40] ^= 0x10;  // inside the weights: only the CRC can tell
   EXPECT_EQ(refusal(payload).rfind("CRC-32 mismatch (stored ", 0), 0u) << refusal(payload);
+  // The message names both checksums as eight hex digits (nn/ formats it itself, without printf).
+  char expected[ModelErrorBytes()];
+  const std::uint32_t stored = static_cast<std::uint32_t>(payload[100]) | (static_cast<std::uint32_t>(payload[101]) << 8) |
+                               (static_cast<std::uint32_t>(payload[102]) << 16) |
+                               (static_cast<std::uint32_t>(payload[103]) << 24);
+  std::snprintf(expected, sizeof expected, "CRC-32 mismatch (stored %08x, computed %08x): the file is damaged",
+                static_cast<unsigned>(stored), static_cast<unsigned>(nn::crc32(payload.data(), 100)));
+  EXPECT_EQ(refusal(payload), expected);
 }
 
 TEST(ModelFile, RefusesEveryTruncationAndTrailingBytes) {

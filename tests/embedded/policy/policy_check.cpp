@@ -1,10 +1,19 @@
-// The embedded check's program: runs the exported fixed-point policy (policy.h, made by `imin export`) on a fixed
-// input and 1,000 pseudo-random inputs over the observation range, and prints every output and an FNV-1a hash of
-// them. Built for the host and for the Cortex-M4; the two outputs must be identical. No heap, no stdio on the
-// target: text goes out through semihosting.
+// The embedded check's program. One int16 policy, carried twice: as the exported C header (policy.h, `imin
+// export --format c-header`, with SMLAD on a DSP core) and as its .imn file (policy_model.h), read and run by the
+// nn/ library itself (nn::read_model, nn::forward, nn::beta_mean_q15). On a fixed input, on real observations
+// recorded from a simulation (policy_observations.h) and on 1,000 pseudo-random inputs over [-1.5, 1.5) it runs
+// both, prints the header's outputs, marks any input where nn/ differs, and ends with the count of such inputs
+// and an FNV-1a hash of every output of both. Built for the host and for the Cortex-M4; the check requires zero
+// differences on each and the two texts identical. No heap, no stdio on the target: text goes out through
+// semihosting.
 #include <stdint.h>
 
+#include "nn/beta_head.hpp"
+#include "nn/mlp.hpp"
+#include "nn/model_file.hpp"
 #include "policy.h"
+#include "policy_model.h"
+#include "policy_observations.h"
 
 #if defined(__arm__)
 namespace {
@@ -104,19 +113,54 @@ int main() {
   stop(0);
 }
 #else
+namespace {
+
+uint32_t hash = 2166136261u;
+
+void absorb(int32_t v) {
+  for (int b = 0; b < 4; ++b) {
+    hash ^= static_cast<uint32_t>(v >> (8 * b)) & 0xFFu;
+    hash *= 16777619u;
+  }
+}
+
+alignas(4) uint8_t storage[8192];
+int16_t scratch[256];
+
+}  // namespace
+
 int main() {
-  uint32_t hash = 2166136261u;
+  // nn/'s own reader and forward pass over the same quantized model the header was exported from.
+  nn::Model model;
+  nn::ModelError error;
+  const size_t need = nn::model_storage_bytes(imin_policy_model, imin_policy_model_BYTES);
+  if (need == 0 || need > sizeof storage ||
+      !nn::read_model(imin_policy_model, imin_policy_model_BYTES, storage, sizeof storage, &model, &error) ||
+      model.format != nn::NumberFormat::q16 || nn::scratch_elements(model.mlp_q16(), 1) > 256) {
+    put("policy_model.h: refused by nn::read_model: ");
+    put(error.message);
+    put("\n");
+    stop(1);
+  }
+  const nn::MlpQ16 mlp = model.mlp_q16();
   uint32_t state = 2463534242u;
   int16_t in[IMIN_POLICY_INPUTS];
   int16_t out[IMIN_POLICY_OUTPUTS];
-  for (int trial = 0; trial <= 1000; ++trial) {
+  int16_t out_nn[IMIN_POLICY_OUTPUTS];
+  int32_t differing = 0;
+  const int real = IMIN_REAL_OBSERVATIONS;
+  for (int trial = 0; trial <= real + 1000; ++trial) {
     for (int i = 0; i < IMIN_POLICY_INPUTS; ++i) {
-      // Trial 0: every feature 0.5; then uniform over [-1.5, 1.5) in Q3.12.
-      in[i] = trial == 0 ? static_cast<int16_t>(2048)
-                         : static_cast<int16_t>(static_cast<int32_t>(xorshift(state) % 12288u) - 6144);
+      // Trial 0: every feature 0.5; then the real observations; then uniform over [-1.5, 1.5) in Q3.12.
+      in[i] = trial == 0      ? static_cast<int16_t>(2048)
+              : trial <= real ? imin_real_observations[(trial - 1) * IMIN_POLICY_INPUTS + i]
+                              : static_cast<int16_t>(static_cast<int32_t>(xorshift(state) % 12288u) - 6144);
     }
     imin_policy_infer(in, out);
     const int32_t mean = imin_policy_beta_mean_q15(out[0], out[1]);
+    nn::forward(mlp, in, 1, out_nn, scratch);
+    const int32_t mean_nn = nn::beta_mean_q15(out_nn[0], out_nn[1]);
+    const bool same = out_nn[0] == out[0] && out_nn[1] == out[1] && mean_nn == mean;
     char* at = append_int(line, trial);
     at = append_text(at, " ");
     at = append_int(at, out[0]);
@@ -124,18 +168,24 @@ int main() {
     at = append_int(at, out[1]);
     at = append_text(at, " ");
     at = append_int(at, mean);
+    if (!same) {
+      ++differing;
+      at = append_text(at, " nn/ differs: ");
+      at = append_int(at, out_nn[0]);
+      at = append_text(at, " ");
+      at = append_int(at, out_nn[1]);
+      at = append_text(at, " ");
+      at = append_int(at, mean_nn);
+    }
     at = append_text(at, "\n");
     *at = '\0';
     put(line);
-    const int32_t values[3] = {out[0], out[1], mean};
-    for (const int32_t v : values) {
-      for (int b = 0; b < 4; ++b) {
-        hash ^= static_cast<uint32_t>(v >> (8 * b)) & 0xFFu;
-        hash *= 16777619u;
-      }
-    }
+    const int32_t values[6] = {out[0], out[1], mean, out_nn[0], out_nn[1], mean_nn};
+    for (const int32_t v : values) absorb(v);
   }
-  char* at = append_text(line, "fnv1a ");
+  char* at = append_text(line, "inputs where nn/ and the header differ: ");
+  at = append_int(at, differing);
+  at = append_text(at, "\nfnv1a ");
   at = append_hex(at, hash);
   at = append_text(at, "\n");
   *at = '\0';
