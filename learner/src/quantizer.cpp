@@ -11,16 +11,15 @@ namespace {
 constexpr double kQ12 = 4096.0;
 constexpr double kQ12Max = 32767.0 / 4096.0;
 
-// Worst |table - exact| of each Q3.12 activation, in real units (tests/nn/activation_test.cpp measures these).
-double table_error(nn::Activation kind) {
+double exact_activation(nn::Activation kind, double x) {
   switch (kind) {
-    case nn::Activation::identity:
-    case nn::Activation::relu: return 0.0;
-    case nn::Activation::tanh: return 3.0 / kQ12;
-    case nn::Activation::sigmoid: return 2.0 / kQ12;
-    case nn::Activation::softplus: return 3.0 / kQ12;
+    case nn::Activation::identity: return x;
+    case nn::Activation::relu: return x > 0.0 ? x : 0.0;
+    case nn::Activation::tanh: return std::tanh(x);
+    case nn::Activation::sigmoid: return 1.0 / (1.0 + std::exp(-x));
+    case nn::Activation::softplus: return std::log1p(std::exp(-std::fabs(x))) + (x > 0.0 ? x : 0.0);
   }
-  return 0.0;
+  return x;
 }
 
 double lipschitz(nn::Activation kind) { return kind == nn::Activation::sigmoid ? 0.25 : 1.0; }
@@ -41,6 +40,16 @@ double saturation_error(nn::Activation kind, double excess) {
 double activate_double(nn::Activation kind, double x) { return nn::activate(kind, static_cast<float>(x)); }
 
 }  // namespace
+
+double activation_table_error(nn::Activation kind) {
+  double worst = 0.0;
+  for (std::int32_t raw = -32768; raw <= 32767; ++raw) {
+    const auto x = static_cast<std::int16_t>(raw);
+    const double table = nn::activate_q12(kind, x) / kQ12;
+    worst = std::max(worst, std::fabs(table - exact_activation(kind, raw / kQ12)));
+  }
+  return worst;
+}
 
 QuantizedMlp quantize(const nn::MlpF32& mlp) {
   QuantizedMlp q;
@@ -89,7 +98,11 @@ QuantizationReport report_quantization(const nn::MlpF32& mlp, const QuantizedMlp
       hi[i] = std::max(hi[i], static_cast<double>(inputs[r * width + i]));
     }
   }
-  // Per-neuron error bounds, propagated with interval bounds of the float network.
+  // Per-neuron error bounds, propagated with interval bounds of the float network. The tables' errors are
+  // measured from nn/'s own tables, so a changed table changes the bound.
+  const double table_error[5] = {0.0, 0.0, activation_table_error(nn::Activation::tanh),
+                                 activation_table_error(nn::Activation::sigmoid),
+                                 activation_table_error(nn::Activation::softplus)};
   std::vector<double> error(width);
   for (std::uint32_t i = 0; i < width; ++i) {
     const double excess = std::max(std::fabs(lo[i]), std::fabs(hi[i])) - kQ12Max;
@@ -115,10 +128,19 @@ QuantizationReport report_quantization(const nn::MlpF32& mlp, const QuantizedMlp
         bound += std::fabs(wq) * error[i] + std::fabs(w - wq) * std::max(std::fabs(lo[i]), std::fabs(hi[i]));
       }
       bound += std::fabs(layer.bias[o] - q.bias[o] / (scale * kQ12)) + 0.5 / kQ12;  // bias and output rounding
+      // The float network's own rounding: a float32 sum of n + 1 terms is within gamma_(n+1) of the exact sum
+      // of their magnitudes, and its activation within a few ulps.
+      const double n = layer.inputs + 1.0, u = std::ldexp(1.0, -24);
+      double magnitude = std::fabs(layer.bias[o]);
+      for (std::uint32_t i = 0; i < layer.inputs; ++i) {
+        magnitude += std::fabs(layer.weights[o * layer.inputs + i]) * std::max(std::fabs(lo[i]), std::fabs(hi[i]));
+      }
+      bound += n * u / (1.0 - n * u) * magnitude;
       info.pre_activation_bound = std::max({info.pre_activation_bound, std::fabs(z_lo), std::fabs(z_hi)});
       const double excess = std::max(std::fabs(z_lo), std::fabs(z_hi)) + bound - kQ12Max;
-      next_error[o] = lipschitz(layer.activation) * bound + table_error(layer.activation) +
-                      saturation_error(layer.activation, excess);
+      next_error[o] = lipschitz(layer.activation) * bound + table_error[static_cast<int>(layer.activation)] +
+                      saturation_error(layer.activation, excess) +
+                      4.0 * u * std::max(1.0, std::fabs(z_lo) + std::fabs(z_hi));
       const double a = activate_double(layer.activation, z_lo);
       const double b = activate_double(layer.activation, z_hi);
       // Every activation here is monotone, so the interval maps end to end.
@@ -135,7 +157,7 @@ QuantizationReport report_quantization(const nn::MlpF32& mlp, const QuantizedMlp
   double action_bound = 1.0 / 32768.0 + 1e-5;
   for (int o = 0; o < 2; ++o) {
     const double excess = std::max(std::fabs(lo[o]), std::fabs(hi[o])) + error[o] - kQ12Max;
-    action_bound += 0.25 * (error[o] + 3.0 / kQ12 + std::max(0.0, excess) + (excess > 0.0 ? 1e-3 : 0.0));
+    action_bound += 0.25 * (error[o] + table_error[4] + std::max(0.0, excess) + (excess > 0.0 ? 1e-3 : 0.0));
   }
   report.action_error_bound = action_bound;
   // Measured errors over the inputs themselves.

@@ -39,6 +39,10 @@ struct QuantizationReport {
   double action_error_bound = 0.0;      // guaranteed for every input in the box of the given inputs
 };
 
+// The worst |activate_q12(kind, x) - kind(x)| over every int16 input x, in real units, measured from nn/'s tables
+// against double precision (0 for identity and relu); the bound below is built on these.
+double activation_table_error(nn::Activation kind);
+
 // Quantizes `mlp`: per layer, the most fractional bits (at most 15) that represent its largest weight and keep the
 // worst-case accumulator below 2^31.
 QuantizedMlp quantize(const nn::MlpF32& mlp);
