@@ -163,7 +163,9 @@ TEST(QuantizerBound, HoldsForEveryActivationOnAWideBox) {
     report(name, a);
     // Bounded activations keep the interval bounds tight enough for a useful guarantee; ReLU and softplus let the
     // intervals grow layer by layer, so their bound over this box exceeds 1 and guarantees nothing (it still holds).
-    if (kind == nn::Activation::tanh || kind == nn::Activation::sigmoid) EXPECT_LT(a.bound, 0.05) << name;
+    if (kind == nn::Activation::tanh || kind == nn::Activation::sigmoid) {
+      EXPECT_LT(a.bound, 0.05) << name;
+    }
   }
 }
 
