@@ -109,11 +109,8 @@ set_tests_properties(embedded.symbol_rules_refuse_a_violating_library PROPERTIES
 
 # The negative control of layering.include_rules: a tree that breaks each rule once must be refused, naming each.
 add_test(NAME layering.include_rules_refuse_a_violating_tree
-         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${CMAKE_COMMAND}
-                 "-DARGUMENTS=-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/violating_tree;-P;${CMAKE_CURRENT_SOURCE_DIR}/layering/check_include_rules.cmake"
-                 -DEXPECTED_STATUS=1
-                 "-DOUTPUT_REGEX=hal/uses_cxx_library.hpp: `#include <vector>`.*nn/reaches_up.hpp: `#include \"kernel/model.hpp\"`.*kernel/src/reaches_up.cpp: `#include \"learner/trpo.hpp\"`.*kernel/src/reaches_up.cpp: `#include <iostream>`.*kernel/src/reaches_up.cpp: `#include <random>`.*std::uniform_real_distribution"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_command.cmake)
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_violating_tree.cmake)
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
 
 imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::learner

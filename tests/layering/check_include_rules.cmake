@@ -1,10 +1,16 @@
 # Checks the layering and determinism include rules of DESIGN.md section 2 and STYLE.md on every source file:
 #   hal/              includes only C library headers and its own;
 #   nn/               may include hal/ only; kernel/ may include hal/ and nn/; neither reaches learner/ or apps/;
-#   kernel/ and nn/   include no I/O, clock, thread or <random> header;
+#   kernel/ and nn/   include no I/O, clock, thread or <random> header, C++ or C (<cstdio>, <stdio.h>, <time.h>,
+#                     <pthread.h>, <unistd.h>, <sys/...>);
 #   everywhere        no <random>, no std::*_distribution, no std::lgamma (not thread-safe);
-#   build files       no -march=native, -ffast-math or -Ofast.
+#   build files       every CMakeLists.txt, *.cmake and CMakePresets.json of the tree: no flag that lets the
+#                     compiler change floating-point results (-ffast-math, -Ofast, -ffp-contract=fast or =on,
+#                     -funsafe-math-optimizations, -fassociative-math, -freciprocal-math, -ffinite-math-only,
+#                     -fno-signed-zeros, -march=native, -mtune=native); and cmake/ProjectOptions.cmake applies
+#                     -ffp-contract=off and -fno-fast-math to every target.
 # Usage: cmake -DSOURCE_DIR=<repository> -P check_include_rules.cmake
+# (tests/layering/violating_tree/ breaks every rule once; it is skipped when the repository itself is checked.)
 set(violations "")
 
 # Records every include line of `layer` that matches `forbidden_regex` unless it also matches `allowed_regex`.
@@ -24,7 +30,7 @@ function(check_layer layer forbidden_regex allowed_regex reason)
 endfunction()
 
 set(upper_layers "\"(learner|apps|imin_app)/")
-set(io_clock_thread "<(iostream|istream|ostream|fstream|sstream|chrono|thread|mutex|future|condition_variable|random|filesystem|ctime)>")
+set(io_clock_thread "<(iostream|istream|ostream|fstream|sstream|chrono|thread|mutex|future|condition_variable|random|filesystem|ctime|cstdio|stdio\\.h|time\\.h|pthread\\.h|threads\\.h|unistd\\.h|sys/[a-z_/]+\\.h)>")
 
 # In hal/, angle-bracket headers without a dot are the C++ library, except the <cxxx> wrappers of C headers.
 check_layer(hal "\"(nn|kernel|learner|apps)/|<[a-z_]+>" "<c(stdarg|stddef|stdint|stdio|stdlib|string|math|limits)>"
@@ -46,17 +52,37 @@ foreach(source ${all_sources})
   endforeach()
 endforeach()
 
-file(GLOB build_files ${SOURCE_DIR}/CMakeLists.txt ${SOURCE_DIR}/CMakePresets.json ${SOURCE_DIR}/cmake/*)
+# Every build file of the tree (not build folders, not the violating example when checking the repository).
+file(GLOB_RECURSE build_files ${SOURCE_DIR}/CMakeLists.txt ${SOURCE_DIR}/*.cmake ${SOURCE_DIR}/CMakePresets.json)
+list(FILTER build_files EXCLUDE REGEX "^${SOURCE_DIR}/(build[^/]*|\\.git)/")
+list(FILTER build_files EXCLUDE REGEX "/CMakeFiles/")
+list(REMOVE_ITEM build_files ${CMAKE_CURRENT_LIST_FILE})  # this check names the flags it looks for
+if(NOT SOURCE_DIR MATCHES "/violating_tree$")
+  list(FILTER build_files EXCLUDE REGEX "/tests/layering/violating_tree/")
+endif()
+set(unsafe_flags "-ffast-math|-Ofast|-ffp-contract=(fast|on)|-funsafe-math-optimizations|-fassociative-math|-freciprocal-math|-ffinite-math-only|-fno-signed-zeros|-march=native|-mtune=native")
 foreach(build_file ${build_files})
-  file(STRINGS ${build_file} lines REGEX "-march=native|-ffast-math|-Ofast")
+  file(STRINGS ${build_file} lines REGEX "${unsafe_flags}")
   foreach(line ${lines})
-    if(line MATCHES "^[ \t]*#")
-      continue()  # a comment that names the flag is not the flag
+    string(REGEX REPLACE "(^|[ \t])#.*$" "" code "${line}")  # a comment that names a flag is not the flag
+    string(REGEX MATCHALL "${unsafe_flags}" flags "${code}")
+    if(flags)
+      file(RELATIVE_PATH relative ${SOURCE_DIR} ${build_file})
+      list(JOIN flags ", " named)
+      list(APPEND violations "${relative}: `${line}` (${named}: breaks the determinism contract)")
     endif()
-    file(RELATIVE_PATH relative ${SOURCE_DIR} ${build_file})
-    list(APPEND violations "${relative}: `${line}` (breaks the determinism contract)")
   endforeach()
 endforeach()
+set(options_file ${SOURCE_DIR}/cmake/ProjectOptions.cmake)
+set(required "add_compile_options\\([^)]*-ffp-contract=off[^)]*-fno-fast-math")
+if(NOT EXISTS ${options_file})
+  list(APPEND violations "cmake/ProjectOptions.cmake: missing (it must apply -ffp-contract=off -fno-fast-math to every target)")
+else()
+  file(STRINGS ${options_file} applied REGEX "^[ \t]*${required}")
+  if(NOT applied)
+    list(APPEND violations "cmake/ProjectOptions.cmake: no `add_compile_options(-ffp-contract=off -fno-fast-math)` (the determinism flags must apply to every target)")
+  endif()
+endif()
 
 if(violations)
   list(JOIN violations "\n  " text)
