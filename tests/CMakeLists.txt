@@ -95,6 +95,14 @@ foreach(pair "ring;idm" "intersection;cityflow" "hangzhou_4x4;krauss")
   set_tests_properties(cli.simulate_and_replay_${scenario}_${driver} PROPERTIES LABELS cli)
 endforeach()
 
+# Replay against real divergences: a changed input file or recorded parameter is named, with the first step and
+# field where it acts.
+add_test(NAME cli.replay_finds_real_divergences
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:imin> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/replay_divergences
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/replay_finds_real_divergences.cmake)
+set_tests_properties(cli.replay_finds_real_divergences PROPERTIES LABELS cli)
+
 # hal/ and nn/ cross-compile for a Cortex-M4 (the `embedded` preset) without exceptions, RTTI or heap.
 find_program(IMIN_ARM_GXX arm-none-eabi-g++)
 add_test(NAME embedded.hal_and_nn_build_for_cortex_m4

@@ -166,10 +166,14 @@ void add_simulate_command(CLI::App& app) {
 
 void add_replay_command(CLI::App& app) {
   auto path = std::make_shared<std::string>();
+  auto despite_inputs = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand(
       "replay", "Re-run a recorded run.log and report 'identical' or the first differing step and field");
   command->add_option("run_log", *path, "The run.log of an earlier `imin simulate`")->required();
-  command->callback([path] {
+  command->add_flag("--despite-changed-inputs", *despite_inputs,
+                    "When an input file changed since the recording, say so and replay anyway, to find the first "
+                    "step and field the change acts on");
+  command->callback([path, despite_inputs] {
     kernel::spec::Loaded<std::string> text = kernel::spec::read_text_file(*path);
     if (!text.ok()) throw std::runtime_error(text.error().message);
     kernel::spec::Loaded<RunLog> log = parse_run_log(text.value(), *path);
@@ -180,9 +184,9 @@ void add_replay_command(CLI::App& app) {
     for (const auto& [input, hash] : recorded.inputs) {
       for (const auto& [now_path, now_hash] : prepared.value().input_hashes) {
         if (now_path == input && now_hash != hash) {
-          std::printf("differs: input %s changed (recorded %s, now %s)\n", input.c_str(), hex(hash).c_str(),
-                      hex(now_hash).c_str());
-          throw CLI::RuntimeError(1);
+          std::printf("%s: input %s changed (recorded %s, now %s)\n", *despite_inputs ? "note" : "differs",
+                      input.c_str(), hex(hash).c_str(), hex(now_hash).c_str());
+          if (!*despite_inputs) throw CLI::RuntimeError(1);
         }
       }
     }

@@ -96,12 +96,14 @@ StateDigest digest_state(const State& state) {
     CanonicalHasher h;
     h.add_u64(hash_u32(state.wait_head(), state.wait_head().size()));
     h.add_u64(hash_u32(state.wait_tail(), state.wait_tail().size()));
-    h.add_u64(hash_u32(state.wait_next(), state.wait_next().size()));
+    // Per spawn, only the vehicles already due: the rest are still as the Model made them, so a change of the
+    // schedule shows at the step it first acts, not from step 1 on.
+    h.add_u64(hash_u32(state.wait_next(), c.next_spawn));
     set(StateField::queues, h.digest());
   }
   {
     CanonicalHasher h;
-    for (std::size_t o = 0; o < state.status().size(); ++o) {
+    for (std::size_t o = 0; o < c.next_spawn; ++o) {
       h.add_u32(static_cast<std::uint32_t>(state.status()[o]));
       h.add_i64(state.entry_ms()[o]);
       h.add_i64(state.exit_ms()[o]);

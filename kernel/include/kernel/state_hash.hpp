@@ -1,5 +1,6 @@
 // StateDigest: canonical hashes of a State, one per field group and one over all of them, taken over the live
-// parts only (running vehicles, queues, signals, counters). Two states that will step identically have equal
+// parts only (running vehicles, queues, signals, counters, and per spawn only the vehicles already due, so that
+// a digest does not depend on the schedule still to come). Two states that will step identically have equal
 // digests; run.log records one per step, so a replay can name the first step and field that differ.
 #pragma once
 
