@@ -1,6 +1,6 @@
 // MLPs: float32 forward against a naive double evaluation (1e-6 relative), fixed-point forward against an
 // independent int64 reference of the documented arithmetic (bit for bit), batches against single rows, and the
-// accumulator bound.
+// accumulator bound; none of it allocates.
 #include "nn/mlp.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "nn/beta_head.hpp"
+#include "nn/model_file.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace {
 
@@ -189,6 +191,46 @@ TEST(BetaHead, TheFixedPointMeanFollowsTheFloatMean) {
   }
   std::printf("Beta mean, Q1.15 against float: worst %d units of 2^-15\n", worst);
   EXPECT_LE(worst, 4);  // measured: the Q12 softplus errors (3 units each) propagate through the ratio
+}
+
+}  // namespace
+
+namespace {
+
+// nn/ never allocates: float and fixed-point forward passes at batch 1 and 1,000 with every activation, the Beta
+// head in both forms, writing and reading a model file, each inside an AllocationGuard (buffers made before).
+TEST(NnAllocation, InferenceAndModelFilesAllocateNothing) {
+  FloatNet net = policy_net(21);
+  net.layers[1].activation = nn::Activation::sigmoid;
+  const nn::MlpF32 f = net.mlp();
+  std::vector<std::int16_t> wq0(11 * 32, 300), wq1(32 * 32, -200), wq2(32 * 2, 100);
+  std::vector<std::int32_t> bq0(32, 1 << 12), bq1(32, -(1 << 11)), bq2(2, 0);
+  const nn::DenseQ16 fixed_layers[] = {{11, 32, wq0.data(), bq0.data(), 12, nn::Activation::relu},
+                                       {32, 32, wq1.data(), bq1.data(), 12, nn::Activation::softplus},
+                                       {32, 2, wq2.data(), bq2.data(), 12, nn::Activation::tanh}};
+  const nn::MlpQ16 q{fixed_layers, 3};
+  constexpr std::uint32_t kBatch = 1000;
+  std::vector<float> in(11 * kBatch, 0.25f), out(2 * kBatch), scratch(nn::scratch_elements(f, kBatch));
+  std::vector<std::int16_t> in_q(11 * kBatch, 1024), out_q(2 * kBatch), scratch_q(nn::scratch_elements(q, kBatch));
+  std::vector<std::uint8_t> file(nn::model_file_bytes(q));
+  std::vector<std::uint32_t> storage(file.size() / 4 + 1);
+  nn::Model model;
+  nn::ModelError error;
+  float checksum = 0.0f;
+  {
+    imin_test::AllocationGuard guard("nn/ inference and model files");
+    for (const std::uint32_t batch : {1u, kBatch}) {
+      nn::forward(f, in.data(), batch, out.data(), scratch.data());
+      nn::forward(q, in_q.data(), batch, out_q.data(), scratch_q.data());
+    }
+    checksum += nn::beta_head(out[0], out[1]).mean + static_cast<float>(nn::beta_mean_q15(out_q[0], out_q[1]));
+    ASSERT_EQ(nn::write_model(q, 20.0f, file.data(), file.size()), file.size());
+    ASSERT_TRUE(nn::read_model(file.data(), file.size(), storage.data(), storage.size() * 4, &model, &error))
+        << error.message;
+    file[20] ^= 1;
+    EXPECT_FALSE(nn::read_model(file.data(), file.size(), storage.data(), storage.size() * 4, &model, &error));
+  }
+  EXPECT_TRUE(std::isfinite(checksum));
 }
 
 }  // namespace

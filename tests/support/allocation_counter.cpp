@@ -59,6 +59,8 @@ void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
 void* __libc_realloc(void* pointer, std::size_t size);
 void* __libc_memalign(std::size_t alignment, std::size_t size);
+void* __libc_valloc(std::size_t size);
+void* __libc_pvalloc(std::size_t size);
 void __libc_free(void* pointer);
 
 void* malloc(std::size_t size) noexcept {
@@ -88,6 +90,14 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept
   *out = pointer;
   return 0;
 }
+void* valloc(std::size_t size) noexcept {
+  count_one();
+  return __libc_valloc(size);
+}
+void* pvalloc(std::size_t size) noexcept {
+  count_one();
+  return __libc_pvalloc(size);
+}
 void free(void* pointer) noexcept { __libc_free(pointer); }
 }
 
@@ -106,6 +116,12 @@ void* operator new(std::size_t size, std::align_val_t alignment) {
   return pointer;
 }
 void* operator new[](std::size_t size, std::align_val_t alignment) { return operator new(size, alignment); }
+void* operator new(std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  return aligned_alloc(static_cast<std::size_t>(alignment), size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  return aligned_alloc(static_cast<std::size_t>(alignment), size == 0 ? 1 : size);
+}
 void operator delete(void* pointer) noexcept { free(pointer); }
 void operator delete[](void* pointer) noexcept { free(pointer); }
 void operator delete(void* pointer, std::size_t) noexcept { free(pointer); }
@@ -114,5 +130,9 @@ void operator delete(void* pointer, std::align_val_t) noexcept { free(pointer); 
 void operator delete[](void* pointer, std::align_val_t) noexcept { free(pointer); }
 void operator delete(void* pointer, std::size_t, std::align_val_t) noexcept { free(pointer); }
 void operator delete[](void* pointer, std::size_t, std::align_val_t) noexcept { free(pointer); }
+void operator delete(void* pointer, const std::nothrow_t&) noexcept { free(pointer); }
+void operator delete[](void* pointer, const std::nothrow_t&) noexcept { free(pointer); }
+void operator delete(void* pointer, std::align_val_t, const std::nothrow_t&) noexcept { free(pointer); }
+void operator delete[](void* pointer, std::align_val_t, const std::nothrow_t&) noexcept { free(pointer); }
 
 #endif

@@ -5,9 +5,15 @@
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
+#include <malloc.h>
+
 #include <Eigen/Core>
 #include <cstdlib>
+#include <cstring>
+#include <functional>
 #include <memory>
+#include <new>
+#include <string>
 #include <vector>
 
 namespace {
@@ -35,6 +41,41 @@ TEST(AllocationCounter, CountsEveryAllocationPath) {
   std::free(a);
   std::free(b);
   std::free(c);
+}
+
+// Each allocation path on its own: exactly one counted allocation, whatever the size and alignment.
+TEST(AllocationCounter, CountsEachAllocationPathOnce) {
+  struct Path {
+    const char* name;
+    std::function<void()> allocate_and_free;
+  };
+  const std::vector<Path> paths = {
+      {"malloc", [] { void* p = std::malloc(24); keep(p); std::free(p); }},
+      {"calloc", [] { void* p = std::calloc(3, 8); keep(p); std::free(p); }},
+      {"realloc of null", [] { void* p = std::realloc(nullptr, 40); keep(p); std::free(p); }},
+      {"aligned_alloc", [] { void* p = std::aligned_alloc(64, 128); keep(p); std::free(p); }},
+      {"posix_memalign", [] { void* p = nullptr; EXPECT_EQ(posix_memalign(&p, 32, 96), 0); keep(p); std::free(p); }},
+      {"memalign", [] { void* p = memalign(128, 256); keep(p); std::free(p); }},
+      {"valloc", [] { void* p = valloc(100); keep(p); std::free(p); }},
+      {"pvalloc", [] { void* p = pvalloc(100); keep(p); std::free(p); }},
+      {"strdup", [] { char* p = strdup("imin"); keep(p); std::free(p); }},
+      {"new", [] { int* p = new int(3); keep(p); delete p; }},
+      {"new[]", [] { int* p = new int[7]; keep(p); delete[] p; }},
+      {"nothrow new", [] { int* p = new (std::nothrow) int(3); keep(p); delete p; }},
+      {"nothrow new[]", [] { int* p = new (std::nothrow) int[7]; keep(p); delete[] p; }},
+      {"aligned new", [] { struct alignas(64) Wide { char c[64]; }; Wide* p = new Wide; keep(p); delete p; }},
+      {"aligned new[]", [] { struct alignas(64) Wide { char c[64]; }; Wide* p = new Wide[3]; keep(p); delete[] p; }},
+      {"nothrow aligned new", [] { void* p = ::operator new(48, std::align_val_t{64}, std::nothrow); keep(p);
+                                   ::operator delete(p, std::align_val_t{64}); }},
+      {"nothrow aligned new[]", [] { void* p = ::operator new[](48, std::align_val_t{64}, std::nothrow); keep(p);
+                                     ::operator delete[](p, std::align_val_t{64}); }},
+      {"std::string beyond its small buffer", [] { std::string s(100, 'x'); keep(s.data()); }},
+  };
+  for (const Path& path : paths) {
+    imin_test::AllocationCounter counter;
+    path.allocate_and_free();
+    EXPECT_EQ(counter.count(), 1u) << path.name;
+  }
 }
 
 TEST(AllocationCounter, FreeingIsNotCounted) {
