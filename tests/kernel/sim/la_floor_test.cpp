@@ -27,9 +27,11 @@ class RouteRecorder final : public ObservationSink {
   explicit RouteRecorder(const Model& model) : model_(model) {}
   void on_point(const DensePoint& p) override {
     points_[{id_of(model_, p.ordinal), p.time_ms / 1000}] = {p.route_m, p.speed_mps};
+    lanes_[{id_of(model_, p.ordinal), p.time_ms / 1000}] = model_.drivables[p.drivable].id;
   }
   void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
   std::map<std::pair<std::string, std::int64_t>, std::pair<double, double>> points_;
+  std::map<std::pair<std::string, std::int64_t>, std::string> lanes_;
 
  private:
   const Model& model_;
@@ -56,7 +58,7 @@ TEST(LaFloor, OurCityflowDriverAgainstThePapersLaExpert) {
   std::getline(expert, line);
   std::map<std::int64_t, std::pair<double, int>> per_second;
   double speed_sum = 0.0;
-  std::size_t matched = 0, rows = 0;
+  std::size_t matched = 0, rows = 0, same_lane = 0;
   while (std::getline(expert, line)) {
     std::vector<std::string> cells;
     std::stringstream row(line);
@@ -74,13 +76,14 @@ TEST(LaFloor, OurCityflowDriverAgainstThePapersLaExpert) {
     const double dv = ours->second.second - std::stod(cells[4]);
     speed_sum += dv * dv;
     ++matched;
+    same_lane += recorder.lanes_.at({cells[0], t}) == cells[2] ? 1 : 0;
   }
   double position_km = 0.0;
   for (const auto& [t, sums] : per_second) position_km += std::sqrt(sums.first / sums.second) / 1000.0;
   position_km /= static_cast<double>(per_second.size());
   const double speed_mps = std::sqrt(speed_sum / static_cast<double>(matched));
-  std::printf("LA floor: %zu of %zu expert points matched; RMSE position %.4f km, RMSE speed %.3f m/s\n", matched,
-              rows, position_km, speed_mps);
+  std::printf("LA floor: %zu of %zu expert points matched, %zu of them on the same lane; RMSE position %.4f km, "
+              "RMSE speed %.3f m/s\n", matched, rows, same_lane, position_km, speed_mps);
   EXPECT_GT(matched, rows * 8 / 10);
   // Recorded 2026-12-13: 0.2457 km and 7.356 m/s. Small changes of the kernel may move these; a rise above
   // these bounds means the kernel drifted away from CityFlow.
