@@ -25,7 +25,7 @@ imin_add_gtest(support_tests LABELS support
   SOURCES support/allocation_counter_test.cpp support/golden_test.cpp)
 
 imin_add_gtest(hal_tests LABELS hal LIBRARIES imin::hal
-  SOURCES hal/log_test.cpp hal/clock_test.cpp hal/fatal_test.cpp hal/file_test.cpp)
+  SOURCES hal/log_test.cpp hal/clock_test.cpp hal/fatal_test.cpp hal/file_test.cpp hal/text_writer_test.cpp)
 
 imin_add_gtest(kernel_tests LABELS kernel LIBRARIES imin::kernel
   SOURCES kernel/canonical_hash_test.cpp kernel/random/philox_test.cpp kernel/random/random_stream_test.cpp

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "hal/text_writer.hpp"
+
 namespace nn {
 namespace {
 
@@ -72,32 +74,24 @@ void refuse(ModelError* error, const char* format, unsigned long a = 0, unsigned
   if (error == nullptr) return;
   const unsigned long values[3] = {a, b, c};
   int next = 0;
-  std::size_t at = 0;
-  const std::size_t last = sizeof error->message - 1;
-  auto put = [&](char ch) {
-    if (at < last) error->message[at++] = ch;
-  };
+  hal::TextWriter out(error->message, sizeof error->message);
   for (const char* f = format; *f != '\0'; ++f) {
     const bool decimal = std::strncmp(f, "%lu", 3) == 0;
     const bool hex8 = std::strncmp(f, "%08lx", 5) == 0;
     if (!decimal && !hex8) {
-      put(*f);
+      const char one[2] = {*f, '\0'};
+      out.text(one);
       continue;
     }
-    unsigned long v = next < 3 ? values[next] : 0;
+    const unsigned long v = next < 3 ? values[next] : 0;
     ++next;
-    char digits[24];
-    int n = 0;
-    const unsigned long base = decimal ? 10 : 16;
-    do {
-      digits[n++] = "0123456789abcdef"[v % base];
-      v /= base;
-    } while (v != 0);
-    while (hex8 && n < 8) digits[n++] = '0';
-    while (n > 0) put(digits[--n]);
+    if (decimal) {
+      out.decimal(static_cast<std::int64_t>(v));
+    } else {
+      out.hex(v, 8);
+    }
     f += decimal ? 2 : 4;
   }
-  error->message[at] = '\0';
 }
 
 }  // namespace

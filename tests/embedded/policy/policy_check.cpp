@@ -8,6 +8,7 @@
 // semihosting.
 #include <stdint.h>
 
+#include "hal/text_writer.hpp"
 #include "nn/beta_head.hpp"
 #include "nn/mlp.hpp"
 #include "nn/model_file.hpp"
@@ -43,31 +44,7 @@ void put(const char* text) { std::fputs(text, stdout); }
 
 namespace {
 
-char line[96];
-
-// Appends the decimal form of `value` at `at`; returns the new end.
-char* append_int(char* at, int32_t value) {
-  char digits[12];
-  int n = 0;
-  uint32_t magnitude = value < 0 ? 0u - static_cast<uint32_t>(value) : static_cast<uint32_t>(value);
-  do {
-    digits[n++] = static_cast<char>('0' + magnitude % 10);
-    magnitude /= 10;
-  } while (magnitude != 0);
-  if (value < 0) *at++ = '-';
-  while (n > 0) *at++ = digits[--n];
-  return at;
-}
-
-char* append_text(char* at, const char* text) {
-  while (*text != '\0') *at++ = *text++;
-  return at;
-}
-
-[[maybe_unused]] char* append_hex(char* at, uint32_t value) {
-  for (int shift = 28; shift >= 0; shift -= 4) *at++ = "0123456789abcdef"[(value >> shift) & 0xF];
-  return at;
-}
+char line[192];
 
 uint32_t xorshift(uint32_t& state) {
   state ^= state << 13;
@@ -105,10 +82,10 @@ int main() {
     ticks[r] = (start - *cvr) & 0xFFFFFFu;  // 24-bit down-counter; it reloads from 0 at the first tick
     *csr = 0;
   }
-  char* at = append_text(line, "instructions per inference ");
-  at = append_int(at, static_cast<int32_t>((ticks[1] - ticks[0]) * 40u / 1000u));
-  at = append_text(at, sink == 12345 ? " \n" : "\n");
-  *at = '\0';
+  hal::TextWriter(line, sizeof line)
+      .text("instructions per inference ")
+      .decimal((ticks[1] - ticks[0]) * 40u / 1000u)
+      .text(sink == 12345 ? " \n" : "\n");
   put(line);
   stop(0);
 }
@@ -137,8 +114,8 @@ int main() {
   if (need == 0 || need > sizeof storage ||
       !nn::read_model(imin_policy_model, imin_policy_model_BYTES, storage, sizeof storage, &model, &error) ||
       model.format != nn::NumberFormat::q16 || nn::scratch_elements(model.mlp_q16(), 1) > 256) {
-    put("policy_model.h: refused by nn::read_model: ");
-    put(error.message);
+    hal::TextWriter(line, sizeof line).text("policy_model.h: refused by nn::read_model: ").text(error.message);
+    put(line);
     put("\n");
     stop(1);
   }
@@ -161,34 +138,23 @@ int main() {
     nn::forward(mlp, in, 1, out_nn, scratch);
     const int32_t mean_nn = nn::beta_mean_q15(out_nn[0], out_nn[1]);
     const bool same = out_nn[0] == out[0] && out_nn[1] == out[1] && mean_nn == mean;
-    char* at = append_int(line, trial);
-    at = append_text(at, " ");
-    at = append_int(at, out[0]);
-    at = append_text(at, " ");
-    at = append_int(at, out[1]);
-    at = append_text(at, " ");
-    at = append_int(at, mean);
+    hal::TextWriter text(line, sizeof line);
+    text.decimal(trial).text(" ").decimal(out[0]).text(" ").decimal(out[1]).text(" ").decimal(mean);
     if (!same) {
       ++differing;
-      at = append_text(at, " nn/ differs: ");
-      at = append_int(at, out_nn[0]);
-      at = append_text(at, " ");
-      at = append_int(at, out_nn[1]);
-      at = append_text(at, " ");
-      at = append_int(at, mean_nn);
+      text.text(" nn/ differs: ").decimal(out_nn[0]).text(" ").decimal(out_nn[1]).text(" ").decimal(mean_nn);
     }
-    at = append_text(at, "\n");
-    *at = '\0';
+    text.text("\n");
     put(line);
     const int32_t values[6] = {out[0], out[1], mean, out_nn[0], out_nn[1], mean_nn};
     for (const int32_t v : values) absorb(v);
   }
-  char* at = append_text(line, "inputs where nn/ and the header differ: ");
-  at = append_int(at, differing);
-  at = append_text(at, "\nfnv1a ");
-  at = append_hex(at, hash);
-  at = append_text(at, "\n");
-  *at = '\0';
+  hal::TextWriter(line, sizeof line)
+      .text("inputs where nn/ and the header differ: ")
+      .decimal(differing)
+      .text("\nfnv1a ")
+      .hex(hash, 8)
+      .text("\n");
   put(line);
   stop(0);
 }
