@@ -70,6 +70,14 @@ Loaded<PreparedRun> prepare_run(const RunSpec& spec) {
   } else {
     return SpecError{"--dynamics " + spec.dynamics + ": expected ideal or lagged"};
   }
+  if (spec.cityflow_version == "current") {
+    options.cityflow_version = kernel::CityflowVersion::current;
+  } else if (spec.cityflow_version == "2019") {
+    options.cityflow_version = kernel::CityflowVersion::v2019;
+  } else {
+    return SpecError{"--cityflow-version " + spec.cityflow_version +
+                     ": expected current (CityFlow 81ee0f4) or 2019 (the build that made the paper's data)"};
+  }
   const bool builtin = kernel::is_builtin_scenario(spec.scenario);
   if (spec.duration_s < 0.0) return SpecError{"duration_s: expected a positive number of seconds"};
   run.duration_s = spec.duration_s > 0.0 ? spec.duration_s : (builtin ? 300.0 : 3600.0);
@@ -122,6 +130,7 @@ std::vector<std::pair<std::string, std::string>> run_spec_fields(const RunSpec& 
           {"duration_s", format_double(spec.duration_s)},
           {"cameras", spec.cameras.empty() ? "default" : spec.cameras},
           {"dynamics", spec.dynamics},
+          {"cityflow_version", spec.cityflow_version},
           {"substeps", std::to_string(spec.substeps)},
           {"idm_spread", format_double(spec.idm_spread)},
           {"idm_noise_mps2", format_double(spec.idm_noise_mps2)},
@@ -139,6 +148,7 @@ bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string
   else if (key == "duration_s") return parse_double(value, &spec.duration_s);
   else if (key == "cameras") spec.cameras = value == "default" ? "" : value;
   else if (key == "dynamics") spec.dynamics = value;
+  else if (key == "cityflow_version") spec.cityflow_version = value;
   else if (key == "substeps") return parse_unsigned(value, &spec.substeps);
   else if (key == "idm_spread") return parse_double(value, &spec.idm_spread);
   else if (key == "idm_noise_mps2") return parse_double(value, &spec.idm_noise_mps2);

@@ -21,6 +21,7 @@ struct RunSpec {
   double duration_s = 0.0;         // 0: the scenario's default (300 s built-in, 3600 s from files)
   std::string cameras;             // empty: the scenario's default (ring: its four points; else signals)
   std::string dynamics = "ideal";
+  std::string cityflow_version = "current";  // current (CityFlow 81ee0f4) or 2019 (the build of the paper's data)
   std::uint32_t substeps = 0;
   double idm_spread = 0.0;
   double idm_noise_mps2 = 0.0;

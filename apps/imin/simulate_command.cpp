@@ -110,6 +110,10 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--cameras", spec->cameras,
                       "none, signals, points:A,B,... (m) or rate:p (default: ring points, else signals)");
   command->add_option("--dynamics", spec->dynamics, "ideal or lagged")->default_str("ideal");
+  command->add_option("--cityflow-version", spec->cityflow_version,
+                      "CityFlow's rules for the cityflow driver and CityFlow scenarios: current (CityFlow 81ee0f4) "
+                      "or 2019 (the pre-release build that made the paper's LA and Hangzhou data)")
+      ->default_str("current");
   command->add_option("--substeps", spec->substeps, "Integrator steps per interval (0: automatic)");
   command->add_option("--idm-spread", spec->idm_spread, "Relative spread of per-vehicle IDM parameters");
   command->add_option("--idm-noise", spec->idm_noise_mps2, "IDM acceleration noise, m/s^2");
@@ -148,6 +152,7 @@ void add_simulate_command(CLI::App& app) {
     nlohmann::ordered_json summary;
     summary["scenario"] = spec->scenario;
     summary["driver"] = spec->driver;
+    summary["cityflow_version"] = spec->cityflow_version;
     summary["seed"] = spec->seed;
     summary["vehicles"] = c.entered;
     summary["vehicles_finished"] = c.finished;

@@ -9,6 +9,12 @@ namespace kernel {
 // The driver models of DESIGN.md section 3.
 enum class DriverKind : std::uint8_t { cityflow, krauss, krauss1998, idm, replay, policy };
 
+// Which CityFlow the `cityflow` driver and CityFlow scenarios follow: the public CityFlow (commit 81ee0f4) or the
+// pre-release build of 2019 that made the paper's LA 1x4 and Hangzhou data (reference/paper-cityflow-notes.md). It
+// decides the random draw order and the lane paths (build phase) and the entry test, a new vehicle's first leader
+// and two car-following terms (run phase).
+enum class CityflowVersion : std::uint8_t { current, v2019 };
+
 // One vehicle's driver parameters, SI units. Every driver reads the fields it needs; the builder fills them from
 // the vehicle type (and, for IDM with a spread, from a per-vehicle draw).
 struct DriverParams {

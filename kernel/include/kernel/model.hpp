@@ -115,6 +115,7 @@ struct Model {
   std::int64_t duration_ms = 0;      // the run length the spawn schedule was built for
   std::uint64_t seed = 0;
   DriverKind driver = DriverKind::cityflow;
+  CityflowVersion cityflow_version = CityflowVersion::current;
   DynamicsMode dynamics = DynamicsMode::ideal;
   LaggedDynamics lagged;
   std::uint32_t substeps = 1;        // integrator steps per control interval

@@ -29,6 +29,7 @@ spec::Loaded<CameraOptions> parse_camera_options(const std::string& text);
 struct ModelOptions {
   std::int64_t duration_ms = 300'000;
   DriverKind driver = DriverKind::cityflow;
+  CityflowVersion cityflow_version = CityflowVersion::current;  // CityFlow's rules to follow (see driver_kind.hpp)
   DynamicsMode dynamics = DynamicsMode::ideal;
   std::uint32_t substeps = 0;             // 0: 1 for ideal dynamics (exact), 10 per second for lagged
   std::optional<std::uint64_t> seed;      // overrides the scenario's seed

@@ -535,6 +535,7 @@ Loaded<Model> Builder::build() {
   model_.duration_ms = options_.duration_ms;
   model_.seed = options_.seed.value_or(scenario_.seed);
   model_.driver = options_.driver;
+  model_.cityflow_version = options_.cityflow_version;
   model_.dynamics = options_.dynamics;
   model_.external_signal_control = scenario_.external_signal_control;
   if (options_.substeps > 0) {

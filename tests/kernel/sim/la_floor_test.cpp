@@ -1,11 +1,14 @@
-// The LA floor: the paper's LA 1x4 expert (data/imingail_paper/la_1x4/dense.csv) was made by an older CityFlow
-// driving the same roadnet, flow and signal plan. Our `cityflow` driver on the same inputs gives the error floor
-// that any learned model is measured against (docs/LA_FLOOR.md). Recorded here so that it can only get better:
-// RMSE of route position (DESIGN.md section 6: mean over seconds of the RMSE over vehicles present) and of speed,
-// over the (vehicle, second) points both runs have.
+// The paper's LA 1x4 expert (data/imingail_paper/la_1x4/dense.csv) against our `cityflow` driver on the same
+// roadnet, flow and signal plan, with each CityFlow version's rules (docs/LA_FLOOR.md):
+// - point by point: the share of the expert's 23,009 points we reproduce exactly (same lane, position within
+//   1 cm, speed within 1 cm/s);
+// - lanes: each vehicle's first lane, and its lane on every later road (the road-to-road lane choices);
+// - the oracle floor of DESIGN.md section 6: RMSE of route position (mean over seconds of the RMSE over vehicles
+//   present) and of speed, over the (vehicle, second) points both runs have.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <string>
@@ -22,73 +25,134 @@ std::string id_of(const Model& model, std::uint32_t ordinal) {
   return "flow_" + std::to_string(s.flow) + "_" + std::to_string(s.index_in_flow);
 }
 
-class RouteRecorder final : public ObservationSink {
+struct OurPoint {
+  std::string lane;
+  double route_m = 0.0;
+  double position_m = 0.0;
+  double speed_mps = 0.0;
+};
+
+class PointRecorder final : public ObservationSink {
  public:
-  explicit RouteRecorder(const Model& model) : model_(model) {}
+  explicit PointRecorder(const Model& model) : model_(model) {}
   void on_point(const DensePoint& p) override {
-    points_[{id_of(model_, p.ordinal), p.time_ms / 1000}] = {p.route_m, p.speed_mps};
-    lanes_[{id_of(model_, p.ordinal), p.time_ms / 1000}] = model_.drivables[p.drivable].id;
+    points[{id_of(model_, p.ordinal), p.time_ms / 1000}] = {model_.drivables[p.drivable].id, p.route_m,
+                                                             p.position_m, p.speed_mps};
   }
   void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-  std::map<std::pair<std::string, std::int64_t>, std::pair<double, double>> points_;
-  std::map<std::pair<std::string, std::int64_t>, std::string> lanes_;
+  std::map<std::pair<std::string, std::int64_t>, OurPoint> points;
 
  private:
   const Model& model_;
 };
 
-TEST(LaFloor, OurCityflowDriverAgainstThePapersLaExpert) {
-  const Model model = imin_test::model_of("la_1x4", DriverKind::cityflow, 300);
-  Simulator simulator(model);
-  State state(model);
-  RouteRecorder recorder(model);
-  for (int k = 0; k < 300; ++k) simulator.step(state, &recorder);
-  // Where each road starts on each vehicle's path, to turn the expert's (lane, position) into a route distance.
-  std::map<std::string, std::map<std::string, double>> road_start;
-  for (std::uint32_t o = 0; o < model.spawns.size(); ++o) {
-    const Path& path = model.paths[model.spawns[o].path];
-    auto& starts = road_start[id_of(model, o)];
-    for (std::uint32_t k = 0; k < path.count; ++k) {
-      const std::uint32_t d = model.path_drivables[path.first + k];
-      if (!model.is_link(d)) starts[model.road_ids[model.drivables[d].road]] = model.path_start_m[path.first + k];
-    }
-  }
+struct ExpertPoint {
+  std::string vehicle;
+  std::int64_t t = 0;
+  std::string lane;
+  double speed_mps = 0.0;
+  double position_m = 0.0;
+};
+
+std::vector<ExpertPoint> la_expert() {
   std::istringstream expert(imin_test::read_data_file("imingail_paper/la_1x4/dense.csv"));
   std::string line;
   std::getline(expert, line);
-  std::map<std::int64_t, std::pair<double, int>> per_second;
-  double speed_sum = 0.0;
-  std::size_t matched = 0, rows = 0, same_lane = 0;
+  std::vector<ExpertPoint> rows;
   while (std::getline(expert, line)) {
     std::vector<std::string> cells;
     std::stringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    ASSERT_EQ(cells.size(), 14u) << line;
-    ++rows;
-    const std::int64_t t = std::llround(std::stod(cells[1]));
-    const auto ours = recorder.points_.find({cells[0], t});
-    const std::string road = cells[2].substr(0, cells[2].rfind('_'));
-    const auto& starts = road_start[cells[0]];
-    if (ours == recorder.points_.end() || starts.count(road) == 0) continue;
-    const double dx = ours->second.first - (starts.at(road) + std::stod(cells[5]));
-    per_second[t].first += dx * dx;
-    ++per_second[t].second;
-    const double dv = ours->second.second - std::stod(cells[4]);
-    speed_sum += dv * dv;
-    ++matched;
-    same_lane += recorder.lanes_.at({cells[0], t}) == cells[2] ? 1 : 0;
+    EXPECT_EQ(cells.size(), 14u) << line;
+    rows.push_back({cells[0], std::llround(std::stod(cells[1])), cells[2], std::stod(cells[4]), std::stod(cells[5])});
   }
-  double position_km = 0.0;
-  for (const auto& [t, sums] : per_second) position_km += std::sqrt(sums.first / sums.second) / 1000.0;
-  position_km /= static_cast<double>(per_second.size());
-  const double speed_mps = std::sqrt(speed_sum / static_cast<double>(matched));
-  std::printf("LA floor: %zu of %zu expert points matched, %zu of them on the same lane; RMSE position %.4f km, "
-              "RMSE speed %.3f m/s\n", matched, rows, same_lane, position_km, speed_mps);
-  EXPECT_GT(matched, rows * 8 / 10);
-  // Recorded 2026-12-13: 0.2457 km and 7.356 m/s. Small changes of the kernel may move these; a rise above
-  // these bounds means the kernel drifted away from CityFlow.
-  EXPECT_LT(position_km, 0.26);
-  EXPECT_LT(speed_mps, 7.8);
+  return rows;
+}
+
+std::string road_of(const std::string& lane) { return lane.substr(0, lane.rfind('_')); }
+
+// How one version's run compares with the expert.
+struct LaComparison {
+  std::size_t expert_points = 0, matched = 0, exact = 0, same_lane = 0;
+  std::size_t vehicles = 0, first_lane_agree = 0, lane_choices = 0, lane_choices_agree = 0;
+  double rmse_position_km = 0.0, rmse_speed_mps = 0.0;
+};
+
+LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
+  ModelOptions options;
+  options.cityflow_version = version;
+  const Model model = imin_test::model_of("la_1x4", DriverKind::cityflow, 300, options);
+  Simulator simulator(model);
+  State state(model);
+  PointRecorder recorder(model);
+  for (int k = 0; k < 300; ++k) simulator.step(state, &recorder);
+  // Each vehicle's planned lane per road and where each road starts on its path.
+  std::map<std::string, std::map<std::string, std::pair<std::string, double>>> plan;  // id -> road -> (lane, start)
+  std::map<std::string, std::string> first_lane;
+  for (std::uint32_t o = 0; o < model.spawns.size(); ++o) {
+    const Path& path = model.paths[model.spawns[o].path];
+    auto& roads = plan[id_of(model, o)];
+    for (std::uint32_t k = 0; k < path.count; ++k) {
+      const std::uint32_t d = model.path_drivables[path.first + k];
+      if (model.is_link(d)) continue;
+      roads[model.road_ids[model.drivables[d].road]] = {model.drivables[d].id, model.path_start_m[path.first + k]};
+      if (k == 0) first_lane[id_of(model, o)] = model.drivables[d].id;
+    }
+  }
+  LaComparison c;
+  std::map<std::int64_t, std::pair<double, int>> per_second;
+  std::map<std::string, std::map<std::string, std::string>> expert_lanes;  // id -> road -> lane (first seen)
+  std::map<std::string, std::string> expert_first;
+  double speed_sum = 0.0;
+  for (const ExpertPoint& e : la_expert()) {
+    ++c.expert_points;
+    if (expert_first.count(e.vehicle) == 0) expert_first[e.vehicle] = e.lane;
+    expert_lanes[e.vehicle].emplace(road_of(e.lane), e.lane);
+    const auto ours = recorder.points.find({e.vehicle, e.t});
+    const auto roads = plan.find(e.vehicle);
+    if (ours == recorder.points.end() || roads == plan.end() || roads->second.count(road_of(e.lane)) == 0) continue;
+    ++c.matched;
+    const OurPoint& p = ours->second;
+    c.same_lane += p.lane == e.lane ? 1 : 0;
+    if (p.lane == e.lane && std::abs(p.position_m - e.position_m) <= 0.01 && std::abs(p.speed_mps - e.speed_mps) <= 0.01) {
+      ++c.exact;
+    }
+    const double dx = p.route_m - (roads->second.at(road_of(e.lane)).second + e.position_m);
+    per_second[e.t].first += dx * dx;
+    ++per_second[e.t].second;
+    const double dv = p.speed_mps - e.speed_mps;
+    speed_sum += dv * dv;
+  }
+  for (const auto& [t, sums] : per_second) c.rmse_position_km += std::sqrt(sums.first / sums.second) / 1000.0;
+  c.rmse_position_km /= static_cast<double>(per_second.size());
+  c.rmse_speed_mps = std::sqrt(speed_sum / static_cast<double>(c.matched));
+  for (const auto& [vehicle, lane] : expert_first) {
+    ++c.vehicles;
+    c.first_lane_agree += first_lane.count(vehicle) != 0 && first_lane.at(vehicle) == lane ? 1 : 0;
+    for (const auto& [road, expert_lane] : expert_lanes.at(vehicle)) {
+      if (expert_lane == lane) continue;  // the first road is the first lane's
+      ++c.lane_choices;
+      const auto ours = plan.find(vehicle);
+      c.lane_choices_agree +=
+          ours != plan.end() && ours->second.count(road) != 0 && ours->second.at(road).first == expert_lane ? 1 : 0;
+    }
+  }
+  std::printf("LA 1x4 with CityFlow %s: %zu of %zu expert points exact (lane, 1 cm, 1 cm/s); %zu matched by (vehicle, "
+              "second), %zu of them on the same lane; first lanes %zu of %zu, lane choices %zu of %zu; RMSE position "
+              "%.4f km, RMSE speed %.3f m/s\n",
+              name, c.exact, c.expert_points, c.matched, c.same_lane, c.first_lane_agree, c.vehicles,
+              c.lane_choices_agree, c.lane_choices, c.rmse_position_km, c.rmse_speed_mps);
+  return c;
+}
+
+TEST(LaFloor, CurrentCityflowAgainstThePapersLaExpert) {
+  const LaComparison c = compare_with_la_expert(CityflowVersion::current, "81ee0f4 (current)");
+  EXPECT_EQ(c.expert_points, 23009u);
+  EXPECT_GT(c.matched, c.expert_points * 8 / 10);
+  // Recorded 2026-12-13: 0.2457 km and 7.356 m/s; a rise above these bounds means the kernel drifted away from
+  // CityFlow 81ee0f4, whose rules differ from the expert's.
+  EXPECT_LT(c.rmse_position_km, 0.26);
+  EXPECT_LT(c.rmse_speed_mps, 7.8);
 }
 
 }  // namespace
