@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <string>
 
 #include "kernel/observation_features.hpp"
@@ -257,6 +258,50 @@ std::uint32_t closest_link(const Model& model, std::uint32_t lane, const std::ve
   return best;
 }
 
+// Whether lane `lane` has a lane link into road `road`.
+bool lane_leads_to(const Model& model, std::uint32_t lane, std::uint32_t road) {
+  const Drivable& d = model.drivables[lane];
+  for (std::uint32_t j = 0; j < d.out_link_count; ++j) {
+    if (model.drivables[model.drivables[model.out_links[d.first_out_link + j]].end_lane].road == road) return true;
+  }
+  return false;
+}
+
+// GCC 5's std::uniform_int_distribution over [0, k] from mt19937 draws (libstdc++'s downscaling: the draw range
+// 2^32 - 1 is cut into k + 1 equal buckets, a draw past the last whole bucket is thrown away).
+std::uint32_t gcc_uniform_int(random::Mt19937& engine, std::uint32_t k) {
+  const std::uint64_t buckets = std::uint64_t{k} + 1;
+  const std::uint64_t scaling = 0xFFFFFFFFull / buckets;
+  const std::uint64_t past = buckets * scaling;
+  std::uint64_t draw = 0;
+  do {
+    draw = engine();
+  } while (draw >= past);
+  return static_cast<std::uint32_t>(draw / scaling);
+}
+
+// The 2019 build's next lane (reference/paper-cityflow-notes.md, rule 4): the link whose end lane sits at the
+// same relative place across the road, |lanes_next * index_here - lanes_here * index_next| smallest, the first in
+// roadnet order on a tie.
+std::uint32_t proportional_link(const Model& model, const spec::NetworkSpec& network, std::uint32_t lane,
+                                const std::vector<std::uint32_t>& links) {
+  std::uint32_t best = kNone;
+  std::int64_t best_diff = 0;
+  const Drivable& here = model.drivables[lane];
+  const auto lanes_here = static_cast<std::int64_t>(network.roads[here.road].lanes.size());
+  for (const std::uint32_t link : links) {
+    const Drivable& next = model.drivables[model.drivables[link].end_lane];
+    const auto lanes_next = static_cast<std::int64_t>(network.roads[next.road].lanes.size());
+    const std::int64_t diff = std::abs(lanes_next * static_cast<std::int64_t>(here.lane_index) -
+                                       lanes_here * static_cast<std::int64_t>(next.lane_index));
+    if (best == kNone || diff < best_diff) {
+      best = link;
+      best_diff = diff;
+    }
+  }
+  return best;
+}
+
 std::optional<std::uint32_t> Builder::plan_path(const std::vector<std::uint32_t>& roads, std::uint32_t first_lane,
                                                 bool loops) {
   const auto key = std::make_pair(roads, std::make_pair(first_lane, loops));
@@ -283,7 +328,9 @@ std::optional<std::uint32_t> Builder::plan_path(const std::vector<std::uint32_t>
       });
     }
     if (links.empty()) return std::nullopt;
-    const std::uint32_t link = closest_link(model_, lane, links);
+    const std::uint32_t link = options_.cityflow_version == CityflowVersion::v2019
+                                   ? proportional_link(model_, network_, lane, links)
+                                   : closest_link(model_, lane, links);
     lane = model_.drivables[link].end_lane;
     drivables.push_back(link);
     drivables.push_back(lane);
@@ -341,7 +388,8 @@ std::optional<SpecError> Builder::build_spawns() {
     std::uint32_t flow;
     std::uint32_t k;
     std::int32_t priority = 0;
-    std::uint32_t lane_draw = 0;
+    std::uint32_t lane_draw = 0;    // current: the draw that picks the first lane among those that lead on
+    std::uint32_t first_lane = 0;   // 2019: the first lane's index on the first road
   };
   std::vector<Pending> pending;
   const std::string flow_file = scenario_.flow_path.empty() ? "scenario " + scenario_.name : scenario_.flow_path;
@@ -373,8 +421,32 @@ std::optional<SpecError> Builder::build_spawns() {
     return x.flow < y.flow;
   });
   random::Mt19937 cityflow_random(static_cast<std::uint32_t>(model_.seed));
+  if (options_.cityflow_version == CityflowVersion::v2019) {
+    // The 2019 build (reference/paper-cityflow-notes.md, rules 2 and 3), per new vehicle in time then flow order:
+    // its priority; the shuffle of its first road's lane indices (GCC 5's std::shuffle), whose first lane with a
+    // link to the second road is its first lane; a new priority only if that one is taken; the thread pick.
+    std::set<std::int32_t> taken;
+    std::vector<std::uint32_t> order;
+    for (Pending& p : pending) {
+      p.priority = static_cast<std::int32_t>(cityflow_random());
+      const std::vector<std::uint32_t>& roads = scenario_.flows[p.flow].route_roads;
+      order.resize(network_.roads[roads.front()].lanes.size());
+      for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+      for (std::uint32_t k = 1; k < order.size(); ++k) std::swap(order[k], order[gcc_uniform_int(cityflow_random, k)]);
+      p.first_lane = order.front();
+      for (const std::uint32_t k : order) {
+        if (roads.size() == 1 || lane_leads_to(model_, lane_drivable(roads.front(), k), roads[1])) {
+          p.first_lane = k;
+          break;
+        }
+      }
+      while (taken.count(p.priority) != 0) p.priority = static_cast<std::int32_t>(cityflow_random());
+      taken.insert(p.priority);
+      cityflow_random();  // the thread pick
+    }
+  }
   std::vector<std::size_t> by_first_road;
-  for (std::size_t first = 0; first < pending.size();) {
+  for (std::size_t first = 0; first < pending.size() && options_.cityflow_version == CityflowVersion::current;) {
     std::size_t end = first;
     while (end < pending.size() && pending[end].time_ms == pending[first].time_ms) ++end;
     for (std::size_t k = first; k < end; ++k) {
@@ -417,15 +489,7 @@ std::optional<SpecError> Builder::build_spawns() {
     const std::uint32_t first_road = roads.front();
     for (std::uint32_t k = 0; k < network_.roads[first_road].lanes.size(); ++k) {
       const std::uint32_t lane = lane_drivable(first_road, k);
-      if (roads.size() > 1) {
-        bool leads_on = false;
-        const Drivable& d = model_.drivables[lane];
-        for (std::uint32_t j = 0; j < d.out_link_count; ++j) {
-          const std::uint32_t link = model_.out_links[d.first_out_link + j];
-          if (model_.drivables[model_.drivables[link].end_lane].road == roads[1]) leads_on = true;
-        }
-        if (!leads_on) continue;
-      }
+      if (roads.size() > 1 && !lane_leads_to(model_, lane, roads[1])) continue;
       if (const auto path = plan_path(roads, lane, false)) flow_paths[f].push_back(*path);
     }
     if (flow_paths[f].empty()) {
@@ -438,10 +502,21 @@ std::optional<SpecError> Builder::build_spawns() {
     spawn.time_ms = p.time_ms;
     spawn.flow = p.flow;
     spawn.index_in_flow = p.k;
-    const std::vector<std::uint32_t>& candidates = flow_paths[p.flow];
-    // CityFlow's first lane: its draw modulo the number of lanes that lead on.
-    const std::uint32_t pick = p.lane_draw % static_cast<std::uint32_t>(candidates.size());
-    spawn.path = candidates[pick];
+    if (options_.cityflow_version == CityflowVersion::v2019) {
+      const std::vector<std::uint32_t>& roads = scenario_.flows[p.flow].route_roads;
+      const auto path = plan_path(roads, lane_drivable(roads.front(), p.first_lane), false);
+      if (!path) {
+        return SpecError{flow_file + ": [" + std::to_string(p.flow) + "].route: no sequence of lanes and lane links " +
+                         "follows this route from lane " + std::to_string(p.first_lane) + "; expected lane links " +
+                         "between each pair of consecutive roads"};
+      }
+      spawn.path = *path;
+    } else {
+      const std::vector<std::uint32_t>& candidates = flow_paths[p.flow];
+      // CityFlow's first lane: its draw modulo the number of lanes that lead on.
+      const std::uint32_t pick = p.lane_draw % static_cast<std::uint32_t>(candidates.size());
+      spawn.path = candidates[pick];
+    }
     spawn.type = vehicle_type(scenario_.flows[p.flow].vehicle);
     spawn.priority = p.priority;
     model_.spawns.push_back(spawn);

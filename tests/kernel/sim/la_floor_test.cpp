@@ -157,3 +157,15 @@ TEST(LaFloor, CurrentCityflowAgainstThePapersLaExpert) {
 
 }  // namespace
 }  // namespace kernel
+
+namespace kernel {
+namespace {
+
+TEST(LaFloor, Cityflow2019AgainstThePapersLaExpert) {
+  const LaComparison c = compare_with_la_expert(CityflowVersion::v2019, "2019");
+  EXPECT_EQ(c.first_lane_agree, c.vehicles);
+  EXPECT_EQ(c.lane_choices_agree, c.lane_choices);
+}
+
+}  // namespace
+}  // namespace kernel
