@@ -19,16 +19,24 @@ struct Vehicle {
   double speed;
 };
 
-// The largest next speed that keeps `gap` >= `target_gap` even if the leader brakes at `leader_decel`.
+// The largest next speed that keeps `gap` >= `target_gap` even if the leader brakes at `leader_decel`. The 2019
+// build gives up (-100, brake to rest) as soon as c > 0 and has no second bound (reference/paper-cityflow-notes.md,
+// rule 6); 81ee0f4 gives up only when the quadratic has no root and caps the speed by v2.
+template <CityflowVersion V>
 double no_collision_speed(double leader_speed, double leader_decel, double speed, double decel, double gap,
                           double dt, double target_gap) {
   const double c = speed * dt / 2.0 + target_gap - 0.5 * leader_speed * leader_speed / leader_decel - gap;
   const double a = 0.5 / decel;
   const double b = 0.5 * dt;
-  if (b * b < 4.0 * a * c) return -100.0;
-  const double v1 = 0.5 / a * (std::sqrt(b * b - 4.0 * a * c) - b);
-  const double v2 = 2.0 * leader_speed - leader_decel * dt + 2.0 * (gap - target_gap) / dt;
-  return std::min(v1, v2);
+  if constexpr (V == CityflowVersion::v2019) {
+    if (c > 0.0) return -100.0;
+    return 0.5 / a * (std::sqrt(b * b - 4.0 * a * c) - b);
+  } else {
+    if (b * b < 4.0 * a * c) return -100.0;
+    const double v1 = 0.5 / a * (std::sqrt(b * b - 4.0 * a * c) - b);
+    const double v2 = 2.0 * leader_speed - leader_decel * dt + 2.0 * (gap - target_gap) / dt;
+    return std::min(v1, v2);
+  }
 }
 
 // The speed that brings the vehicle to rest before `distance` metres, accelerating if there is room.
@@ -47,7 +55,9 @@ class CityflowDriver final : public Driver {
   void decide(const DecideContext& context, std::span<double> next_speed) const override;
 };
 
-void CityflowDriver::decide(const DecideContext& context, std::span<double> next_speed) const {
+// Every vehicle's next speed under version V's rules (a compile-time switch, so the current rules pay nothing).
+template <CityflowVersion V>
+void decide_all(const DecideContext& context, std::span<double> next_speed) {
   const Model& model = context.model;
   const State& state = context.state;
   const Sensed& sensed = context.sensed;
@@ -68,12 +78,13 @@ void CityflowDriver::decide(const DecideContext& context, std::span<double> next
       const VehicleType& lt = model.type_of(state.ordinal()[leader]);
       const double vl = state.speed_mps()[leader];
       const double gap = sensed.gap_m[i];
-      double follow = no_collision_speed(vl, lt.max_decel_mps2, me.speed, type.max_decel_mps2, gap, dt, 0.0);
+      double follow = no_collision_speed<V>(vl, lt.max_decel_mps2, me.speed, type.max_decel_mps2, gap, dt, 0.0);
       const double assume_decel = me.speed > vl ? me.speed - vl : 0.0;
-      follow = std::min(follow, no_collision_speed(vl, lt.usual_decel_mps2, me.speed, type.usual_decel_mps2, gap,
-                                                   dt, type.min_gap_m));
-      follow = std::min(follow, (gap + (vl + assume_decel / 2.0) * dt - me.speed * dt / 2.0) /
-                                    (type.headway_s + dt / 2.0));
+      follow = std::min(follow, no_collision_speed<V>(vl, lt.usual_decel_mps2, me.speed, type.usual_decel_mps2, gap,
+                                                      dt, type.min_gap_m));
+      // The headway term; the 2019 build assumes the leader slows by half the speed difference, 81ee0f4 speeds up.
+      const double assumed_leader = V == CityflowVersion::v2019 ? vl - assume_decel / 2.0 : vl + assume_decel / 2.0;
+      follow = std::min(follow, (gap + assumed_leader * dt - me.speed * dt / 2.0) / (type.headway_s + dt / 2.0));
       v = std::min(v, follow);
     }
     // Intersection logic, where sensing found the vehicle near a junction (on a link, or close to the one next).
@@ -95,6 +106,17 @@ void CityflowDriver::decide(const DecideContext& context, std::span<double> next
       v = std::min(v, limit);
     }
     next_speed[i] = std::max(v, me.speed - type.max_decel_mps2 * dt);
+    // The paper's environment set every vehicle's speed to max(CityFlow's next speed, 0) (notes, rule 9), so
+    // its vehicles never "brake to rest inside the interval": a stop is the trapezoid down to 0.
+    if constexpr (V == CityflowVersion::v2019) next_speed[i] = std::max(next_speed[i], 0.0);
+  }
+}
+
+void CityflowDriver::decide(const DecideContext& context, std::span<double> next_speed) const {
+  if (context.model.cityflow_version == CityflowVersion::v2019) {
+    decide_all<CityflowVersion::v2019>(context, next_speed);
+  } else {
+    decide_all<CityflowVersion::current>(context, next_speed);
   }
 }
 

@@ -133,15 +133,18 @@ void Simulator::spawn(State& state) {
     ++counters.waiting;
   }
   // CityFlow's rule: per lane, the first waiting vehicle enters if the lane's last vehicle has moved more than
-  // its own length plus the newcomer's minimum gap from the lane start; at most one per lane per step.
+  // its own length plus the newcomer's minimum gap from the lane start (the 2019 build: plus the newcomer's own
+  // length); at most one per lane per step.
+  const bool entry_2019 = model_.cityflow_version == CityflowVersion::v2019;
   for (std::uint32_t lane = 0; lane < model_.lane_count; ++lane) {
     const std::uint32_t ordinal = state.wait_head()[lane];
     if (ordinal == kNone) continue;
     const std::uint32_t last = state.tail()[lane];
     if (last != kNone) {
       const double last_length = model_.type_of(state.ordinal()[last]).length_m;
-      const double min_gap = model_.type_of(ordinal).min_gap_m;
-      if (!(state.position_m(last) > last_length + min_gap)) continue;
+      const VehicleType& newcomer = model_.type_of(ordinal);
+      const double room = entry_2019 ? newcomer.length_m : newcomer.min_gap_m;
+      if (!(state.position_m(last) > last_length + room)) continue;
     }
     state.wait_head()[lane] = state.wait_next()[ordinal];
     if (state.wait_head()[lane] == kNone) state.wait_tail()[lane] = kNone;
