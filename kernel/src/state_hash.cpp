@@ -99,6 +99,7 @@ StateDigest digest_state(const State& state) {
     // Per spawn, only the vehicles already due: the rest are still as the Model made them, so a change of the
     // schedule shows at the step it first acts, not from step 1 on.
     h.add_u64(hash_u32(state.wait_next(), c.next_spawn));
+    if (!state.first_leader().empty()) h.add_u64(hash_u32(state.first_leader(), c.next_spawn));
     set(StateField::queues, h.digest());
   }
   {

@@ -35,6 +35,7 @@ class Simulator {
  private:
   void spawn(State& state);
   void sense(State& state);
+  void apply_first_leaders(const State& state);
   void notify_crosses(const State& state);
   void find_yield_points(const State& state);
   void decide(const State& state);

@@ -72,6 +72,9 @@ class State {
   std::span<VehicleStatus> status() { return field<VehicleStatus>(layout_.status); }
   std::span<std::int64_t> entry_ms() { return field<std::int64_t>(layout_.entry); }   // -1 until it enters
   std::span<std::int64_t> exit_ms() { return field<std::int64_t>(layout_.exit); }     // -1 until it leaves
+  // The lane's last vehicle (spawn ordinal) when the spawn was created: the 2019 build's first leader, kept for
+  // its first step; empty unless the Model follows CityFlow 2019.
+  std::span<std::uint32_t> first_leader() { return field<std::uint32_t>(layout_.first_leader); }
   // Per signal: the current phase (index within the signal) and the time left in it.
   std::span<std::uint32_t> phase() { return field<std::uint32_t>(layout_.phase); }
   std::span<std::int64_t> phase_left_ms() { return field<std::int64_t>(layout_.phase_left); }
@@ -99,6 +102,7 @@ class State {
   std::span<const VehicleStatus> status() const { return field<VehicleStatus>(layout_.status); }
   std::span<const std::int64_t> entry_ms() const { return field<std::int64_t>(layout_.entry); }
   std::span<const std::int64_t> exit_ms() const { return field<std::int64_t>(layout_.exit); }
+  std::span<const std::uint32_t> first_leader() const { return field<std::uint32_t>(layout_.first_leader); }
   std::span<const std::uint32_t> phase() const { return field<std::uint32_t>(layout_.phase); }
   std::span<const std::int64_t> phase_left_ms() const { return field<std::int64_t>(layout_.phase_left); }
 
@@ -129,7 +133,7 @@ class State {
   struct Layout {
     Slot ordinal, path, cursor, drivable, drivable_start, route, speed, accel, ahead, behind, blocker, link_entry;
     Slot steps_run, previous_route, dynamics, head, tail, wait_head, wait_tail, wait_next, status, entry, exit;
-    Slot phase, phase_left;
+    Slot first_leader, phase, phase_left;
   };
   Layout layout_;
 };

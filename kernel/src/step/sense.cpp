@@ -59,6 +59,7 @@ void Simulator::sense(State& state) {
       }
     }
   }
+  if (!state.first_leader().empty()) apply_first_leaders(state);
   // Signals, stop lines, and CityFlow's "intersection related": on a lane link, or on a lane within the approach
   // distance (braking reach at usual deceleration plus two intervals at maximum speed) of the link it takes next.
   const std::uint32_t* phase = state.phase().data();
@@ -90,6 +91,25 @@ void Simulator::sense(State& state) {
     }
   }
   find_yield_points(state);
+}
+
+void Simulator::apply_first_leaders(const State& state) {
+  // The 2019 build (reference/paper-cityflow-notes.md, rule 5): in its first step a vehicle follows the lane's
+  // last vehicle of the moment it was created, wherever that vehicle is now, with the gap from its distance on
+  // whatever it drives; a vehicle that has left the network leads nobody.
+  const std::uint32_t n = state.counters().running;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (state.steps_run()[i] != 0 || model_.spawns[state.ordinal()[i]].placed) continue;
+    const std::uint32_t first = state.first_leader()[state.ordinal()[i]];
+    leader_[i] = kNone;
+    if (first == kNone || state.status()[first] != VehicleStatus::running) continue;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      if (state.ordinal()[j] != first) continue;
+      leader_[i] = j;
+      gap_[i] = state.position_m(j) - vehicle_length_m(model_, state, j) - state.position_m(i);
+      break;
+    }
+  }
 }
 
 void Simulator::find_yield_points(const State& state) {

@@ -123,6 +123,10 @@ void Simulator::spawn(State& state) {
       continue;
     }
     const std::uint32_t lane = model_.path_drivables[model_.paths[spawn.path].first];
+    if (!state.first_leader().empty()) {
+      const std::uint32_t last = state.tail()[lane];
+      state.first_leader()[ordinal] = last == kNone ? kNone : state.ordinal()[last];
+    }
     if (state.wait_tail()[lane] == kNone) {
       state.wait_head()[lane] = ordinal;
     } else {

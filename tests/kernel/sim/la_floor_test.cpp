@@ -163,8 +163,56 @@ namespace {
 
 TEST(LaFloor, Cityflow2019AgainstThePapersLaExpert) {
   const LaComparison c = compare_with_la_expert(CityflowVersion::v2019, "2019");
+  // The build-phase rules reproduce every lane the expert drove.
   EXPECT_EQ(c.first_lane_agree, c.vehicles);
   EXPECT_EQ(c.lane_choices_agree, c.lane_choices);
+  // Measured 2026-12-16 with every 2019 rule of docs/LA_FLOOR.md: 5,756 exact points, RMSE 0.199 km and 6.33 m/s;
+  // held at that level (the goal is 95 % of the points; docs/LA_FLOOR.md says what stands in the way).
+  EXPECT_GE(c.exact, 5756u);
+  EXPECT_LT(c.rmse_position_km, 0.205);
+  EXPECT_LT(c.rmse_speed_mps, 6.4);
+}
+
+// The paper's Hangzhou 4x4 sparse points (a subset of the 2019 build's dense run, t = 1..499 s) against our run
+// of the same roadnet, flow and signal plan with each version: the share reproduced exactly.
+std::size_t hangzhou_sparse_points_reproduced(CityflowVersion version, const char* name) {
+  ModelOptions options;
+  options.cityflow_version = version;
+  const Model model = imin_test::model_of("hangzhou_4x4", DriverKind::cityflow, 500, options);
+  Simulator simulator(model);
+  State state(model);
+  PointRecorder recorder(model);
+  for (int k = 0; k < 500; ++k) simulator.step(state, &recorder);
+  std::istringstream sparse(imin_test::read_data_file("imingail_paper/hangzhou_4x4/sparse.csv"));
+  std::string line;
+  std::getline(sparse, line);
+  std::size_t rows = 0, exact = 0;
+  while (std::getline(sparse, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() != 14u) {
+      ADD_FAILURE() << line;
+      continue;
+    }
+    ++rows;
+    const auto ours = recorder.points.find({cells[0], std::llround(std::stod(cells[1]))});
+    if (ours != recorder.points.end() && ours->second.lane == cells[2] &&
+        std::abs(ours->second.position_m - std::stod(cells[5])) <= 0.01 &&
+        std::abs(ours->second.speed_mps - std::stod(cells[4])) <= 0.01) {
+      ++exact;
+    }
+  }
+  EXPECT_EQ(rows, 1481u);
+  std::printf("Hangzhou 4x4 with CityFlow %s: %zu of the paper's %zu sparse points exact (lane, 1 cm, 1 cm/s)\n", name,
+              exact, rows);
+  return exact;
+}
+
+TEST(LaFloor, HangzhouSparsePointsWithEachVersion) {
+  const std::size_t current = hangzhou_sparse_points_reproduced(CityflowVersion::current, "81ee0f4 (current)");
+  const std::size_t old = hangzhou_sparse_points_reproduced(CityflowVersion::v2019, "2019");
+  EXPECT_GT(old, current) << "the 2019 rules should bring the run closer to the build that made the data";
 }
 
 }  // namespace
