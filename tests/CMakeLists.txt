@@ -103,6 +103,16 @@ add_test(NAME cli.replay_finds_real_divergences
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/replay_finds_real_divergences.cmake)
 set_tests_properties(cli.replay_finds_real_divergences PROPERTIES LABELS cli)
 
+# The paper's CityFlow build: recorded in run.log and summary.json, replayed identical; a bad value refused.
+add_test(NAME cli.simulate_and_replay_la_1x4_cityflow_2019
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:imin> -DSCENARIO=la_1x4 -DDRIVER=cityflow -DCITYFLOW_VERSION=2019
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/simulate_and_replay/la_1x4_cityflow_2019
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/simulate_and_replay.cmake)
+set_tests_properties(cli.simulate_and_replay_la_1x4_cityflow_2019 PROPERTIES LABELS cli)
+imin_add_cli_test(simulate_refuses_an_unknown_cityflow_version 1
+  "^imin: error: --cityflow-version 2018: expected current \\(CityFlow 81ee0f4\\) or 2019"
+  simulate --scenario la_1x4 --cityflow-version 2018 --out unused)
+
 # hal/ and nn/ cross-compile for a Cortex-M4 (the `embedded` preset) without exceptions, RTTI or heap.
 find_program(IMIN_ARM_GXX arm-none-eabi-g++)
 add_test(NAME embedded.hal_and_nn_build_for_cortex_m4

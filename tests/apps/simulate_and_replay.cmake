@@ -1,6 +1,7 @@
 # `imin simulate` twice gives the same state_hash; `imin replay` of its run.log says identical; a run.log with one
 # field hash altered at step 5 makes replay name step 5 and that field, and exit 1.
-# Usage: cmake -DPROGRAM=imin -DWORK_DIR=dir -DSCENARIO=name -DDRIVER=name -P this
+# With -DCITYFLOW_VERSION=v the run uses --cityflow-version v, and run.log and summary.json must say so.
+# Usage: cmake -DPROGRAM=imin -DWORK_DIR=dir -DSCENARIO=name -DDRIVER=name [-DCITYFLOW_VERSION=v] -P this
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(IMIN ${PROGRAM})
 include(${CMAKE_CURRENT_LIST_DIR}/run_imin.cmake)
@@ -15,6 +16,9 @@ function(state_hash_of folder result)
 endfunction()
 
 set(common simulate --scenario ${SCENARIO} --driver ${DRIVER} --seed 3 --duration 60)
+if(CITYFLOW_VERSION)
+  list(APPEND common --cityflow-version ${CITYFLOW_VERSION})
+endif()
 run_imin(0 ${common} --out "${WORK_DIR}/first")
 foreach(name dense.csv sparse.csv summary.json run.log)
   if(NOT EXISTS "${WORK_DIR}/first/${name}")
@@ -33,6 +37,14 @@ if(NOT dense_first STREQUAL dense_second)
   message(FATAL_ERROR "the same command wrote different dense.csv files")
 endif()
 
+if(CITYFLOW_VERSION)
+  file(READ "${WORK_DIR}/first/summary.json" summary)
+  string(JSON recorded GET "${summary}" cityflow_version)
+  file(STRINGS "${WORK_DIR}/first/run.log" version_line REGEX "^cityflow_version ")
+  if(NOT recorded STREQUAL CITYFLOW_VERSION OR NOT version_line STREQUAL "cityflow_version ${CITYFLOW_VERSION}")
+    message(FATAL_ERROR "--cityflow-version ${CITYFLOW_VERSION}: summary.json says `${recorded}`, run.log `${version_line}`")
+  endif()
+endif()
 run_imin(0 replay "${WORK_DIR}/first/run.log")
 if(NOT output MATCHES "^identical: 60 steps, state_hash ${first}")
   message(FATAL_ERROR "replay of an untouched run.log: ${output}")

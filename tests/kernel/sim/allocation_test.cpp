@@ -22,9 +22,11 @@ class CountingSink final : public ObservationSink {
   std::uint64_t exits_ = 0;
 };
 
-void expect_no_allocation_while_stepping(const char* scenario, DriverKind driver) {
+void expect_no_allocation_while_stepping(const char* scenario, DriverKind driver,
+                                         CityflowVersion version = CityflowVersion::current) {
   ModelOptions options;
   options.cameras.kind = CameraOptions::Kind::signals;
+  options.cityflow_version = version;
   const Model model = model_of(scenario, driver, kSteps, options);
   Simulator simulator(model);
   State state(model);
@@ -54,6 +56,11 @@ TEST(RunPhase, EveryDriverStepsHangzhouWithoutAllocating) {
   for (const DriverKind driver : {DriverKind::cityflow, DriverKind::krauss, DriverKind::krauss1998, DriverKind::idm}) {
     expect_no_allocation_while_stepping("hangzhou_4x4", driver);
   }
+}
+
+TEST(RunPhase, TheCityflow2019RulesStepWithoutAllocating) {
+  expect_no_allocation_while_stepping("la_1x4", DriverKind::cityflow, CityflowVersion::v2019);
+  expect_no_allocation_while_stepping("hangzhou_4x4", DriverKind::cityflow, CityflowVersion::v2019);
 }
 
 TEST(RunPhase, TheReplayDriverStepsWithoutAllocating) {

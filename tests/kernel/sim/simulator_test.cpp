@@ -44,8 +44,11 @@ TEST(Simulator, TwoModelsBuiltFromTheSameInputsAreIdentical) {
 
 // Snapshot at step k (a copy of the State), restore it into a State that has run elsewhere, continue: every
 // later step must hash exactly as in the uninterrupted run.
-void expect_snapshot_restore_is_exact(const std::string& scenario, DriverKind driver, int steps) {
-  const Model model = model_of(scenario, driver, steps);
+void expect_snapshot_restore_is_exact(const std::string& scenario, DriverKind driver, int steps,
+                                      CityflowVersion version = CityflowVersion::current) {
+  ModelOptions options;
+  options.cityflow_version = version;
+  const Model model = model_of(scenario, driver, steps, options);
   const std::vector<std::uint64_t> reference = hashes_of_run(model, steps);
   for (const int k : {0, 1, 17, steps / 2, steps - 1}) {
     Simulator simulator(model);
@@ -68,6 +71,10 @@ TEST(Simulator, SnapshotRestoreAndContinueEqualsTheUninterruptedRunOnTheRing) {
 
 TEST(Simulator, SnapshotRestoreAndContinueEqualsTheUninterruptedRunOnHangzhou) {
   expect_snapshot_restore_is_exact("hangzhou_4x4", DriverKind::cityflow, 240);
+}
+
+TEST(Simulator, SnapshotRestoreAndContinueEqualsTheUninterruptedRunWithTheCityflow2019Rules) {
+  expect_snapshot_restore_is_exact("la_1x4", DriverKind::cityflow, 240, CityflowVersion::v2019);
 }
 
 TEST(Simulator, RestoringIntoAStateOfTheSameModelDoesNotAllocate) {
