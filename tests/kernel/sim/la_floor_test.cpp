@@ -78,6 +78,68 @@ struct LaComparison {
   double rmse_position_km = 0.0, rmse_speed_mps = 0.0;
 };
 
+
+// Where each vehicle's trajectory first leaves the expert's, by the situation it was in the second before (as
+// the expert has it), with the expert points from there on: the classes of docs/LA_FLOOR.md.
+void print_first_divergences(
+    const std::map<std::string, std::map<std::int64_t, std::pair<ExpertPoint, bool>>>& by_vehicle) {
+  std::map<std::string, std::int64_t> first_bad;
+  for (const auto& [vehicle, points] : by_vehicle) {
+    for (const auto& [t, point] : points) {
+      if (!point.second) {
+        first_bad[vehicle] = t;
+        break;
+      }
+    }
+  }
+  std::map<std::pair<std::int64_t, std::string>, std::vector<std::pair<double, std::string>>> on_lane;
+  for (const auto& [vehicle, points] : by_vehicle) {
+    for (const auto& [t, point] : points) on_lane[{t, point.first.lane}].emplace_back(point.first.position_m, vehicle);
+  }
+  const auto diverged_by = [&](const std::string& vehicle, std::int64_t t) {
+    const auto it = first_bad.find(vehicle);
+    return it != first_bad.end() && it->second <= t;
+  };
+  std::map<std::string, std::pair<std::size_t, std::size_t>> classes;  // class -> (vehicles, points lost)
+  for (const auto& [vehicle, t] : first_bad) {
+    const auto& points = by_vehicle.at(vehicle);
+    std::size_t lost = 0;
+    for (auto it = points.find(t); it != points.end(); ++it) ++lost;
+    std::string name;
+    const auto before = points.find(t - 1);
+    if (points.begin()->first == t) {
+      bool cascade = false;
+      for (const auto& [position, other] : on_lane[{t - 1, points.at(t).first.lane}]) cascade |= diverged_by(other, t - 1);
+      name = cascade ? "entry, after an earlier vehicle of its lane diverged" : "entry, first point";
+    } else if (before == points.end()) {
+      name = "first point after a lane link (the data has no link points)";
+    } else {
+      const ExpertPoint& p = before->second.first;
+      std::string leader;
+      double nearest = HUGE_VAL;
+      for (const auto& [position, other] : on_lane[{t - 1, p.lane}]) {
+        if (position > p.position_m && position < nearest) {
+          nearest = position;
+          leader = other;
+        }
+      }
+      if (!leader.empty() && diverged_by(leader, t)) {
+        name = "behind a leader that diverged";
+      } else if (p.speed_mps < 0.01) {
+        name = leader.empty() ? "standing first at the stop line" : "standing in a queue";
+      } else {
+        name = "moving on a lane";
+      }
+    }
+    ++classes[name].first;
+    classes[name].second += lost;
+  }
+  for (const auto& [name, count] : classes) {
+    std::printf("  first divergence %s: %zu vehicles, %zu expert points from there on\n", name.c_str(), count.first,
+                count.second);
+  }
+}
+
 LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
   ModelOptions options;
   options.cityflow_version = version;
@@ -104,8 +166,10 @@ LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
   std::map<std::string, std::map<std::string, std::string>> expert_lanes;  // id -> road -> lane (first seen)
   std::map<std::string, std::string> expert_first;
   double speed_sum = 0.0;
+  std::map<std::string, std::map<std::int64_t, std::pair<ExpertPoint, bool>>> by_vehicle;  // t -> (point, exact)
   for (const ExpertPoint& e : la_expert()) {
     ++c.expert_points;
+    by_vehicle[e.vehicle][e.t] = {e, false};
     if (expert_first.count(e.vehicle) == 0) expert_first[e.vehicle] = e.lane;
     expert_lanes[e.vehicle].emplace(road_of(e.lane), e.lane);
     const auto ours = recorder.points.find({e.vehicle, e.t});
@@ -116,6 +180,7 @@ LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
     c.same_lane += p.lane == e.lane ? 1 : 0;
     if (p.lane == e.lane && std::abs(p.position_m - e.position_m) <= 0.01 && std::abs(p.speed_mps - e.speed_mps) <= 0.01) {
       ++c.exact;
+      by_vehicle[e.vehicle][e.t].second = true;
     }
     const double dx = p.route_m - (roads->second.at(road_of(e.lane)).second + e.position_m);
     per_second[e.t].first += dx * dx;
@@ -137,6 +202,7 @@ LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
           ours != plan.end() && ours->second.count(road) != 0 && ours->second.at(road).first == expert_lane ? 1 : 0;
     }
   }
+  print_first_divergences(by_vehicle);
   std::printf("LA 1x4 with CityFlow %s: %zu of %zu expert points exact (lane, 1 cm, 1 cm/s); %zu matched by (vehicle, "
               "second), %zu of them on the same lane; first lanes %zu of %zu, lane choices %zu of %zu; RMSE position "
               "%.4f km, RMSE speed %.3f m/s\n",
