@@ -55,8 +55,10 @@ State::State(const Model& model) : capacity_(model.max_running) {
   assign(layout_.entry, layout.take<std::int64_t>(spawns));
   assign(layout_.exit, layout.take<std::int64_t>(spawns));
   // The 2019 build's first leaders only exist in its models, so other models pay nothing for them.
-  assign(layout_.first_leader,
-         layout.take<std::uint32_t>(model.cityflow_version == CityflowVersion::v2019 ? spawns : 0));
+  const bool v2019 = model.cityflow_version == CityflowVersion::v2019;
+  assign(layout_.first_leader, layout.take<std::uint32_t>(v2019 ? spawns : 0));
+  assign(layout_.previous_notice_vehicle, layout.take<std::uint32_t>(v2019 ? 2 * model.crosses.size() : 0));
+  assign(layout_.previous_notice_distance, layout.take<double>(v2019 ? 2 * model.crosses.size() : 0));
   assign(layout_.phase, layout.take<std::uint32_t>(model.signals.size()));
   assign(layout_.phase_left, layout.take<std::int64_t>(model.signals.size()));
   arena_.assign(layout.bytes() / sizeof(std::uint64_t), 0);
@@ -71,6 +73,7 @@ State::State(const Model& model) : capacity_(model.max_running) {
   std::ranges::fill(entry_ms(), -1);
   std::ranges::fill(exit_ms(), -1);
   std::ranges::fill(first_leader(), kNone);
+  std::ranges::fill(previous_notice_vehicle(), kNone);
   for (std::size_t s = 0; s < model.signals.size(); ++s) {
     phase()[s] = 0;
     phase_left_ms()[s] = model.phases[model.signals[s].first_phase].duration_ms;

@@ -100,6 +100,10 @@ StateDigest digest_state(const State& state) {
     // schedule shows at the step it first acts, not from step 1 on.
     h.add_u64(hash_u32(state.wait_next(), c.next_spawn));
     if (!state.first_leader().empty()) h.add_u64(hash_u32(state.first_leader(), c.next_spawn));
+    if (!state.previous_notice_vehicle().empty()) {
+      h.add_u64(hash_u32(state.previous_notice_vehicle(), state.previous_notice_vehicle().size()));
+      h.add_u64(hash_f64(state.previous_notice_distance(), state.previous_notice_distance().size()));
+    }
     set(StateField::queues, h.digest());
   }
   {

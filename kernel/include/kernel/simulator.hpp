@@ -37,7 +37,7 @@ class Simulator {
   void sense(State& state);
   void apply_first_leaders(const State& state);
   void notify_crosses(const State& state);
-  void find_yield_points(const State& state);
+  void find_yield_points(State& state);
   void decide(const State& state);
   void integrate(State& state);
   void assemble_points(const State& state);
@@ -73,6 +73,10 @@ class Simulator {
   // Scratch, per cross and side:
   std::vector<std::uint32_t> cross_vehicle_;
   std::vector<double> cross_distance_;
+  // CityFlow 2019 only: the previous step's notices as dense indices, and spawn ordinal -> dense index.
+  std::vector<std::uint32_t> stale_vehicle_;
+  std::vector<double> stale_distance_;
+  std::vector<std::uint32_t> dense_of_ordinal_;
   // The policy driver's network storage and batch buffers.
   std::vector<std::uint32_t> policy_storage_;
   std::vector<float> policy_floats_;

@@ -75,6 +75,10 @@ class State {
   // The lane's last vehicle (spawn ordinal) when the spawn was created: the 2019 build's first leader, kept for
   // its first step; empty unless the Model follows CityFlow 2019.
   std::span<std::uint32_t> first_leader() { return field<std::uint32_t>(layout_.first_leader); }
+  // Per conflict point and side, the vehicle (spawn ordinal, kNone for none) and distance the previous step's
+  // notifications gave: what a vehicle on a lane decides with in the 2019 build; empty unless it follows 2019.
+  std::span<std::uint32_t> previous_notice_vehicle() { return field<std::uint32_t>(layout_.previous_notice_vehicle); }
+  std::span<double> previous_notice_distance() { return field<double>(layout_.previous_notice_distance); }
   // Per signal: the current phase (index within the signal) and the time left in it.
   std::span<std::uint32_t> phase() { return field<std::uint32_t>(layout_.phase); }
   std::span<std::int64_t> phase_left_ms() { return field<std::int64_t>(layout_.phase_left); }
@@ -103,6 +107,10 @@ class State {
   std::span<const std::int64_t> entry_ms() const { return field<std::int64_t>(layout_.entry); }
   std::span<const std::int64_t> exit_ms() const { return field<std::int64_t>(layout_.exit); }
   std::span<const std::uint32_t> first_leader() const { return field<std::uint32_t>(layout_.first_leader); }
+  std::span<const std::uint32_t> previous_notice_vehicle() const {
+    return field<std::uint32_t>(layout_.previous_notice_vehicle);
+  }
+  std::span<const double> previous_notice_distance() const { return field<double>(layout_.previous_notice_distance); }
   std::span<const std::uint32_t> phase() const { return field<std::uint32_t>(layout_.phase); }
   std::span<const std::int64_t> phase_left_ms() const { return field<std::int64_t>(layout_.phase_left); }
 
@@ -133,7 +141,7 @@ class State {
   struct Layout {
     Slot ordinal, path, cursor, drivable, drivable_start, route, speed, accel, ahead, behind, blocker, link_entry;
     Slot steps_run, previous_route, dynamics, head, tail, wait_head, wait_tail, wait_next, status, entry, exit;
-    Slot first_leader, phase, phase_left;
+    Slot first_leader, previous_notice_vehicle, previous_notice_distance, phase, phase_left;
   };
   Layout layout_;
 };

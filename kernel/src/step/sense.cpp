@@ -112,7 +112,7 @@ void Simulator::apply_first_leaders(const State& state) {
   }
 }
 
-void Simulator::find_yield_points(const State& state) {
+void Simulator::find_yield_points(State& state) {
   const std::uint32_t n = state.counters().running;
   const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
   std::fill(yield_distance_.begin(), yield_distance_.begin() + n, std::numeric_limits<double>::infinity());
@@ -120,6 +120,20 @@ void Simulator::find_yield_points(const State& state) {
   if (model_.crosses.empty()) return;
   notify_crosses(state);
   const CrossNotices notices{cross_vehicle_, cross_distance_};
+  // The paper's environment set the speed of every vehicle on a lane from CityFlow's next speed read between two
+  // steps, so those vehicles decided with the conflict-point notifications of the step before (vehicles on lane
+  // links and vehicles just entered decided inside the step, with the current ones).
+  const bool stale_for_lanes = !state.previous_notice_vehicle().empty();
+  if (stale_for_lanes) {
+    for (std::uint32_t i = 0; i < n; ++i) dense_of_ordinal_[state.ordinal()[i]] = i;
+    const std::span<const std::uint32_t> previous = state.previous_notice_vehicle();
+    for (std::size_t slot = 0; slot < previous.size(); ++slot) {
+      const std::uint32_t o = previous[slot];
+      stale_vehicle_[slot] = o != kNone && state.status()[o] == VehicleStatus::running ? dense_of_ordinal_[o] : kNone;
+      stale_distance_[slot] = state.previous_notice_distance()[slot];
+    }
+  }
+  const CrossNotices stale{stale_vehicle_, stale_distance_};
   for (std::uint32_t i = 0; i < n; ++i) {
     // CityFlow looks at conflict points near a junction, unless the vehicle is stopping at its stop line.
     if (near_junction_[i] == 0 || holds_at_line_[i] != 0) continue;
@@ -130,9 +144,19 @@ void Simulator::find_yield_points(const State& state) {
         on_link ? state.position_m(i) : -(model_.drivables[d].length_m - state.position_m(i));
     double distance = 0.0;
     std::uint32_t foe = kNone;
-    if (find_yield_point(model_, state, notices, i, link, to_link_start, dt, &distance, &foe)) {
+    const bool decided_between_steps = stale_for_lanes && !on_link && state.steps_run()[i] > 0;
+    if (find_yield_point(model_, state, decided_between_steps ? stale : notices, i, link, to_link_start, dt, &distance,
+                         &foe)) {
       yield_distance_[i] = distance;
       new_blocker_[i] = foe;
+    }
+  }
+  if (stale_for_lanes) {
+    const std::span<std::uint32_t> previous = state.previous_notice_vehicle();
+    for (std::size_t slot = 0; slot < previous.size(); ++slot) {
+      const bool noticed = cross_vehicle_[slot] != kNone;
+      previous[slot] = noticed ? state.ordinal()[cross_vehicle_[slot]] : kNone;
+      state.previous_notice_distance()[slot] = noticed ? cross_distance_[slot] : 0.0;  // nothing of the scratch
     }
   }
 }

@@ -39,6 +39,11 @@ Simulator::Simulator(const Model& model)
   link_marked_.assign(model.drivables.size(), 0);
   cross_vehicle_.assign(2 * model.crosses.size(), kNone);
   cross_distance_.assign(2 * model.crosses.size(), 0.0);
+  if (model.cityflow_version == CityflowVersion::v2019) {
+    stale_vehicle_.assign(2 * model.crosses.size(), kNone);
+    stale_distance_.assign(2 * model.crosses.size(), 0.0);
+    dense_of_ordinal_.assign(model.spawns.size(), kNone);
+  }
   points_.assign(n, DensePoint{});
   if (model.driver == DriverKind::policy) {
     // The builder has checked the file; reading it again cannot fail.

@@ -232,10 +232,10 @@ TEST(LaFloor, Cityflow2019AgainstThePapersLaExpert) {
   // The build-phase rules reproduce every lane the expert drove.
   EXPECT_EQ(c.first_lane_agree, c.vehicles);
   EXPECT_EQ(c.lane_choices_agree, c.lane_choices);
-  // Measured 2026-12-16 with every 2019 rule of docs/LA_FLOOR.md: 5,756 exact points, RMSE 0.199 km and 6.33 m/s;
+  // Measured 2026-12-16 with every 2019 rule of docs/LA_FLOOR.md: 5,921 exact points, RMSE 0.189 km and 6.35 m/s;
   // held at that level (the goal is 95 % of the points; docs/LA_FLOOR.md says what stands in the way).
-  EXPECT_GE(c.exact, 5756u);
-  EXPECT_LT(c.rmse_position_km, 0.205);
+  EXPECT_GE(c.exact, 5921u);
+  EXPECT_LT(c.rmse_position_km, 0.195);
   EXPECT_LT(c.rmse_speed_mps, 6.4);
 }
 
