@@ -17,6 +17,10 @@
 #include "sim_fixtures.hpp"
 #include "support/test_files.hpp"
 
+// Measured 2026-12-16 (the 2019 build's points our --cityflow-version 2019 reproduces; the goal is all of them).
+#define LA_2019_BUILD_POINTS 6458u
+#define HZ_2019_BUILD_POINTS 61024u
+
 namespace kernel {
 namespace {
 
@@ -219,6 +223,65 @@ TEST(LaFloor, CurrentCityflowAgainstThePapersLaExpert) {
   // CityFlow 81ee0f4, whose rules differ from the expert's.
   EXPECT_LT(c.rmse_position_km, 0.26);
   EXPECT_LT(c.rmse_speed_mps, 7.8);
+}
+
+// The 2019 build itself, run as the paper's environment ran it (data/paper_cityflow_reference/, made by
+// tools/paper-cityflow-oracle): every running vehicle after each step, lane links included. The share of its
+// points our 2019 rules reproduce exactly (same lane, or on a lane link; 1 cm; 1 cm/s), and the first second with
+// a difference.
+std::pair<std::size_t, std::size_t> points_of_the_2019_build(const char* scenario, int steps, const char* file) {
+  ModelOptions options;
+  options.cityflow_version = CityflowVersion::v2019;
+  const Model model = imin_test::model_of(scenario, DriverKind::cityflow, steps, options);
+  Simulator simulator(model);
+  State state(model);
+  std::map<std::pair<std::string, std::int64_t>, OurPoint> ours;
+  for (std::int64_t t = 1; t <= steps; ++t) {
+    simulator.step(state, nullptr);
+    for (std::uint32_t i = 0; i < state.counters().running; ++i) {
+      const std::uint32_t d = state.drivable()[i];
+      ours[{id_of(model, state.ordinal()[i]), t}] = {model.is_link(d) ? "LINK" : model.drivables[d].id, 0.0,
+                                                      state.position_m(i), state.speed_mps()[i]};
+    }
+  }
+  std::istringstream text(imin_test::read_data_file(file));
+  std::string line;
+  std::getline(text, line);
+  std::size_t rows = 0, exact = 0;
+  std::int64_t first_difference = -1;
+  while (std::getline(text, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() < 5) {
+      ADD_FAILURE() << file << ": " << line;
+      continue;
+    }
+    const std::int64_t t = std::stoll(cells[0]);
+    if (t > steps) continue;
+    ++rows;
+    const auto it = ours.find({cells[1], t});
+    if (it != ours.end() && it->second.lane == cells[2] && std::abs(it->second.position_m - std::stod(cells[3])) <= 0.01 &&
+        std::abs(it->second.speed_mps - std::stod(cells[4])) <= 0.01) {
+      ++exact;
+    } else if (first_difference < 0 || t < first_difference) {
+      first_difference = t;
+    }
+  }
+  std::printf("%s with CityFlow 2019: %zu of the 2019 build's %zu points exact (lane or link, 1 cm, 1 cm/s); first "
+              "difference at t = %lld s\n",
+              scenario, exact, rows, static_cast<long long>(first_difference));
+  return {exact, rows};
+}
+
+TEST(LaFloor, Cityflow2019AgainstThe2019BuildItself) {
+  // Measured 2026-12-16 and held at that level; the goal is all of them (issue 9).
+  const auto la = points_of_the_2019_build("la_1x4", 300, "paper_cityflow_reference/la_1x4_env_300s.csv");
+  EXPECT_EQ(la.second, 31461u);
+  EXPECT_GE(la.first, LA_2019_BUILD_POINTS);
+  const auto hz = points_of_the_2019_build("hangzhou_4x4", 500, "paper_cityflow_reference/hangzhou_4x4_env_500s.csv");
+  EXPECT_EQ(hz.second, 90667u);
+  EXPECT_GE(hz.first, HZ_2019_BUILD_POINTS);
 }
 
 }  // namespace
