@@ -35,7 +35,9 @@ class Simulator {
  private:
   void spawn(State& state);
   void sense(State& state);
-  void apply_first_leaders(const State& state);
+  void apply_2019_leaders(const State& state);
+  // CityFlow's leader search beyond vehicle i's drivable d: sets leader_[i] and gap_[i] (kNone when none in reach).
+  void look_ahead(const State& state, std::uint32_t i, std::uint32_t d);
   void notify_crosses(const State& state);
   void find_yield_points(State& state);
   void decide(const State& state);
@@ -77,6 +79,8 @@ class Simulator {
   std::vector<std::uint32_t> stale_vehicle_;
   std::vector<double> stale_distance_;
   std::vector<std::uint32_t> dense_of_ordinal_;
+  std::vector<std::uint32_t> guard_leader_;  // the vehicle really ahead, for the collision guard
+  std::vector<double> guard_gap_;
   // The policy driver's network storage and batch buffers.
   std::vector<std::uint32_t> policy_storage_;
   std::vector<float> policy_floats_;

@@ -21,13 +21,17 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
   // form a cycle, a pass per vehicle bounds them.
   constexpr double kTolerance = 1e-9;
   std::uint32_t passes = 0;
+  // The guard keeps to the vehicle really ahead; the 2019 rules may have driven by another (sense.cpp).
+  const bool v2019 = model_.cityflow_version == CityflowVersion::v2019;
+  const std::vector<std::uint32_t>& guard_leader = v2019 ? guard_leader_ : leader_;
+  const std::vector<double>& guard_gap = v2019 ? guard_gap_ : gap_;
   for (bool changed = true; changed && passes <= n; ++passes) {
     changed = false;
     for (const std::uint32_t i : sense_order_) {
-      const std::uint32_t l = leader_[i];
+      const std::uint32_t l = guard_leader[i];
       if (l == kNone || l == i) continue;
       const double leader_moved = route[l] - start_route_[l];
-      const double allowed = std::max(0.0, gap_[i] + leader_moved);  // never backwards
+      const double allowed = std::max(0.0, guard_gap[i] + leader_moved);  // never backwards
       if (route[i] - start_route_[i] > allowed + kTolerance) {
         route[i] = start_route_[i] + allowed;
         speed[i] = std::min(speed[i], speed[l]);

@@ -27,39 +27,14 @@ void Simulator::sense(State& state) {
         gap_[i] = state.position_m(ahead) - vehicle_length_m(model_, state, ahead) - state.position_m(i);
         continue;
       }
-      // CityFlow's look-ahead: along the planned drivables, up to the vehicle's braking reach; on a lane link,
-      // the nearest last vehicle of every link leaving the same lane, since links overlap.
-      leader_[i] = kNone;
-      const VehicleType& type = model_.type_of(state.ordinal()[i]);
-      const double reach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
-                           type.max_speed_mps * dt * 2.0;
-      double distance = model_.drivables[d].length_m - state.position_m(i);
-      for (std::uint32_t k = 1;; ++k) {
-        const std::uint32_t next = drivable_after(model_, path, cursor, k);
-        if (next == kNone) break;
-        if (model_.is_link(next)) {
-          const Drivable& from = model_.drivables[model_.drivables[next].start_lane];
-          for (std::uint32_t j = 0; j < from.out_link_count; ++j) {
-            const std::uint32_t last = state.tail()[model_.out_links[from.first_out_link + j]];
-            if (last == kNone) continue;
-            const double candidate = distance + state.position_m(last) - vehicle_length_m(model_, state, last);
-            if (leader_[i] == kNone || candidate < gap_[i]) {
-              leader_[i] = last;
-              gap_[i] = candidate;
-            }
-          }
-          if (leader_[i] != kNone) break;
-        } else if (const std::uint32_t last = state.tail()[next]; last != kNone) {
-          leader_[i] = last;
-          gap_[i] = distance + state.position_m(last) - vehicle_length_m(model_, state, last);
-          break;
-        }
-        distance += model_.drivables[next].length_m;
-        if (distance > reach) break;
-      }
+      look_ahead(state, i, d);
     }
   }
-  if (!state.first_leader().empty()) apply_first_leaders(state);
+  if (!state.first_leader().empty()) {
+    std::copy(leader_.begin(), leader_.begin() + n, guard_leader_.begin());
+    std::copy(gap_.begin(), gap_.begin() + n, guard_gap_.begin());
+    apply_2019_leaders(state);
+  }
   // Signals, stop lines, and CityFlow's "intersection related": on a lane link, or on a lane within the approach
   // distance (braking reach at usual deceleration plus two intervals at maximum speed) of the link it takes next.
   const std::uint32_t* phase = state.phase().data();
@@ -93,22 +68,71 @@ void Simulator::sense(State& state) {
   find_yield_points(state);
 }
 
-void Simulator::apply_first_leaders(const State& state) {
-  // The 2019 build (reference/paper-cityflow-notes.md, rule 5): in its first step a vehicle follows the lane's
-  // last vehicle of the moment it was created, wherever that vehicle is now, with the gap from its distance on
-  // whatever it drives; a vehicle that has left the network leads nobody.
-  const std::uint32_t n = state.counters().running;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (state.steps_run()[i] != 0 || model_.spawns[state.ordinal()[i]].placed) continue;
-    const std::uint32_t first = state.first_leader()[state.ordinal()[i]];
-    leader_[i] = kNone;
-    if (first == kNone || state.status()[first] != VehicleStatus::running) continue;
-    for (std::uint32_t j = 0; j < n; ++j) {
-      if (state.ordinal()[j] != first) continue;
-      leader_[i] = j;
-      gap_[i] = state.position_m(j) - vehicle_length_m(model_, state, j) - state.position_m(i);
+void Simulator::look_ahead(const State& state, std::uint32_t i, std::uint32_t d) {
+  const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
+  const std::uint32_t path = state.path()[i];
+  const std::uint32_t cursor = state.cursor()[i];
+  // CityFlow's look-ahead: along the planned drivables, up to the vehicle's braking reach; on a lane link,
+  // the nearest last vehicle of every link leaving the same lane, since links overlap.
+  leader_[i] = kNone;
+  const VehicleType& type = model_.type_of(state.ordinal()[i]);
+  const double reach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
+                       type.max_speed_mps * dt * 2.0;
+  double distance = model_.drivables[d].length_m - state.position_m(i);
+  for (std::uint32_t k = 1;; ++k) {
+    const std::uint32_t next = drivable_after(model_, path, cursor, k);
+    if (next == kNone) break;
+    if (model_.is_link(next)) {
+      const Drivable& from = model_.drivables[model_.drivables[next].start_lane];
+      for (std::uint32_t j = 0; j < from.out_link_count; ++j) {
+        const std::uint32_t last = state.tail()[model_.out_links[from.first_out_link + j]];
+        if (last == kNone) continue;
+        const double candidate = distance + state.position_m(last) - vehicle_length_m(model_, state, last);
+        if (leader_[i] == kNone || candidate < gap_[i]) {
+          leader_[i] = last;
+          gap_[i] = candidate;
+        }
+      }
+      if (leader_[i] != kNone) break;
+    } else if (const std::uint32_t last = state.tail()[next]; last != kNone) {
+      leader_[i] = last;
+      gap_[i] = distance + state.position_m(last) - vehicle_length_m(model_, state, last);
       break;
     }
+    distance += model_.drivables[next].length_m;
+    if (distance > reach) break;
+  }
+}
+
+void Simulator::apply_2019_leaders(const State& state) {
+  // How the 2019 build and the paper's environment chose leaders, as measured on that build (docs/LA_FLOOR.md).
+  // A vehicle follows the leader it holds with the gap leader distance - leader length - own distance, each on
+  // whatever drivable it is now. After each step every vehicle holds the one ahead on its drivable (sensing already
+  // follows that one, with the same gap) and the front one none; between steps the environment read every next
+  // speed, which makes a vehicle holding none search past its own drivable and hold what it finds. Vehicles on
+  // lanes drove at that read (the search's own gap, as sensing has it); a vehicle on a lane link decided inside the
+  // step, following what the read made it hold with the holding gap. A new vehicle holds the lane's last vehicle of
+  // the moment it was created, or, if none, searches past its own lane.
+  const std::uint32_t n = state.counters().running;
+  for (std::uint32_t i = 0; i < n; ++i) dense_of_ordinal_[state.ordinal()[i]] = i;
+  const auto hold = [&](std::uint32_t i, std::uint32_t j) {
+    leader_[i] = j;
+    gap_[i] = state.position_m(j) - vehicle_length_m(model_, state, j) - state.position_m(i);
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t ordinal = state.ordinal()[i];
+    if (model_.spawns[ordinal].placed) continue;
+    const std::uint32_t d = state.drivable()[i];
+    if (state.steps_run()[i] == 0) {
+      const std::uint32_t first = state.first_leader()[ordinal];
+      if (first != kNone && state.status()[first] == VehicleStatus::running) {
+        hold(i, dense_of_ordinal_[first]);
+      } else if (state.ahead()[i] != kNone) {
+        look_ahead(state, i, d);  // it does not see its own lane
+      }
+      continue;
+    }
+    if (model_.is_link(d) && state.ahead()[i] == kNone && leader_[i] != kNone) hold(i, leader_[i]);
   }
 }
 

@@ -43,6 +43,8 @@ Simulator::Simulator(const Model& model)
     stale_vehicle_.assign(2 * model.crosses.size(), kNone);
     stale_distance_.assign(2 * model.crosses.size(), 0.0);
     dense_of_ordinal_.assign(model.spawns.size(), kNone);
+    guard_leader_.assign(n, kNone);
+    guard_gap_.assign(n, 0.0);
   }
   points_.assign(n, DensePoint{});
   if (model.driver == DriverKind::policy) {

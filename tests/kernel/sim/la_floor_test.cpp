@@ -18,8 +18,8 @@
 #include "support/test_files.hpp"
 
 // Measured 2026-12-16 (the 2019 build's points our --cityflow-version 2019 reproduces; the goal is all of them).
-#define LA_2019_BUILD_POINTS 6458u
-#define HZ_2019_BUILD_POINTS 61024u
+#define LA_2019_BUILD_POINTS 9670u
+#define HZ_2019_BUILD_POINTS 75099u
 
 namespace kernel {
 namespace {
@@ -295,11 +295,11 @@ TEST(LaFloor, Cityflow2019AgainstThePapersLaExpert) {
   // The build-phase rules reproduce every lane the expert drove.
   EXPECT_EQ(c.first_lane_agree, c.vehicles);
   EXPECT_EQ(c.lane_choices_agree, c.lane_choices);
-  // Measured 2026-12-16 with every 2019 rule of docs/LA_FLOOR.md: 5,921 exact points, RMSE 0.189 km and 6.35 m/s;
+  // Measured 2026-12-16 with every 2019 rule of docs/LA_FLOOR.md: 8,661 exact points, RMSE 0.0249 km and 2.34 m/s;
   // held at that level (the goal is 95 % of the points; docs/LA_FLOOR.md says what stands in the way).
-  EXPECT_GE(c.exact, 5921u);
-  EXPECT_LT(c.rmse_position_km, 0.195);
-  EXPECT_LT(c.rmse_speed_mps, 6.4);
+  EXPECT_GE(c.exact, 8661u);
+  EXPECT_LT(c.rmse_position_km, 0.027);
+  EXPECT_LT(c.rmse_speed_mps, 2.5);
 }
 
 // The paper's Hangzhou 4x4 sparse points (a subset of the 2019 build's dense run, t = 1..499 s) against our run
