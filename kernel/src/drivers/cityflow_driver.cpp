@@ -106,9 +106,12 @@ void decide_all(const DecideContext& context, std::span<double> next_speed) {
       v = std::min(v, limit);
     }
     next_speed[i] = std::max(v, me.speed - type.max_decel_mps2 * dt);
-    // The paper's environment set every vehicle's speed to max(CityFlow's next speed, 0) (notes, rule 9), so
-    // its vehicles never "brake to rest inside the interval": a stop is the trapezoid down to 0.
-    if constexpr (V == CityflowVersion::v2019) next_speed[i] = std::max(next_speed[i], 0.0);
+    // The paper's environment set the speed of every vehicle it described (those on lanes, already running) to
+    // max(CityFlow's next speed, 0) (notes, rule 9), so they never "brake to rest inside the interval": a stop is
+    // the trapezoid down to 0. Vehicles on lane links and new ones decided inside the step, unclamped.
+    if constexpr (V == CityflowVersion::v2019) {
+      if (!model.is_link(d) && state.steps_run()[i] > 0) next_speed[i] = std::max(next_speed[i], 0.0);
+    }
   }
 }
 

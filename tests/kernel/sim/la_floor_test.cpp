@@ -18,8 +18,8 @@
 #include "support/test_files.hpp"
 
 // Measured 2026-12-16 (the 2019 build's points our --cityflow-version 2019 reproduces; the goal is all of them).
-#define LA_2019_BUILD_POINTS 9670u
-#define HZ_2019_BUILD_POINTS 75099u
+#define LA_2019_BUILD_POINTS 31418u
+#define HZ_2019_BUILD_POINTS 90667u
 
 namespace kernel {
 namespace {
@@ -295,11 +295,10 @@ TEST(LaFloor, Cityflow2019AgainstThePapersLaExpert) {
   // The build-phase rules reproduce every lane the expert drove.
   EXPECT_EQ(c.first_lane_agree, c.vehicles);
   EXPECT_EQ(c.lane_choices_agree, c.lane_choices);
-  // Measured 2026-12-16 with every 2019 rule of docs/LA_FLOOR.md: 8,661 exact points, RMSE 0.0249 km and 2.34 m/s;
-  // held at that level (the goal is 95 % of the points; docs/LA_FLOOR.md says what stands in the way).
-  EXPECT_GE(c.exact, 8661u);
-  EXPECT_LT(c.rmse_position_km, 0.027);
-  EXPECT_LT(c.rmse_speed_mps, 2.5);
+  // Every point of the paper's LA expert, reproduced (measured 2026-12-16): the oracle floor is zero.
+  EXPECT_EQ(c.exact, c.expert_points);
+  EXPECT_LT(c.rmse_position_km, 1e-5);
+  EXPECT_LT(c.rmse_speed_mps, 1e-2);
 }
 
 // The paper's Hangzhou 4x4 sparse points (a subset of the 2019 build's dense run, t = 1..499 s) against our run
@@ -342,6 +341,7 @@ TEST(LaFloor, HangzhouSparsePointsWithEachVersion) {
   const std::size_t current = hangzhou_sparse_points_reproduced(CityflowVersion::current, "81ee0f4 (current)");
   const std::size_t old = hangzhou_sparse_points_reproduced(CityflowVersion::v2019, "2019");
   EXPECT_GT(old, current) << "the 2019 rules should bring the run closer to the build that made the data";
+  EXPECT_EQ(old, 1481u) << "every sparse point of the paper's Hangzhou data";
 }
 
 }  // namespace
