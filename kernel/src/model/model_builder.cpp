@@ -267,7 +267,7 @@ bool lane_leads_to(const Model& model, std::uint32_t lane, std::uint32_t road) {
   return false;
 }
 
-// GCC 5's std::uniform_int_distribution over [0, k] from mt19937 draws (libstdc++'s downscaling: the draw range
+// GCC 5's uniform integer distribution over [0, k] from mt19937 draws (libstdc++'s downscaling: the draw range
 // 2^32 - 1 is cut into k + 1 equal buckets, a draw past the last whole bucket is thrown away).
 std::uint32_t gcc_uniform_int(random::Mt19937& engine, std::uint32_t k) {
   const std::uint64_t buckets = std::uint64_t{k} + 1;
