@@ -144,14 +144,28 @@ void print_first_divergences(
   }
 }
 
-LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
+// A run of `scenario` with the `cityflow` driver and `version`'s rules over `steps` seconds, its dense points
+// (state at the start of each step) by (vehicle, second).
+struct RecordedRun {
+  Model model;
+  std::map<std::pair<std::string, std::int64_t>, OurPoint> points;
+};
+
+RecordedRun recorded_run(const char* scenario, CityflowVersion version, int steps) {
   ModelOptions options;
   options.cityflow_version = version;
-  const Model model = imin_test::model_of("la_1x4", DriverKind::cityflow, 300, options);
-  Simulator simulator(model);
-  State state(model);
-  PointRecorder recorder(model);
-  for (int k = 0; k < 300; ++k) simulator.step(state, &recorder);
+  RecordedRun run{imin_test::model_of(scenario, DriverKind::cityflow, steps, options), {}};
+  Simulator simulator(run.model);
+  State state(run.model);
+  PointRecorder recorder(run.model);
+  for (int k = 0; k < steps; ++k) simulator.step(state, &recorder);
+  run.points = std::move(recorder.points);
+  return run;
+}
+
+LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
+  const RecordedRun run = recorded_run("la_1x4", version, 300);
+  const Model& model = run.model;
   // Each vehicle's planned lane per road and where each road starts on its path.
   std::map<std::string, std::map<std::string, std::pair<std::string, double>>> plan;  // id -> road -> (lane, start)
   std::map<std::string, std::string> first_lane;
@@ -176,9 +190,9 @@ LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
     by_vehicle[e.vehicle][e.t] = {e, false};
     if (expert_first.count(e.vehicle) == 0) expert_first[e.vehicle] = e.lane;
     expert_lanes[e.vehicle].emplace(road_of(e.lane), e.lane);
-    const auto ours = recorder.points.find({e.vehicle, e.t});
+    const auto ours = run.points.find({e.vehicle, e.t});
     const auto roads = plan.find(e.vehicle);
-    if (ours == recorder.points.end() || roads == plan.end() || roads->second.count(road_of(e.lane)) == 0) continue;
+    if (ours == run.points.end() || roads == plan.end() || roads->second.count(road_of(e.lane)) == 0) continue;
     ++c.matched;
     const OurPoint& p = ours->second;
     c.same_lane += p.lane == e.lane ? 1 : 0;
@@ -304,13 +318,7 @@ TEST(LaFloor, Cityflow2019AgainstThePapersLaExpert) {
 // The paper's Hangzhou 4x4 sparse points (a subset of the 2019 build's dense run, t = 1..499 s) against our run
 // of the same roadnet, flow and signal plan with each version: the share reproduced exactly.
 std::size_t hangzhou_sparse_points_reproduced(CityflowVersion version, const char* name) {
-  ModelOptions options;
-  options.cityflow_version = version;
-  const Model model = imin_test::model_of("hangzhou_4x4", DriverKind::cityflow, 500, options);
-  Simulator simulator(model);
-  State state(model);
-  PointRecorder recorder(model);
-  for (int k = 0; k < 500; ++k) simulator.step(state, &recorder);
+  const RecordedRun run = recorded_run("hangzhou_4x4", version, 500);
   std::istringstream sparse(imin_test::read_data_file("imingail_paper/hangzhou_4x4/sparse.csv"));
   std::string line;
   std::getline(sparse, line);
@@ -324,8 +332,8 @@ std::size_t hangzhou_sparse_points_reproduced(CityflowVersion version, const cha
       continue;
     }
     ++rows;
-    const auto ours = recorder.points.find({cells[0], std::llround(std::stod(cells[1]))});
-    if (ours != recorder.points.end() && ours->second.lane == cells[2] &&
+    const auto ours = run.points.find({cells[0], std::llround(std::stod(cells[1]))});
+    if (ours != run.points.end() && ours->second.lane == cells[2] &&
         std::abs(ours->second.position_m - std::stod(cells[5])) <= 0.01 &&
         std::abs(ours->second.speed_mps - std::stod(cells[4])) <= 0.01) {
       ++exact;
