@@ -3,6 +3,7 @@ add_library(imin_learner STATIC
   src/special_functions.cpp
   src/quantizer.cpp
   src/float_mlp.cpp
+  src/distributions/beta_distribution.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
