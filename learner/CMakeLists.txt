@@ -6,6 +6,8 @@ add_library(imin_learner STATIC
   src/distributions/beta_distribution.cpp
   src/nets/trainable_mlp.cpp
   src/optim/adam.cpp
+  src/optim/conjugate_gradient.cpp
+  src/distributions/beta_policy.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

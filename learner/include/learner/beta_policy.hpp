@@ -1,0 +1,28 @@
+// The Beta policy over a batch (DESIGN.md section 5): a TrainableMlp whose two outputs are the logits of
+// alpha, beta = 1 + softplus. Mean log-probabilities, entropy and KL with their parameter gradients, and TRPO's
+// exact Fisher-vector product F v = mean over samples of J^T I(alpha, beta) J v (forward mode J v, one backprop
+// J^T u, I in trigamma form): no second backprop.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "learner/beta_distribution.hpp"
+#include "learner/trainable_mlp.hpp"
+
+namespace learner {
+
+// The Beta parameters of every sample of a cached forward pass of a 2-output policy.
+std::vector<BetaParams> beta_params_of(const MlpCache& cache);
+
+// Mean over samples of KL(old[s] || policy(observations[:, s])), and its gradient in the policy's parameters
+// (added to `gradient` when not null).
+double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observations, const std::vector<BetaParams>& old,
+                    Eigen::VectorXd* gradient);
+
+// F v + damping v, where F is the Fisher information of the policy's Beta distributions in its parameters,
+// averaged over the samples of `cache` (a forward pass of `policy` at the parameters F is taken at).
+Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const Eigen::VectorXd& v,
+                                      double damping);
+
+}  // namespace learner

@@ -1,0 +1,59 @@
+#include "learner/beta_policy.hpp"
+
+#include <cmath>
+
+namespace learner {
+namespace {
+
+double sigmoid(double z) { return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z)); }
+
+}  // namespace
+
+std::vector<BetaParams> beta_params_of(const MlpCache& cache) {
+  std::vector<BetaParams> params;
+  params.reserve(static_cast<std::size_t>(cache.output.cols()));
+  for (Eigen::Index s = 0; s < cache.output.cols(); ++s) {
+    params.push_back(beta_from_logits(cache.output(0, s), cache.output(1, s)));
+  }
+  return params;
+}
+
+double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observations, const std::vector<BetaParams>& old,
+                    Eigen::VectorXd* gradient) {
+  MlpCache cache;
+  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
+  const auto n = static_cast<double>(z.cols());
+  double total = 0.0;
+  Eigen::MatrixXd d_z(2, z.cols());
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    const BetaParams now = beta_from_logits(z(0, s), z(1, s));
+    total += beta_kl(old[static_cast<std::size_t>(s)], now);
+    const BetaGradient g = logit_gradient(z(0, s), z(1, s), beta_kl_gradient_new(old[static_cast<std::size_t>(s)], now));
+    d_z(0, s) = g.alpha / n;
+    d_z(1, s) = g.beta / n;
+  }
+  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
+  return total / n;
+}
+
+Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const Eigen::VectorXd& v,
+                                      double damping) {
+  const Eigen::MatrixXd jv = policy.jvp(cache, v);  // logit tangents, 2 x N
+  const Eigen::MatrixXd& z = cache.output;
+  const auto n = static_cast<double>(z.cols());
+  Eigen::MatrixXd u(2, z.cols());
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    // Logits -> (alpha, beta) has the diagonal Jacobian sigmoid(z); I acts on (alpha, beta) tangents.
+    const double sa = sigmoid(z(0, s)), sb = sigmoid(z(1, s));
+    const double da = sa * jv(0, s), db = sb * jv(1, s);
+    const BetaFisher f = beta_fisher(beta_from_logits(z(0, s), z(1, s)));
+    u(0, s) = sa * (f.aa * da + f.ab * db) / n;
+    u(1, s) = sb * (f.ab * da + f.bb * db) / n;
+  }
+  Eigen::VectorXd result = Eigen::VectorXd::Zero(v.size());
+  policy.backward(cache, u, &result);
+  result += damping * v;
+  return result;
+}
+
+}  // namespace learner
