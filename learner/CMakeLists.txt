@@ -8,6 +8,7 @@ add_library(imin_learner STATIC
   src/optim/adam.cpp
   src/optim/conjugate_gradient.cpp
   src/distributions/beta_policy.cpp
+  src/rl/advantage.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
