@@ -31,6 +31,8 @@ void Simulator::sense(State& state) {
     }
   }
   if (!state.first_leader().empty()) {
+    // The 2019 rules find vehicles by spawn ordinal (here and in the yield search below).
+    for (std::uint32_t i = 0; i < n; ++i) dense_of_ordinal_[state.ordinal()[i]] = i;
     std::copy(leader_.begin(), leader_.begin() + n, guard_leader_.begin());
     std::copy(gap_.begin(), gap_.begin() + n, guard_gap_.begin());
     apply_2019_leaders(state);
@@ -114,7 +116,6 @@ void Simulator::apply_2019_leaders(const State& state) {
   // step, following what the read made it hold with the holding gap. A new vehicle holds the lane's last vehicle of
   // the moment it was created, or, if none, searches past its own lane.
   const std::uint32_t n = state.counters().running;
-  for (std::uint32_t i = 0; i < n; ++i) dense_of_ordinal_[state.ordinal()[i]] = i;
   const auto hold = [&](std::uint32_t i, std::uint32_t j) {
     leader_[i] = j;
     gap_[i] = state.position_m(j) - vehicle_length_m(model_, state, j) - state.position_m(i);
@@ -148,8 +149,7 @@ void Simulator::find_yield_points(State& state) {
   // steps, so those vehicles decided with the conflict-point notifications of the step before (vehicles on lane
   // links and vehicles just entered decided inside the step, with the current ones).
   const bool stale_for_lanes = !state.previous_notice_vehicle().empty();
-  if (stale_for_lanes) {
-    for (std::uint32_t i = 0; i < n; ++i) dense_of_ordinal_[state.ordinal()[i]] = i;
+  if (stale_for_lanes) {  // dense_of_ordinal_ is current: sense() filled it for the 2019 rules
     const std::span<const std::uint32_t> previous = state.previous_notice_vehicle();
     for (std::size_t slot = 0; slot < previous.size(); ++slot) {
       const std::uint32_t o = previous[slot];
