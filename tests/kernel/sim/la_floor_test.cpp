@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,9 +18,6 @@
 #include "sim_fixtures.hpp"
 #include "support/test_files.hpp"
 
-// Measured 2026-12-16 (the 2019 build's points our --cityflow-version 2019 reproduces; the goal is all of them).
-#define LA_2019_BUILD_POINTS 31418u
-#define HZ_2019_BUILD_POINTS 90667u
 
 namespace kernel {
 namespace {
@@ -149,6 +147,7 @@ void print_first_divergences(
 struct RecordedRun {
   Model model;
   std::map<std::pair<std::string, std::int64_t>, OurPoint> points;
+  std::uint64_t collision_interventions = 0;
 };
 
 RecordedRun recorded_run(const char* scenario, CityflowVersion version, int steps) {
@@ -160,11 +159,15 @@ RecordedRun recorded_run(const char* scenario, CityflowVersion version, int step
   PointRecorder recorder(run.model);
   for (int k = 0; k < steps; ++k) simulator.step(state, &recorder);
   run.points = std::move(recorder.points);
+  run.collision_interventions = state.counters().collision_interventions;
   return run;
 }
 
 LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
   const RecordedRun run = recorded_run("la_1x4", version, 300);
+  if (version == CityflowVersion::v2019) {
+    EXPECT_EQ(run.collision_interventions, 0u) << "the paper's LA expert needs no collision guard";
+  }
   const Model& model = run.model;
   // Each vehicle's planned lane per road and where each road starts on its path.
   std::map<std::string, std::map<std::string, std::pair<std::string, double>>> plan;  // id -> road -> (lane, start)
@@ -288,14 +291,68 @@ std::pair<std::size_t, std::size_t> points_of_the_2019_build(const char* scenari
   return {exact, rows};
 }
 
+// The reference runs of the 2019 build against the paper's own files, as data/PROVENANCE.md records them: LA
+// 23,001 of the 23,009 dense points exact; every Hangzhou sparse point; the Hangzhou lane points over t < 500 s
+// exactly the paper's Table 1 count, 87,739 points of 425 vehicles.
+TEST(LaFloor, The2019BuildsReferenceRunsReproduceThePapersData) {
+  const auto table = [](const char* file) {
+    std::map<std::pair<std::string, std::int64_t>, OurPoint> points;
+    std::istringstream text(imin_test::read_data_file(file));
+    std::string line;
+    std::getline(text, line);
+    while (std::getline(text, line)) {
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+      points[{cells[1], std::stoll(cells[0])}] = {cells[2], 0.0, std::stod(cells[3]), std::stod(cells[4])};
+    }
+    return points;
+  };
+  const auto exact_share = [](const auto& points, const char* file, std::size_t* rows) {
+    std::istringstream text(imin_test::read_data_file(file));
+    std::string line;
+    std::getline(text, line);
+    std::size_t exact = 0;
+    *rows = 0;
+    while (std::getline(text, line)) {
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+      ++*rows;
+      const auto it = points.find({cells[0], std::llround(std::stod(cells[1]))});
+      exact += it != points.end() && it->second.lane == cells[2] &&
+                       std::abs(it->second.position_m - std::stod(cells[5])) <= 0.01 &&
+                       std::abs(it->second.speed_mps - std::stod(cells[4])) <= 0.01
+                   ? 1
+                   : 0;
+    }
+    return exact;
+  };
+  std::size_t rows = 0;
+  const auto la = table("paper_cityflow_reference/la_1x4_env_300s.csv");
+  EXPECT_EQ(exact_share(la, "imingail_paper/la_1x4/dense.csv", &rows), 23001u);
+  EXPECT_EQ(rows, 23009u);
+  const auto hz = table("paper_cityflow_reference/hangzhou_4x4_env_500s.csv");
+  EXPECT_EQ(exact_share(hz, "imingail_paper/hangzhou_4x4/sparse.csv", &rows), 1481u);
+  std::size_t lane_points = 0;
+  std::set<std::string> vehicles;
+  for (const auto& [key, point] : hz) {
+    if (point.lane == "LINK" || key.second >= 500) continue;
+    ++lane_points;
+    vehicles.insert(key.first);
+  }
+  EXPECT_EQ(lane_points, 87739u);
+  EXPECT_EQ(vehicles.size(), 425u);
+}
+
 TEST(LaFloor, Cityflow2019AgainstThe2019BuildItself) {
-  // Measured 2026-12-16 and held at that level; the goal is all of them (issue 9).
+  // Measured 2026-12-16 and held at that level: all of Hangzhou; LA all but 43 points on lane links after t = 94 s.
   const auto la = points_of_the_2019_build("la_1x4", 300, "paper_cityflow_reference/la_1x4_env_300s.csv");
   EXPECT_EQ(la.second, 31461u);
-  EXPECT_GE(la.first, LA_2019_BUILD_POINTS);
+  EXPECT_GE(la.first, 31418u);
   const auto hz = points_of_the_2019_build("hangzhou_4x4", 500, "paper_cityflow_reference/hangzhou_4x4_env_500s.csv");
   EXPECT_EQ(hz.second, 90667u);
-  EXPECT_GE(hz.first, HZ_2019_BUILD_POINTS);
+  EXPECT_EQ(hz.first, hz.second);
 }
 
 }  // namespace
@@ -319,6 +376,9 @@ TEST(LaFloor, Cityflow2019AgainstThePapersLaExpert) {
 // of the same roadnet, flow and signal plan with each version: the share reproduced exactly.
 std::size_t hangzhou_sparse_points_reproduced(CityflowVersion version, const char* name) {
   const RecordedRun run = recorded_run("hangzhou_4x4", version, 500);
+  if (version == CityflowVersion::v2019) {
+    EXPECT_EQ(run.collision_interventions, 0u) << "the paper's Hangzhou expert needs no collision guard";
+  }
   std::istringstream sparse(imin_test::read_data_file("imingail_paper/hangzhou_4x4/sparse.csv"));
   std::string line;
   std::getline(sparse, line);
