@@ -45,7 +45,7 @@ void add_export_command(CLI::App& app) {
     if (options->format != "c-header" && options->format != "imn") {
       throw std::runtime_error("--format " + options->format + ": expected c-header or imn");
     }
-    kernel::spec::Loaded<LoadedModelFile> loaded = load_model_file(options->model);
+    kernel::Expected<LoadedModelFile> loaded = load_model_file(options->model);
     if (!loaded.ok()) throw std::runtime_error(loaded.error().message);
     const nn::Model& model = loaded.value().model;
     // Quantize a float model when asked; a fixed-point model is exported as it is.
@@ -53,10 +53,9 @@ void add_export_command(CLI::App& app) {
     nn::Model chosen = model;
     std::vector<std::uint8_t> bytes = loaded.value().bytes;
     if (options->quantize == "int16" && model.format == nn::NumberFormat::float32) {
-      quantized = learner::quantize(model.mlp_f32());
-      if (quantized.layers.size() != model.layer_count) {
-        throw std::runtime_error(options->model + ": a layer cannot be represented in int16 without overflow");
-      }
+      kernel::Expected<learner::QuantizedMlp> fitted = learner::quantize(model.mlp_f32());
+      if (!fitted.ok()) throw std::runtime_error(fitted.error().within(options->model).message);
+      quantized = std::move(fitted).value();
       chosen.format = nn::NumberFormat::q16;
       for (std::uint32_t k = 0; k < model.layer_count; ++k) {
         chosen.q16[k] = quantized.layers[k];

@@ -4,8 +4,8 @@
 
 namespace imin_app {
 
-kernel::spec::Loaded<LoadedModelFile> load_model_file(const std::string& path) {
-  kernel::spec::Loaded<std::string> text = kernel::spec::read_text_file(path);
+kernel::Expected<LoadedModelFile> load_model_file(const std::string& path) {
+  kernel::Expected<std::string> text = kernel::spec::read_text_file(path);
   if (!text.ok()) return text.error();
   LoadedModelFile file;
   file.bytes.assign(text.value().begin(), text.value().end());
@@ -13,7 +13,7 @@ kernel::spec::Loaded<LoadedModelFile> load_model_file(const std::string& path) {
   nn::ModelError error;
   if (!nn::read_model(file.bytes.data(), file.bytes.size(), file.storage.data(), file.storage.size() * 4,
                       &file.model, &error)) {
-    return kernel::spec::SpecError{path + ": " + error.message};
+    return kernel::Error{path + ": " + error.message};
   }
   return file;
 }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "kernel/spec/spec_error.hpp"
+#include "kernel/expected.hpp"
 #include "nn/model_file.hpp"
 
 namespace imin_app {
@@ -19,6 +19,6 @@ struct LoadedModelFile {
 };
 
 // Reads and checks the .imn file at `path`; the error is "<path>: <reason>".
-kernel::spec::Loaded<LoadedModelFile> load_model_file(const std::string& path);
+kernel::Expected<LoadedModelFile> load_model_file(const std::string& path);
 
 }  // namespace imin_app

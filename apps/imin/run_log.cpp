@@ -55,13 +55,13 @@ std::string format_run_log(const RunLog& log) {
   return out;
 }
 
-kernel::spec::Loaded<RunLog> parse_run_log(const std::string& text, const std::string& path) {
+kernel::Expected<RunLog> parse_run_log(const std::string& text, const std::string& path) {
   RunLog log;
   std::istringstream lines(text);
   std::string line;
   std::size_t number = 0;
   const auto refuse = [&](const std::string& expected) {
-    return kernel::spec::SpecError{path + ": line " + std::to_string(number) + ": " + expected};
+    return kernel::Error{path + ": line " + std::to_string(number) + ": " + expected};
   };
   if (!std::getline(lines, line) || (++number, line != kFormatTag)) {
     number = 1;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "kernel/spec/spec_error.hpp"
+#include "kernel/expected.hpp"
 #include "kernel/state_hash.hpp"
 #include "run_spec.hpp"
 
@@ -27,6 +27,6 @@ std::string hex(std::uint64_t value);
 std::string format_run_log(const RunLog& log);
 
 // Parses the run.log text read from `path`; the error names the path, the line and what was expected there.
-kernel::spec::Loaded<RunLog> parse_run_log(const std::string& text, const std::string& path);
+kernel::Expected<RunLog> parse_run_log(const std::string& text, const std::string& path);
 
 }  // namespace imin_app

@@ -11,8 +11,8 @@
 namespace imin_app {
 namespace {
 
-using kernel::spec::Loaded;
-using kernel::spec::SpecError;
+using kernel::Expected;
+using kernel::Error;
 
 bool parse_driver(const std::string& name, kernel::DriverKind* kind) {
   if (name == "cityflow") *kind = kernel::DriverKind::cityflow;
@@ -42,7 +42,7 @@ bool parse_unsigned(const std::string& text, T* value) {
 }
 
 std::uint64_t hash_file(const std::string& path, bool* ok) {
-  Loaded<std::string> text = kernel::spec::read_text_file(path);
+  Expected<std::string> text = kernel::spec::read_text_file(path);
   *ok = text.ok();
   if (!text.ok()) return 0;
   kernel::CanonicalHasher hasher;
@@ -54,38 +54,38 @@ std::uint64_t hash_file(const std::string& path, bool* ok) {
 
 const char* driver_names() { return "cityflow, krauss, krauss1998, idm, policy (with --model)"; }
 
-Loaded<PreparedRun> prepare_run(const RunSpec& spec) {
+Expected<PreparedRun> prepare_run(const RunSpec& spec) {
   PreparedRun run;
-  Loaded<kernel::spec::ScenarioSpec> scenario = kernel::spec::load_scenario(spec.scenario);
+  Expected<kernel::spec::ScenarioSpec> scenario = kernel::spec::load_scenario(spec.scenario);
   if (!scenario.ok()) return scenario.error();
   run.scenario = std::move(scenario).value();
   kernel::ModelOptions options;
   if (!parse_driver(spec.driver, &options.driver)) {
-    return SpecError{"--driver " + spec.driver + ": unknown driver; expected one of " + driver_names()};
+    return Error{"--driver " + spec.driver + ": unknown driver; expected one of " + driver_names()};
   }
   if (spec.dynamics == "ideal") {
     options.dynamics = kernel::DynamicsMode::ideal;
   } else if (spec.dynamics == "lagged") {
     options.dynamics = kernel::DynamicsMode::lagged;
   } else {
-    return SpecError{"--dynamics " + spec.dynamics + ": expected ideal or lagged"};
+    return Error{"--dynamics " + spec.dynamics + ": expected ideal or lagged"};
   }
   if (spec.cityflow_version == "current") {
     options.cityflow_version = kernel::CityflowVersion::current;
   } else if (spec.cityflow_version == "2019") {
     options.cityflow_version = kernel::CityflowVersion::v2019;
   } else {
-    return SpecError{"--cityflow-version " + spec.cityflow_version +
+    return Error{"--cityflow-version " + spec.cityflow_version +
                      ": expected current (CityFlow 81ee0f4) or 2019 (the build that made the paper's data)"};
   }
   const bool builtin = kernel::is_builtin_scenario(spec.scenario);
-  if (spec.duration_s < 0.0) return SpecError{"duration_s: expected a positive number of seconds"};
+  if (spec.duration_s < 0.0) return Error{"duration_s: expected a positive number of seconds"};
   run.duration_s = spec.duration_s > 0.0 ? spec.duration_s : (builtin ? 300.0 : 3600.0);
-  if (!(run.duration_s <= 1e7)) return SpecError{"--duration: expected a positive number of seconds up to 1e7"};
+  if (!(run.duration_s <= 1e7)) return Error{"--duration: expected a positive number of seconds up to 1e7"};
   options.duration_ms = std::llround(run.duration_s * 1000.0);
   run.cameras = !spec.cameras.empty() ? spec.cameras
                 : (spec.scenario == "ring" ? "points:0,57.5,115,172.5" : "signals");
-  Loaded<kernel::CameraOptions> cameras = kernel::parse_camera_options(run.cameras);
+  Expected<kernel::CameraOptions> cameras = kernel::parse_camera_options(run.cameras);
   if (!cameras.ok()) return cameras.error();
   options.cameras = cameras.value();
   options.seed = spec.seed;
@@ -95,20 +95,20 @@ Loaded<PreparedRun> prepare_run(const RunSpec& spec) {
   options.idm_spread = spec.idm_spread;
   options.idm_accel_noise_mps2 = spec.idm_noise_mps2;
   options.max_vehicles = spec.max_vehicles;
-  if (spec.krauss_sigma < 0.0 || spec.krauss_sigma > 1.0) return SpecError{"--krauss-sigma: expected 0 to 1"};
-  if (spec.idm_spread < 0.0 || spec.idm_spread > 0.5) return SpecError{"--idm-spread: expected 0 to 0.5"};
-  if (spec.idm_noise_mps2 < 0.0) return SpecError{"--idm-noise: expected a non-negative acceleration"};
+  if (spec.krauss_sigma < 0.0 || spec.krauss_sigma > 1.0) return Error{"--krauss-sigma: expected 0 to 1"};
+  if (spec.idm_spread < 0.0 || spec.idm_spread > 0.5) return Error{"--idm-spread: expected 0 to 0.5"};
+  if (spec.idm_noise_mps2 < 0.0) return Error{"--idm-noise: expected a non-negative acceleration"};
   if (options.driver == kernel::DriverKind::policy) {
-    if (spec.model.empty()) return SpecError{"--driver policy: expected --model with the policy's .imn file"};
-    Loaded<std::string> bytes = kernel::spec::read_text_file(spec.model);
+    if (spec.model.empty()) return Error{"--driver policy: expected --model with the policy's .imn file"};
+    Expected<std::string> bytes = kernel::spec::read_text_file(spec.model);
     if (!bytes.ok()) return bytes.error();
     options.policy_file.assign(bytes.value().begin(), bytes.value().end());
     options.policy_samples = spec.policy_sample;
   }
-  Loaded<kernel::Model> model = kernel::build_model(run.scenario, options);
+  Expected<kernel::Model> model = kernel::build_model(run.scenario, options);
   if (!model.ok() && options.driver == kernel::DriverKind::policy &&
       model.error().message.rfind("policy model: ", 0) == 0) {
-    return SpecError{spec.model + ": " + model.error().message.substr(14)};
+    return Error{spec.model + ": " + model.error().message.substr(14)};
   }
   if (!model.ok()) return model.error();
   run.model = std::move(model).value();

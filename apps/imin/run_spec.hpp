@@ -9,7 +9,7 @@
 #include "kernel/model.hpp"
 #include "kernel/model_builder.hpp"
 #include "kernel/spec/scenario_spec.hpp"
-#include "kernel/spec/spec_error.hpp"
+#include "kernel/expected.hpp"
 
 namespace imin_app {
 
@@ -42,7 +42,7 @@ struct PreparedRun {
 };
 
 // Loads the scenario, resolves defaults and builds the Model; the error is one line naming what is wrong.
-kernel::spec::Loaded<PreparedRun> prepare_run(const RunSpec& spec);
+kernel::Expected<PreparedRun> prepare_run(const RunSpec& spec);
 
 // The driver names `--driver` accepts, for help texts.
 const char* driver_names();

@@ -130,7 +130,7 @@ void add_simulate_command(CLI::App& app) {
       spec->scenario = std::filesystem::absolute(spec->scenario).lexically_normal().string();
     }
     if (!spec->model.empty()) spec->model = std::filesystem::absolute(spec->model).lexically_normal().string();
-    kernel::spec::Loaded<PreparedRun> prepared = prepare_run(*spec);
+    kernel::Expected<PreparedRun> prepared = prepare_run(*spec);
     if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
     const PreparedRun& run = prepared.value();
     std::error_code error;
@@ -179,11 +179,11 @@ void add_replay_command(CLI::App& app) {
                     "When an input file changed since the recording, say so and replay anyway, to find the first "
                     "step and field the change acts on");
   command->callback([path, despite_inputs] {
-    kernel::spec::Loaded<std::string> text = kernel::spec::read_text_file(*path);
+    kernel::Expected<std::string> text = kernel::spec::read_text_file(*path);
     if (!text.ok()) throw std::runtime_error(text.error().message);
-    kernel::spec::Loaded<RunLog> log = parse_run_log(text.value(), *path);
+    kernel::Expected<RunLog> log = parse_run_log(text.value(), *path);
     if (!log.ok()) throw std::runtime_error(log.error().message);
-    kernel::spec::Loaded<PreparedRun> prepared = prepare_run(log.value().spec);
+    kernel::Expected<PreparedRun> prepared = prepare_run(log.value().spec);
     if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
     const RunLog& recorded = log.value();
     for (const auto& [input, hash] : recorded.inputs) {

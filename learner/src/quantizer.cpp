@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "nn/beta_head.hpp"
 
@@ -51,7 +52,7 @@ double activation_table_error(nn::Activation kind) {
   return worst;
 }
 
-QuantizedMlp quantize(const nn::MlpF32& mlp) {
+kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp) {
   QuantizedMlp q;
   q.weights.resize(mlp.layer_count);
   q.biases.resize(mlp.layer_count);
@@ -80,6 +81,11 @@ QuantizedMlp quantize(const nn::MlpF32& mlp) {
         q.layers.push_back(candidate);
         break;
       }
+    }
+    if (q.layers.size() != k + 1) {
+      return kernel::Error{"layer " + std::to_string(k) +
+                           ": cannot be represented in int16 without int32 accumulator overflow (largest |weight| " +
+                           std::to_string(max_abs) + ")"};
     }
   }
   return q;

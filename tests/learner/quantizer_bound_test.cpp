@@ -56,7 +56,7 @@ Attack attack(const learner::FloatMlp& net, const std::vector<float>& lo, const 
   const std::size_t width = lo.size();
   std::vector<float> corners = lo;
   corners.insert(corners.end(), hi.begin(), hi.end());
-  const learner::QuantizedMlp fixed = learner::quantize(net.mlp());
+  const learner::QuantizedMlp fixed = learner::quantize(net.mlp()).value();
   EXPECT_EQ(fixed.layers.size(), net.layers.size());
   const learner::QuantizationReport report = learner::report_quantization(net.mlp(), fixed, corners);
   Attack a;
@@ -177,7 +177,7 @@ TEST(QuantizerBound, HoldsForLargeWeightsThatSaturate) {
   hi[3] = 12.0f;
   for (const nn::Activation kind : {nn::Activation::tanh, nn::Activation::sigmoid, nn::Activation::relu}) {
     const learner::FloatMlp net = policy_net(kind, 31 + static_cast<int>(kind), 6.0f, 3.0f);
-    const learner::QuantizedMlp fixed = learner::quantize(net.mlp());
+    const learner::QuantizedMlp fixed = learner::quantize(net.mlp()).value();
     std::vector<float> corners = lo;
     corners.insert(corners.end(), hi.begin(), hi.end());
     const learner::QuantizationReport r = learner::report_quantization(net.mlp(), fixed, corners);

@@ -55,7 +55,7 @@ TEST(Quantizer, TheFixedPointActionStaysWithinTheReportedBoundOnRecordedObservat
   for (std::size_t k = 0; k < policy.biases.size(); ++k) {
     for (std::size_t o = 0; o < policy.biases[k].size(); ++o) policy.biases[k][o] = 0.05f * static_cast<float>(o % 7) - 0.15f;
   }
-  const learner::QuantizedMlp fixed = learner::quantize(policy.mlp());
+  const learner::QuantizedMlp fixed = learner::quantize(policy.mlp()).value();
   ASSERT_EQ(fixed.layers.size(), 3u);
   const learner::QuantizationReport report = learner::report_quantization(policy.mlp(), fixed, observations);
   for (std::size_t k = 0; k < report.layers.size(); ++k) {
@@ -90,10 +90,19 @@ TEST(Quantizer, TheFixedPointActionStaysWithinTheReportedBoundOnRecordedObservat
 TEST(Quantizer, ChoosesFewerFractionalBitsForLargerWeights) {
   std::vector<float> w = {3.0f, -0.5f}, b = {0.0f};
   const nn::DenseF32 layer{2, 1, w.data(), b.data(), nn::Activation::identity};
-  const learner::QuantizedMlp fixed = learner::quantize({&layer, 1});
+  const learner::QuantizedMlp fixed = learner::quantize({&layer, 1}).value();
   EXPECT_EQ(fixed.layers[0].weight_frac_bits, 13);  // 3 * 2^13 = 24576 fits, 3 * 2^14 does not
   EXPECT_EQ(fixed.weights[0][0], 24576);
   EXPECT_EQ(fixed.weights[0][1], -4096);
+}
+
+TEST(Quantizer, RefusesALayerNoFractionalBitsCanHoldNamingIt) {
+  std::vector<float> w0 = {1.0f}, b0 = {0.0f}, w1 = {40000.0f}, b1 = {0.0f};  // 40000 > int16 even at 2^0
+  const nn::DenseF32 layers[2] = {{1, 1, w0.data(), b0.data(), nn::Activation::tanh},
+                                  {1, 1, w1.data(), b1.data(), nn::Activation::identity}};
+  const kernel::Expected<learner::QuantizedMlp> fixed = learner::quantize({layers, 2});
+  ASSERT_FALSE(fixed.ok());
+  EXPECT_EQ(fixed.error().message.rfind("layer 1: cannot be represented in int16", 0), 0u) << fixed.error().message;
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 #include "kernel/driver_kind.hpp"
 #include "kernel/model.hpp"
 #include "kernel/spec/scenario_spec.hpp"
-#include "kernel/spec/spec_error.hpp"
+#include "kernel/expected.hpp"
 
 namespace kernel {
 
@@ -23,7 +23,7 @@ struct CameraOptions {
 };
 
 // Parses a camera preset: `none`, `signals`, `points:A,B,...` (metres) or `rate:p`; the error says what was expected.
-spec::Loaded<CameraOptions> parse_camera_options(const std::string& text);
+Expected<CameraOptions> parse_camera_options(const std::string& text);
 
 // The run's choices that are not part of the scenario files.
 struct ModelOptions {
@@ -50,6 +50,6 @@ struct ModelOptions {
 
 // Compiles `scenario` with `options`; refuses (naming the file and field) negative lengths and speeds, lane paths
 // that dead-end, and more vehicles than the network or `max_vehicles` can hold.
-spec::Loaded<Model> build_model(const spec::ScenarioSpec& scenario, const ModelOptions& options);
+Expected<Model> build_model(const spec::ScenarioSpec& scenario, const ModelOptions& options);
 
 }  // namespace kernel

@@ -74,13 +74,13 @@ std::vector<FlowSpec> read_flows(const JsonField& root, const NetworkSpec& netwo
 
 }  // namespace
 
-Loaded<std::vector<FlowSpec>> load_cityflow_flow(std::string_view text, std::string_view file,
+Expected<std::vector<FlowSpec>> load_cityflow_flow(std::string_view text, std::string_view file,
                                                  const NetworkSpec& network) {
   try {
     const nlohmann::json document = parse_json_document(text, file);
     return read_flows(JsonField(document, file), network);
   } catch (const SpecFailure& failure) {
-    return SpecError{failure.message};
+    return Error{failure.message};
   }
 }
 

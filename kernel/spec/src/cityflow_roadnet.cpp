@@ -165,12 +165,12 @@ NetworkSpec read_network(const JsonField& root) {
 
 }  // namespace
 
-Loaded<NetworkSpec> load_cityflow_roadnet(std::string_view text, std::string_view file) {
+Expected<NetworkSpec> load_cityflow_roadnet(std::string_view text, std::string_view file) {
   try {
     const nlohmann::json document = parse_json_document(text, file);
     return read_network(JsonField(document, file));
   } catch (const SpecFailure& failure) {
-    return SpecError{failure.message};
+    return Error{failure.message};
   }
 }
 

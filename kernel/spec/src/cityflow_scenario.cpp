@@ -38,7 +38,7 @@ std::string locate(const JsonField& field, const std::string& dir, const std::st
 }
 
 template <class T>
-T take(Loaded<T> loaded) {
+T take(Expected<T> loaded) {
   if (!loaded.ok()) throw SpecFailure{loaded.error().message};
   return std::move(loaded).value();
 }
@@ -88,17 +88,17 @@ ScenarioSpec read_scenario(const JsonField& config, const std::string& config_pa
 
 }  // namespace
 
-Loaded<std::string> read_text_file(const std::string& path) {
+Expected<std::string> read_text_file(const std::string& path) {
   std::size_t size = 0;
   const hal::FileResult sized = hal::file_size(path.c_str(), &size);
-  if (!sized.ok) return SpecError{path + ": cannot read: " + sized.reason};
+  if (!sized.ok) return Error{path + ": cannot read: " + sized.reason};
   std::string text(size, '\0');
   const hal::FileResult read = hal::read_file(path.c_str(), text.data(), size);
-  if (!read.ok) return SpecError{path + ": cannot read: " + read.reason};
+  if (!read.ok) return Error{path + ": cannot read: " + read.reason};
   return text;
 }
 
-Loaded<ScenarioSpec> load_cityflow_scenario(const std::string& config_path) {
+Expected<ScenarioSpec> load_cityflow_scenario(const std::string& config_path) {
   try {
     const std::string text = take(read_text_file(config_path));
     const nlohmann::json document = parse_json_document(text, config_path);
@@ -106,11 +106,11 @@ Loaded<ScenarioSpec> load_cityflow_scenario(const std::string& config_path) {
     scenario.name = config_path;
     return scenario;
   } catch (const SpecFailure& failure) {
-    return SpecError{failure.message};
+    return Error{failure.message};
   }
 }
 
-Loaded<ScenarioSpec> load_cityflow_files(const std::string& name, const std::string& roadnet_path,
+Expected<ScenarioSpec> load_cityflow_files(const std::string& name, const std::string& roadnet_path,
                                          const std::string& flow_path, const std::string& signal_plan_path) {
   try {
     ScenarioSpec scenario;
@@ -122,7 +122,7 @@ Loaded<ScenarioSpec> load_cityflow_files(const std::string& name, const std::str
     load_signal_plan_file(scenario);
     return scenario;
   } catch (const SpecFailure& failure) {
-    return SpecError{failure.message};
+    return Error{failure.message};
   }
 }
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <string_view>
 
-#include "kernel/spec/spec_error.hpp"
+#include "kernel/expected.hpp"
 
 namespace kernel::spec {
 
-// Thrown inside the loaders only; each loader's entry point turns it into a SpecError value.
+// Thrown inside the loaders only; each loader's entry point turns it into a Error value.
 struct SpecFailure {
   std::string message;
 };

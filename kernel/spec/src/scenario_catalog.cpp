@@ -39,7 +39,7 @@ std::string data_directory() {
   return IMIN_SOURCE_DATA_DIR;
 }
 
-Loaded<ScenarioSpec> load_scenario(const std::string& name) {
+Expected<ScenarioSpec> load_scenario(const std::string& name) {
   if (is_builtin_scenario(name)) return builtin_scenario(name);
   for (const Bundled& b : kBundled) {
     if (name != b.name) continue;
@@ -50,7 +50,7 @@ Loaded<ScenarioSpec> load_scenario(const std::string& name) {
   if (name.size() >= 5 && name.substr(name.size() - 5) == ".json") return load_cityflow_scenario(name);
   std::string known = "ring, ring:N, intersection, grid:RxC";
   for (const Bundled& b : kBundled) known += std::string(", ") + b.name;
-  return SpecError{"--scenario " + name + ": unknown scenario; expected one of " + known +
+  return Error{"--scenario " + name + ": unknown scenario; expected one of " + known +
                    " or the path of a CityFlow config.json"};
 }
 

@@ -30,9 +30,9 @@ std::string trimmed(std::string_view cell) {
 
 }  // namespace
 
-Loaded<SignalPlanSpec> load_signal_plan(std::string_view text, std::string_view file, const NetworkSpec& network) {
+Expected<SignalPlanSpec> load_signal_plan(std::string_view text, std::string_view file, const NetworkSpec& network) {
   const auto error_at = [file](std::size_t row, std::size_t column, const std::string& reason) {
-    return SpecError{std::string(file) + ": row " + std::to_string(row) + ", column " + std::to_string(column) +
+    return Error{std::string(file) + ": row " + std::to_string(row) + ", column " + std::to_string(column) +
                      ": " + reason};
   };
   SignalPlanSpec plan;

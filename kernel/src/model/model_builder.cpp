@@ -18,8 +18,6 @@ namespace kernel {
 namespace {
 
 using model::Polyline;
-using spec::Loaded;
-using spec::SpecError;
 
 // Random streams the build phase draws from (the run phase uses others, see state.hpp).
 constexpr std::uint64_t kDriverSpreadStream = 0x53505244;   // "SPRD": per-vehicle IDM parameters
@@ -40,16 +38,16 @@ class Builder {
   Builder(const spec::ScenarioSpec& scenario, const ModelOptions& options)
       : scenario_(scenario), network_(scenario.network), options_(options) {}
 
-  Loaded<Model> build();
+  Expected<Model> build();
 
  private:
-  std::optional<SpecError> build_lanes();
+  std::optional<Error> build_lanes();
   void build_links();
   void build_crosses();
-  std::optional<SpecError> build_signals();
-  std::optional<SpecError> build_spawns();
-  std::optional<SpecError> build_cameras();
-  std::optional<SpecError> check_capacity();
+  std::optional<Error> build_signals();
+  std::optional<Error> build_spawns();
+  std::optional<Error> build_cameras();
+  std::optional<Error> check_capacity();
   std::optional<std::uint32_t> plan_path(const std::vector<std::uint32_t>& roads, std::uint32_t first_lane,
                                          bool loops);
   std::uint32_t vehicle_type(const spec::VehicleTypeSpec& spec);
@@ -71,7 +69,7 @@ class Builder {
   std::string bad_link_;  // the first lane link without length, reported after build_links
 };
 
-std::optional<SpecError> Builder::build_lanes() {
+std::optional<Error> Builder::build_lanes() {
   model_.road_ids.reserve(network_.roads.size());
   for (std::uint32_t r = 0; r < network_.roads.size(); ++r) {
     const spec::RoadSpec& road = network_.roads[r];
@@ -86,7 +84,7 @@ std::optional<SpecError> Builder::build_lanes() {
     const std::vector<Polyline> untrimmed = model::lane_centre_lines(road.points, widths, 0.0, 0.0);
     const double road_length = model::polyline_length_m(road.points);
     if (road_length - trim_start - trim_end <= 0.0) {
-      return SpecError{roadnet_name(scenario_) + ": roads[" + std::to_string(r) + "] (" + road.id +
+      return Error{roadnet_name(scenario_) + ": roads[" + std::to_string(r) + "] (" + road.id +
                        "): lane length " + fmt(road_length - trim_start - trim_end) + " m after the widths of " +
                        start.id + " and " + end.id + "; expected a positive length"};
     }
@@ -193,7 +191,7 @@ void Builder::build_crosses() {
   }
 }
 
-std::optional<SpecError> Builder::build_signals() {
+std::optional<Error> Builder::build_signals() {
   std::vector<std::uint32_t> signal_of(network_.intersections.size(), kNone);
   for (std::uint32_t i = 0; i < network_.intersections.size(); ++i) {
     const spec::IntersectionSpec& node = network_.intersections[i];
@@ -222,14 +220,14 @@ std::optional<SpecError> Builder::build_signals() {
     for (std::uint32_t column = 0; column < plan.intersections.size(); ++column) {
       const std::uint32_t s = signal_of[plan.intersections[column]];
       if (s == kNone) {
-        return SpecError{scenario_.signal_plan_path + ": column " + std::to_string(column + 1) + " (" +
+        return Error{scenario_.signal_plan_path + ": column " + std::to_string(column + 1) + " (" +
                          network_.intersections[plan.intersections[column]].id +
                          "): this intersection has no traffic light; expected a signalised intersection"};
       }
       model_.signals[s].plan_column = column;
       for (std::size_t row = 0; row < plan.phase_by_second.size(); ++row) {
         if (plan.phase_by_second[row][column] >= model_.signals[s].phase_count) {
-          return SpecError{scenario_.signal_plan_path + ": row " + std::to_string(row + 2) + ", column " +
+          return Error{scenario_.signal_plan_path + ": row " + std::to_string(row + 2) + ", column " +
                            std::to_string(column + 1) + ": phase " +
                            std::to_string(plan.phase_by_second[row][column]) + " of " +
                            model_.signal_ids[s] + "; expected a phase index below " +
@@ -380,7 +378,7 @@ DriverParams Builder::driver_params(const VehicleType& type, std::uint32_t ordin
   return params;
 }
 
-std::optional<SpecError> Builder::build_spawns() {
+std::optional<Error> Builder::build_spawns() {
   const std::int64_t dt = model_.interval_ms;
   const std::int64_t steps = model_.duration_ms / dt;
   struct Pending {
@@ -408,7 +406,7 @@ std::optional<SpecError> Builder::build_spawns() {
       for (; since_last >= flow.interval_ms; since_last -= flow.interval_ms) {
         pending.push_back(Pending{now, f, made++});
         if (pending.size() > options_.max_vehicles) {
-          return SpecError{flow_file + ": the flows create more than " + std::to_string(options_.max_vehicles) +
+          return Error{flow_file + ": the flows create more than " + std::to_string(options_.max_vehicles) +
                            " vehicles in " + fmt(static_cast<double>(model_.duration_ms) / 1000.0) +
                            " s; expected at most the vehicle capacity (--max-vehicles)"};
         }
@@ -468,7 +466,7 @@ std::optional<SpecError> Builder::build_spawns() {
     const std::uint32_t lane = lane_drivable(placed.route_roads.front(), placed.lane);
     const auto path = plan_path(placed.route_roads, lane, placed.route_loops);
     if (!path) {
-      return SpecError{"scenario " + scenario_.name + ": placed vehicle " + std::to_string(p) +
+      return Error{"scenario " + scenario_.name + ": placed vehicle " + std::to_string(p) +
                        ": its route has no lane path; expected connected lanes"};
     }
     Spawn spawn;
@@ -493,7 +491,7 @@ std::optional<SpecError> Builder::build_spawns() {
       if (const auto path = plan_path(roads, lane, false)) flow_paths[f].push_back(*path);
     }
     if (flow_paths[f].empty()) {
-      return SpecError{flow_file + ": [" + std::to_string(f) + "].route: no sequence of lanes and lane links " +
+      return Error{flow_file + ": [" + std::to_string(f) + "].route: no sequence of lanes and lane links " +
                        "follows this route; expected lane links between each pair of consecutive roads"};
     }
   }
@@ -506,7 +504,7 @@ std::optional<SpecError> Builder::build_spawns() {
       const std::vector<std::uint32_t>& roads = scenario_.flows[p.flow].route_roads;
       const auto path = plan_path(roads, lane_drivable(roads.front(), p.first_lane), false);
       if (!path) {
-        return SpecError{flow_file + ": [" + std::to_string(p.flow) + "].route: no sequence of lanes and lane links " +
+        return Error{flow_file + ": [" + std::to_string(p.flow) + "].route: no sequence of lanes and lane links " +
                          "follows this route from lane " + std::to_string(p.first_lane) + "; expected lane links " +
                          "between each pair of consecutive roads"};
       }
@@ -522,7 +520,7 @@ std::optional<SpecError> Builder::build_spawns() {
     model_.spawns.push_back(spawn);
   }
   if (model_.spawns.size() > options_.max_vehicles) {
-    return SpecError{"scenario " + scenario_.name + ": " + std::to_string(model_.spawns.size()) +
+    return Error{"scenario " + scenario_.name + ": " + std::to_string(model_.spawns.size()) +
                      " vehicles; expected at most the vehicle capacity " + std::to_string(options_.max_vehicles) +
                      " (--max-vehicles)"};
   }
@@ -542,7 +540,7 @@ std::optional<SpecError> Builder::build_spawns() {
   return std::nullopt;
 }
 
-std::optional<SpecError> Builder::build_cameras() {
+std::optional<Error> Builder::build_cameras() {
   const CameraOptions& cameras = options_.cameras;
   std::vector<std::vector<CameraZone>> per_drivable(model_.drivables.size());
   if (cameras.kind == CameraOptions::Kind::signals) {
@@ -572,7 +570,7 @@ std::optional<SpecError> Builder::build_cameras() {
   return std::nullopt;
 }
 
-std::optional<SpecError> Builder::check_capacity() {
+std::optional<Error> Builder::check_capacity() {
   // Placed vehicles must fit on their lanes one behind the other with their minimum gaps.
   std::vector<double> needed(model_.drivables.size(), 0.0);
   std::vector<std::uint32_t> count(model_.drivables.size(), 0);
@@ -586,7 +584,7 @@ std::optional<SpecError> Builder::check_capacity() {
   for (std::uint32_t lane = 0; lane < model_.lane_count; ++lane) {
     if (count[lane] == 0 || needed[lane] <= model_.drivables[lane].length_m) continue;
     const double per_vehicle = needed[lane] / count[lane];
-    return SpecError{"scenario " + scenario_.name + ": " + std::to_string(count[lane]) + " vehicles on lane " +
+    return Error{"scenario " + scenario_.name + ": " + std::to_string(count[lane]) + " vehicles on lane " +
                      model_.drivables[lane].id + " need " + fmt(needed[lane]) + " m; expected at most " +
                      std::to_string(static_cast<long>(model_.drivables[lane].length_m / per_vehicle)) +
                      " vehicles, the capacity of its " + fmt(model_.drivables[lane].length_m) + " m"};
@@ -605,7 +603,7 @@ std::optional<SpecError> Builder::check_capacity() {
   return std::nullopt;
 }
 
-Loaded<Model> Builder::build() {
+Expected<Model> Builder::build() {
   model_.interval_ms = scenario_.interval_ms;
   model_.duration_ms = options_.duration_ms;
   model_.seed = options_.seed.value_or(scenario_.seed);
@@ -621,13 +619,13 @@ Loaded<Model> Builder::build() {
                           : static_cast<std::uint32_t>(std::max<std::int64_t>(1, model_.interval_ms / 100));
   }
   if (model_.interval_ms <= 0 || options_.duration_ms < 0) {
-    return SpecError{"scenario " + scenario_.name + ": interval " + std::to_string(model_.interval_ms) +
+    return Error{"scenario " + scenario_.name + ": interval " + std::to_string(model_.interval_ms) +
                      " ms, duration " + std::to_string(options_.duration_ms) +
                      " ms; expected a positive interval and a non-negative duration"};
   }
   if (auto error = build_lanes()) return *error;
   build_links();
-  if (!bad_link_.empty()) return SpecError{roadnet_name(scenario_) + ": " + bad_link_};
+  if (!bad_link_.empty()) return Error{roadnet_name(scenario_) + ": " + bad_link_};
   build_crosses();
   if (auto error = build_signals()) return *error;
   if (auto error = build_spawns()) return *error;
@@ -639,14 +637,14 @@ Loaded<Model> Builder::build() {
     nn::ModelError error;
     if (!nn::read_model(options_.policy_file.data(), options_.policy_file.size(), storage.data(),
                         storage.size() * 4, &policy, &error)) {
-      return SpecError{"policy model: " + std::string(error.message)};
+      return Error{"policy model: " + std::string(error.message)};
     }
     const std::uint32_t inputs = policy.format == nn::NumberFormat::float32 ? policy.f32[0].inputs : policy.q16[0].inputs;
     const std::uint32_t last = policy.layer_count - 1;
     const std::uint32_t outputs =
         policy.format == nn::NumberFormat::float32 ? policy.f32[last].outputs : policy.q16[last].outputs;
     if (inputs != static_cast<std::uint32_t>(kFeatureCount) || outputs != 2) {
-      return SpecError{"policy model: " + std::to_string(inputs) + " inputs and " + std::to_string(outputs) +
+      return Error{"policy model: " + std::to_string(inputs) + " inputs and " + std::to_string(outputs) +
                        " outputs; expected " + std::to_string(kFeatureCount) +
                        " observation features in and the 2 Beta-head outputs out"};
     }
@@ -655,7 +653,7 @@ Loaded<Model> Builder::build() {
   }
   if (options_.driver == DriverKind::replay) {
     if (options_.replay_first.size() != model_.spawns.size() + 1) {
-      return SpecError{"scenario " + scenario_.name + ": the replay records " +
+      return Error{"scenario " + scenario_.name + ": the replay records " +
                        std::to_string(options_.replay_first.empty() ? 0 : options_.replay_first.size() - 1) +
                        " vehicles; expected " + std::to_string(model_.spawns.size())};
     }
@@ -667,10 +665,10 @@ Loaded<Model> Builder::build() {
 
 }  // namespace
 
-Loaded<CameraOptions> parse_camera_options(const std::string& text) {
+Expected<CameraOptions> parse_camera_options(const std::string& text) {
   CameraOptions options;
   const auto refuse = [&] {
-    return SpecError{"--cameras " + text + ": expected none, signals, points:A,B,... (metres) or rate:p (0 < p <= 1)"};
+    return Error{"--cameras " + text + ": expected none, signals, points:A,B,... (metres) or rate:p (0 < p <= 1)"};
   };
   if (text == "none" || text.empty()) return options;
   if (text == "signals") {
@@ -709,7 +707,7 @@ Loaded<CameraOptions> parse_camera_options(const std::string& text) {
   return refuse();
 }
 
-spec::Loaded<Model> build_model(const spec::ScenarioSpec& scenario, const ModelOptions& options) {
+Expected<Model> build_model(const spec::ScenarioSpec& scenario, const ModelOptions& options) {
   return Builder(scenario, options).build();
 }
 

@@ -7,11 +7,9 @@ namespace {
 
 using spec::FlowSpec;
 using spec::IntersectionSpec;
-using spec::Loaded;
 using spec::PointSpec;
 using spec::RoadSpec;
 using spec::ScenarioSpec;
-using spec::SpecError;
 using spec::VehicleTypeSpec;
 
 constexpr double kRingLengthPerVehicle = 230.0 / 22.0;
@@ -234,13 +232,13 @@ bool is_builtin_scenario(const std::string& name) {
   return name == "ring" || name == "intersection" || name.rfind("ring:", 0) == 0 || name.rfind("grid:", 0) == 0;
 }
 
-Loaded<ScenarioSpec> builtin_scenario(const std::string& name) {
+Expected<ScenarioSpec> builtin_scenario(const std::string& name) {
   if (name == "ring") return ring(22);
   if (name == "intersection") return intersection();
   if (name.rfind("ring:", 0) == 0) {
     int vehicles = 0;
     if (!parse_positive(name.substr(5), &vehicles)) {
-      return SpecError{"--scenario " + name + ": expected ring:N with N a positive number of vehicles"};
+      return Error{"--scenario " + name + ": expected ring:N with N a positive number of vehicles"};
     }
     return ring(static_cast<std::uint32_t>(vehicles));
   }
@@ -251,11 +249,11 @@ Loaded<ScenarioSpec> builtin_scenario(const std::string& name) {
     int cols = 0;
     if (x == std::string::npos || !parse_positive(size.substr(0, x), &rows) ||
         !parse_positive(size.substr(x + 1), &cols) || rows > 100 || cols > 100) {
-      return SpecError{"--scenario " + name + ": expected grid:RxC with R and C from 1 to 100"};
+      return Error{"--scenario " + name + ": expected grid:RxC with R and C from 1 to 100"};
     }
     return grid_scenario(cols, rows);
   }
-  return SpecError{"--scenario " + name + ": not a built-in scenario; expected ring, ring:N, intersection or grid:RxC"};
+  return Error{"--scenario " + name + ": not a built-in scenario; expected ring, ring:N, intersection or grid:RxC"};
 }
 
 }  // namespace kernel

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kernel/expected.hpp"
 #include "nn/mlp.hpp"
 
 namespace learner {
@@ -44,8 +45,8 @@ struct QuantizationReport {
 double activation_table_error(nn::Activation kind);
 
 // Quantizes `mlp`: per layer, the most fractional bits (at most 15) that represent its largest weight and keep the
-// worst-case accumulator below 2^31.
-QuantizedMlp quantize(const nn::MlpF32& mlp);
+// worst-case accumulator below 2^31; refuses, naming the layer, when no number of bits does.
+kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp);
 
 // Compares `fixed` with `mlp` on `inputs` (rows of mlp's input width) and bounds the action error (the Beta mean
 // of the two outputs, nn/beta_head.hpp) over the box of those inputs by propagating every rounding, table and

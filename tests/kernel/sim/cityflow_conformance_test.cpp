@@ -24,13 +24,13 @@ namespace kernel {
 namespace {
 
 Model cityflow_model(const std::string& dataset, int steps) {
-  spec::Loaded<spec::ScenarioSpec> scenario = spec::load_scenario(dataset);
+  Expected<spec::ScenarioSpec> scenario = spec::load_scenario(dataset);
   EXPECT_TRUE(scenario.ok()) << scenario.error().message;
   ModelOptions options;
   options.duration_ms = std::int64_t{steps} * 1000;
   options.driver = DriverKind::cityflow;
   options.use_signal_plan = false;  // the roadnet's own fixed phase times
-  spec::Loaded<Model> model = build_model(scenario.value(), options);
+  Expected<Model> model = build_model(scenario.value(), options);
   EXPECT_TRUE(model.ok()) << model.error().message;
   return std::move(model).value();
 }

@@ -64,7 +64,7 @@ TEST(ModelBuilder, RefusesALaneWithNoLengthLeftAfterTheIntersectionWidths) {
   scenario.name = "short";
   scenario.roadnet_path = "short/roadnet.json";
   scenario.network = spec::load_cityflow_roadnet(roadnet, scenario.roadnet_path).value();
-  const spec::Loaded<Model> model = build_model(scenario, ModelOptions{});
+  const Expected<Model> model = build_model(scenario, ModelOptions{});
   ASSERT_FALSE(model.ok());
   EXPECT_EQ(model.error().message,
             "short/roadnet.json: roads[0] (r): lane length -2 m after the widths of A and I; expected a positive "
@@ -74,7 +74,7 @@ TEST(ModelBuilder, RefusesALaneWithNoLengthLeftAfterTheIntersectionWidths) {
 TEST(ModelBuilder, RefusesMoreVehiclesThanALaneCanHold) {
   spec::ScenarioSpec ring = builtin_scenario("ring").value();
   ring.placed_vehicles.resize(50, ring.placed_vehicles.front());
-  const spec::Loaded<Model> model = build_model(ring, ModelOptions{});
+  const Expected<Model> model = build_model(ring, ModelOptions{});
   ASSERT_FALSE(model.ok());
   EXPECT_EQ(model.error().message,
             "scenario ring: 50 vehicles on lane ring_0 need 250 m; expected at most 46 vehicles, the capacity of its "
@@ -85,7 +85,7 @@ TEST(ModelBuilder, RefusesMoreVehiclesThanTheVehicleCapacity) {
   ModelOptions options;
   options.max_vehicles = 1000;
   options.duration_ms = 3'600'000;
-  const spec::Loaded<Model> model = build_model(spec::load_scenario("hangzhou_4x4").value(), options);
+  const Expected<Model> model = build_model(spec::load_scenario("hangzhou_4x4").value(), options);
   ASSERT_FALSE(model.ok());
   EXPECT_NE(model.error().message.find("hangzhou_4x4/flow.json: the flows create more than 1000 vehicles in 3600 s; "
                                        "expected at most the vehicle capacity (--max-vehicles)"),
@@ -107,7 +107,7 @@ TEST(CameraOptions, ParsesThePresetsAndRefusesEverythingElse) {
   EXPECT_EQ(parse_camera_options("rate:0.2").value().keep_probability, 0.2);
   for (const char* bad : {"rate:0", "rate:1.5", "rate:", "points:", "points:a", "points:1,,2", "everywhere",
                           "rate:nan", "points:-3"}) {
-    const spec::Loaded<CameraOptions> parsed = parse_camera_options(bad);
+    const Expected<CameraOptions> parsed = parse_camera_options(bad);
     ASSERT_FALSE(parsed.ok()) << bad;
     EXPECT_EQ(parsed.error().message, std::string("--cameras ") + bad +
                                           ": expected none, signals, points:A,B,... (metres) or rate:p (0 < p <= 1)");

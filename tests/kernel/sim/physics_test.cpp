@@ -36,10 +36,10 @@ spec::ScenarioSpec one_light(double red_s, int vehicles, double interval_s, doub
                            R"(, "startTime": 0, "endTime": )" + std::to_string((vehicles - 1) * interval_s) + "}]";
   spec::ScenarioSpec scenario;
   scenario.name = "one_light";
-  spec::Loaded<spec::NetworkSpec> network = spec::load_cityflow_roadnet(roadnet, "roadnet.json");
+  Expected<spec::NetworkSpec> network = spec::load_cityflow_roadnet(roadnet, "roadnet.json");
   EXPECT_TRUE(network.ok()) << network.error().message;
   scenario.network = network.value();
-  spec::Loaded<std::vector<spec::FlowSpec>> flows = spec::load_cityflow_flow(flow, "flow.json", scenario.network);
+  Expected<std::vector<spec::FlowSpec>> flows = spec::load_cityflow_flow(flow, "flow.json", scenario.network);
   EXPECT_TRUE(flows.ok()) << flows.error().message;
   scenario.flows = flows.value();
   return scenario;
@@ -50,7 +50,7 @@ Model build(const spec::ScenarioSpec& scenario, DriverKind driver, double durati
   options.driver = driver;
   options.duration_ms = static_cast<std::int64_t>(duration_s * 1000);
   options.krauss_sigma = 0.0;
-  spec::Loaded<Model> model = build_model(scenario, options);
+  Expected<Model> model = build_model(scenario, options);
   EXPECT_TRUE(model.ok()) << model.error().message;
   return model.value();
 }

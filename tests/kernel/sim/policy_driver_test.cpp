@@ -23,7 +23,7 @@ std::vector<std::uint8_t> policy_file(bool fixed_point) {
     nn::write_model(policy.mlp(), 20.0f, bytes.data(), bytes.size());
     return bytes;
   }
-  const learner::QuantizedMlp q = learner::quantize(policy.mlp());
+  const learner::QuantizedMlp q = learner::quantize(policy.mlp()).value();
   std::vector<std::uint8_t> bytes(nn::model_file_bytes(q.mlp()));
   nn::write_model(q.mlp(), 20.0f, bytes.data(), bytes.size());
   return bytes;
@@ -75,12 +75,12 @@ TEST(PolicyDriver, TheBuilderRefusesAModelOfTheWrongShapeOrADamagedFile) {
   options.driver = DriverKind::policy;
   options.policy_file.resize(nn::model_file_bytes(wrong.mlp()));
   nn::write_model(wrong.mlp(), 20.0f, options.policy_file.data(), options.policy_file.size());
-  const spec::Loaded<Model> shape = build_model(spec::load_scenario("ring").value(), options);
+  const Expected<Model> shape = build_model(spec::load_scenario("ring").value(), options);
   ASSERT_FALSE(shape.ok());
   EXPECT_EQ(shape.error().message,
             "policy model: 5 inputs and 2 outputs; expected 11 observation features in and the 2 Beta-head outputs out");
   options.policy_file[20] ^= 1;
-  const spec::Loaded<Model> damaged = build_model(spec::load_scenario("ring").value(), options);
+  const Expected<Model> damaged = build_model(spec::load_scenario("ring").value(), options);
   ASSERT_FALSE(damaged.ok());
   EXPECT_EQ(damaged.error().message.rfind("policy model: ", 0), 0u);
 }

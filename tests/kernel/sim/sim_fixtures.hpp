@@ -16,14 +16,14 @@ namespace imin_test {
 // load or build fails the test and returns an empty Model.
 inline kernel::Model model_of(const std::string& name, kernel::DriverKind driver, double duration_s,
                               kernel::ModelOptions options = {}) {
-  kernel::spec::Loaded<kernel::spec::ScenarioSpec> scenario = kernel::spec::load_scenario(name);
+  kernel::Expected<kernel::spec::ScenarioSpec> scenario = kernel::spec::load_scenario(name);
   if (!scenario.ok()) {
     ADD_FAILURE() << scenario.error().message;
     return {};
   }
   options.driver = driver;
   options.duration_ms = static_cast<std::int64_t>(duration_s * 1000.0);
-  kernel::spec::Loaded<kernel::Model> model = kernel::build_model(scenario.value(), options);
+  kernel::Expected<kernel::Model> model = kernel::build_model(scenario.value(), options);
   if (!model.ok()) {
     ADD_FAILURE() << model.error().message;
     return {};

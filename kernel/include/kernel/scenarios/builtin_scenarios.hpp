@@ -6,7 +6,7 @@
 #include <string>
 
 #include "kernel/spec/scenario_spec.hpp"
-#include "kernel/spec/spec_error.hpp"
+#include "kernel/expected.hpp"
 
 namespace kernel {
 
@@ -21,6 +21,6 @@ bool is_builtin_scenario(const std::string& name);
 // - `grid:RxC`: R x C signalised crossings 300 m apart, three lanes per approach, four-phase signals, a straight
 //   flow of 600 veh/h entering on every boundary road.
 // The error names the scenario and what was expected.
-spec::Loaded<spec::ScenarioSpec> builtin_scenario(const std::string& name);
+Expected<spec::ScenarioSpec> builtin_scenario(const std::string& name);
 
 }  // namespace kernel

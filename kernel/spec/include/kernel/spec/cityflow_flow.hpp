@@ -6,7 +6,7 @@
 
 #include "kernel/spec/flow_spec.hpp"
 #include "kernel/spec/network_spec.hpp"
-#include "kernel/spec/spec_error.hpp"
+#include "kernel/expected.hpp"
 
 namespace kernel::spec {
 
@@ -14,7 +14,7 @@ namespace kernel::spec {
 // are required (as in CityFlow); lengths, speeds, accelerations and interval must be > 0, minGap and headwayTime
 // >= 0; every route road must exist and be reachable from the one before (the full route is planned here);
 // times are whole seconds (CityFlow reads them as integers).
-Loaded<std::vector<FlowSpec>> load_cityflow_flow(std::string_view text, std::string_view file,
+Expected<std::vector<FlowSpec>> load_cityflow_flow(std::string_view text, std::string_view file,
                                                  const NetworkSpec& network);
 
 }  // namespace kernel::spec

@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "kernel/spec/network_spec.hpp"
-#include "kernel/spec/spec_error.hpp"
+#include "kernel/expected.hpp"
 
 namespace kernel::spec {
 
@@ -12,6 +12,6 @@ namespace kernel::spec {
 // missing or ill-typed field, a non-finite or out-of-range number, a duplicate or unknown intersection or road id,
 // a road link whose roads do not meet at its intersection, a lane link to a lane the road does not have, and a
 // phase that names a missing road link.
-Loaded<NetworkSpec> load_cityflow_roadnet(std::string_view text, std::string_view file);
+Expected<NetworkSpec> load_cityflow_roadnet(std::string_view text, std::string_view file);
 
 }  // namespace kernel::spec

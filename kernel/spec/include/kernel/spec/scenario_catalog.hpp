@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "kernel/spec/scenario_spec.hpp"
-#include "kernel/spec/spec_error.hpp"
+#include "kernel/expected.hpp"
 
 namespace kernel::spec {
 
@@ -18,6 +18,6 @@ std::string data_directory();
 
 // Loads scenario `name`. Bundled datasets come with the paper's signal plan where they have one (the builder can
 // ignore it); a name that is none of the three kinds is refused with the list of what is accepted.
-Loaded<ScenarioSpec> load_scenario(const std::string& name);
+Expected<ScenarioSpec> load_scenario(const std::string& name);
 
 }  // namespace kernel::spec
