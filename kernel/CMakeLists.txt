@@ -20,6 +20,7 @@ add_library(imin_kernel STATIC
   src/drivers/idm_driver.cpp
   src/drivers/replay_driver.cpp
   src/drivers/policy_driver.cpp
+  src/drivers/policy_input.cpp
   src/scenarios/builtin_scenarios.cpp
 )
 add_library(imin::kernel ALIAS imin_kernel)

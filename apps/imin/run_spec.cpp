@@ -100,16 +100,15 @@ Expected<PreparedRun> prepare_run(const RunSpec& spec) {
   if (spec.idm_noise_mps2 < 0.0) return Error{"--idm-noise: expected a non-negative acceleration"};
   if (options.driver == kernel::DriverKind::policy) {
     if (spec.model.empty()) return Error{"--driver policy: expected --model with the policy's .imn file"};
-    Expected<std::string> bytes = kernel::spec::read_text_file(spec.model);
-    if (!bytes.ok()) return bytes.error();
-    options.policy_file.assign(bytes.value().begin(), bytes.value().end());
-    options.policy_samples = spec.policy_sample;
+    Expected<LoadedModelFile> file = load_model_file(spec.model);
+    if (!file.ok()) return file.error();
+    run.policy_file = std::move(file).value();
+    if (Expected<void> fits = kernel::check_policy_network(run.policy_file.model); !fits.ok()) {
+      return fits.error().within(spec.model);
+    }
+    run.policy = kernel::PolicyInput{run.policy_file.model, spec.policy_sample, spec.seed};
   }
   Expected<kernel::Model> model = kernel::build_model(run.scenario, options);
-  if (!model.ok() && options.driver == kernel::DriverKind::policy &&
-      model.error().message.rfind("policy model: ", 0) == 0) {
-    return Error{spec.model + ": " + model.error().message.substr(14)};
-  }
   if (!model.ok()) return model.error();
   run.model = std::move(model).value();
   for (const std::string* path : {static_cast<const std::string*>(&run.scenario.roadnet_path),

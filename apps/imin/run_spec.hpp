@@ -10,6 +10,8 @@
 #include "kernel/model_builder.hpp"
 #include "kernel/spec/scenario_spec.hpp"
 #include "kernel/expected.hpp"
+#include "kernel/policy_input.hpp"
+#include "model_io.hpp"
 
 namespace imin_app {
 
@@ -39,6 +41,8 @@ struct PreparedRun {
   std::vector<std::pair<std::string, std::uint64_t>> input_hashes;  // (path, canonical hash of its bytes)
   std::string cameras;   // the camera preset actually used
   double duration_s = 0.0;
+  LoadedModelFile policy_file;  // policy driver: the network, read and checked
+  kernel::PolicyInput policy;   // policy driver: what the simulator is given (points into policy_file)
 };
 
 // Loads the scenario, resolves defaults and builds the Model; the error is one line naming what is wrong.

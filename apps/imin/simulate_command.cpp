@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hal/clock.hpp"
+#include "hal/fatal.hpp"
 #include "kernel/canonical_hash.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "hal/file.hpp"
@@ -82,6 +83,10 @@ class Progress {
 RunOutcome run_steps(const PreparedRun& run, kernel::ObservationSink* sink,
                      std::vector<kernel::StateDigest>* digests) {
   kernel::Simulator simulator(run.model);
+  if (run.model.driver == kernel::DriverKind::policy) {
+    const kernel::Expected<void> set = simulator.set_policy(run.policy);
+    IMIN_ASSERT(set.ok(), "prepare_run checked the policy network");
+  }
   kernel::State state(run.model);
   const std::int64_t steps = run.model.duration_ms / run.model.interval_ms;
   Progress progress(steps);

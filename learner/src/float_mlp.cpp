@@ -27,4 +27,13 @@ FloatMlp initial_mlp(const std::vector<std::uint32_t>& widths, nn::Activation hi
   return net;
 }
 
+nn::Model float_model(const FloatMlp& mlp, float output_scale) {
+  nn::Model model;
+  model.format = nn::NumberFormat::float32;
+  model.output_scale = output_scale;
+  model.layer_count = static_cast<std::uint32_t>(mlp.layers.size());
+  for (std::size_t k = 0; k < mlp.layers.size() && k < nn::kMaxLayers; ++k) model.f32[k] = mlp.layers[k];
+  return model;
+}
+
 }  // namespace learner

@@ -10,6 +10,7 @@
 #include "kernel/driver_kind.hpp"
 #include "kernel/model.hpp"
 #include "kernel/observation.hpp"
+#include "kernel/policy_input.hpp"
 #include "nn/model_file.hpp"
 #include "kernel/state.hpp"
 
@@ -29,8 +30,9 @@ struct Sensed {
 
 // The policy driver's network and the scratch its batched inference uses (owned by the Simulator).
 struct PolicyWorkspace {
-  nn::Model network;               // read from Model::policy_file at Simulator construction
-  std::span<const DensePoint> points;  // this step's points (features at the start of the step)
+  PolicyInput input;               // from Simulator::set_policy
+  bool ready = false;              // set_policy has been called
+  std::span<DensePoint> points;    // this step's points (start of the step); the driver adds its decisions
   float* features = nullptr;       // running x kFeatureCount
   float* outputs = nullptr;        // running x 2
   float* scratch = nullptr;        // nn::scratch_elements(float network, running)

@@ -145,8 +145,6 @@ struct Model {
   std::vector<std::uint32_t> drivable_first_zone;  // per drivable + 1 sentinel: range into camera_zones
   double camera_keep_probability = 0.0;            // rate:p cameras: each dense point kept with this probability
 
-  std::vector<std::uint8_t> policy_file;    // policy driver: the .imn model (checked by the builder)
-  bool policy_samples = false;              // policy driver: sample the Beta head (training) or take its mean
   std::vector<std::uint32_t> replay_first;  // replay driver: per spawn + sentinel, into replay_speeds
   std::vector<double> replay_speeds;        // recorded next speeds, m/s, one per running step of each vehicle
 

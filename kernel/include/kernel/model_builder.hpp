@@ -43,9 +43,6 @@ struct ModelOptions {
   // replay_speeds[replay_first[i] + j]; replay_first has one entry per spawn plus a final sentinel.
   std::vector<std::uint32_t> replay_first;
   std::vector<double> replay_speeds;
-  // Policy driver only: the .imn model file and whether to sample its Beta head (else its mean is taken).
-  std::vector<std::uint8_t> policy_file;
-  bool policy_samples = false;
 };
 
 // Compiles `scenario` with `options`; refuses (naming the file and field) negative lengths and speeds, lane paths

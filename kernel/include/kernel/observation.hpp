@@ -3,8 +3,16 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 namespace kernel {
+
+// Whether a driving point is the last of its vehicle's trajectory in this run, and why.
+enum class TrajectoryEnd : std::uint8_t {
+  none,        // the vehicle drives on
+  exit,        // it leaves the network during this step: the trajectory is over (terminal)
+  time_limit,  // the run's last step (Model::duration_ms) cuts the trajectory: it would have gone on
+};
 
 // One driving point: a running vehicle at the start of a step, the features it sensed (DESIGN.md section 3, in
 // the order of the trajectory CSV) and the speed it drives at the end of the step (the paper's action).
@@ -24,6 +32,13 @@ struct DensePoint {
   double gap_m = 0.0;                // sentinel 1000 without a leader
   double next_speed_mps = 0.0;       // speed at the end of the step
   bool sighted = false;              // a camera observes this point
+  TrajectoryEnd end = TrajectoryEnd::none;
+  // The policy driver's decision (other drivers leave features null, action NaN and alpha = beta = 0):
+  const float* features = nullptr;   // the kFeatureCount features it saw; valid only during on_point
+  double action = std::numeric_limits<double>::quiet_NaN();  // x in (0, 1) drawn or taken as the mean, before
+                                                             // the speed scale and the collision guard
+  double alpha = 0.0;                // the Beta head's parameters for this point
+  double beta = 0.0;
 };
 
 // Receives the observations of each step, in a fixed order (dense index order).
@@ -32,7 +47,7 @@ class ObservationSink {
   virtual ~ObservationSink() = default;
   // One dense point (every running vehicle, every step).
   virtual void on_point(const DensePoint& point) = 0;
-  // A vehicle left the network: its entry and exit times, milliseconds.
+  // A vehicle left the network: its entry and exit times, milliseconds (reported before the step's points).
   virtual void on_exit(std::uint32_t ordinal, std::int64_t entry_ms, std::int64_t exit_ms) = 0;
 };
 

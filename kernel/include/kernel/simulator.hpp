@@ -10,6 +10,7 @@
 #include "kernel/driver.hpp"
 #include "kernel/model.hpp"
 #include "kernel/observation.hpp"
+#include "kernel/policy_input.hpp"
 #include "kernel/state.hpp"
 
 namespace kernel {
@@ -26,8 +27,14 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  // Advances `state` by one control interval, reporting points and exits to `sink` (may be null).
+  // Advances `state` by one control interval, reporting points and exits to `sink` (may be null). The policy
+  // driver needs set_policy first.
   void step(State& state, ObservationSink* sink);
+
+  // The network, mode and sampling seed the policy driver uses from the next step on. Checks the network's shape
+  // (kernel/policy_input.hpp); grows the inference scratch only for a network wider than any before, so a
+  // training loop that changes only the weights allocates nothing after its first call.
+  Expected<void> set_policy(const PolicyInput& policy);
 
   // The model being simulated.
   const Model& model() const { return model_; }
@@ -81,8 +88,7 @@ class Simulator {
   std::vector<std::uint32_t> dense_of_ordinal_;
   std::vector<std::uint32_t> guard_leader_;  // the vehicle really ahead, for the collision guard
   std::vector<double> guard_gap_;
-  // The policy driver's network storage and batch buffers.
-  std::vector<std::uint32_t> policy_storage_;
+  // The policy driver's input and batch buffers.
   std::vector<float> policy_floats_;
   std::vector<std::int16_t> policy_fixed_;
   PolicyWorkspace policy_;

@@ -1,7 +1,8 @@
 // The `policy` driver: the learned network drives every running vehicle. Each step, the observation features of
 // all running vehicles (kernel/observation_features.hpp) go through the network as one batch; its two outputs
-// become the Beta head; the next speed is the head's mean (evaluation) or a sample drawn from (seed, vehicle, tick)
-// (training), times the model's output scale. A fixed-point model runs in Q3.12 and its mean in Q1.15.
+// become the Beta head; the action is the head's mean (evaluation) or a sample drawn from (sample seed, vehicle,
+// tick) (training), and the next speed is the action times the network's output scale. A fixed-point model runs in
+// Q3.12 and its mean in Q1.15. Each point records the features, the action and the head's alpha and beta.
 #include <algorithm>
 #include <cmath>
 
@@ -21,33 +22,35 @@ class PolicyDriver final : public Driver {
   void decide(const DecideContext& context, std::span<double> next_speed) const override {
     PolicyWorkspace& w = *context.policy;
     const Model& model = context.model;
+    const nn::Model& network = w.input.network;
     const auto n = static_cast<std::uint32_t>(next_speed.size());
     if (n == 0) return;
     for (std::uint32_t i = 0; i < n; ++i) observation_features(model, w.points[i], w.features + i * kFeatureCount);
-    const bool fixed = w.network.format == nn::NumberFormat::q16;
+    const bool fixed = network.format == nn::NumberFormat::q16;
     if (fixed) {
       for (std::uint32_t k = 0; k < n * kFeatureCount; ++k) w.features_q12[k] = nn::to_q12(w.features[k]);
-      nn::forward(w.network.mlp_q16(), w.features_q12, n, w.outputs_q12, w.scratch_q12);
+      nn::forward(network.mlp_q16(), w.features_q12, n, w.outputs_q12, w.scratch_q12);
     } else {
-      nn::forward(w.network.mlp_f32(), w.features, n, w.outputs, w.scratch);
+      nn::forward(network.mlp_f32(), w.features, n, w.outputs, w.scratch);
     }
     for (std::uint32_t i = 0; i < n; ++i) {
-      double action = 0.0;
-      if (!model.policy_samples && fixed) {
+      const float z0 = fixed ? static_cast<float>(w.outputs_q12[2 * i]) / 4096.0f : w.outputs[2 * i];
+      const float z1 = fixed ? static_cast<float>(w.outputs_q12[2 * i + 1]) / 4096.0f : w.outputs[2 * i + 1];
+      const nn::BetaParams head = nn::beta_head(z0, z1);
+      double action = head.mean;
+      if (w.input.sample) {
+        random::RandomStream stream = random::vehicle_stream(w.input.sample_seed, random::VehiclePurpose::policy_sample,
+                                                             w.points[i].ordinal, context.state.counters().tick);
+        action = random::beta_variate(stream, head.alpha, head.beta);
+      } else if (fixed) {
         action = static_cast<double>(nn::beta_mean_q15(w.outputs_q12[2 * i], w.outputs_q12[2 * i + 1])) / 32768.0;
-      } else {
-        const float z0 = fixed ? static_cast<float>(w.outputs_q12[2 * i]) / 4096.0f : w.outputs[2 * i];
-        const float z1 = fixed ? static_cast<float>(w.outputs_q12[2 * i + 1]) / 4096.0f : w.outputs[2 * i + 1];
-        const nn::BetaParams head = nn::beta_head(z0, z1);
-        if (model.policy_samples) {
-          random::RandomStream stream = random::vehicle_stream(model.seed, random::VehiclePurpose::policy_sample,
-                                                               w.points[i].ordinal, context.state.counters().tick);
-          action = random::beta_variate(stream, head.alpha, head.beta);
-        } else {
-          action = head.mean;
-        }
       }
-      next_speed[i] = std::max(0.0, action * static_cast<double>(w.network.output_scale));
+      DensePoint& point = w.points[i];
+      point.features = w.features + i * kFeatureCount;
+      point.action = action;
+      point.alpha = head.alpha;
+      point.beta = head.beta;
+      next_speed[i] = std::max(0.0, action * static_cast<double>(network.output_scale));
     }
   }
 };

@@ -7,9 +7,7 @@
 #include <set>
 #include <string>
 
-#include "kernel/observation_features.hpp"
 #include "kernel/random/mt19937.hpp"
-#include "nn/model_file.hpp"
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
 #include "model/geometry.hpp"
@@ -631,26 +629,6 @@ Expected<Model> Builder::build() {
   if (auto error = build_spawns()) return *error;
   if (auto error = build_cameras()) return *error;
   if (auto error = check_capacity()) return *error;
-  if (options_.driver == DriverKind::policy) {
-    std::vector<std::uint32_t> storage(options_.policy_file.size() / 4 + 1);
-    nn::Model policy;
-    nn::ModelError error;
-    if (!nn::read_model(options_.policy_file.data(), options_.policy_file.size(), storage.data(),
-                        storage.size() * 4, &policy, &error)) {
-      return Error{"policy model: " + std::string(error.message)};
-    }
-    const std::uint32_t inputs = policy.format == nn::NumberFormat::float32 ? policy.f32[0].inputs : policy.q16[0].inputs;
-    const std::uint32_t last = policy.layer_count - 1;
-    const std::uint32_t outputs =
-        policy.format == nn::NumberFormat::float32 ? policy.f32[last].outputs : policy.q16[last].outputs;
-    if (inputs != static_cast<std::uint32_t>(kFeatureCount) || outputs != 2) {
-      return Error{"policy model: " + std::to_string(inputs) + " inputs and " + std::to_string(outputs) +
-                       " outputs; expected " + std::to_string(kFeatureCount) +
-                       " observation features in and the 2 Beta-head outputs out"};
-    }
-    model_.policy_file = options_.policy_file;
-    model_.policy_samples = options_.policy_samples;
-  }
   if (options_.driver == DriverKind::replay) {
     if (options_.replay_first.size() != model_.spawns.size() + 1) {
       return Error{"scenario " + scenario_.name + ": the replay records " +

@@ -2,6 +2,7 @@
 // motion over the interval (CityFlow's: speed linear in time, or braking to rest inside it), which SUNDIALS then
 // integrates. The dense points of the step are assembled here, while the start-of-step state is at hand.
 #include <cmath>
+#include <limits>
 
 #include "dynamics/integrator.hpp"
 #include "kernel/random/vehicle_stream.hpp"
@@ -21,7 +22,7 @@ void Simulator::decide(const State& state) {
   const Sensed sensed{leader_, gap_, next_drivable_, stop_distance_, green_, yield_distance_, near_junction_,
                       holds_at_line_};
   const std::uint32_t n = state.counters().running;
-  policy_.points = std::span<const DensePoint>(points_.data(), n);
+  policy_.points = std::span<DensePoint>(points_.data(), n);
   const DecideContext context{model_, state, sensed, static_cast<double>(model_.interval_ms) / 1000.0, &policy_};
   driver_for(model_.driver).decide(context, std::span<double>(next_speed_.data(), n));
 }
@@ -101,6 +102,11 @@ void Simulator::assemble_points(const State& state) {
       sighted = random::uniform01(coin) < model_.camera_keep_probability;
     }
     point.sighted = sighted;
+    point.end = TrajectoryEnd::none;  // resolve says whether the step ends the trajectory
+    point.features = nullptr;         // the policy driver fills in its decision
+    point.action = std::numeric_limits<double>::quiet_NaN();
+    point.alpha = 0.0;
+    point.beta = 0.0;
   }
 }
 

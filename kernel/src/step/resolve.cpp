@@ -75,6 +75,7 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
       ++counters.finished;
       counters.finished_travel_ms += now - state.entry_ms()[ordinal];
       if (sink != nullptr) sink->on_exit(ordinal, state.entry_ms()[ordinal], now);
+      points_[i].end = TrajectoryEnd::exit;
       continue;
     }
     if (start != state.drivable_start_m()[i]) {  // on a new drivable (or, on a ring, the same one again)
@@ -142,6 +143,14 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
   ++counters.tick;
   counters.vehicle_steps += counters.running;
   points_count_ = sink != nullptr ? n : 0;
+  // The step that reaches the model's duration cuts every trajectory still running (later steps, if the caller
+  // takes any, mark nothing).
+  const std::int64_t end_ms = counters.tick * model_.interval_ms;
+  if (sink != nullptr && end_ms >= model_.duration_ms && end_ms - model_.interval_ms < model_.duration_ms) {
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (points_[i].end == TrajectoryEnd::none) points_[i].end = TrajectoryEnd::time_limit;
+    }
+  }
 }
 
 void Simulator::order_guard(State& state) {

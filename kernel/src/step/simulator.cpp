@@ -47,30 +47,34 @@ Simulator::Simulator(const Model& model)
     guard_gap_.assign(n, 0.0);
   }
   points_.assign(n, DensePoint{});
-  if (model.driver == DriverKind::policy) {
-    // The builder has checked the file; reading it again cannot fail.
-    policy_storage_.assign(model.policy_file.size() / 4 + 1, 0);
-    nn::ModelError error;
-    IMIN_ASSERT(nn::read_model(model.policy_file.data(), model.policy_file.size(), policy_storage_.data(),
-                               policy_storage_.size() * 4, &policy_.network, &error),
-                "the policy model was checked by build_model");
-    const std::size_t batch_scratch = policy_.network.format == nn::NumberFormat::float32
-                                          ? nn::scratch_elements(policy_.network.mlp_f32(), static_cast<std::uint32_t>(n))
-                                          : nn::scratch_elements(policy_.network.mlp_q16(), static_cast<std::uint32_t>(n));
-    policy_floats_.assign(n * kFeatureCount + 2 * n + batch_scratch, 0.0f);
-    policy_.features = policy_floats_.data();
-    policy_.outputs = policy_.features + n * kFeatureCount;
-    policy_.scratch = policy_.outputs + 2 * n;
-    policy_fixed_.assign(n * kFeatureCount + 2 * n + batch_scratch, 0);
-    policy_.features_q12 = policy_fixed_.data();
-    policy_.outputs_q12 = policy_.features_q12 + n * kFeatureCount;
-    policy_.scratch_q12 = policy_.outputs_q12 + 2 * n;
+}
+
+Expected<void> Simulator::set_policy(const PolicyInput& policy) {
+  if (Expected<void> fits = check_policy_network(policy.network); !fits.ok()) return fits;
+  const auto n = static_cast<std::uint32_t>(std::max<std::size_t>(1, model_.max_running));
+  const std::size_t scratch = policy.network.format == nn::NumberFormat::float32
+                                  ? nn::scratch_elements(policy.network.mlp_f32(), n)
+                                  : nn::scratch_elements(policy.network.mlp_q16(), n);
+  const std::size_t elements = static_cast<std::size_t>(n) * (kFeatureCount + 2) + scratch;
+  if (policy_floats_.size() < elements) {
+    policy_floats_.assign(elements, 0.0f);
+    policy_fixed_.assign(elements, 0);
   }
+  policy_.input = policy;
+  policy_.ready = true;
+  policy_.features = policy_floats_.data();
+  policy_.outputs = policy_.features + static_cast<std::size_t>(n) * kFeatureCount;
+  policy_.scratch = policy_.outputs + 2 * static_cast<std::size_t>(n);
+  policy_.features_q12 = policy_fixed_.data();
+  policy_.outputs_q12 = policy_.features_q12 + static_cast<std::size_t>(n) * kFeatureCount;
+  policy_.scratch_q12 = policy_.outputs_q12 + 2 * static_cast<std::size_t>(n);
+  return {};
 }
 
 Simulator::~Simulator() = default;
 
 void Simulator::step(State& state, ObservationSink* sink) {
+  IMIN_ASSERT(model_.driver != DriverKind::policy || policy_.ready, "the policy driver needs set_policy before step");
   spawn(state);
   sense(state);
   if (sink != nullptr || model_.driver == DriverKind::policy) assemble_points(state);

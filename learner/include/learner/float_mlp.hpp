@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "nn/mlp.hpp"
+#include "nn/model_file.hpp"
 
 namespace learner {
 
@@ -22,5 +23,9 @@ struct FloatMlp {
 // but the last (identity), weights N(0, 1 / fan_in) and biases 0, drawn from RandomStream(seed, stream).
 FloatMlp initial_mlp(const std::vector<std::uint32_t>& widths, nn::Activation hidden, std::uint64_t seed,
                      std::uint64_t stream);
+
+// The float32 nn::Model of `mlp` with `output_scale` (the policy's speed scale, m/s), as the kernel's policy
+// driver takes it; its layers point into `mlp`, which must outlive it and stay unchanged in size.
+nn::Model float_model(const FloatMlp& mlp, float output_scale);
 
 }  // namespace learner

@@ -1,13 +1,18 @@
-// The policy driver: a network drives every vehicle of the ring; the run is deterministic (same seed, same hash)
-// and allocation-free, with float32 and fixed-point models, evaluating the Beta mean or sampling it.
+// The policy driver and the kernel's training API: a network supplied per run (Simulator::set_policy) drives every
+// vehicle of the ring; the run is deterministic (same seed, same hash) and allocation-free, with float32 and
+// fixed-point models, evaluating the Beta mean or sampling it; new weights cost no allocation; every point
+// reports the features the policy saw, its action and Beta parameters, and how the trajectory ends.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <optional>
 #include <vector>
 
+#include "kernel/observation_features.hpp"
 #include "kernel/state_hash.hpp"
 #include "learner/float_mlp.hpp"
 #include "learner/quantizer.hpp"
+#include "nn/beta_head.hpp"
 #include "nn/model_file.hpp"
 #include "sim_fixtures.hpp"
 #include "support/allocation_counter.hpp"
@@ -15,27 +20,43 @@
 namespace kernel {
 namespace {
 
-std::vector<std::uint8_t> policy_file(bool fixed_point) {
-  learner::FloatMlp policy = learner::initial_mlp({11, 32, 32, 2}, nn::Activation::tanh, 9, 1);
+learner::FloatMlp float_policy(std::uint64_t seed = 9) {
+  learner::FloatMlp policy = learner::initial_mlp({11, 32, 32, 2}, nn::Activation::tanh, seed, 1);
   policy.biases[2] = {1.0f, 0.5f};  // a mean above one half: the vehicles drive
+  return policy;
+}
+
+// A policy as the command line gets it: an .imn file read by nn/ into storage.
+struct PolicyFile {
+  std::vector<std::uint8_t> bytes;
+  std::vector<std::uint32_t> storage;
+  nn::Model model;
+};
+
+PolicyFile policy_file(bool fixed_point) {
+  PolicyFile file;
+  const learner::FloatMlp policy = float_policy();
   if (!fixed_point) {
-    std::vector<std::uint8_t> bytes(nn::model_file_bytes(policy.mlp()));
-    nn::write_model(policy.mlp(), 20.0f, bytes.data(), bytes.size());
-    return bytes;
+    file.bytes.resize(nn::model_file_bytes(policy.mlp()));
+    nn::write_model(policy.mlp(), 20.0f, file.bytes.data(), file.bytes.size());
+  } else {
+    const learner::QuantizedMlp q = learner::quantize(policy.mlp()).value();
+    file.bytes.resize(nn::model_file_bytes(q.mlp()));
+    nn::write_model(q.mlp(), 20.0f, file.bytes.data(), file.bytes.size());
   }
-  const learner::QuantizedMlp q = learner::quantize(policy.mlp()).value();
-  std::vector<std::uint8_t> bytes(nn::model_file_bytes(q.mlp()));
-  nn::write_model(q.mlp(), 20.0f, bytes.data(), bytes.size());
-  return bytes;
+  file.storage.resize(file.bytes.size() / 4 + 1);
+  nn::ModelError error;
+  EXPECT_TRUE(nn::read_model(file.bytes.data(), file.bytes.size(), file.storage.data(), file.storage.size() * 4,
+                             &file.model, &error))
+      << error.message;
+  return file;
 }
 
 std::vector<std::uint64_t> run_policy(bool fixed_point, bool samples, std::uint64_t seed, int steps, bool guard) {
-  ModelOptions options;
-  options.policy_file = policy_file(fixed_point);
-  options.policy_samples = samples;
-  options.seed = seed;
-  const Model model = imin_test::model_of("ring", DriverKind::policy, steps, options);
+  const PolicyFile file = policy_file(fixed_point);
+  const Model model = imin_test::model_of("ring", DriverKind::policy, steps);
   Simulator simulator(model);
+  EXPECT_TRUE(simulator.set_policy({file.model, samples, seed}).ok());
   State state(model);
   std::vector<std::uint64_t> hashes;
   hashes.reserve(static_cast<std::size_t>(steps));
@@ -69,20 +90,158 @@ TEST(PolicyDriver, SamplingIsSeededAndDeterministic) {
   EXPECT_NE(first.back(), run_policy(false, false, 4, 600, false).back()) << "sampling differs from the mean";
 }
 
-TEST(PolicyDriver, TheBuilderRefusesAModelOfTheWrongShapeOrADamagedFile) {
-  learner::FloatMlp wrong = learner::initial_mlp({5, 8, 2}, nn::Activation::tanh, 1, 1);
-  ModelOptions options;
-  options.driver = DriverKind::policy;
-  options.policy_file.resize(nn::model_file_bytes(wrong.mlp()));
-  nn::write_model(wrong.mlp(), 20.0f, options.policy_file.data(), options.policy_file.size());
-  const Expected<Model> shape = build_model(spec::load_scenario("ring").value(), options);
-  ASSERT_FALSE(shape.ok());
-  EXPECT_EQ(shape.error().message,
+TEST(PolicyDriver, SetPolicyRefusesANetworkOfTheWrongShape) {
+  const learner::FloatMlp wrong = learner::initial_mlp({5, 8, 2}, nn::Activation::tanh, 1, 1);
+  const Model model = imin_test::model_of("ring", DriverKind::policy, 10);
+  Simulator simulator(model);
+  const Expected<void> refused = simulator.set_policy({learner::float_model(wrong, 20.0f), false, 0});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message,
             "policy model: 5 inputs and 2 outputs; expected 11 observation features in and the 2 Beta-head outputs out");
-  options.policy_file[20] ^= 1;
-  const Expected<Model> damaged = build_model(spec::load_scenario("ring").value(), options);
-  ASSERT_FALSE(damaged.ok());
-  EXPECT_EQ(damaged.error().message.rfind("policy model: ", 0), 0u);
+}
+
+TEST(PolicyDriverDeathTest, SteppingWithoutAPolicyStopsWithAMessage) {
+  const Model model = imin_test::model_of("ring", DriverKind::policy, 10);
+  Simulator simulator(model);
+  State state(model);
+  EXPECT_DEATH(simulator.step(state, nullptr), "the policy driver needs set_policy before step");
+}
+
+TEST(PolicyDriver, NewWeightsTakeEffectAtTheNextStepWithoutAllocatingOrRebuilding) {
+  learner::FloatMlp policy = float_policy();
+  const Model model = imin_test::model_of("ring", DriverKind::policy, 200);
+  Simulator simulator(model);
+  ASSERT_TRUE(simulator.set_policy({learner::float_model(policy, 20.0f), true, 3}).ok());
+  State state(model);
+  for (int k = 0; k < 50; ++k) simulator.step(state, nullptr);
+  State copy = state;
+  std::uint64_t changed = 0, unchanged = 0;
+  {
+    imin_test::AllocationGuard no_allocation("new weights");
+    policy.biases[2][0] = -1.0f;  // a slower policy, in the same memory
+    ASSERT_TRUE(simulator.set_policy({learner::float_model(policy, 20.0f), true, 3}).ok());
+    simulator.step(state, nullptr);
+    changed = digest_state(state).total;
+  }
+  policy.biases[2][0] = 1.0f;
+  ASSERT_TRUE(simulator.set_policy({learner::float_model(policy, 20.0f), true, 3}).ok());
+  simulator.step(copy, nullptr);
+  unchanged = digest_state(copy).total;
+  EXPECT_NE(changed, unchanged) << "the new weights must drive the next step";
+}
+
+// Collects every point and exit of a run.
+struct Recorder final : ObservationSink {
+  struct Recorded {
+    DensePoint point;
+    std::vector<float> features;
+  };
+  std::vector<Recorded> points;
+  std::map<std::uint32_t, std::int64_t> exits;  // ordinal -> exit time
+  void on_point(const DensePoint& point) override {
+    Recorded r{point, {}};
+    if (point.features != nullptr) r.features.assign(point.features, point.features + kFeatureCount);
+    r.point.features = nullptr;
+    points.push_back(std::move(r));
+  }
+  void on_exit(std::uint32_t ordinal, std::int64_t, std::int64_t exit_ms) override { exits[ordinal] = exit_ms; }
+};
+
+TEST(PolicyDriver, EveryPointReportsTheFeaturesSeenTheActionDrawnAndTheBetaHead) {
+  const learner::FloatMlp policy = float_policy();
+  const nn::Model network = learner::float_model(policy, 20.0f);
+  for (const bool samples : {false, true}) {
+    const Model model = imin_test::model_of("ring", DriverKind::policy, 120);
+    Simulator simulator(model);
+    ASSERT_TRUE(simulator.set_policy({network, samples, 7}).ok());
+    State state(model);
+    Recorder recorder;
+    for (int k = 0; k < 120; ++k) simulator.step(state, &recorder);
+    ASSERT_EQ(recorder.points.size(), 120u * 22u);
+    std::size_t driven_as_chosen = 0;
+    for (const Recorder::Recorded& r : recorder.points) {
+      float expected[kFeatureCount];
+      observation_features(model, r.point, expected);
+      ASSERT_EQ(r.features, std::vector<float>(expected, expected + kFeatureCount));
+      float output[2], scratch[64];
+      nn::forward(network.mlp_f32(), expected, 1, output, scratch);
+      const nn::BetaParams head = nn::beta_head(output[0], output[1]);
+      ASSERT_EQ(r.point.alpha, static_cast<double>(head.alpha));
+      ASSERT_EQ(r.point.beta, static_cast<double>(head.beta));
+      ASSERT_GT(r.point.action, 0.0);
+      ASSERT_LT(r.point.action, 1.0);
+      if (!samples) {
+        ASSERT_EQ(r.point.action, static_cast<double>(head.mean));
+      }
+      // The action is before the speed scale and the guard: the guard can only slow a vehicle down.
+      const double chosen = r.point.action * 20.0;
+      ASSERT_LE(r.point.next_speed_mps, chosen + 1e-9);
+      driven_as_chosen += r.point.next_speed_mps == chosen ? 1 : 0;
+    }
+    EXPECT_GT(driven_as_chosen, recorder.points.size() / 2) << "most points drive at the chosen speed";
+  }
+}
+
+TEST(PolicyDriver, OtherDriversReportNoDecision) {
+  const Model model = imin_test::model_of("ring", DriverKind::idm, 5);
+  Simulator simulator(model);
+  State state(model);
+  Recorder recorder;
+  for (int k = 0; k < 5; ++k) simulator.step(state, &recorder);
+  for (const Recorder::Recorded& r : recorder.points) {
+    EXPECT_TRUE(r.features.empty());
+    EXPECT_TRUE(std::isnan(r.point.action));
+  }
+}
+
+// Every vehicle's trajectory ends exactly once: at its exit, or at the run's last step.
+void expect_one_end_per_trajectory(const Model& model, const Recorder& recorder, std::int64_t steps) {
+  std::map<std::uint32_t, std::vector<const DensePoint*>> by_vehicle;
+  for (const Recorder::Recorded& r : recorder.points) by_vehicle[r.point.ordinal].push_back(&r.point);
+  const std::int64_t last_ms = (steps - 1) * model.interval_ms;
+  std::size_t exits = 0, cuts = 0;
+  for (const auto& [ordinal, trajectory] : by_vehicle) {
+    for (std::size_t k = 0; k + 1 < trajectory.size(); ++k) ASSERT_EQ(trajectory[k]->end, TrajectoryEnd::none);
+    const DensePoint& last = *trajectory.back();
+    if (recorder.exits.count(ordinal) != 0) {
+      ASSERT_EQ(last.end, TrajectoryEnd::exit) << "vehicle " << ordinal;
+      ASSERT_EQ(last.time_ms, recorder.exits.at(ordinal));  // CityFlow stamps an exit with the step's start
+      ++exits;
+    } else {
+      ASSERT_EQ(last.end, TrajectoryEnd::time_limit) << "vehicle " << ordinal;
+      ASSERT_EQ(last.time_ms, last_ms);
+      ++cuts;
+    }
+  }
+  EXPECT_GT(cuts, 0u);
+  EXPECT_EQ(exits, recorder.exits.size());
+}
+
+TEST(TrajectoryEnds, AnExitEndsATrajectoryAndTheRunsLastStepCutsTheRest) {
+  const std::int64_t steps = 400;
+  const Model intersection = imin_test::model_of("intersection", DriverKind::cityflow, steps);
+  Simulator simulator(intersection);
+  State state(intersection);
+  Recorder recorder;
+  for (std::int64_t k = 0; k < steps; ++k) simulator.step(state, &recorder);
+  ASSERT_GT(recorder.exits.size(), 10u);
+  expect_one_end_per_trajectory(intersection, recorder, steps);
+  // Steps past the model's duration cut nothing more.
+  Recorder after;
+  simulator.step(state, &after);
+  for (const Recorder::Recorded& r : after.points) EXPECT_NE(r.point.end, TrajectoryEnd::time_limit);
+}
+
+TEST(TrajectoryEnds, OnTheRingEveryTrajectoryIsCutByTheTimeLimit) {
+  const learner::FloatMlp policy = float_policy();
+  const Model model = imin_test::model_of("ring", DriverKind::policy, 60);
+  Simulator simulator(model);
+  ASSERT_TRUE(simulator.set_policy({learner::float_model(policy, 20.0f), true, 1}).ok());
+  State state(model);
+  Recorder recorder;
+  for (int k = 0; k < 60; ++k) simulator.step(state, &recorder);
+  EXPECT_TRUE(recorder.exits.empty());
+  expect_one_end_per_trajectory(model, recorder, 60);
 }
 
 }  // namespace
