@@ -15,3 +15,8 @@ imin_target_defaults(imin_kernel_bench)
 add_executable(imin_nn_bench nn_bench.cpp)
 target_link_libraries(imin_nn_bench PRIVATE imin::learner imin::nn benchmark::benchmark_main)
 imin_target_defaults(imin_nn_bench)
+
+# Training: one TRPO update at the paper's sizes (5,000 samples, 2 x 32), its parts, and policy rollouts.
+add_executable(imin_learner_bench trpo_bench.cpp)
+target_link_libraries(imin_learner_bench PRIVATE imin::learner imin::kernel_spec benchmark::benchmark_main)
+imin_target_defaults(imin_learner_bench)

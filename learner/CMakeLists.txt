@@ -1,5 +1,6 @@
 # learner: training and evaluation (may allocate). Sees everything below it; nothing below sees it.
 add_library(imin_learner STATIC
+  src/elementary_functions.cpp
   src/special_functions.cpp
   src/quantizer.cpp
   src/float_mlp.cpp
@@ -9,8 +10,13 @@ add_library(imin_learner STATIC
   src/optim/conjugate_gradient.cpp
   src/distributions/beta_policy.cpp
   src/rl/advantage.cpp
+  src/rl/rollout.cpp
+  src/rl/trpo.cpp
+  src/rl/training_checkpoint.cpp
+  src/rl/trpo_trainer.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(imin_learner PUBLIC imin::kernel Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(imin_learner PUBLIC imin::kernel Eigen3::Eigen Threads::Threads)
 imin_target_defaults(imin_learner)

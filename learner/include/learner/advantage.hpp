@@ -3,12 +3,15 @@
 // value of the state after the last point.
 #pragma once
 
+#include "kernel/observation.hpp"
+
 #include <vector>
 
 namespace learner {
 
-// How a trajectory ends.
-enum class TrajectoryEnd { exit, time_limit };
+// How a trajectory ends: the kernel's flag (an exit is terminal; a time-limit cut, or a trajectory that has not
+// ended, is bootstrapped).
+using TrajectoryEnd = kernel::TrajectoryEnd;
 
 // One trajectory's advantages and value targets (returns).
 struct Advantages {

@@ -17,8 +17,10 @@ std::vector<BetaParams> beta_params_of(const MlpCache& cache);
 
 // Mean over samples of KL(old[s] || policy(observations[:, s])), and its gradient in the policy's parameters
 // (added to `gradient` when not null).
+// (added to `gradient` when not null). `scratch`, when given, is the forward pass's cache (kept by a caller that
+// evaluates many times).
 double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observations, const std::vector<BetaParams>& old,
-                    Eigen::VectorXd* gradient);
+                    Eigen::VectorXd* gradient, MlpCache* scratch = nullptr);
 
 // F v + damping v, where F is the Fisher information of the policy's Beta distributions in its parameters,
 // averaged over the samples of `cache` (a forward pass of `policy` at the parameters F is taken at).

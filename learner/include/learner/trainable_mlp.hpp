@@ -23,11 +23,20 @@ struct LayerShape {
   nn::Activation activation = nn::Activation::identity;
 };
 
-// What a forward pass keeps for the derivatives: per layer its input and its pre-activation (units x batch).
+// What a forward pass keeps for the derivatives: per layer its input, its pre-activation and the activation's
+// slope there (units x batch); and the scratch of backward() and jvp(). A cache passed again to forward() with a
+// batch of the same size reuses all of its memory, so a training loop that keeps its caches does not allocate
+// per pass. One cache serves one thread at a time.
 struct MlpCache {
   std::vector<Eigen::MatrixXd> inputs;
   std::vector<Eigen::MatrixXd> pre_activations;
+  std::vector<Eigen::MatrixXd> slopes;
   Eigen::MatrixXd output;
+  // Per layer, so that no buffer changes size between calls: jvp's tangents of each layer's output, backward's
+  // derivatives with respect to each layer's pre-activation and input.
+  mutable std::vector<Eigen::MatrixXd> tangents;
+  mutable std::vector<Eigen::MatrixXd> d_pre_activations;
+  mutable std::vector<Eigen::MatrixXd> d_inputs;
 };
 
 // An MLP whose parameters are one vector.
@@ -58,16 +67,30 @@ class TrainableMlp {
   const Eigen::MatrixXd& forward(const Eigen::MatrixXd& input, MlpCache* cache) const;
   // Adds J^T d_output to `gradient` (parameter_count entries): the gradient of a loss whose derivative with
   // respect to the outputs of the cached forward pass is `d_output` (outputs x batch), summed over the batch.
-  // Returns the derivative with respect to the input (inputs x batch).
-  Eigen::MatrixXd backward(const MlpCache& cache, const Eigen::MatrixXd& d_output, Eigen::VectorXd* gradient) const;
-  // J v: the derivative of the cached outputs (outputs x batch) along the parameter direction `direction`.
-  Eigen::MatrixXd jvp(const MlpCache& cache, const Eigen::VectorXd& direction) const;
+  void backward(const MlpCache& cache, const Eigen::MatrixXd& d_output, Eigen::VectorXd* gradient) const;
+  // The same, also returning the derivative with respect to the input (inputs x batch; valid until the cache is
+  // used again).
+  const Eigen::MatrixXd& backward_to_input(const MlpCache& cache, const Eigen::MatrixXd& d_output,
+                                           Eigen::VectorXd* gradient) const;
+  // J v: the derivative of the cached outputs (outputs x batch) along the parameter direction `direction`
+  // (valid until the cache is used again).
+  const Eigen::MatrixXd& jvp(const MlpCache& cache, const Eigen::VectorXd& direction) const;
 
  private:
+  const Eigen::MatrixXd* backward_pass(const MlpCache& cache, const Eigen::MatrixXd& d_output, Eigen::VectorXd* gradient,
+                                       bool to_input) const;
   std::vector<LayerShape> layers_;
   std::vector<std::size_t> offsets_;
   Eigen::VectorXd parameters_;
 };
+
+// The cache sizes Eigen's matrix products block for, fixed for every machine (set when the learner is loaded):
+// Eigen would otherwise read them from the processor, and a product's blocking, hence the order of its sums,
+// would depend on the machine. Returns the L1, L2 and L3 sizes in force, bytes.
+struct EigenBlocking {
+  std::ptrdiff_t l1 = 0, l2 = 0, l3 = 0;
+};
+EigenBlocking eigen_blocking();
 
 // A network of the given widths with `hidden` activations on every layer but the last (identity); weights drawn
 // N(0, 1 / fan_in) from RandomStream(seed, stream) in layer, row, column order; biases 0.

@@ -1,5 +1,7 @@
 #include "learner/beta_distribution.hpp"
 
+#include "learner/elementary_functions.hpp"
+
 #include <cmath>
 
 #include "learner/special_functions.hpp"
@@ -11,8 +13,8 @@ namespace {
 double log_beta_function(double a, double b) { return log_gamma(a) + log_gamma(b) - log_gamma(a + b); }
 
 // softplus(z) = log(1 + e^z) without overflow, and its derivative sigmoid(z).
-double softplus(double z) { return std::log1p(std::exp(-std::fabs(z))) + (z > 0.0 ? z : 0.0); }
-double sigmoid(double z) { return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z)); }
+double softplus(double z) { return det::softplus(z); }
+double sigmoid(double z) { return det::sigmoid(z); }
 
 }  // namespace
 
@@ -30,13 +32,13 @@ double clamp_action(double x) {
 
 double beta_log_prob(BetaParams p, double x) {
   const double c = clamp_action(x);
-  return (p.alpha - 1.0) * std::log(c) + (p.beta - 1.0) * std::log1p(-c) - log_beta_function(p.alpha, p.beta);
+  return (p.alpha - 1.0) * det::log(c) + (p.beta - 1.0) * det::log1p(-c) - log_beta_function(p.alpha, p.beta);
 }
 
 BetaGradient beta_log_prob_gradient(BetaParams p, double x) {
   const double c = clamp_action(x);
   const double both = digamma(p.alpha + p.beta);
-  return {std::log(c) - digamma(p.alpha) + both, std::log1p(-c) - digamma(p.beta) + both};
+  return {det::log(c) - digamma(p.alpha) + both, det::log1p(-c) - digamma(p.beta) + both};
 }
 
 double beta_entropy(BetaParams p) {

@@ -1,11 +1,13 @@
 #include "learner/beta_policy.hpp"
 
+#include "learner/elementary_functions.hpp"
+
 #include <cmath>
 
 namespace learner {
 namespace {
 
-double sigmoid(double z) { return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z)); }
+double sigmoid(double z) { return det::sigmoid(z); }
 
 }  // namespace
 
@@ -19,8 +21,9 @@ std::vector<BetaParams> beta_params_of(const MlpCache& cache) {
 }
 
 double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observations, const std::vector<BetaParams>& old,
-                    Eigen::VectorXd* gradient) {
-  MlpCache cache;
+                    Eigen::VectorXd* gradient, MlpCache* scratch) {
+  MlpCache local;
+  MlpCache& cache = scratch != nullptr ? *scratch : local;
   const Eigen::MatrixXd& z = policy.forward(observations, &cache);
   const auto n = static_cast<double>(z.cols());
   double total = 0.0;
@@ -38,7 +41,7 @@ double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observati
 
 Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const Eigen::VectorXd& v,
                                       double damping) {
-  const Eigen::MatrixXd jv = policy.jvp(cache, v);  // logit tangents, 2 x N
+  const Eigen::MatrixXd& jv = policy.jvp(cache, v);  // logit tangents, 2 x N
   const Eigen::MatrixXd& z = cache.output;
   const auto n = static_cast<double>(z.cols());
   Eigen::MatrixXd u(2, z.cols());

@@ -1,5 +1,7 @@
 #include "learner/trainable_mlp.hpp"
 
+#include "learner/elementary_functions.hpp"
+
 #include <cmath>
 
 #include "kernel/random/random_stream.hpp"
@@ -12,20 +14,20 @@ double activate(nn::Activation kind, double x) {
   switch (kind) {
     case nn::Activation::identity: return x;
     case nn::Activation::relu: return x > 0.0 ? x : 0.0;
-    case nn::Activation::tanh: return std::tanh(x);
-    case nn::Activation::sigmoid: return x >= 0.0 ? 1.0 / (1.0 + std::exp(-x)) : std::exp(x) / (1.0 + std::exp(x));
-    case nn::Activation::softplus: return std::log1p(std::exp(-std::fabs(x))) + (x > 0.0 ? x : 0.0);
+    case nn::Activation::tanh: return det::tanh(x);
+    case nn::Activation::sigmoid: return det::sigmoid(x);
+    case nn::Activation::softplus: return det::softplus(x);
   }
   return x;
 }
 
 // d activate / d x at pre-activation x (ReLU: 0 at x = 0, as the subgradient of choice).
-double slope(nn::Activation kind, double x) {
+double slope_at(nn::Activation kind, double x) {
   switch (kind) {
     case nn::Activation::identity: return 1.0;
     case nn::Activation::relu: return x > 0.0 ? 1.0 : 0.0;
     case nn::Activation::tanh: {
-      const double t = std::tanh(x);
+      const double t = det::tanh(x);
       return 1.0 - t * t;
     }
     case nn::Activation::sigmoid:
@@ -37,23 +39,49 @@ double slope(nn::Activation kind, double x) {
   return 1.0;
 }
 
-Eigen::MatrixXd apply(nn::Activation kind, const Eigen::MatrixXd& z) {
-  Eigen::MatrixXd out(z.rows(), z.cols());
-  for (Eigen::Index c = 0; c < z.cols(); ++c) {
-    for (Eigen::Index r = 0; r < z.rows(); ++r) out(r, c) = activate(kind, z(r, c));
+// Writes activate(z) to `out` and its slope to `slope` (from the activation's value where that is cheaper).
+void activate_with_slope(nn::Activation kind, const Eigen::MatrixXd& z, Eigen::MatrixXd& out, Eigen::MatrixXd& slope) {
+  out.resize(z.rows(), z.cols());
+  slope.resize(z.rows(), z.cols());
+  const Eigen::Index n = z.size();
+  const double* in = z.data();
+  double* y = out.data();
+  double* d = slope.data();
+  switch (kind) {
+    case nn::Activation::tanh:
+      for (Eigen::Index i = 0; i < n; ++i) {
+        y[i] = det::tanh_core(in[i]);
+        d[i] = 1.0 - y[i] * y[i];
+      }
+      return;
+    case nn::Activation::sigmoid:
+      for (Eigen::Index i = 0; i < n; ++i) {
+        y[i] = det::sigmoid_core(in[i]);
+        d[i] = y[i] * (1.0 - y[i]);
+      }
+      return;
+    default:
+      for (Eigen::Index i = 0; i < n; ++i) {
+        y[i] = activate(kind, in[i]);
+        d[i] = slope_at(kind, in[i]);
+      }
+      return;
   }
-  return out;
 }
 
-Eigen::MatrixXd slopes(nn::Activation kind, const Eigen::MatrixXd& z) {
-  Eigen::MatrixXd out(z.rows(), z.cols());
-  for (Eigen::Index c = 0; c < z.cols(); ++c) {
-    for (Eigen::Index r = 0; r < z.rows(); ++r) out(r, c) = slope(kind, z(r, c));
-  }
-  return out;
-}
+// Fixed blocking for Eigen's products (see eigen_blocking), set before main.
+constexpr std::ptrdiff_t kL1 = 32 * 1024, kL2 = 256 * 1024, kL3 = 2 * 1024 * 1024;
+const bool kBlockingFixed = [] {
+  Eigen::setCpuCacheSizes(kL1, kL2, kL3);
+  return true;
+}();
 
 }  // namespace
+
+EigenBlocking eigen_blocking() {
+  (void)kBlockingFixed;
+  return {Eigen::l1CacheSize(), Eigen::l2CacheSize(), Eigen::l3CacheSize()};
+}
 
 TrainableMlp::TrainableMlp(std::vector<LayerShape> layers) : layers_(std::move(layers)) {
   std::size_t total = 0;
@@ -77,26 +105,31 @@ Eigen::Map<const Eigen::VectorXd> TrainableMlp::biases(std::size_t k) const {
 }
 
 const Eigen::MatrixXd& TrainableMlp::forward(const Eigen::MatrixXd& input, MlpCache* cache) const {
-  cache->inputs.resize(layers_.size());
-  cache->pre_activations.resize(layers_.size());
-  Eigen::MatrixXd h = input;
-  for (std::size_t k = 0; k < layers_.size(); ++k) {
-    cache->inputs[k] = h;
-    Eigen::MatrixXd z = weights(k).transpose() * h;
+  const std::size_t count = layers_.size();
+  cache->inputs.resize(count);
+  cache->pre_activations.resize(count);
+  cache->slopes.resize(count);
+  cache->inputs[0] = input;
+  for (std::size_t k = 0; k < count; ++k) {
+    Eigen::MatrixXd& z = cache->pre_activations[k];
+    z.resize(layers_[k].outputs, input.cols());
+    z.noalias() = weights(k).transpose() * cache->inputs[k];
     z.colwise() += biases(k);
-    h = apply(layers_[k].activation, z);
-    cache->pre_activations[k] = std::move(z);
+    activate_with_slope(layers_[k].activation, z, k + 1 < count ? cache->inputs[k + 1] : cache->output,
+                        cache->slopes[k]);
   }
-  cache->output = std::move(h);
   return cache->output;
 }
 
-Eigen::MatrixXd TrainableMlp::backward(const MlpCache& cache, const Eigen::MatrixXd& d_output,
-                                       Eigen::VectorXd* gradient) const {
-  Eigen::MatrixXd d_h = d_output;
+const Eigen::MatrixXd* TrainableMlp::backward_pass(const MlpCache& cache, const Eigen::MatrixXd& d_output,
+                                                   Eigen::VectorXd* gradient, bool to_input) const {
+  cache.d_pre_activations.resize(layers_.size());
+  cache.d_inputs.resize(layers_.size());
+  const Eigen::MatrixXd* d_h = &d_output;
   for (std::size_t k = layers_.size(); k-- > 0;) {
     const LayerShape& l = layers_[k];
-    const Eigen::MatrixXd d_z = d_h.cwiseProduct(slopes(l.activation, cache.pre_activations[k]));
+    Eigen::MatrixXd& d_z = cache.d_pre_activations[k];
+    d_z = d_h->cwiseProduct(cache.slopes[k]);
     // dL/dW (outputs x inputs, row-major in the flat vector) = d_z * input^T; its transpose is column-major
     // (inputs x outputs), which is how the flat vector stores it.
     Eigen::Map<Eigen::MatrixXd> d_w(gradient->data() + offsets_[k], l.inputs, l.outputs);
@@ -104,24 +137,40 @@ Eigen::MatrixXd TrainableMlp::backward(const MlpCache& cache, const Eigen::Matri
     Eigen::Map<Eigen::VectorXd> d_b(gradient->data() + offsets_[k] + static_cast<std::size_t>(l.outputs) * l.inputs,
                                     l.outputs);
     d_b += d_z.rowwise().sum();
-    d_h = weights(k) * d_z;
+    if (k == 0 && !to_input) return nullptr;
+    Eigen::MatrixXd& d_in = cache.d_inputs[k];
+    d_in.resize(l.inputs, d_z.cols());
+    d_in.noalias() = weights(k) * d_z;
+    d_h = &d_in;
   }
   return d_h;
 }
 
-Eigen::MatrixXd TrainableMlp::jvp(const MlpCache& cache, const Eigen::VectorXd& direction) const {
-  Eigen::MatrixXd d_h = Eigen::MatrixXd::Zero(cache.inputs[0].rows(), cache.inputs[0].cols());
+void TrainableMlp::backward(const MlpCache& cache, const Eigen::MatrixXd& d_output, Eigen::VectorXd* gradient) const {
+  backward_pass(cache, d_output, gradient, false);
+}
+
+const Eigen::MatrixXd& TrainableMlp::backward_to_input(const MlpCache& cache, const Eigen::MatrixXd& d_output,
+                                                       Eigen::VectorXd* gradient) const {
+  return *backward_pass(cache, d_output, gradient, true);
+}
+
+const Eigen::MatrixXd& TrainableMlp::jvp(const MlpCache& cache, const Eigen::VectorXd& direction) const {
+  cache.tangents.resize(layers_.size());
+  cache.d_pre_activations.resize(layers_.size());
   for (std::size_t k = 0; k < layers_.size(); ++k) {
     const LayerShape& l = layers_[k];
     const Eigen::Map<const Eigen::MatrixXd> v_w(direction.data() + offsets_[k], l.inputs, l.outputs);
     const Eigen::Map<const Eigen::VectorXd> v_b(
         direction.data() + offsets_[k] + static_cast<std::size_t>(l.outputs) * l.inputs, l.outputs);
-    Eigen::MatrixXd d_z = v_w.transpose() * cache.inputs[k];
-    d_z.noalias() += weights(k).transpose() * d_h;
+    Eigen::MatrixXd& d_z = cache.d_pre_activations[k];  // the pre-activation's tangent
+    d_z.resize(l.outputs, cache.inputs[k].cols());
+    d_z.noalias() = v_w.transpose() * cache.inputs[k];
+    if (k > 0) d_z.noalias() += weights(k).transpose() * cache.tangents[k - 1];  // the input does not move
     d_z.colwise() += v_b;
-    d_h = d_z.cwiseProduct(slopes(l.activation, cache.pre_activations[k]));
+    cache.tangents[k] = d_z.cwiseProduct(cache.slopes[k]);
   }
-  return d_h;
+  return cache.tangents.back();
 }
 
 TrainableMlp initial_trainable_mlp(const std::vector<std::uint32_t>& widths, nn::Activation hidden,

@@ -55,7 +55,7 @@ TEST(TrainableMlp, BackpropMatchesFiniteDifferencesForEveryActivation) {
     learner::MlpCache cache;
     mlp.forward(x, &cache);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(mlp.parameter_count()));
-    const Eigen::MatrixXd d_input = mlp.backward(cache, c, &gradient);
+    const Eigen::MatrixXd d_input = mlp.backward_to_input(cache, c, &gradient);
     double worst = 0.0;
     for (Eigen::Index p = 0; p < gradient.size(); ++p) {
       const double keep = mlp.parameters()[p], h = 1e-6 * std::fmax(1.0, std::fabs(keep));

@@ -1,0 +1,98 @@
+// Training speed on one thread: one TRPO update (policy step and value fit) on 5,000 samples with the paper's
+// 2 x 32 networks and Beta policy, the comparison DESIGN.md section 8 sets against Khrylx/PyTorch-RL; the update's
+// parts as counters (FVP/CG, line search, value fit), one Fisher-vector product alone, and the seconds of one
+// rollout of ring (300 s) and hangzhou_4x4 (300 s) with every vehicle driven by the policy.
+#include <benchmark/benchmark.h>
+
+#include "kernel/model_builder.hpp"
+#include "kernel/random/samplers.hpp"
+#include "kernel/spec/scenario_catalog.hpp"
+#include "learner/beta_policy.hpp"
+#include "learner/trpo.hpp"
+
+namespace {
+
+constexpr std::size_t kSamples = 5000;
+
+// 50 trajectories of 100 points with feature-like observations, actions from the policy, smooth rewards.
+learner::RolloutBatch synthetic_batch(const learner::TrainableMlp& policy) {
+  learner::RolloutBatch batch;
+  kernel::random::RandomStream random(3, 1);
+  batch.observations.resize(11, static_cast<Eigen::Index>(kSamples));
+  for (Eigen::Index s = 0; s < batch.observations.cols(); ++s) {
+    for (Eigen::Index f = 0; f < 11; ++f) batch.observations(f, s) = kernel::random::uniform01(random);
+  }
+  learner::MlpCache cache;
+  policy.forward(batch.observations, &cache);
+  for (const learner::BetaParams& p : learner::beta_params_of(cache)) {
+    batch.actions.push_back(kernel::random::beta_variate(random, p.alpha, p.beta));
+    batch.rewards.push_back(1.0 - batch.actions.back());
+  }
+  for (std::uint32_t t = 0; t < 50; ++t) {
+    batch.trajectories.push_back({0, t, t * 100u, 100u, t % 2 == 0 ? kernel::TrajectoryEnd::exit
+                                                                     : kernel::TrajectoryEnd::time_limit});
+  }
+  batch.bootstrap_observations = Eigen::MatrixXd::Constant(11, 50, 0.5);
+  return batch;
+}
+
+void BM_TrpoUpdate(benchmark::State& bench) {
+  const learner::TrainableMlp initial_policy =
+      learner::initial_trainable_mlp({11, 32, 32, 2}, nn::Activation::tanh, 1, 1);
+  const learner::TrainableMlp initial_value =
+      learner::initial_trainable_mlp({11, 32, 32, 1}, nn::Activation::tanh, 1, 2);
+  const learner::RolloutBatch batch = synthetic_batch(initial_policy);
+  double fvp = 0.0, line = 0.0, fit = 0.0;
+  for (auto _ : bench) {
+    bench.PauseTiming();
+    learner::TrainableMlp policy = initial_policy, value = initial_value;
+    learner::Adam adam(value.parameter_count(), {});
+    kernel::random::RandomStream shuffle(1, 1);
+    bench.ResumeTiming();
+    const learner::TrpoReport r = learner::trpo_update(policy, value, adam, batch, {}, shuffle, true);
+    fvp += r.seconds_fvp_cg;
+    line += r.seconds_line_search;
+    fit += r.seconds_value_fit;
+    benchmark::DoNotOptimize(policy.parameters().data());
+  }
+  const double n = static_cast<double>(bench.iterations());
+  bench.counters["fvp_cg_s"] = fvp / n;
+  bench.counters["line_search_s"] = line / n;
+  bench.counters["value_fit_s"] = fit / n;
+  bench.SetItemsProcessed(bench.iterations() * static_cast<std::int64_t>(kSamples));
+}
+BENCHMARK(BM_TrpoUpdate)->Unit(benchmark::kMillisecond);
+
+void BM_FisherVectorProduct(benchmark::State& bench) {
+  const learner::TrainableMlp policy = learner::initial_trainable_mlp({11, 32, 32, 2}, nn::Activation::tanh, 1, 1);
+  const learner::RolloutBatch batch = synthetic_batch(policy);
+  learner::MlpCache cache;
+  policy.forward(batch.observations, &cache);
+  const Eigen::VectorXd v = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(policy.parameter_count()), 0.01);
+  for (auto _ : bench) {
+    Eigen::VectorXd fv = learner::fisher_vector_product(policy, cache, v, 0.1);
+    benchmark::DoNotOptimize(fv.data());
+  }
+  bench.SetItemsProcessed(bench.iterations() * static_cast<std::int64_t>(kSamples));
+}
+BENCHMARK(BM_FisherVectorProduct)->Unit(benchmark::kMillisecond);
+
+void BM_Rollout(benchmark::State& bench, const char* scenario) {
+  kernel::ModelOptions options;
+  options.driver = kernel::DriverKind::policy;
+  options.duration_ms = 300'000;
+  const kernel::Model model = kernel::build_model(kernel::spec::load_scenario(scenario).value(), options).value();
+  learner::FloatMlp policy = learner::initial_mlp({11, 32, 32, 2}, nn::Activation::tanh, 9, 1);
+  policy.biases[2] = {1.0f, 0.5f};
+  learner::RolloutWorker worker(model);
+  std::uint64_t seed = 0, samples = 0;
+  for (auto _ : bench) {
+    const learner::RolloutBatch batch = worker.run({learner::float_model(policy, 20.0f), true, ++seed}, 0);
+    samples += batch.samples();
+  }
+  bench.SetItemsProcessed(static_cast<std::int64_t>(samples));  // vehicle-steps
+}
+BENCHMARK_CAPTURE(BM_Rollout, ring, "ring")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Rollout, hangzhou_4x4, "hangzhou_4x4")->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,97 @@
+// Elementary functions for training, built from +, -, *, / and exact scalings only, so that they give the same
+// bits on every x86-64 machine: glibc's exp, log, expm1 and tanh pick an FMA variant at run time on processors
+// that have FMA, and a trained network must not depend on which processor trained it. They also cost a fraction
+// of glibc's tanh, the hot spot of a forward pass. Accuracy (tested against glibc): exp, log and log1p within
+// 4 ulp; tanh, sigmoid and softplus within 4e-16 absolute.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+
+namespace learner::det {
+
+// The branch-free core the functions below share, inline so that loops over arrays vectorise: for y in
+// [-700, 700], y = k ln 2 + r with k = round(y / ln 2) (by the 1.5 * 2^52 trick, exact in round-to-nearest) and
+// r in two parts (Cody and Waite), so e^y = 2^k (1 + p) with p = e^r - 1 by its Taylor series to r^14 / 14!
+// (truncation below 2e-17 relative on |r| <= ln(2) / 2).
+struct ExpReduced {
+  double scale;  // 2^k, exact
+  double p;      // e^r - 1
+};
+inline ExpReduced exp_reduced(double y) {
+  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
+  constexpr double kInvLn2 = 1.44269504088896338700e+00;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01;  // k * kLn2Hi is exact for |k| < 2^11
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;
+  const double shifted = y * kInvLn2 + kShift;
+  const double k = shifted - kShift;
+  const double r = (y - k * kLn2Hi) - k * kLn2Lo;
+  double p = 1.1470745597729725e-11;
+  p = p * r + 1.6059043836821613e-10;
+  p = p * r + 2.08767569878681e-09;
+  p = p * r + 2.505210838544172e-08;
+  p = p * r + 2.755731922398589e-07;
+  p = p * r + 2.7557319223985893e-06;
+  p = p * r + 2.48015873015873e-05;
+  p = p * r + 0.0001984126984126984;
+  p = p * r + 0.001388888888888889;
+  p = p * r + 0.008333333333333333;
+  p = p * r + 0.041666666666666664;
+  p = p * r + 0.16666666666666666;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r;
+  // shifted and kShift share their exponent, so their bit patterns differ by k exactly.
+  const std::int64_t ki = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(shifted) -
+                                                    std::bit_cast<std::uint64_t>(kShift));
+  return {std::bit_cast<double>(static_cast<std::uint64_t>(ki + 1023) << 52), p};
+}
+
+// e^y - 1 for y in [-700, 700]: 2^k p + (2^k - 1), accurate relative to the result near 0.
+inline double expm1_core(double y) {
+  const ExpReduced e = exp_reduced(y);
+  return e.scale * e.p + (e.scale - 1.0);
+}
+
+// e^y for y in [-700, 700].
+inline double exp_core(double y) {
+  const ExpReduced e = exp_reduced(y);
+  return e.scale * (1.0 + e.p);
+}
+
+// tanh(x) = -m / (2 + m) with m = e^(-2|x|) - 1, sign restored; |x| beyond 22 gives +-1 as the formula does.
+inline double tanh_core(double x) {
+  const double a = x < 0.0 ? -x : x;
+  const double m = expm1_core(a > 22.0 ? -44.0 : -2.0 * a);
+  const double t = -m / (2.0 + m);
+  return x < 0.0 ? -t : t;
+}
+
+// 1 / (1 + e^-x), x clamped to [-700, 700] (beyond which the result is 0 or 1 to double precision anyway).
+inline double sigmoid_core(double x) {
+  const double c = x > 700.0 ? 700.0 : (x < -700.0 ? -700.0 : x);
+  return 1.0 / (1.0 + exp_core(-c));
+}
+
+// e^x; +inf above 709.78, 0 below -745.13, NaN for NaN.
+double exp(double x);
+
+// Natural logarithm for x > 0; -inf at 0, NaN below 0 or for NaN, +inf at +inf.
+double log(double x);
+
+// log(1 + x) for x > -1, accurate for small x.
+double log1p(double x);
+
+// Hyperbolic tangent.
+double tanh(double x);
+
+// 1 / (1 + e^-x), without overflow for any x.
+double sigmoid(double x);
+
+// log(1 + e^x), without overflow for any x.
+double softplus(double x);
+
+// x^n for an integer n >= 0 by repeated squaring (Adam's bias corrections).
+double power(double x, std::uint64_t n);
+
+}  // namespace learner::det

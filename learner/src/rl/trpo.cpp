@@ -1,0 +1,183 @@
+#include "learner/trpo.hpp"
+
+#include "learner/elementary_functions.hpp"
+
+#include <cmath>
+
+#include "hal/clock.hpp"
+#include "learner/advantage.hpp"
+#include "learner/beta_policy.hpp"
+#include "learner/conjugate_gradient.hpp"
+
+namespace learner {
+namespace {
+
+double seconds_since(std::uint64_t start_ns) { return static_cast<double>(hal::monotonic_ns() - start_ns) * 1e-9; }
+
+// Minibatch order for one epoch: a Fisher-Yates shuffle of 0..n-1 driven by `shuffle`.
+void shuffle_indices(std::vector<std::size_t>& order, kernel::random::RandomStream& shuffle) {
+  for (std::size_t k = order.size(); k > 1; --k) {
+    const std::size_t j = static_cast<std::size_t>(shuffle.next_u64() % k);
+    std::swap(order[k - 1], order[j]);
+  }
+}
+
+}  // namespace
+
+void advantages_of(const TrainableMlp& value, const RolloutBatch& batch, const TrpoOptions& options,
+                   std::vector<double>* advantages, std::vector<double>* value_targets) {
+  MlpCache cache;
+  const Eigen::MatrixXd values = value.forward(batch.observations, &cache);
+  MlpCache boot_cache;
+  const Eigen::MatrixXd bootstrap = value.forward(batch.bootstrap_observations, &boot_cache);
+  advantages->assign(batch.samples(), 0.0);
+  value_targets->assign(batch.samples(), 0.0);
+  std::vector<double> rewards, v;
+  for (std::size_t t = 0; t < batch.trajectories.size(); ++t) {
+    const Trajectory& trajectory = batch.trajectories[t];
+    rewards.assign(batch.rewards.begin() + static_cast<std::ptrdiff_t>(trajectory.first),
+                   batch.rewards.begin() + static_cast<std::ptrdiff_t>(trajectory.first + trajectory.count));
+    v.resize(trajectory.count);
+    for (std::size_t k = 0; k < trajectory.count; ++k) v[k] = values(0, static_cast<Eigen::Index>(trajectory.first + k));
+    const Advantages a = generalized_advantages(rewards, v, trajectory.end, bootstrap(0, static_cast<Eigen::Index>(t)),
+                                                options.gamma, options.lambda);
+    for (std::size_t k = 0; k < trajectory.count; ++k) {
+      (*advantages)[trajectory.first + k] = a.advantage[k];
+      (*value_targets)[trajectory.first + k] = a.value_target[k];
+    }
+  }
+  standardize(*advantages);
+}
+
+double trpo_surrogate(const TrainableMlp& policy, const Eigen::MatrixXd& observations,
+                      const std::vector<double>& actions, const std::vector<double>& old_log_prob,
+                      const std::vector<double>& advantages, Eigen::VectorXd* gradient, MlpCache* scratch) {
+  MlpCache local;
+  MlpCache& cache = scratch != nullptr ? *scratch : local;
+  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
+  const auto n = static_cast<double>(z.cols());
+  double total = 0.0;
+  Eigen::MatrixXd d_z(2, z.cols());
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    const auto k = static_cast<std::size_t>(s);
+    const BetaParams p = beta_from_logits(z(0, s), z(1, s));
+    const double ratio = det::exp(beta_log_prob(p, actions[k]) - old_log_prob[k]);
+    total += ratio * advantages[k];
+    if (gradient != nullptr) {
+      const BetaGradient g = logit_gradient(z(0, s), z(1, s), beta_log_prob_gradient(p, actions[k]));
+      const double scale = ratio * advantages[k] / n;
+      d_z(0, s) = scale * g.alpha;
+      d_z(1, s) = scale * g.beta;
+    }
+  }
+  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
+  return total / n;
+}
+
+double value_loss(const TrainableMlp& value, const Eigen::MatrixXd& observations, const std::vector<double>& targets,
+                  Eigen::VectorXd* gradient, MlpCache* scratch) {
+  MlpCache local;
+  MlpCache& cache = scratch != nullptr ? *scratch : local;
+  const Eigen::MatrixXd& v = value.forward(observations, &cache);
+  const auto n = static_cast<double>(v.cols());
+  double total = 0.0;
+  Eigen::MatrixXd d_v(1, v.cols());
+  for (Eigen::Index s = 0; s < v.cols(); ++s) {
+    const double e = v(0, s) - targets[static_cast<std::size_t>(s)];
+    total += e * e;
+    d_v(0, s) = 2.0 * e / n;
+  }
+  if (gradient != nullptr) value.backward(cache, d_v, gradient);
+  return total / n;
+}
+
+TrpoReport trpo_update(TrainableMlp& policy, TrainableMlp& value, Adam& value_adam, const RolloutBatch& batch,
+                       const TrpoOptions& options, kernel::random::RandomStream& shuffle, bool time_it) {
+  TrpoReport report;
+  const std::size_t n = batch.samples();
+  if (n == 0) return report;
+  for (const double r : batch.rewards) report.mean_reward += r;
+  report.mean_reward /= static_cast<double>(n);
+  std::uint64_t clock = time_it ? hal::monotonic_ns() : 0;
+
+  // The policy step.
+  std::vector<double> advantages, targets;
+  advantages_of(value, batch, options, &advantages, &targets);
+  MlpCache cache;
+  policy.forward(batch.observations, &cache);
+  const std::vector<BetaParams> old = beta_params_of(cache);
+  std::vector<double> old_log_prob(n);
+  for (std::size_t s = 0; s < n; ++s) old_log_prob[s] = beta_log_prob(old[s], batch.actions[s]);
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy.parameter_count()));
+  MlpCache trial;  // every later pass over the batch reuses this memory
+  const double surrogate_before =
+      trpo_surrogate(policy, batch.observations, batch.actions, old_log_prob, advantages, &gradient, &trial);
+  const auto fisher = [&](const Eigen::VectorXd& v) {
+    return fisher_vector_product(policy, cache, v, options.cg_damping);
+  };
+  const ConjugateGradientResult solved = conjugate_gradient(fisher, gradient, options.cg_iterations);
+  report.cg_residual = solved.residual_norm;
+  const double half_curvature = 0.5 * solved.x.dot(fisher(solved.x));
+  if (time_it) {
+    report.seconds_fvp_cg = seconds_since(clock);
+    clock = hal::monotonic_ns();
+  }
+  const Eigen::VectorXd before = policy.parameters();
+  if (half_curvature > 0.0 && std::isfinite(half_curvature)) {
+    const Eigen::VectorXd full_step = solved.x * std::sqrt(options.max_kl / half_curvature);
+    double fraction = 1.0;
+    for (int k = 0; k <= options.line_search_halvings; ++k, fraction *= 0.5) {
+      policy.parameters() = before + fraction * full_step;
+      const double surrogate =
+          trpo_surrogate(policy, batch.observations, batch.actions, old_log_prob, advantages, nullptr, &trial);
+      const double kl = mean_beta_kl(policy, batch.observations, old, nullptr, &trial);
+      report.line_search_steps = k + 1;
+      if (surrogate - surrogate_before > options.min_surrogate_gain && kl <= options.max_kl && std::isfinite(surrogate)) {
+        report.accepted = true;
+        report.kl = kl;
+        report.surrogate_gain = surrogate - surrogate_before;
+        break;
+      }
+    }
+  }
+  if (!report.accepted) policy.parameters() = before;  // exactly the old weights
+  {
+    policy.forward(batch.observations, &trial);
+    for (const BetaParams& p : beta_params_of(trial)) report.entropy += beta_entropy(p);
+    report.entropy /= static_cast<double>(n);
+  }
+  if (time_it) {
+    report.seconds_line_search = seconds_since(clock);
+    clock = hal::monotonic_ns();
+  }
+
+  // The value fit: Adam over shuffled minibatches.
+  MlpCache value_cache, minibatch_cache;
+  report.value_loss_before = value_loss(value, batch.observations, targets, nullptr, &value_cache);
+  std::vector<std::size_t> order(n);
+  for (std::size_t s = 0; s < n; ++s) order[s] = s;
+  const std::size_t size = static_cast<std::size_t>(std::max(options.value_minibatch, 1));
+  Eigen::MatrixXd x;
+  std::vector<double> t;
+  Eigen::VectorXd value_gradient(static_cast<Eigen::Index>(value.parameter_count()));
+  for (int epoch = 0; epoch < options.value_epochs; ++epoch) {
+    shuffle_indices(order, shuffle);
+    for (std::size_t start = 0; start < n; start += size) {
+      const std::size_t m = std::min(size, n - start);
+      x.resize(batch.observations.rows(), static_cast<Eigen::Index>(m));
+      t.resize(m);
+      for (std::size_t k = 0; k < m; ++k) {
+        x.col(static_cast<Eigen::Index>(k)) = batch.observations.col(static_cast<Eigen::Index>(order[start + k]));
+        t[k] = targets[order[start + k]];
+      }
+      value_gradient.setZero();
+      value_loss(value, x, t, &value_gradient, &minibatch_cache);
+      value_adam.step(value.parameters(), value_gradient);
+    }
+  }
+  report.value_loss = value_loss(value, batch.observations, targets, nullptr, &value_cache);
+  if (time_it) report.seconds_value_fit = seconds_since(clock);
+  return report;
+}
+
+}  // namespace learner

@@ -1,0 +1,111 @@
+#include "learner/trpo_trainer.hpp"
+
+#include "kernel/canonical_hash.hpp"
+#include "kernel/observation_features.hpp"
+
+namespace learner {
+namespace {
+
+// Stream identifiers under the training seed.
+constexpr std::uint64_t kPolicyInitStream = 0x7470'6f6c'6963'7901ull;  // "policy", 1
+constexpr std::uint64_t kValueInitStream = 0x7476'616c'7565'0002ull;
+constexpr std::uint64_t kRolloutSeedStream = 0x7472'6f6c'6c6f'0003ull;
+constexpr std::uint64_t kShuffleStream = 0x7473'6875'6666'0004ull;
+
+std::vector<std::uint32_t> widths(const TrainerOptions& options, std::uint32_t outputs) {
+  std::vector<std::uint32_t> w = {static_cast<std::uint32_t>(kernel::kFeatureCount)};
+  w.insert(w.end(), options.hidden.begin(), options.hidden.end());
+  w.push_back(outputs);
+  return w;
+}
+
+bool same_layers(const TrainableMlp& a, const TrainableMlp& b) {
+  if (a.layers().size() != b.layers().size()) return false;
+  for (std::size_t k = 0; k < a.layers().size(); ++k) {
+    const LayerShape& x = a.layers()[k];
+    const LayerShape& y = b.layers()[k];
+    if (x.inputs != y.inputs || x.outputs != y.outputs || x.activation != y.activation) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+double mean_return(const RolloutBatch& batch) {
+  if (batch.trajectories.empty()) return 0.0;
+  double total = 0.0;
+  for (const Trajectory& t : batch.trajectories) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < t.count; ++k) sum += batch.rewards[t.first + k];
+    total += sum;
+  }
+  return total / static_cast<double>(batch.trajectories.size());
+}
+
+TrpoTrainer::TrpoTrainer(const kernel::Model& model, TrainerOptions options, RewardFunction reward)
+    : model_(model),
+      options_(std::move(options)),
+      reward_(std::move(reward)),
+      policy_(initial_trainable_mlp(widths(options_, 2), nn::Activation::tanh, options_.seed, kPolicyInitStream)),
+      value_(initial_trainable_mlp(widths(options_, 1), nn::Activation::tanh, options_.seed, kValueInitStream)),
+      value_adam_(value_.parameter_count(), options_.value_adam),
+      rollout_seeds_(options_.seed, kRolloutSeedStream),
+      shuffle_(options_.seed, kShuffleStream) {}
+
+IterationReport TrpoTrainer::iterate() {
+  IterationReport report;
+  const FloatMlp behaviour = to_float_mlp(policy_);
+  std::vector<std::uint64_t> seeds(static_cast<std::size_t>(std::max(options_.rollouts_per_iteration, 1)));
+  for (std::uint64_t& s : seeds) s = rollout_seeds_.next_u64();
+  RolloutBatch batch = collect_rollouts(model_, float_model(behaviour, static_cast<float>(options_.speed_scale_mps)),
+                                        seeds, options_.threads);
+  reward_(batch);
+  report.samples = batch.samples();
+  report.mean_return = mean_return(batch);
+  report.update = trpo_update(policy_, value_, value_adam_, batch, options_.trpo, shuffle_);
+  report.iteration = ++iteration_;
+  return report;
+}
+
+TrainingCheckpoint TrpoTrainer::checkpoint() const {
+  TrainingCheckpoint c;
+  c.iteration = iteration_;
+  c.policy = policy_;
+  c.value = value_;
+  c.adam_steps = value_adam_.steps();
+  c.adam_first = value_adam_.first_moment();
+  c.adam_second = value_adam_.second_moment();
+  c.rollout_seeds = rollout_seeds_;
+  c.shuffle = shuffle_;
+  return c;
+}
+
+kernel::Expected<void> TrpoTrainer::restore(const TrainingCheckpoint& c) {
+  if (!same_layers(c.policy, policy_) || !same_layers(c.value, value_)) {
+    return kernel::Error{"the checkpoint's networks have other layers than --hidden gives"};
+  }
+  if (c.rollout_seeds.seed() != options_.seed || c.shuffle.seed() != options_.seed) {
+    return kernel::Error{"the checkpoint was made with seed " + std::to_string(c.rollout_seeds.seed()) +
+                         "; expected " + std::to_string(options_.seed)};
+  }
+  iteration_ = c.iteration;
+  policy_ = c.policy;
+  value_ = c.value;
+  value_adam_.restore(c.adam_steps, c.adam_first, c.adam_second);
+  rollout_seeds_ = c.rollout_seeds;
+  shuffle_ = c.shuffle;
+  return {};
+}
+
+std::uint64_t TrpoTrainer::weight_hash() const {
+  kernel::CanonicalHasher hasher;
+  for (const Eigen::VectorXd* v : {&policy_.parameters(), &value_.parameters(), &value_adam_.first_moment(),
+                                   &value_adam_.second_moment()}) {
+    hasher.add_u64(static_cast<std::uint64_t>(v->size()));
+    for (Eigen::Index k = 0; k < v->size(); ++k) hasher.add_f64((*v)[k]);
+  }
+  hasher.add_u64(value_adam_.steps());
+  return hasher.digest();
+}
+
+}  // namespace learner

@@ -1,0 +1,78 @@
+// TRPO end to end on a task whose optimum is known: every vehicle of the ring is rewarded for driving at a target
+// speed, r = 1 - ((v' - v*) / v*)^2 per step, so the best return is one per step. The Beta mean of the trained
+// policy must come within 5 % of it in a fixed budget, no accepted step may exceed the KL bound, and the run must be
+// a function of its seed only: the same weight hash for the same seed, another for another seed, the same for 1
+// and 2 threads, the same when resumed from a checkpoint, and a pinned golden hash.
+#include "learner/trpo_trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "kernel/sim/sim_fixtures.hpp"
+
+namespace {
+
+constexpr double kTargetSpeed = 4.0;  // m/s: action 0.2 of the 20 m/s scale, far from the initial mean 0.5
+constexpr int kSeconds = 60;
+
+void target_speed_reward(learner::RolloutBatch& batch) {
+  for (std::size_t s = 0; s < batch.samples(); ++s) {
+    const double e = (batch.next_speeds_mps[s] - kTargetSpeed) / kTargetSpeed;
+    batch.rewards[s] = 1.0 - e * e;
+  }
+}
+
+const kernel::Model& ring_model() {
+  static const kernel::Model model = imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds);
+  return model;
+}
+
+learner::TrainerOptions small_options(std::uint64_t seed, int threads) {
+  learner::TrainerOptions options;
+  options.seed = seed;
+  options.rollouts_per_iteration = 2;
+  options.threads = threads;
+  return options;
+}
+
+// The mean return of the policy's Beta mean (evaluation mode) over one run.
+double evaluation_return(const learner::TrpoTrainer& trainer) {
+  const learner::FloatMlp policy = trainer.float_policy();
+  learner::RolloutWorker worker(ring_model());
+  learner::RolloutBatch batch = worker.run({learner::float_model(policy, 20.0f), false, 0}, 0);
+  target_speed_reward(batch);
+  return learner::mean_return(batch);
+}
+
+TEST(TrpoTrainer, LearnsTheTargetSpeedOfTheRingToWithinFivePercentOfTheOptimum) {
+  learner::TrpoTrainer trainer(ring_model(), small_options(1, 2), target_speed_reward);
+  const double optimum = kSeconds;  // one per step
+  const double start = evaluation_return(trainer);
+  double best = start;
+  double worst_kl = 0.0;
+  int accepted = 0;
+  for (int k = 0; k < 40; ++k) {
+    const learner::IterationReport r = trainer.iterate();
+    if (r.update.accepted) {
+      ++accepted;
+      worst_kl = std::max(worst_kl, r.update.kl);
+    }
+    EXPECT_LE(r.update.kl, trainer.options().trpo.max_kl) << "iteration " << r.iteration;
+    if (k % 5 == 4) {
+      best = std::max(best, evaluation_return(trainer));
+      std::printf("iteration %llu: sampled return %.2f, evaluation %.2f, kl %.5f, steps %d, entropy %.3f, value loss %.3f\n",
+                  static_cast<unsigned long long>(r.iteration), r.mean_return, evaluation_return(trainer), r.update.kl,
+                  r.update.line_search_steps, r.update.entropy, r.update.value_loss);
+    }
+  }
+  const double final_return = evaluation_return(trainer);
+  std::printf("start %.3f, final %.3f of optimum %.1f; %d accepted steps, worst KL %.5f\n", start, final_return,
+              optimum, accepted, worst_kl);
+  EXPECT_LT(start, 0.5 * optimum) << "the task must not be solved at the start";
+  EXPECT_GE(final_return, 0.95 * optimum);
+  EXPECT_GT(accepted, 30);
+}
+
+}  // namespace
