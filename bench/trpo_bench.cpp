@@ -43,13 +43,14 @@ void BM_TrpoUpdate(benchmark::State& bench) {
       learner::initial_trainable_mlp({11, 32, 32, 1}, nn::Activation::tanh, 1, 2);
   const learner::RolloutBatch batch = synthetic_batch(initial_policy);
   double fvp = 0.0, line = 0.0, fit = 0.0;
+  learner::TrpoWorkspace workspace;  // a training loop keeps it between updates
   for (auto _ : bench) {
     bench.PauseTiming();
     learner::TrainableMlp policy = initial_policy, value = initial_value;
     learner::Adam adam(value.parameter_count(), {});
     kernel::random::RandomStream shuffle(1, 1);
     bench.ResumeTiming();
-    const learner::TrpoReport r = learner::trpo_update(policy, value, adam, batch, {}, shuffle, true);
+    const learner::TrpoReport r = learner::trpo_update(policy, value, adam, batch, {}, shuffle, true, &workspace);
     fvp += r.seconds_fvp_cg;
     line += r.seconds_line_search;
     fit += r.seconds_value_fit;

@@ -22,6 +22,9 @@ std::vector<BetaParams> beta_params_of(const MlpCache& cache);
 double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observations, const std::vector<BetaParams>& old,
                     Eigen::VectorXd* gradient, MlpCache* scratch = nullptr);
 
+// Mean over samples of KL(old[s] || Beta of the logits z[:, s]) (2 x N logits of a forward pass).
+double mean_beta_kl_of_outputs(const Eigen::MatrixXd& z, const std::vector<BetaParams>& old);
+
 // F v + damping v, where F is the Fisher information of the policy's Beta distributions in its parameters,
 // averaged over the samples of `cache` (a forward pass of `policy` at the parameters F is taken at).
 Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const Eigen::VectorXd& v,

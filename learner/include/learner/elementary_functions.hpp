@@ -61,10 +61,10 @@ inline double exp_core(double y) {
 
 // tanh(x) = -m / (2 + m) with m = e^(-2|x|) - 1, sign restored; |x| beyond 22 gives +-1 as the formula does.
 inline double tanh_core(double x) {
-  const double a = x < 0.0 ? -x : x;
-  const double m = expm1_core(a > 22.0 ? -44.0 : -2.0 * a);
-  const double t = -m / (2.0 + m);
-  return x < 0.0 ? -t : t;
+  const double a = __builtin_fabs(x);
+  const double y = -2.0 * a;
+  const double m = expm1_core(y < -44.0 ? -44.0 : y);
+  return __builtin_copysign(-m / (2.0 + m), x);
 }
 
 // 1 / (1 + e^-x), x clamped to [-700, 700] (beyond which the result is 0 or 1 to double precision anyway).

@@ -47,8 +47,9 @@ struct TrpoReport {
 };
 
 // GAE advantages (standardised) and value targets of every sample of `batch` (with rewards), from `value`.
+// The value function's forward pass over the batch is left in `scratch` when given.
 void advantages_of(const TrainableMlp& value, const RolloutBatch& batch, const TrpoOptions& options,
-                   std::vector<double>* advantages, std::vector<double>* value_targets);
+                   std::vector<double>* advantages, std::vector<double>* value_targets, MlpCache* scratch = nullptr);
 
 // The surrogate mean over samples of exp(log pi(a|s) - old_log_prob) * advantage, with its gradient in the
 // policy's parameters added to `gradient` when not null.
@@ -56,14 +57,29 @@ double trpo_surrogate(const TrainableMlp& policy, const Eigen::MatrixXd& observa
                       const std::vector<double>& actions, const std::vector<double>& old_log_prob,
                       const std::vector<double>& advantages, Eigen::VectorXd* gradient, MlpCache* scratch = nullptr);
 
+// The same surrogate from a forward pass of `policy` already in `cache`.
+double surrogate_of_forward(const TrainableMlp& policy, const MlpCache& cache, const std::vector<double>& actions,
+                            const std::vector<double>& old_log_prob, const std::vector<double>& advantages,
+                            Eigen::VectorXd* gradient);
+
 // The value loss mean over samples of (V(s) - target)^2, with its gradient added to `gradient` when not null.
 // Both take an optional `scratch` cache for the forward pass, which a caller evaluating many times keeps.
 double value_loss(const TrainableMlp& value, const Eigen::MatrixXd& observations, const std::vector<double>& targets,
                   Eigen::VectorXd* gradient, MlpCache* scratch = nullptr);
 
+// The memory of an update's passes over the batch, kept between updates by a training loop so that a batch of a
+// similar size needs no fresh pages (first touches of new memory cost more than the arithmetic here).
+struct TrpoWorkspace {
+  MlpCache policy;      // the old policy's forward pass (and the FVP's tangents)
+  MlpCache trial;       // the line search's
+  MlpCache value;       // the value function over the whole batch
+  MlpCache minibatch;   // the value fit's
+};
+
 // One TRPO iteration on `batch`: the policy step, then the value fit (Adam, `value_adam`, minibatches shuffled by
-// `shuffle`). With `time_it`, the report carries the seconds of each part.
+// `shuffle`). With `time_it`, the report carries the seconds of each part. `workspace`, when given, is reused.
 TrpoReport trpo_update(TrainableMlp& policy, TrainableMlp& value, Adam& value_adam, const RolloutBatch& batch,
-                       const TrpoOptions& options, kernel::random::RandomStream& shuffle, bool time_it = false);
+                       const TrpoOptions& options, kernel::random::RandomStream& shuffle, bool time_it = false,
+                       TrpoWorkspace* workspace = nullptr);
 
 }  // namespace learner

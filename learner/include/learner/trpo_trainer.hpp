@@ -73,6 +73,7 @@ class TrpoTrainer {
   TrainableMlp policy_;
   TrainableMlp value_;
   Adam value_adam_;
+  TrpoWorkspace workspace_;
   kernel::random::RandomStream rollout_seeds_;
   kernel::random::RandomStream shuffle_;
   std::uint64_t iteration_ = 0;

@@ -39,6 +39,14 @@ double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observati
   return total / n;
 }
 
+double mean_beta_kl_of_outputs(const Eigen::MatrixXd& z, const std::vector<BetaParams>& old) {
+  double total = 0.0;
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    total += beta_kl(old[static_cast<std::size_t>(s)], beta_from_logits(z(0, s), z(1, s)));
+  }
+  return total / static_cast<double>(z.cols());
+}
+
 Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const Eigen::VectorXd& v,
                                       double damping) {
   const Eigen::MatrixXd& jv = policy.jvp(cache, v);  // logit tangents, 2 x N

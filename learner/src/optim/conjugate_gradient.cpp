@@ -22,6 +22,7 @@ ConjugateGradientResult conjugate_gradient(const std::function<Eigen::VectorXd(c
     rr = next;
   }
   result.residual_norm = std::sqrt(rr);
+  result.residual = std::move(r);
   return result;
 }
 

@@ -25,9 +25,9 @@ void shuffle_indices(std::vector<std::size_t>& order, kernel::random::RandomStre
 }  // namespace
 
 void advantages_of(const TrainableMlp& value, const RolloutBatch& batch, const TrpoOptions& options,
-                   std::vector<double>* advantages, std::vector<double>* value_targets) {
-  MlpCache cache;
-  const Eigen::MatrixXd values = value.forward(batch.observations, &cache);
+                   std::vector<double>* advantages, std::vector<double>* value_targets, MlpCache* scratch) {
+  MlpCache local;
+  const Eigen::MatrixXd& values = value.forward(batch.observations, scratch != nullptr ? scratch : &local);
   MlpCache boot_cache;
   const Eigen::MatrixXd bootstrap = value.forward(batch.bootstrap_observations, &boot_cache);
   advantages->assign(batch.samples(), 0.0);
@@ -54,10 +54,17 @@ double trpo_surrogate(const TrainableMlp& policy, const Eigen::MatrixXd& observa
                       const std::vector<double>& advantages, Eigen::VectorXd* gradient, MlpCache* scratch) {
   MlpCache local;
   MlpCache& cache = scratch != nullptr ? *scratch : local;
-  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
+  policy.forward(observations, &cache);
+  return surrogate_of_forward(policy, cache, actions, old_log_prob, advantages, gradient);
+}
+
+double surrogate_of_forward(const TrainableMlp& policy, const MlpCache& cache, const std::vector<double>& actions,
+                            const std::vector<double>& old_log_prob, const std::vector<double>& advantages,
+                            Eigen::VectorXd* gradient) {
+  const Eigen::MatrixXd& z = cache.output;
   const auto n = static_cast<double>(z.cols());
   double total = 0.0;
-  Eigen::MatrixXd d_z(2, z.cols());
+  Eigen::MatrixXd d_z(2, gradient != nullptr ? z.cols() : 0);
   for (Eigen::Index s = 0; s < z.cols(); ++s) {
     const auto k = static_cast<std::size_t>(s);
     const BetaParams p = beta_from_logits(z(0, s), z(1, s));
@@ -92,7 +99,10 @@ double value_loss(const TrainableMlp& value, const Eigen::MatrixXd& observations
 }
 
 TrpoReport trpo_update(TrainableMlp& policy, TrainableMlp& value, Adam& value_adam, const RolloutBatch& batch,
-                       const TrpoOptions& options, kernel::random::RandomStream& shuffle, bool time_it) {
+                       const TrpoOptions& options, kernel::random::RandomStream& shuffle, bool time_it,
+                       TrpoWorkspace* workspace) {
+  TrpoWorkspace local;
+  TrpoWorkspace& w = workspace != nullptr ? *workspace : local;
   TrpoReport report;
   const std::size_t n = batch.samples();
   if (n == 0) return report;
@@ -102,35 +112,42 @@ TrpoReport trpo_update(TrainableMlp& policy, TrainableMlp& value, Adam& value_ad
 
   // The policy step.
   std::vector<double> advantages, targets;
-  advantages_of(value, batch, options, &advantages, &targets);
-  MlpCache cache;
+  MlpCache& value_cache = w.value;
+  advantages_of(value, batch, options, &advantages, &targets, &value_cache);
+  for (std::size_t s = 0; s < n; ++s) {
+    const double e = value_cache.output(0, static_cast<Eigen::Index>(s)) - targets[s];
+    report.value_loss_before += e * e;
+  }
+  report.value_loss_before /= static_cast<double>(n);
+  MlpCache& cache = w.policy;
   policy.forward(batch.observations, &cache);
   const std::vector<BetaParams> old = beta_params_of(cache);
   std::vector<double> old_log_prob(n);
   for (std::size_t s = 0; s < n; ++s) old_log_prob[s] = beta_log_prob(old[s], batch.actions[s]);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy.parameter_count()));
-  MlpCache trial;  // every later pass over the batch reuses this memory
   const double surrogate_before =
-      trpo_surrogate(policy, batch.observations, batch.actions, old_log_prob, advantages, &gradient, &trial);
+      surrogate_of_forward(policy, cache, batch.actions, old_log_prob, advantages, &gradient);
   const auto fisher = [&](const Eigen::VectorXd& v) {
     return fisher_vector_product(policy, cache, v, options.cg_damping);
   };
   const ConjugateGradientResult solved = conjugate_gradient(fisher, gradient, options.cg_iterations);
   report.cg_residual = solved.residual_norm;
-  const double half_curvature = 0.5 * solved.x.dot(fisher(solved.x));
+  // s^T F s = s^T (g - r) from CG's own residual: no eleventh product.
+  const double half_curvature = 0.5 * (solved.x.dot(gradient) - solved.x.dot(solved.residual));
   if (time_it) {
     report.seconds_fvp_cg = seconds_since(clock);
     clock = hal::monotonic_ns();
   }
   const Eigen::VectorXd before = policy.parameters();
+  MlpCache& trial = w.trial;  // every pass of the line search reuses this memory
   if (half_curvature > 0.0 && std::isfinite(half_curvature)) {
     const Eigen::VectorXd full_step = solved.x * std::sqrt(options.max_kl / half_curvature);
     double fraction = 1.0;
     for (int k = 0; k <= options.line_search_halvings; ++k, fraction *= 0.5) {
       policy.parameters() = before + fraction * full_step;
-      const double surrogate =
-          trpo_surrogate(policy, batch.observations, batch.actions, old_log_prob, advantages, nullptr, &trial);
-      const double kl = mean_beta_kl(policy, batch.observations, old, nullptr, &trial);
+      policy.forward(batch.observations, &trial);
+      const double surrogate = surrogate_of_forward(policy, trial, batch.actions, old_log_prob, advantages, nullptr);
+      const double kl = mean_beta_kl_of_outputs(trial.output, old);
       report.line_search_steps = k + 1;
       if (surrogate - surrogate_before > options.min_surrogate_gain && kl <= options.max_kl && std::isfinite(surrogate)) {
         report.accepted = true;
@@ -141,19 +158,15 @@ TrpoReport trpo_update(TrainableMlp& policy, TrainableMlp& value, Adam& value_ad
     }
   }
   if (!report.accepted) policy.parameters() = before;  // exactly the old weights
-  {
-    policy.forward(batch.observations, &trial);
-    for (const BetaParams& p : beta_params_of(trial)) report.entropy += beta_entropy(p);
-    report.entropy /= static_cast<double>(n);
-  }
+  for (const BetaParams& p : beta_params_of(report.accepted ? trial : cache)) report.entropy += beta_entropy(p);
+  report.entropy /= static_cast<double>(n);
   if (time_it) {
     report.seconds_line_search = seconds_since(clock);
     clock = hal::monotonic_ns();
   }
 
   // The value fit: Adam over shuffled minibatches.
-  MlpCache value_cache, minibatch_cache;
-  report.value_loss_before = value_loss(value, batch.observations, targets, nullptr, &value_cache);
+  MlpCache& minibatch_cache = w.minibatch;
   std::vector<std::size_t> order(n);
   for (std::size_t s = 0; s < n; ++s) order[s] = s;
   const std::size_t size = static_cast<std::size_t>(std::max(options.value_minibatch, 1));

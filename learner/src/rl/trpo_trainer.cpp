@@ -62,7 +62,7 @@ IterationReport TrpoTrainer::iterate() {
   reward_(batch);
   report.samples = batch.samples();
   report.mean_return = mean_return(batch);
-  report.update = trpo_update(policy_, value_, value_adam_, batch, options_.trpo, shuffle_);
+  report.update = trpo_update(policy_, value_, value_adam_, batch, options_.trpo, shuffle_, false, &workspace_);
   report.iteration = ++iteration_;
   return report;
 }

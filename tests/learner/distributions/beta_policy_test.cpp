@@ -104,6 +104,10 @@ TEST(BetaPolicy, ConjugateGradientOnTheDampedFisherMatchesADirectSolve) {
       [&](const Eigen::VectorXd& v) { return learner::fisher_vector_product(policy, cache, v, damping); }, g, 10);
   EXPECT_EQ(ten.iterations, 10);
   EXPECT_LT(ten.residual_norm, 0.5 * g.norm());
+  // The carried residual is b - A x, so TRPO's s^T F s = s^T (g - r) needs no further product.
+  const double curvature = ten.x.dot(f * ten.x);
+  EXPECT_NEAR(ten.x.dot(g) - ten.x.dot(ten.residual), curvature, 1e-10 * curvature);
+  EXPECT_NEAR((g - f * ten.x - ten.residual).norm(), 0.0, 1e-10 * g.norm());
 }
 
 }  // namespace
