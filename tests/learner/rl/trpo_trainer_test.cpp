@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "kernel/sim/sim_fixtures.hpp"
 
@@ -73,6 +74,74 @@ TEST(TrpoTrainer, LearnsTheTargetSpeedOfTheRingToWithinFivePercentOfTheOptimum) 
   EXPECT_LT(start, 0.5 * optimum) << "the task must not be solved at the start";
   EXPECT_GE(final_return, 0.95 * optimum);
   EXPECT_GT(accepted, 30);
+}
+
+// A short run for the determinism tests: 30 s of ring, 2 rollouts per iteration.
+const kernel::Model& short_ring() {
+  static const kernel::Model model = imin_test::model_of("ring", kernel::DriverKind::policy, 30);
+  return model;
+}
+
+std::uint64_t hash_after(int iterations, std::uint64_t seed, int threads) {
+  learner::TrpoTrainer trainer(short_ring(), small_options(seed, threads), target_speed_reward);
+  for (int k = 0; k < iterations; ++k) trainer.iterate();
+  return trainer.weight_hash();
+}
+
+TEST(TrpoTrainer, TheWeightsAreAFunctionOfTheSeedOnlyWhateverTheThreadCount) {
+  const std::uint64_t one_thread = hash_after(3, 7, 1);
+  EXPECT_EQ(one_thread, hash_after(3, 7, 1)) << "the same seed";
+  EXPECT_EQ(one_thread, hash_after(3, 7, 2)) << "two threads";
+  EXPECT_NE(one_thread, hash_after(3, 8, 1)) << "another seed";
+  EXPECT_NE(one_thread, hash_after(2, 7, 1)) << "another iteration count";
+}
+
+// The golden hash of a short training run. It changes when the order of any sum, a random stream or an
+// elementary function changes; if that was intended, regenerate it with
+//   build/release/tests/learner_tests --gtest_filter=TrpoTrainer.GoldenWeightHash
+// (the failure prints the new value) and say why in the commit.
+TEST(TrpoTrainer, GoldenWeightHash) {
+  const std::uint64_t hash = hash_after(3, 7, 2);
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  EXPECT_STREQ(text, "bbdd5309f51f7baf");
+}
+
+TEST(TrpoTrainer, AResumedRunEqualsTheUninterruptedOne) {
+  learner::TrpoTrainer uninterrupted(short_ring(), small_options(7, 2), target_speed_reward);
+  for (int k = 0; k < 4; ++k) uninterrupted.iterate();
+
+  const std::string path = (std::filesystem::temp_directory_path() / "imin_trpo_resume_test.ckpt").string();
+  {
+    learner::TrpoTrainer first(short_ring(), small_options(7, 2), target_speed_reward);
+    first.iterate();
+    first.iterate();
+    ASSERT_TRUE(learner::save_checkpoint(path, first.checkpoint()).ok());
+  }
+  const kernel::Expected<learner::TrainingCheckpoint> loaded = learner::load_checkpoint(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded.value().iteration, 2u);
+  learner::TrpoTrainer resumed(short_ring(), small_options(7, 1), target_speed_reward);  // threads may differ
+  ASSERT_TRUE(resumed.restore(loaded.value()).ok());
+  resumed.iterate();
+  resumed.iterate();
+  EXPECT_EQ(resumed.iteration(), 4u);
+  EXPECT_EQ(resumed.weight_hash(), uninterrupted.weight_hash());
+  std::filesystem::remove(path);
+}
+
+TEST(TrpoTrainer, RestoreRefusesACheckpointOfOtherNetworksOrAnotherSeed) {
+  learner::TrpoTrainer trainer(short_ring(), small_options(7, 1), target_speed_reward);
+  learner::TrainerOptions wide = small_options(7, 1);
+  wide.hidden = {64, 64};
+  learner::TrpoTrainer other(short_ring(), wide, target_speed_reward);
+  const kernel::Expected<void> shape = trainer.restore(other.checkpoint());
+  ASSERT_FALSE(shape.ok());
+  EXPECT_EQ(shape.error().message, "the checkpoint's networks have other layers than --hidden gives");
+  learner::TrpoTrainer seeded(short_ring(), small_options(9, 1), target_speed_reward);
+  const kernel::Expected<void> seed = trainer.restore(seeded.checkpoint());
+  ASSERT_FALSE(seed.ok());
+  EXPECT_EQ(seed.error().message, "the checkpoint was made with seed 9; expected 7");
 }
 
 }  // namespace

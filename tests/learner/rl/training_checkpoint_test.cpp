@@ -1,0 +1,85 @@
+// Training checkpoints: a round trip keeps every bit; the decoder refuses, naming the field, a wrong magic, a
+// flipped bit, a wrong version, a truncated body and trailing bytes (the last three with a valid CRC, so that the
+// field checks themselves are reached); a missing file names the path.
+#include "learner/training_checkpoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "nn/model_file.hpp"
+
+namespace {
+
+learner::TrainingCheckpoint example() {
+  learner::TrainingCheckpoint c;
+  c.iteration = 17;
+  c.policy = learner::initial_trainable_mlp({11, 8, 2}, nn::Activation::tanh, 1, 1);
+  c.value = learner::initial_trainable_mlp({11, 8, 1}, nn::Activation::relu, 1, 2);
+  c.adam_steps = 42;
+  c.adam_first = Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(c.value.parameter_count()), -1.0, 1.0);
+  c.adam_second = c.adam_first.cwiseAbs() * 1e-3;
+  c.rollout_seeds = kernel::random::RandomStream(5, 3, 99);
+  c.shuffle = kernel::random::RandomStream(5, 4, 1234);
+  return c;
+}
+
+// `bytes` with its CRC recomputed, as a consistent but malformed file would have it.
+std::vector<std::uint8_t> with_crc(std::vector<std::uint8_t> bytes) {
+  const std::uint32_t crc = nn::crc32(bytes.data(), bytes.size() - 4);
+  std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
+  return bytes;
+}
+
+std::string refusal(const std::vector<std::uint8_t>& bytes) {
+  const kernel::Expected<learner::TrainingCheckpoint> c = learner::decode_checkpoint(bytes.data(), bytes.size());
+  return c.ok() ? "accepted" : c.error().message;
+}
+
+TEST(TrainingCheckpoint, ARoundTripKeepsEveryBit) {
+  const learner::TrainingCheckpoint c = example();
+  const std::vector<std::uint8_t> bytes = learner::encode_checkpoint(c);
+  const kernel::Expected<learner::TrainingCheckpoint> back = learner::decode_checkpoint(bytes.data(), bytes.size());
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back.value().iteration, 17u);
+  EXPECT_EQ(back.value().policy.parameters(), c.policy.parameters());
+  EXPECT_EQ(back.value().value.parameters(), c.value.parameters());
+  EXPECT_EQ(back.value().value.layers()[0].activation, nn::Activation::relu);
+  EXPECT_EQ(back.value().adam_steps, 42u);
+  EXPECT_EQ(back.value().adam_first, c.adam_first);
+  EXPECT_EQ(back.value().adam_second, c.adam_second);
+  EXPECT_EQ(back.value().rollout_seeds, c.rollout_seeds);
+  EXPECT_EQ(back.value().shuffle, c.shuffle);
+  EXPECT_EQ(learner::encode_checkpoint(back.value()), bytes);
+}
+
+TEST(TrainingCheckpoint, TheDecoderRefusesDamageNamingWhatIsWrong) {
+  const std::vector<std::uint8_t> good = learner::encode_checkpoint(example());
+  std::vector<std::uint8_t> b = good;
+  b[0] = 'X';
+  EXPECT_EQ(refusal(b), "not an imin training checkpoint (magic IMCK)");
+  b = good;
+  b[100] ^= 4;
+  EXPECT_EQ(refusal(b), "CRC-32 mismatch: the checkpoint is damaged");
+  b = good;
+  b[4] = 9;
+  EXPECT_EQ(refusal(with_crc(b)), "version 9; expected 1");
+  b = good;
+  b.erase(b.end() - 40, b.end() - 4);
+  EXPECT_EQ(refusal(with_crc(b)).rfind("truncated at ", 0), 0u) << refusal(with_crc(b));
+  b = good;
+  b.insert(b.end() - 4, 8, 0);
+  EXPECT_EQ(refusal(with_crc(b)), "8 bytes after the shuffle stream; expected the CRC-32");
+  b = good;
+  b[20] = 0;  // the policy's first layer: 0 inputs
+  b[21] = 0;
+  EXPECT_EQ(refusal(with_crc(b)).rfind("policy layer 0: 0 inputs", 0), 0u) << refusal(with_crc(b));
+}
+
+TEST(TrainingCheckpoint, AMissingFileNamesThePath) {
+  const kernel::Expected<learner::TrainingCheckpoint> c = learner::load_checkpoint("/nonexistent/run.ckpt");
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.error().message.rfind("/nonexistent/run.ckpt: ", 0), 0u) << c.error().message;
+}
+
+}  // namespace
