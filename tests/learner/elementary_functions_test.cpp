@@ -8,7 +8,9 @@
 #include <math.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <vector>
 
 namespace {
 
@@ -71,6 +73,20 @@ TEST(ElementaryFunctions, TanhSigmoidAndSoftplusWithinFourTimesTenToTheMinusSixt
   EXPECT_EQ(learner::det::sigmoid(1e4), 1.0);
   EXPECT_GE(learner::det::sigmoid(-1e4), 0.0);
   EXPECT_TRUE(std::isnan(learner::det::tanh(std::nan(""))));
+}
+
+TEST(ElementaryFunctions, TheVectorisedTanhIsBitIdenticalToTheScalarOne) {
+  std::vector<double> x, y, slope;
+  for (double v = -60.0; v < 60.0; v += 0.00917) x.push_back(v);
+  x.insert(x.end(), {0.0, -0.0, 1e-300, -1e-300, 1e300, -1e300, HUGE_VAL, -HUGE_VAL});
+  y.resize(x.size());
+  slope.resize(x.size());
+  learner::det::tanh_with_slope(x.data(), y.data(), slope.data(), x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = learner::det::tanh(x[i]);
+    ASSERT_EQ(std::memcmp(&y[i], &t, sizeof t), 0) << x[i];
+    ASSERT_EQ(slope[i], 1.0 - t * t) << x[i];
+  }
 }
 
 TEST(ElementaryFunctions, PowerIsRepeatedSquaring) {

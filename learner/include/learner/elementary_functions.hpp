@@ -6,6 +6,7 @@
 #pragma once
 
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 
 namespace learner::det {
@@ -61,8 +62,7 @@ inline double exp_core(double y) {
 
 // tanh(x) = -m / (2 + m) with m = e^(-2|x|) - 1, sign restored; |x| beyond 22 gives +-1 as the formula does.
 inline double tanh_core(double x) {
-  const double a = __builtin_fabs(x);
-  const double y = -2.0 * a;
+  const double y = -2.0 * __builtin_fabs(x);
   const double m = expm1_core(y < -44.0 ? -44.0 : y);
   return __builtin_copysign(-m / (2.0 + m), x);
 }
@@ -90,6 +90,10 @@ double sigmoid(double x);
 
 // log(1 + e^x), without overflow for any x.
 double softplus(double x);
+
+// out[i] = tanh(in[i]) and slope[i] = 1 - out[i]^2 for n elements (no aliasing between the arrays): the same
+// values as tanh_core, in passes the compiler vectorises.
+void tanh_with_slope(const double* in, double* out, double* slope, std::size_t n);
 
 // x^n for an integer n >= 0 by repeated squaring (Adam's bias corrections).
 double power(double x, std::uint64_t n);

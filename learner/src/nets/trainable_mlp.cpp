@@ -49,10 +49,7 @@ void activate_with_slope(nn::Activation kind, const Eigen::MatrixXd& z, Eigen::M
   double* d = slope.data();
   switch (kind) {
     case nn::Activation::tanh:
-      for (Eigen::Index i = 0; i < n; ++i) {
-        y[i] = det::tanh_core(in[i]);
-        d[i] = 1.0 - y[i] * y[i];
-      }
+      det::tanh_with_slope(in, y, d, static_cast<std::size_t>(n));
       return;
     case nn::Activation::sigmoid:
       for (Eigen::Index i = 0; i < n; ++i) {

@@ -145,4 +145,12 @@ TEST(TrainableMlp, TheSameSeedGivesTheSameNetworkAndAnotherSeedAnother) {
   EXPECT_FALSE(a.parameters() == c.parameters());
 }
 
+TEST(TrainableMlp, EigenBlockingIsFixed) {
+  // Fixed before main, whatever the processor reports: products split their sums the same way everywhere.
+  const learner::EigenBlocking b = learner::eigen_blocking();
+  EXPECT_EQ(b.l1, 32 * 1024);
+  EXPECT_EQ(b.l2, 256 * 1024);
+  EXPECT_EQ(b.l3, 2 * 1024 * 1024);
+}
+
 }  // namespace
