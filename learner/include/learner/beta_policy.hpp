@@ -22,6 +22,15 @@ std::vector<BetaParams> beta_params_of(const MlpCache& cache);
 double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observations, const std::vector<BetaParams>& old,
                     Eigen::VectorXd* gradient, MlpCache* scratch = nullptr);
 
+// Mean over samples of log pi(actions[s] | observations[:, s]) (x clamped as beta_log_prob does), with its
+// gradient in the policy's parameters added to `gradient` when not null (behavioural cloning maximises it).
+double mean_beta_log_prob(const TrainableMlp& policy, const Eigen::MatrixXd& observations,
+                          const std::vector<double>& actions, Eigen::VectorXd* gradient, MlpCache* scratch = nullptr);
+
+// Mean over samples of the policy's Beta entropy (nats), with its gradient added to `gradient` when not null.
+double mean_beta_entropy(const TrainableMlp& policy, const Eigen::MatrixXd& observations, Eigen::VectorXd* gradient,
+                         MlpCache* scratch = nullptr);
+
 // Mean over samples of KL(old[s] || Beta of the logits z[:, s]) (2 x N logits of a forward pass).
 double mean_beta_kl_of_outputs(const Eigen::MatrixXd& z, const std::vector<BetaParams>& old);
 

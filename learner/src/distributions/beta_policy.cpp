@@ -39,6 +39,49 @@ double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observati
   return total / n;
 }
 
+double mean_beta_log_prob(const TrainableMlp& policy, const Eigen::MatrixXd& observations,
+                          const std::vector<double>& actions, Eigen::VectorXd* gradient, MlpCache* scratch) {
+  MlpCache local;
+  MlpCache& cache = scratch != nullptr ? *scratch : local;
+  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
+  const auto n = static_cast<double>(z.cols());
+  double total = 0.0;
+  Eigen::MatrixXd d_z(2, gradient != nullptr ? z.cols() : 0);
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    const BetaParams p = beta_from_logits(z(0, s), z(1, s));
+    const double x = actions[static_cast<std::size_t>(s)];
+    total += beta_log_prob(p, x);
+    if (gradient != nullptr) {
+      const BetaGradient g = logit_gradient(z(0, s), z(1, s), beta_log_prob_gradient(p, x));
+      d_z(0, s) = g.alpha / n;
+      d_z(1, s) = g.beta / n;
+    }
+  }
+  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
+  return total / n;
+}
+
+double mean_beta_entropy(const TrainableMlp& policy, const Eigen::MatrixXd& observations, Eigen::VectorXd* gradient,
+                         MlpCache* scratch) {
+  MlpCache local;
+  MlpCache& cache = scratch != nullptr ? *scratch : local;
+  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
+  const auto n = static_cast<double>(z.cols());
+  double total = 0.0;
+  Eigen::MatrixXd d_z(2, gradient != nullptr ? z.cols() : 0);
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    const BetaParams p = beta_from_logits(z(0, s), z(1, s));
+    total += beta_entropy(p);
+    if (gradient != nullptr) {
+      const BetaGradient g = logit_gradient(z(0, s), z(1, s), beta_entropy_gradient(p));
+      d_z(0, s) = g.alpha / n;
+      d_z(1, s) = g.beta / n;
+    }
+  }
+  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
+  return total / n;
+}
+
 double mean_beta_kl_of_outputs(const Eigen::MatrixXd& z, const std::vector<BetaParams>& old) {
   double total = 0.0;
   for (Eigen::Index s = 0; s < z.cols(); ++s) {

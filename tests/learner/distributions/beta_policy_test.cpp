@@ -34,25 +34,55 @@ struct PolicyBatch {
   }
 };
 
+// Worst relative error of `gradient` against central differences of `loss` over every parameter.
+template <class Loss>
+double worst_against_central_differences(Eigen::VectorXd& parameters, const Eigen::VectorXd& gradient, Loss loss) {
+  double worst = 0.0;
+  for (Eigen::Index p = 0; p < parameters.size(); ++p) {
+    const double keep = parameters[p];
+    const double h = 1e-5;
+    parameters[p] = keep + h;
+    const double up = loss();
+    parameters[p] = keep - h;
+    const double down = loss();
+    parameters[p] = keep;
+    const double numeric = (up - down) / (2.0 * h);
+    worst = std::fmax(worst, std::fabs(gradient[p] - numeric) / std::fmax(std::fabs(numeric), 1e-4));
+  }
+  return worst;
+}
+
 TEST(BetaPolicy, MeanKlGradientMatchesFiniteDifferences) {
   PolicyBatch s;
   // Away from the old policy, where the gradient is not zero.
   s.policy.parameters() += random_matrix(static_cast<Eigen::Index>(s.policy.parameter_count()), 1, 3, 0.05);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.policy.parameter_count()));
   learner::mean_beta_kl(s.policy, s.observations, s.old, &gradient);
-  double worst = 0.0;
-  for (Eigen::Index p = 0; p < gradient.size(); p += 7) {
-    const double keep = s.policy.parameters()[p];
-    const double h = 1e-6;
-    s.policy.parameters()[p] = keep + h;
-    const double up = learner::mean_beta_kl(s.policy, s.observations, s.old, nullptr);
-    s.policy.parameters()[p] = keep - h;
-    const double down = learner::mean_beta_kl(s.policy, s.observations, s.old, nullptr);
-    s.policy.parameters()[p] = keep;
-    const double numeric = (up - down) / (2.0 * h);
-    worst = std::fmax(worst, std::fabs(gradient[p] - numeric) / std::fmax(1e-3, std::fabs(numeric)));
-  }
-  EXPECT_LT(worst, 1e-5);
+  EXPECT_LT(worst_against_central_differences(s.policy.parameters(), gradient, [&] {
+              return learner::mean_beta_kl(s.policy, s.observations, s.old, nullptr);
+            }),
+            1e-6);
+}
+
+TEST(BetaPolicy, MeanLogProbAndEntropyGradientsInTheWeightsMatchCentralDifferences) {
+  PolicyBatch s;
+  std::vector<double> actions;
+  kernel::random::RandomStream random(7, 40);
+  for (const learner::BetaParams& p : s.old) actions.push_back(kernel::random::beta_variate(random, p.alpha, p.beta));
+  actions[0] = 0.0;  // clamped to 1e-6: still differentiable in the weights
+  const Eigen::Index n = static_cast<Eigen::Index>(s.policy.parameter_count());
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
+  learner::mean_beta_log_prob(s.policy, s.observations, actions, &gradient);
+  EXPECT_LT(worst_against_central_differences(s.policy.parameters(), gradient, [&] {
+              return learner::mean_beta_log_prob(s.policy, s.observations, actions, nullptr);
+            }),
+            1e-6);
+  gradient.setZero();
+  learner::mean_beta_entropy(s.policy, s.observations, &gradient);
+  EXPECT_LT(worst_against_central_differences(s.policy.parameters(), gradient, [&] {
+              return learner::mean_beta_entropy(s.policy, s.observations, nullptr);
+            }),
+            1e-6);
 }
 
 TEST(BetaPolicy, FisherVectorProductIsTheHessianOfTheMeanKl) {
