@@ -3,6 +3,7 @@ add_library(imin_learner STATIC
   src/elementary_functions.cpp
   src/special_functions.cpp
   src/quantizer.cpp
+  src/metrics.cpp
   src/float_mlp.cpp
   src/distributions/beta_distribution.cpp
   src/nets/trainable_mlp.cpp
