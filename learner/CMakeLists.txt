@@ -15,6 +15,7 @@ add_library(imin_learner STATIC
   src/rl/trpo.cpp
   src/rl/training_checkpoint.cpp
   src/rl/trpo_trainer.cpp
+  src/gail/discriminator.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -40,7 +40,8 @@ imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel
           learner/distributions/beta_distribution_test.cpp learner/nets/trainable_mlp_test.cpp learner/optim/adam_test.cpp
           learner/distributions/beta_policy_test.cpp learner/rl/advantage_test.cpp learner/rl/trpo_test.cpp
           learner/rl/rollout_test.cpp learner/rl/trpo_trainer_test.cpp
-          learner/rl/training_checkpoint_test.cpp)
+          learner/rl/training_checkpoint_test.cpp
+          learner/gail/discriminator_test.cpp)
 
 # The include rules of DESIGN.md section 2 and STYLE.md, read from the sources themselves.
 add_test(NAME layering.include_rules
