@@ -4,6 +4,7 @@ add_library(imin_learner STATIC
   src/special_functions.cpp
   src/quantizer.cpp
   src/metrics.cpp
+  src/expert_data.cpp
   src/float_mlp.cpp
   src/distributions/beta_distribution.cpp
   src/nets/trainable_mlp.cpp

@@ -5,9 +5,14 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp 
 
 find_package(nlohmann_json 3.10 REQUIRED)
 
-add_executable(imin main.cpp commands.cpp run_spec.cpp run_log.cpp simulate_command.cpp trajectory_csv.cpp
-                    model_io.cpp c_header_export.cpp export_command.cpp)
-target_include_directories(imin PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(imin PRIVATE imin::learner imin::kernel_spec imin::kernel imin::hal CLI11::CLI11
-                                   nlohmann_json::nlohmann_json)
+# Everything but main, as a library the unit tests link too.
+add_library(imin_app STATIC commands.cpp run_spec.cpp run_log.cpp simulate_command.cpp trajectory_csv.cpp
+                            expert_csv.cpp model_io.cpp c_header_export.cpp export_command.cpp)
+target_include_directories(imin_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(imin_app PUBLIC imin::learner imin::kernel_spec imin::kernel imin::hal CLI11::CLI11
+                                      nlohmann_json::nlohmann_json)
+imin_target_defaults(imin_app)
+
+add_executable(imin main.cpp)
+target_link_libraries(imin PRIVATE imin_app)
 imin_target_defaults(imin)
