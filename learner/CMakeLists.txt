@@ -17,6 +17,7 @@ add_library(imin_learner STATIC
   src/rl/training_checkpoint.cpp
   src/rl/trpo_trainer.cpp
   src/gail/discriminator.cpp
+  src/imitation/behavioural_cloning.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

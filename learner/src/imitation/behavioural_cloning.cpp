@@ -1,0 +1,71 @@
+#include "learner/behavioural_cloning.hpp"
+
+#include <algorithm>
+
+#include "learner/beta_distribution.hpp"
+#include "learner/beta_policy.hpp"
+
+namespace learner {
+
+double bc_loss(const TrainableMlp& policy, const Eigen::MatrixXd& observations, const std::vector<double>& actions,
+               BcLoss loss, Eigen::VectorXd* gradient, MlpCache* scratch) {
+  if (loss == BcLoss::beta_likelihood) {
+    Eigen::VectorXd up;
+    if (gradient != nullptr) up = Eigen::VectorXd::Zero(gradient->size());
+    const double mean_log_prob =
+        mean_beta_log_prob(policy, observations, actions, gradient != nullptr ? &up : nullptr, scratch);
+    if (gradient != nullptr) *gradient -= up;
+    return -mean_log_prob;
+  }
+  MlpCache local;
+  MlpCache& cache = scratch != nullptr ? *scratch : local;
+  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
+  const auto n = static_cast<double>(z.cols());
+  double total = 0.0;
+  Eigen::MatrixXd d_z(2, gradient != nullptr ? z.cols() : 0);
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    const BetaParams p = beta_from_logits(z(0, s), z(1, s));
+    const double sum = p.alpha + p.beta;
+    const double e = p.alpha / sum - actions[static_cast<std::size_t>(s)];
+    total += e * e;
+    if (gradient != nullptr) {
+      // d mean / d alpha = beta / sum^2, d mean / d beta = -alpha / sum^2.
+      const BetaGradient g = logit_gradient(z(0, s), z(1, s), {2.0 * e * p.beta / (sum * sum), -2.0 * e * p.alpha / (sum * sum)});
+      d_z(0, s) = g.alpha / n;
+      d_z(1, s) = g.beta / n;
+    }
+  }
+  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
+  return total / n;
+}
+
+double train_bc(TrainableMlp& policy, Adam& adam, const Eigen::MatrixXd& observations,
+                const std::vector<double>& actions, const BcOptions& options, kernel::random::RandomStream& shuffle) {
+  const std::size_t n = static_cast<std::size_t>(observations.cols());
+  if (n == 0) return 0.0;
+  std::vector<std::size_t> order(n);
+  for (std::size_t s = 0; s < n; ++s) order[s] = s;
+  const std::size_t size = static_cast<std::size_t>(std::max(options.minibatch, 1));
+  Eigen::MatrixXd x;
+  std::vector<double> a;
+  MlpCache cache;
+  Eigen::VectorXd gradient(static_cast<Eigen::Index>(policy.parameter_count()));
+  for (int epoch = 0; epoch < options.epochs; ++epoch) {
+    for (std::size_t k = n; k > 1; --k) std::swap(order[k - 1], order[static_cast<std::size_t>(shuffle.next_u64() % k)]);
+    for (std::size_t start = 0; start < n; start += size) {
+      const std::size_t m = std::min(size, n - start);
+      x.resize(observations.rows(), static_cast<Eigen::Index>(m));
+      a.resize(m);
+      for (std::size_t k = 0; k < m; ++k) {
+        x.col(static_cast<Eigen::Index>(k)) = observations.col(static_cast<Eigen::Index>(order[start + k]));
+        a[k] = actions[order[start + k]];
+      }
+      gradient.setZero();
+      bc_loss(policy, x, a, options.loss, &gradient, &cache);
+      adam.step(policy.parameters(), gradient);
+    }
+  }
+  return bc_loss(policy, observations, actions, options.loss, nullptr);
+}
+
+}  // namespace learner

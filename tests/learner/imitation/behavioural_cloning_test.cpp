@@ -1,0 +1,75 @@
+// Behavioural cloning: both losses' gradients against central differences (relative 1e-6), and BC recovers the
+// action of a known rule (the action a linear function of one feature) from its samples.
+#include "learner/behavioural_cloning.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "kernel/random/samplers.hpp"
+#include "learner/beta_distribution.hpp"
+#include "learner/beta_policy.hpp"
+
+namespace {
+
+struct Data {
+  Eigen::MatrixXd observations;
+  std::vector<double> actions;
+};
+
+// Actions 0.2 + 0.6 * feature 1 (own speed), with a little noise.
+Data rule_data(Eigen::Index n) {
+  kernel::random::RandomStream random(31, 1);
+  Data d;
+  d.observations.resize(11, n);
+  for (Eigen::Index s = 0; s < n; ++s) {
+    for (Eigen::Index f = 0; f < 11; ++f) d.observations(f, s) = kernel::random::uniform01(random);
+    d.actions.push_back(learner::clamp_action(0.2 + 0.6 * d.observations(1, s) + 0.02 * kernel::random::standard_normal(random)));
+  }
+  return d;
+}
+
+TEST(BehaviouralCloning, BothLossGradientsMatchCentralDifferences) {
+  const Data d = rule_data(30);
+  for (const learner::BcLoss loss : {learner::BcLoss::beta_likelihood, learner::BcLoss::mean_squared_error}) {
+    learner::TrainableMlp policy = learner::initial_trainable_mlp({11, 16, 16, 2}, nn::Activation::tanh, 2, 1);
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy.parameter_count()));
+    learner::bc_loss(policy, d.observations, d.actions, loss, &gradient);
+    double worst = 0.0;
+    for (Eigen::Index p = 0; p < gradient.size(); ++p) {
+      const double keep = policy.parameters()[p];
+      policy.parameters()[p] = keep + 1e-5;
+      const double up = learner::bc_loss(policy, d.observations, d.actions, loss, nullptr);
+      policy.parameters()[p] = keep - 1e-5;
+      const double down = learner::bc_loss(policy, d.observations, d.actions, loss, nullptr);
+      policy.parameters()[p] = keep;
+      const double numeric = (up - down) / 2e-5;
+      worst = std::fmax(worst, std::fabs(gradient[p] - numeric) / std::fmax(std::fabs(numeric), 1e-4));
+    }
+    EXPECT_LT(worst, 1e-6) << "loss " << static_cast<int>(loss);
+  }
+}
+
+TEST(BehaviouralCloning, RecoversAKnownRuleFromItsSamples) {
+  const Data d = rule_data(2000);
+  for (const learner::BcLoss loss : {learner::BcLoss::beta_likelihood, learner::BcLoss::mean_squared_error}) {
+    learner::TrainableMlp policy = learner::initial_trainable_mlp({11, 32, 32, 2}, nn::Activation::tanh, 2, 1);
+    learner::Adam adam(policy.parameter_count(), {1e-3});
+    kernel::random::RandomStream shuffle(3, 1);
+    learner::BcOptions options;
+    options.loss = loss;
+    options.epochs = 20;
+    learner::train_bc(policy, adam, d.observations, d.actions, options, shuffle);
+    learner::MlpCache cache;
+    policy.forward(d.observations, &cache);
+    double sq = 0.0;
+    const std::vector<learner::BetaParams> heads = learner::beta_params_of(cache);
+    for (std::size_t s = 0; s < heads.size(); ++s) {
+      const double e = learner::beta_mean(heads[s]) - (0.2 + 0.6 * d.observations(1, static_cast<Eigen::Index>(s)));
+      sq += e * e;
+    }
+    EXPECT_LT(std::sqrt(sq / static_cast<double>(heads.size())), 0.03) << "loss " << static_cast<int>(loss);
+  }
+}
+
+}  // namespace
