@@ -5,6 +5,7 @@ add_library(imin_learner STATIC
   src/quantizer.cpp
   src/metrics.cpp
   src/expert_data.cpp
+  src/evaluation.cpp
   src/float_mlp.cpp
   src/distributions/beta_distribution.cpp
   src/nets/trainable_mlp.cpp

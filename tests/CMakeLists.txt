@@ -36,7 +36,7 @@ imin_add_gtest(kernel_spec_tests LABELS kernel LIBRARIES imin::kernel_spec nlohm
           kernel/spec/cityflow_scenario_test.cpp kernel/spec/route_planner_test.cpp)
 
 imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel_spec
-  SOURCES learner/special_functions_test.cpp learner/elementary_functions_test.cpp learner/metrics_test.cpp learner/quantizer_test.cpp learner/quantizer_bound_test.cpp
+  SOURCES learner/special_functions_test.cpp learner/elementary_functions_test.cpp learner/metrics_test.cpp learner/evaluation_test.cpp learner/quantizer_test.cpp learner/quantizer_bound_test.cpp
           learner/distributions/beta_distribution_test.cpp learner/nets/trainable_mlp_test.cpp learner/optim/adam_test.cpp
           learner/distributions/beta_policy_test.cpp learner/rl/advantage_test.cpp learner/rl/trpo_test.cpp
           learner/rl/rollout_test.cpp learner/rl/trpo_trainer_test.cpp

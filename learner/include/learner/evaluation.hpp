@@ -1,0 +1,31 @@
+// Evaluation (DESIGN.md section 6): the policy drives every vehicle of the scenario at once, with the expert's
+// spawns and the Beta mean, and its dense trajectories are compared with the expert's (learner/metrics.hpp).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "kernel/model.hpp"
+#include "learner/expert_data.hpp"
+#include "learner/metrics.hpp"
+#include "nn/model_file.hpp"
+
+namespace learner {
+
+// The trajectories of one run of `model` (policy driver) with `network`'s Beta mean: every vehicle's route
+// distance and speed per step, and its travel time when it left the network. `end_ms` receives the run's end.
+std::vector<VehicleTrack> policy_tracks(const kernel::Model& model, const nn::Model& network, std::int64_t* end_ms);
+
+// The expert's tracks, a vehicle counted as having completed its trip when its last point comes before the last
+// second of the data (it left the network; the others were still driving when the recording stopped).
+std::vector<VehicleTrack> expert_tracks(const ExpertTrajectories& expert);
+
+// On a ring nobody leaves: each track's travel time becomes the time of its first lap of `lap_m`.
+void use_first_lap_times(std::vector<VehicleTrack>& tracks, double lap_m);
+
+// The metrics of `network` driving `model` against `expert` (their travel times as the caller set them);
+// `ring_lap_m` > 0 measures travel time as the first lap on both sides.
+TrajectoryMetrics evaluate_policy(const kernel::Model& model, const nn::Model& network,
+                                  std::vector<VehicleTrack> expert, double ring_lap_m = 0.0);
+
+}  // namespace learner
