@@ -18,6 +18,7 @@ add_library(imin_learner STATIC
   src/rl/training_checkpoint.cpp
   src/rl/trpo_trainer.cpp
   src/gail/discriminator.cpp
+  src/gail/gail_trainer.cpp
   src/imitation/behavioural_cloning.cpp
 )
 add_library(imin::learner ALIAS imin_learner)

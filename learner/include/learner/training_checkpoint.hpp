@@ -5,7 +5,8 @@
 //   "IMCK" magic, u32 version (1), u64 iteration, then policy and value networks (u32 layer count; per layer u32
 //   inputs, u32 outputs, u32 activation; then the flat parameters as f64), then Adam (u64 steps, f64 first and
 //   second moments, one per value parameter), then two random streams (u64 seed, stream, counter each: the
-//   rollout seeds and the minibatch shuffle), then u32 CRC-32 of every byte before it.
+//   rollout seeds and the minibatch shuffle), then u32 count of auxiliary networks (GAIL's discriminator, ...), each
+//   a network, its Adam state and its random stream as above, then u32 CRC-32 of every byte before it.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +20,16 @@
 
 namespace learner {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;
+
+// A network trained beside the policy (GAIL's discriminator), with its optimiser and random stream.
+struct AuxiliaryNetwork {
+  TrainableMlp network;
+  std::uint64_t adam_steps = 0;
+  Eigen::VectorXd adam_first;
+  Eigen::VectorXd adam_second;
+  kernel::random::RandomStream stream{0, 0};
+};
 
 // The state of a training run between two iterations.
 struct TrainingCheckpoint {
@@ -31,6 +41,7 @@ struct TrainingCheckpoint {
   Eigen::VectorXd adam_second;
   kernel::random::RandomStream rollout_seeds{0, 0};
   kernel::random::RandomStream shuffle{0, 0};
+  std::vector<AuxiliaryNetwork> auxiliary;
 };
 
 // The checkpoint's bytes.

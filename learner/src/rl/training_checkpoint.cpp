@@ -113,6 +113,14 @@ std::vector<std::uint8_t> encode_checkpoint(const TrainingCheckpoint& c) {
   for (Eigen::Index k = 0; k < c.adam_second.size(); ++k) w.f64(c.adam_second[k]);
   w.stream(c.rollout_seeds);
   w.stream(c.shuffle);
+  w.u32(static_cast<std::uint32_t>(c.auxiliary.size()));
+  for (const AuxiliaryNetwork& a : c.auxiliary) {
+    w.network(a.network);
+    w.u64(a.adam_steps);
+    for (Eigen::Index k = 0; k < a.adam_first.size(); ++k) w.f64(a.adam_first[k]);
+    for (Eigen::Index k = 0; k < a.adam_second.size(); ++k) w.f64(a.adam_second[k]);
+    w.stream(a.stream);
+  }
   w.u32(nn::crc32(w.bytes.data(), w.bytes.size()));
   return w.bytes;
 }
@@ -146,8 +154,27 @@ kernel::Expected<TrainingCheckpoint> decode_checkpoint(const std::uint8_t* bytes
   if (!r.stream(&c.rollout_seeds, "rollout seed stream") || !r.stream(&c.shuffle, "shuffle stream")) {
     return Error{r.error()};
   }
+  std::uint32_t auxiliary = 0;
+  if (!r.u32(&auxiliary, "auxiliary network count")) return Error{r.error()};
+  if (auxiliary > 8) return Error{"auxiliary network count " + std::to_string(auxiliary) + "; expected at most 8"};
+  for (std::uint32_t k = 0; k < auxiliary; ++k) {
+    AuxiliaryNetwork a;
+    const std::string name = "auxiliary network " + std::to_string(k);
+    if (!r.network(&a.network, name) || !r.u64(&a.adam_steps, (name + " Adam steps").c_str())) return Error{r.error()};
+    const auto n = static_cast<Eigen::Index>(a.network.parameter_count());
+    a.adam_first.resize(n);
+    a.adam_second.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (!r.f64(&a.adam_first[j], (name + " Adam first moment").c_str())) return Error{r.error()};
+    }
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (!r.f64(&a.adam_second[j], (name + " Adam second moment").c_str())) return Error{r.error()};
+    }
+    if (!r.stream(&a.stream, (name + " stream").c_str())) return Error{r.error()};
+    c.auxiliary.push_back(std::move(a));
+  }
   if (r.at() != size - 8) {
-    return Error{std::to_string(size - 8 - r.at()) + " bytes after the shuffle stream; expected the CRC-32"};
+    return Error{std::to_string(size - 8 - r.at()) + " bytes after the last field; expected the CRC-32"};
   }
   return c;
 }

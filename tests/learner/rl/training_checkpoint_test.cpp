@@ -21,6 +21,13 @@ learner::TrainingCheckpoint example() {
   c.adam_second = c.adam_first.cwiseAbs() * 1e-3;
   c.rollout_seeds = kernel::random::RandomStream(5, 3, 99);
   c.shuffle = kernel::random::RandomStream(5, 4, 1234);
+  learner::AuxiliaryNetwork d;
+  d.network = learner::initial_trainable_mlp({12, 4, 1}, nn::Activation::tanh, 1, 3);
+  d.adam_steps = 7;
+  d.adam_first = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(d.network.parameter_count()), 0.25);
+  d.adam_second = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(d.network.parameter_count()), 0.5);
+  d.stream = kernel::random::RandomStream(5, 9, 77);
+  c.auxiliary.push_back(d);
   return c;
 }
 
@@ -50,6 +57,11 @@ TEST(TrainingCheckpoint, ARoundTripKeepsEveryBit) {
   EXPECT_EQ(back.value().adam_second, c.adam_second);
   EXPECT_EQ(back.value().rollout_seeds, c.rollout_seeds);
   EXPECT_EQ(back.value().shuffle, c.shuffle);
+  ASSERT_EQ(back.value().auxiliary.size(), 1u);
+  EXPECT_EQ(back.value().auxiliary[0].network.parameters(), c.auxiliary[0].network.parameters());
+  EXPECT_EQ(back.value().auxiliary[0].adam_steps, 7u);
+  EXPECT_EQ(back.value().auxiliary[0].adam_second, c.auxiliary[0].adam_second);
+  EXPECT_EQ(back.value().auxiliary[0].stream, c.auxiliary[0].stream);
   EXPECT_EQ(learner::encode_checkpoint(back.value()), bytes);
 }
 
@@ -63,13 +75,13 @@ TEST(TrainingCheckpoint, TheDecoderRefusesDamageNamingWhatIsWrong) {
   EXPECT_EQ(refusal(b), "CRC-32 mismatch: the checkpoint is damaged");
   b = good;
   b[4] = 9;
-  EXPECT_EQ(refusal(with_crc(b)), "version 9; expected 1");
+  EXPECT_EQ(refusal(with_crc(b)), "version 9; expected 2");
   b = good;
   b.erase(b.end() - 40, b.end() - 4);
   EXPECT_EQ(refusal(with_crc(b)).rfind("truncated at ", 0), 0u) << refusal(with_crc(b));
   b = good;
   b.insert(b.end() - 4, 8, 0);
-  EXPECT_EQ(refusal(with_crc(b)), "8 bytes after the shuffle stream; expected the CRC-32");
+  EXPECT_EQ(refusal(with_crc(b)), "8 bytes after the last field; expected the CRC-32");
   b = good;
   b[20] = 0;  // the policy's first layer: 0 inputs
   b[21] = 0;
