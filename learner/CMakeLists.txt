@@ -20,6 +20,7 @@ add_library(imin_learner STATIC
   src/gail/discriminator.cpp
   src/gail/gail_trainer.cpp
   src/imitation/behavioural_cloning.cpp
+  src/calibration/calibration.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

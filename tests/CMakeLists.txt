@@ -41,7 +41,8 @@ imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel
           learner/distributions/beta_policy_test.cpp learner/rl/advantage_test.cpp learner/rl/trpo_test.cpp
           learner/rl/rollout_test.cpp learner/rl/trpo_trainer_test.cpp
           learner/rl/training_checkpoint_test.cpp
-          learner/gail/discriminator_test.cpp learner/gail/gail_trainer_test.cpp learner/imitation/behavioural_cloning_test.cpp)
+          learner/gail/discriminator_test.cpp learner/gail/gail_trainer_test.cpp learner/imitation/behavioural_cloning_test.cpp
+          learner/calibration/calibration_test.cpp)
 
 # The include rules of DESIGN.md section 2 and STYLE.md, read from the sources themselves.
 add_test(NAME layering.include_rules

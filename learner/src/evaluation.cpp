@@ -43,16 +43,31 @@ class TrackSink final : public kernel::ObservationSink {
 
 }  // namespace
 
-std::vector<VehicleTrack> policy_tracks(const kernel::Model& model, const nn::Model& network, std::int64_t* end_ms) {
+namespace {
+
+std::vector<VehicleTrack> run_tracks(const kernel::Model& model, const nn::Model* network, std::int64_t* end_ms) {
   kernel::Simulator simulator(model);
-  const kernel::Expected<void> set = simulator.set_policy({network, false, 0});
-  IMIN_ASSERT(set.ok(), "the policy network has the policy driver's shape");
+  if (network != nullptr) {
+    const kernel::Expected<void> set = simulator.set_policy({*network, false, 0});
+    IMIN_ASSERT(set.ok(), "the policy network has the policy driver's shape");
+  }
   kernel::State state(model);
   TrackSink sink(model.spawns.size());
   const std::int64_t steps = model.duration_ms / model.interval_ms;
   for (std::int64_t k = 0; k < steps; ++k) simulator.step(state, &sink);
   if (end_ms != nullptr) *end_ms = steps * model.interval_ms;
   return sink.take();
+}
+
+}  // namespace
+
+std::vector<VehicleTrack> policy_tracks(const kernel::Model& model, const nn::Model& network, std::int64_t* end_ms) {
+  return run_tracks(model, &network, end_ms);
+}
+
+std::vector<VehicleTrack> driver_tracks(const kernel::Model& model, std::int64_t* end_ms) {
+  IMIN_ASSERT(model.driver != kernel::DriverKind::policy, "the policy driver needs a network");
+  return run_tracks(model, nullptr, end_ms);
 }
 
 std::vector<VehicleTrack> expert_tracks(const ExpertTrajectories& expert) {

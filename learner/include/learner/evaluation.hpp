@@ -16,6 +16,9 @@ namespace learner {
 // distance and speed per step, and its travel time when it left the network. `end_ms` receives the run's end.
 std::vector<VehicleTrack> policy_tracks(const kernel::Model& model, const nn::Model& network, std::int64_t* end_ms);
 
+// The same for a model whose driver needs no policy (cityflow, krauss, idm, ...).
+std::vector<VehicleTrack> driver_tracks(const kernel::Model& model, std::int64_t* end_ms);
+
 // The expert's tracks, a vehicle counted as having completed its trip when its last point comes before the last
 // second of the data (it left the network; the others were still driving when the recording stopped).
 std::vector<VehicleTrack> expert_tracks(const ExpertTrajectories& expert);
