@@ -8,6 +8,7 @@
 #include "kernel/random/samplers.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 #include "learner/beta_policy.hpp"
+#include "learner/discriminator.hpp"
 #include "learner/trpo.hpp"
 
 namespace {
@@ -77,6 +78,27 @@ void BM_FisherVectorProduct(benchmark::State& bench) {
   bench.SetItemsProcessed(bench.iterations() * static_cast<std::int64_t>(kSamples));
 }
 BENCHMARK(BM_FisherVectorProduct)->Unit(benchmark::kMillisecond);
+
+// GAIL's discriminator work of one iteration: 10 epochs of balanced minibatches of 32 over 5,000 generated
+// samples against 1,500 expert samples (the PyTorch peer: 0.55 s, DESIGN.md section 8).
+void BM_GailDiscriminator(benchmark::State& bench) {
+  const learner::TrainableMlp policy = learner::initial_trainable_mlp({11, 32, 32, 2}, nn::Activation::tanh, 1, 1);
+  const learner::RolloutBatch batch = synthetic_batch(policy);
+  const Eigen::MatrixXd generated = learner::state_action_inputs(batch.observations, batch.actions);
+  const Eigen::MatrixXd expert = generated.leftCols(1500).array() * 0.9;
+  const learner::TrainableMlp initial = learner::initial_trainable_mlp({12, 32, 32, 1}, nn::Activation::tanh, 1, 5);
+  for (auto _ : bench) {
+    bench.PauseTiming();
+    learner::TrainableMlp d = initial;
+    learner::Adam adam(d.parameter_count(), {});
+    kernel::random::RandomStream shuffle(1, 2);
+    bench.ResumeTiming();
+    const learner::DiscriminatorReport r = learner::train_discriminator(d, adam, expert, generated, 10, 32, shuffle);
+    benchmark::DoNotOptimize(r.loss);
+  }
+  bench.SetItemsProcessed(bench.iterations() * static_cast<std::int64_t>(kSamples) * 10);
+}
+BENCHMARK(BM_GailDiscriminator)->Unit(benchmark::kMillisecond);
 
 void BM_Rollout(benchmark::State& bench, const char* scenario) {
   kernel::ModelOptions options;
