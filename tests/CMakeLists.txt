@@ -183,3 +183,8 @@ add_test(NAME cli.export_and_policy_driver
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_and_policy
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/export_and_policy.cmake)
 set_tests_properties(cli.export_and_policy_driver PROPERTIES LABELS cli)
+add_test(NAME cli.eval_scores_a_policy_against_an_expert
+         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_POLICY=$<TARGET_FILE:make_test_policy>
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/eval_command
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/eval_command.cmake)
+set_tests_properties(cli.eval_scores_a_policy_against_an_expert PROPERTIES LABELS cli)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "eval_command.hpp"
 #include "export_command.hpp"
 #include "simulate_command.hpp"
 #include "version.hpp"
@@ -26,7 +27,6 @@ struct PlannedCommand {
 // Subcommands of DESIGN.md section 1 whose implementation lands with a later issue; each one says so plainly.
 constexpr PlannedCommand kPlannedCommands[] = {
     {"train", "Train a policy (imin-gail, gail, bc, cfm-rs, cfm-ts, two-step variants)", "the learner"},
-    {"eval", "Evaluate a model against expert trajectories (RMSE of position, travel time, speed)", "the learner"},
     {"interpolate", "Fill the gaps of sparse trajectories (linear, pchip, kalman, indnet)", "the learner"},
     {"experiment", "Regenerate the paper's tables and figures over scenarios and seeds", "the experiment runner"},
 };
@@ -50,6 +50,7 @@ void add_commands(CLI::App& app) {
                    planned.arrives_with);
       throw CLI::RuntimeError(kNotBuiltYet);
     });
+    if (std::string(planned.name) == "train") add_eval_command(app);  // the order of DESIGN.md section 1
   }
 }
 

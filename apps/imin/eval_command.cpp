@@ -1,0 +1,86 @@
+#include "eval_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "expert_csv.hpp"
+#include "learner/evaluation.hpp"
+#include "run_spec.hpp"
+
+namespace imin_app {
+namespace {
+
+struct EvalOptions {
+  RunSpec spec;
+  std::string expert;
+  bool json = false;
+};
+
+// The lap of a looping path (a ring), 0 for a network vehicles leave.
+double lap_length_m(const kernel::Model& model) {
+  if (model.paths.empty() || !model.paths.front().loops) return 0.0;
+  const kernel::Path& path = model.paths.front();
+  const std::uint32_t last = path.first + path.count - 1;
+  return model.path_start_m[last] + model.drivables[model.path_drivables[last]].length_m;
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* command =
+      app.add_subcommand("eval", "Evaluate a model against expert trajectories (RMSE of position, travel time, speed)");
+  command->add_option("--model", options->spec.model, "The policy's .imn model")->required();
+  command->add_option("--scenario", options->spec.scenario, "The expert's scenario")->required();
+  command->add_option("--expert", options->expert, "The expert's folder (its dense.csv)")->required();
+  command->add_option("--duration", options->spec.duration_s,
+                      "Simulated seconds (default: until the expert's last point)");
+  command->add_option("--seed", options->spec.seed, "The scenario's seed, as the expert was made")->default_str("0");
+  command->add_option("--cityflow-version", options->spec.cityflow_version, "current or 2019")->default_str("current");
+  command->add_flag("--json", options->json, "Print one JSON object");
+  command->callback([options] {
+    RunSpec spec = options->spec;
+    spec.driver = "policy";
+    spec.policy_sample = false;
+    spec.cameras = "none";
+    const std::string dense = (std::filesystem::path(options->expert) / "dense.csv").string();
+    // The expert's span decides the default duration; read it against a first build of the scenario.
+    if (spec.duration_s <= 0.0) {
+      RunSpec probe = spec;
+      probe.duration_s = 1.0;
+      kernel::Expected<PreparedRun> first = prepare_run(probe);
+      if (!first.ok()) throw std::runtime_error(first.error().message);
+      kernel::Expected<learner::ExpertTrajectories> expert = read_expert_csv(dense, first.value().model);
+      if (!expert.ok()) throw std::runtime_error(expert.error().message);
+      std::int64_t last_ms = 0;
+      for (const learner::ExpertPoint& p : expert.value().points) last_ms = std::max(last_ms, p.time_ms);
+      spec.duration_s = static_cast<double>(last_ms + first.value().model.interval_ms) / 1000.0;
+    }
+    kernel::Expected<PreparedRun> prepared = prepare_run(spec);
+    if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
+    const PreparedRun& run = prepared.value();
+    kernel::Expected<learner::ExpertTrajectories> expert = read_expert_csv(dense, run.model);
+    if (!expert.ok()) throw std::runtime_error(expert.error().message);
+    const double lap = lap_length_m(run.model);
+    const learner::TrajectoryMetrics m =
+        learner::evaluate_policy(run.model, run.policy.network, learner::expert_tracks(expert.value()), lap);
+    if (options->json) {
+      const nlohmann::json out = {{"rmse_time_s", m.rmse_time_s},         {"rmse_pos_km", m.rmse_pos_km},
+                                  {"rmse_speed_mps", m.rmse_speed_mps},   {"expert_vehicles", m.expert_vehicles},
+                                  {"timed_vehicles", m.timed_vehicles},   {"missing_vehicles", m.missing_vehicles},
+                                  {"seconds", m.seconds},                 {"travel_time", lap > 0.0 ? "first lap" : "trip"}};
+      std::printf("%s\n", out.dump().c_str());
+    } else {
+      std::printf("rmse_time_s %.6g (%zu vehicles, %s)\nrmse_pos_km %.6g\nrmse_speed_mps %.6g\n"
+                  "expert vehicles %zu, of them never driven by the model %zu, over %zu s\n",
+                  m.rmse_time_s, m.timed_vehicles, lap > 0.0 ? "first lap" : "whole trip", m.rmse_pos_km,
+                  m.rmse_speed_mps, m.expert_vehicles, m.missing_vehicles, m.seconds);
+    }
+  });
+}
+
+}  // namespace imin_app
