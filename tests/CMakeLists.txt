@@ -71,8 +71,8 @@ imin_add_cli_test(help_lists_every_command 0
 imin_add_cli_test(no_arguments_prints_help 0 "Subcommands:")
 imin_add_cli_test(unknown_command_is_a_usage_error 2 "bogus" bogus)
 imin_add_cli_test(unknown_flag_is_a_usage_error 2 "--frobnicate" --frobnicate)
-imin_add_cli_test(unbuilt_command_says_so 3 "imin train: not available in imin ${PROJECT_VERSION}; it arrives with"
-  train --method gail)
+imin_add_cli_test(unbuilt_command_says_so 3 "imin interpolate: not available in imin ${PROJECT_VERSION}; it arrives with"
+  interpolate --method linear)
 imin_add_cli_test(simulate_refuses_an_unknown_scenario 1
   "^imin: error: --scenario nowhere: unknown scenario; expected one of ring, ring:N, intersection, grid:RxC, hangzhou_4x4"
   simulate --scenario nowhere --out unused)
@@ -188,3 +188,7 @@ add_test(NAME cli.eval_scores_a_policy_against_an_expert
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/eval_command
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/eval_command.cmake)
 set_tests_properties(cli.eval_scores_a_policy_against_an_expert PROPERTIES LABELS cli)
+add_test(NAME cli.train_gail_and_bc
+         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/train_command
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/train_command.cmake)
+set_tests_properties(cli.train_gail_and_bc PROPERTIES LABELS cli)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "eval_command.hpp"
+#include "train_command.hpp"
 #include "export_command.hpp"
 #include "simulate_command.hpp"
 #include "version.hpp"
@@ -26,7 +27,6 @@ struct PlannedCommand {
 
 // Subcommands of DESIGN.md section 1 whose implementation lands with a later issue; each one says so plainly.
 constexpr PlannedCommand kPlannedCommands[] = {
-    {"train", "Train a policy (imin-gail, gail, bc, cfm-rs, cfm-ts, two-step variants)", "the learner"},
     {"interpolate", "Fill the gaps of sparse trajectories (linear, pchip, kalman, indnet)", "the learner"},
     {"experiment", "Regenerate the paper's tables and figures over scenarios and seeds", "the experiment runner"},
 };
@@ -41,6 +41,8 @@ void add_commands(CLI::App& app) {
   add_simulate_command(app);
   add_replay_command(app);
   add_export_command(app);
+  add_train_command(app);
+  add_eval_command(app);
   for (const PlannedCommand& planned : kPlannedCommands) {
     CLI::App* command = app.add_subcommand(planned.name, planned.summary);
     // Until the command exists, accept and ignore its arguments so the message below is what the user sees.
@@ -50,7 +52,6 @@ void add_commands(CLI::App& app) {
                    planned.arrives_with);
       throw CLI::RuntimeError(kNotBuiltYet);
     });
-    if (std::string(planned.name) == "train") add_eval_command(app);  // the order of DESIGN.md section 1
   }
 }
 

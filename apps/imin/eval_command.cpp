@@ -39,7 +39,8 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--expert", options->expert, "The expert's folder (its dense.csv)")->required();
   command->add_option("--duration", options->spec.duration_s,
                       "Simulated seconds (default: until the expert's last point)");
-  command->add_option("--seed", options->spec.seed, "The scenario's seed, as the expert was made")->default_str("0");
+  command->add_option("--scenario-seed", options->spec.seed, "The scenario's seed, as the expert was made")
+      ->default_str("0");
   command->add_option("--cityflow-version", options->spec.cityflow_version, "current or 2019")->default_str("current");
   command->add_flag("--json", options->json, "Print one JSON object");
   command->callback([options] {

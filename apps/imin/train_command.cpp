@@ -1,0 +1,200 @@
+#include "train_command.hpp"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "expert_csv.hpp"
+#include "hal/clock.hpp"
+#include "hal/file.hpp"
+#include "kernel/canonical_hash.hpp"
+#include "kernel/spec/cityflow_scenario.hpp"
+#include "learner/behavioural_cloning.hpp"
+#include "learner/gail_trainer.hpp"
+#include "run_spec.hpp"
+
+namespace imin_app {
+namespace {
+
+struct TrainOptions {
+  std::string method;
+  RunSpec spec;
+  std::string expert;
+  std::string expert_points = "sparse";
+  std::uint64_t seed = 0;
+  int iterations = 100;
+  int threads = 1;
+  int rollouts = 1;
+  double speed_scale_mps = 20.0;
+  bool resume = false;
+  std::string out;
+};
+
+void write_or_throw(const std::string& path, const std::string& text) {
+  const hal::FileResult result = hal::write_file_atomically(path.c_str(), text.data(), text.size());
+  if (!result.ok) throw std::runtime_error(path + ": cannot write: " + result.reason);
+}
+
+std::string hash_hex(const std::string& path) {
+  kernel::Expected<std::string> text = kernel::spec::read_text_file(path);
+  if (!text.ok()) return "unreadable";
+  kernel::CanonicalHasher hasher;
+  hasher.add_bytes(text.value().data(), text.value().size());
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hasher.digest()));
+  return hex;
+}
+
+void write_model(const std::string& path, const learner::TrainableMlp& policy, double scale) {
+  const learner::FloatMlp f = learner::to_float_mlp(policy);
+  std::string bytes(nn::model_file_bytes(f.mlp()), '\0');
+  nn::write_model(f.mlp(), static_cast<float>(scale), reinterpret_cast<std::uint8_t*>(bytes.data()), bytes.size());
+  write_or_throw(path, bytes);
+}
+
+// One line per iteration: rewritten in place on a terminal, plain lines otherwise.
+void show(const std::string& line, bool last) {
+  if (isatty(2) != 0) {
+    std::fprintf(stderr, "\r%-110s%s", line.c_str(), last ? "\n" : "");
+  } else {
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+}
+
+std::string eta(double elapsed_s, int done, int total) {
+  char text[64];
+  const double left = done > 0 ? elapsed_s / done * (total - done) : 0.0;
+  std::snprintf(text, sizeof text, "%.0f s, ETA %.0f s", elapsed_s, left);
+  return text;
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto options = std::make_shared<TrainOptions>();
+  CLI::App* command = app.add_subcommand("train", "Train a policy (imin-gail, gail, bc, cfm-rs, cfm-ts, two-step variants)");
+  command->add_option("--method", options->method, "gail or bc (imin-gail, cfm-rs, cfm-ts arrive later)")->required();
+  command->add_option("--scenario", options->spec.scenario, "The expert's scenario")->required();
+  command->add_option("--expert", options->expert, "The expert's folder (sparse.csv, dense.csv)")->required();
+  command->add_option("--expert-points", options->expert_points, "sparse (the paper's setting) or dense")
+      ->default_str("sparse");
+  command->add_option("--seed", options->seed, "Training seed")->default_str("0");
+  command->add_option("--scenario-seed", options->spec.seed, "The scenario's seed, as the expert was made")
+      ->default_str("0");
+  command->add_option("--iterations", options->iterations, "GAIL iterations, or BC epochs")->default_str("100")
+      ->check(CLI::Range(1, 1000000));
+  command->add_option("--threads", options->threads, "Rollout threads (results are the same for any count)")
+      ->default_str("1")->check(CLI::Range(1, 256));
+  command->add_option("--rollouts", options->rollouts, "Rollouts per GAIL iteration")->default_str("1")
+      ->check(CLI::Range(1, 1024));
+  command->add_option("--duration", options->spec.duration_s, "Seconds per rollout (default: the expert's span)");
+  command->add_option("--cityflow-version", options->spec.cityflow_version, "current or 2019")->default_str("current");
+  command->add_flag("--resume", options->resume, "Continue from <out>.ckpt");
+  command->add_option("--out", options->out, "The trained .imn model")->required();
+  command->callback([options] {
+    const TrainOptions& o = *options;
+    if (o.method != "gail" && o.method != "bc") {
+      if (o.method == "imin-gail" || o.method == "cfm-rs" || o.method == "cfm-ts") {
+        throw std::runtime_error("--method " + o.method + ": not available in this build yet; expected gail or bc");
+      }
+      throw std::runtime_error("--method " + o.method + ": expected gail or bc");
+    }
+    if (o.expert_points != "sparse" && o.expert_points != "dense") {
+      throw std::runtime_error("--expert-points " + o.expert_points + ": expected sparse or dense");
+    }
+    const std::string expert_path = (std::filesystem::path(o.expert) / (o.expert_points + ".csv")).string();
+    // The policy's model: the scenario with the policy driver (the network is given per run).
+    RunSpec spec = o.spec;
+    spec.driver = "cityflow";
+    spec.cameras = "none";
+    if (spec.duration_s <= 0.0) spec.duration_s = 1.0;
+    kernel::Expected<PreparedRun> probe = prepare_run(spec);
+    if (!probe.ok()) throw std::runtime_error(probe.error().message);
+    kernel::Expected<learner::ExpertTrajectories> expert = read_expert_csv(expert_path, probe.value().model);
+    if (!expert.ok()) throw std::runtime_error(expert.error().message);
+    if (o.spec.duration_s <= 0.0) {
+      std::int64_t last_ms = 0;
+      for (const learner::ExpertPoint& p : expert.value().points) last_ms = std::max(last_ms, p.time_ms);
+      spec.duration_s = static_cast<double>(last_ms + probe.value().model.interval_ms) / 1000.0;
+    }
+    kernel::Expected<PreparedRun> prepared = prepare_run(spec);
+    if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
+    kernel::Model model = prepared.value().model;
+    model.driver = kernel::DriverKind::policy;
+
+    const Eigen::MatrixXd observations = expert.value().observations();
+    const std::vector<double> actions = expert.value().actions(o.speed_scale_mps);
+    std::string log = "method " + o.method + "\nscenario " + o.spec.scenario + "\nseed " + std::to_string(o.seed) +
+          "\nscenario_seed " + std::to_string(o.spec.seed) +
+          "\nexpert " + expert_path + " " + hash_hex(expert_path) + "\nexpert_points " +
+          std::to_string(actions.size()) + "\nduration_s " + std::to_string(spec.duration_s) + "\niterations " +
+          std::to_string(o.iterations) + "\nrollouts " + std::to_string(o.rollouts) + "\nthreads " +
+          std::to_string(o.threads) + "\ncityflow_version " + o.spec.cityflow_version + "\n";
+    const std::string log_path = o.out + ".train.log";
+    const std::string checkpoint_path = o.out + ".ckpt";
+    const std::uint64_t start = hal::monotonic_ns();
+    const auto elapsed = [&] { return static_cast<double>(hal::monotonic_ns() - start) * 1e-9; };
+
+    if (o.method == "bc") {
+      learner::TrainableMlp policy = learner::initial_trainable_mlp(
+          {static_cast<std::uint32_t>(kernel::kFeatureCount), 32, 32, 2}, nn::Activation::tanh, o.seed, 1);
+      learner::Adam adam(policy.parameter_count(), {});
+      kernel::random::RandomStream shuffle(o.seed, 2);
+      learner::BcOptions bc;
+      bc.epochs = 1;
+      for (int k = 1; k <= o.iterations; ++k) {
+        const double loss = learner::train_bc(policy, adam, observations, actions, bc, shuffle);
+        char line[160];
+        std::snprintf(line, sizeof line, "epoch %d/%d  loss %.5f  %s", k, o.iterations, loss,
+                      eta(elapsed(), k, o.iterations).c_str());
+        log += std::string(line) + "\n";
+        show(line, k == o.iterations);
+      }
+      write_model(o.out, policy, o.speed_scale_mps);
+      write_or_throw(log_path, log);
+      std::printf("wrote %s\n", o.out.c_str());
+      return;
+    }
+
+    learner::GailOptions gail;
+    gail.trainer.seed = o.seed;
+    gail.trainer.threads = o.threads;
+    gail.trainer.rollouts_per_iteration = o.rollouts;
+    gail.trainer.speed_scale_mps = o.speed_scale_mps;
+    learner::GailTrainer trainer(model, gail, learner::state_action_inputs(observations, actions));
+    if (o.resume) {
+      kernel::Expected<learner::TrainingCheckpoint> c = learner::load_checkpoint(checkpoint_path);
+      if (!c.ok()) throw std::runtime_error(c.error().message);
+      if (kernel::Expected<void> restored = trainer.restore(c.value()); !restored.ok()) {
+        throw std::runtime_error(restored.error().within(checkpoint_path).message);
+      }
+      if (kernel::Expected<std::string> previous = kernel::spec::read_text_file(log_path); previous.ok()) {
+        log = previous.value() + "resumed at iteration " + std::to_string(trainer.generator().iteration()) + "\n";
+      }
+    }
+    for (int k = static_cast<int>(trainer.generator().iteration()) + 1; k <= o.iterations; ++k) {
+      const learner::GailReport r = trainer.iterate();
+      const learner::TrpoReport& u = r.generator.update;
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "iteration %d/%d  return %.3f  D acc %.2f/%.2f  kl %.4f  steps %d  entropy %.3f  value loss %.4f  %s",
+                    k, o.iterations, r.generator.mean_return, r.discriminator.expert_accuracy,
+                    r.discriminator.generated_accuracy, u.kl, u.line_search_steps, u.entropy, u.value_loss,
+                    eta(elapsed(), k, o.iterations).c_str());
+      log += std::string(line) + "\n";
+      if (kernel::Expected<void> saved = learner::save_checkpoint(checkpoint_path, trainer.checkpoint()); !saved.ok()) {
+        throw std::runtime_error(saved.error().message);
+      }
+      write_or_throw(log_path, log);
+      show(line, k == o.iterations);
+    }
+    write_model(o.out, trainer.generator().policy(), o.speed_scale_mps);
+    std::printf("wrote %s (%s, %s)\n", o.out.c_str(), checkpoint_path.c_str(), log_path.c_str());
+  });
+}
+
+}  // namespace imin_app
