@@ -143,7 +143,8 @@ imin_add_gtest(app_tests LABELS cli LIBRARIES imin_app
 imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::learner
   SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp
           kernel/sim/physics_test.cpp kernel/sim/model_builder_test.cpp
-          kernel/sim/golden_runs_test.cpp kernel/sim/la_floor_test.cpp kernel/sim/policy_driver_test.cpp)
+          kernel/sim/golden_runs_test.cpp kernel/sim/la_floor_test.cpp kernel/sim/policy_driver_test.cpp
+          kernel/sim/idm_driver_test.cpp)
 
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
   SOURCES nn/activation_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp)

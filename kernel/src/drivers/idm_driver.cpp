@@ -2,6 +2,13 @@
 // spread them), integrated over the control interval in four sub-steps against a leader assumed to keep its
 // speed, as SUMO does. A red light is a standing leader at the stop line. Optional white acceleration noise is
 // drawn from (seed, vehicle, tick).
+//
+// IDM alone is not collision-free in discrete time: the leader is assumed to keep its speed while it brakes, and
+// noise and parameter spread add to it (the ring's expert needed about 500 interventions of the collision guard in
+// 300 s). As SUMO bounds every model by a safe speed and a least next speed, the decision is then bounded: it
+// brakes at most at the emergency deceleration (SUMO's passenger default, 9 m/s^2) unless safety needs more, and
+// it never exceeds the speed from which the vehicle could still stop behind its leader (or stop line) if that
+// braked at the same rate, for the kernel's trapezoid motion (max_safe_stop_speed_ballistic).
 #include <algorithm>
 #include <cmath>
 
@@ -13,6 +20,7 @@ namespace kernel {
 namespace {
 
 constexpr int kSubsteps = 4;
+constexpr double kEmergencyDecel = 9.0;  // m/s^2
 constexpr double kMinGap = 1e-3;  // metres; IDM's interaction term diverges at zero gap
 
 // IDM acceleration at speed v with a gap `gap` to a leader at speed `leader_speed` (no leader: gap infinite).
@@ -37,7 +45,8 @@ class IdmDriver final : public Driver {
       const std::uint32_t ordinal = state.ordinal()[i];
       const DriverParams& p = model.driver_params[model.spawns[ordinal].driver_params];
       const double desired = std::min(p.max_speed_mps, model.drivables[state.drivable()[i]].max_speed_mps);
-      double v = state.speed_mps()[i];
+      const double v0 = state.speed_mps()[i];
+      double v = v0;
       const std::uint32_t leader = context.sensed.leader[i];
       const bool has_leader = leader != kNone && leader != i;
       double gap = has_leader ? context.sensed.gap_m[i] : HUGE_VAL;
@@ -59,7 +68,18 @@ class IdmDriver final : public Driver {
         stop_gap -= moved;
         v = next;
       }
-      next_speed[i] = std::max(0.0, v);
+      // Brake no harder than the emergency deceleration, unless the safe speed below asks for it.
+      double decided = std::max({0.0, v, v0 - kEmergencyDecel * dt});
+      double safe = HUGE_VAL;
+      const double gap0 = has_leader ? context.sensed.gap_m[i] : HUGE_VAL;
+      if (std::isfinite(gap0)) {
+        safe = max_safe_stop_speed_ballistic(gap0 + leader_speed * leader_speed / (2.0 * kEmergencyDecel), v0,
+                                             kEmergencyDecel, dt);
+      }
+      const double stop0 = stop_line_gap(context.sensed, i);
+      if (std::isfinite(stop0)) safe = std::min(safe, max_safe_stop_speed_ballistic(stop0, v0, kEmergencyDecel, dt));
+      decided = std::min(decided, safe);
+      next_speed[i] = decided;
     }
   }
 };

@@ -13,20 +13,6 @@ namespace {
 
 constexpr double kEmergencyDecel = 9.0;              // SUMO's default emergencyDecel, m/s^2
 
-// SUMO's maximumSafeStopSpeedBallistic, the Krauss safe speed for a trapezoid position update (the kernel's
-// ideal dynamics): the largest v1 with tau (v0 + v1) / 2 + v1^2 / (2 decel) <= room, where room is the gap plus
-// the leader's braking distance. SUMO's default Euler form would let a vehicle that brakes move farther than it
-// planned here, so imin uses the ballistic one.
-double max_safe_stop_speed_ballistic(double room, double speed, double decel, double tau) {
-  if (room <= 0.0) return 0.0;
-  const double a = 0.5 / decel;
-  const double b = 0.5 * tau;
-  const double c = 0.5 * tau * speed - room;
-  const double discriminant = b * b - 4.0 * a * c;
-  if (discriminant < 0.0) return 0.0;
-  return std::max(0.0, (std::sqrt(discriminant) - b) / (2.0 * a));
-}
-
 // The original Krauss (1998) safe speed.
 double krauss1998_safe_speed(double leader_speed, double gap, double decel, double tau, double dt) {
   if (leader_speed == 0.0 && gap < 0.01) return 0.0;
