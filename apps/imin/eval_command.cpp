@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "expert_csv.hpp"
+#include "krauss_model_file.hpp"
 #include "learner/evaluation.hpp"
 #include "run_spec.hpp"
 
@@ -46,6 +47,13 @@ void add_eval_command(CLI::App& app) {
   command->callback([options] {
     RunSpec spec = options->spec;
     spec.driver = "policy";
+    bool krauss = false;
+    if (is_krauss_model_file(spec.model)) {  // a calibrated Krauss driver (CFM-RS, CFM-TS)
+      kernel::Expected<KraussModelFile> file = read_krauss_model_file(spec.model);
+      if (!file.ok()) throw std::runtime_error(file.error().message);
+      spec.driver = file.value().driver;
+      krauss = true;
+    }
     spec.policy_sample = false;
     spec.cameras = "none";
     const std::string dense = (std::filesystem::path(options->expert) / "dense.csv").string();
@@ -67,8 +75,15 @@ void add_eval_command(CLI::App& app) {
     kernel::Expected<learner::ExpertTrajectories> expert = read_expert_csv(dense, run.model);
     if (!expert.ok()) throw std::runtime_error(expert.error().message);
     const double lap = lap_length_m(run.model);
-    const learner::TrajectoryMetrics m =
-        learner::evaluate_policy(run.model, run.policy.network, learner::expert_tracks(expert.value()), lap);
+    std::int64_t end_ms = 0;
+    std::vector<learner::VehicleTrack> generated = krauss ? learner::driver_tracks(run.model, &end_ms)
+                                                          : learner::policy_tracks(run.model, run.policy.network, &end_ms);
+    std::vector<learner::VehicleTrack> reference = learner::expert_tracks(expert.value());
+    if (lap > 0.0) {
+      learner::use_first_lap_times(generated, lap);
+      learner::use_first_lap_times(reference, lap);
+    }
+    const learner::TrajectoryMetrics m = learner::compare_trajectories(reference, generated, end_ms);
     if (options->json) {
       const nlohmann::json out = {{"rmse_time_s", m.rmse_time_s},         {"rmse_pos_km", m.rmse_pos_km},
                                   {"rmse_speed_mps", m.rmse_speed_mps},   {"expert_vehicles", m.expert_vehicles},

@@ -7,6 +7,10 @@
 #include "kernel/scenarios/builtin_scenarios.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
+#include "krauss_model_file.hpp"
+#include "learner/calibration.hpp"
+
+#include <optional>
 
 namespace imin_app {
 namespace {
@@ -108,9 +112,21 @@ Expected<PreparedRun> prepare_run(const RunSpec& spec) {
     }
     run.policy = kernel::PolicyInput{run.policy_file.model, spec.policy_sample, spec.seed};
   }
+  std::optional<KraussModelFile> krauss;
+  if ((options.driver == kernel::DriverKind::krauss || options.driver == kernel::DriverKind::krauss1998) &&
+      !spec.model.empty()) {
+    Expected<KraussModelFile> file = read_krauss_model_file(spec.model);
+    if (!file.ok()) return file.error();
+    if (file.value().driver != spec.driver) {
+      return Error{spec.model + ": driver: the parameters are for " + file.value().driver + ", not --driver " +
+                   spec.driver};
+    }
+    krauss = file.value();
+  }
   Expected<kernel::Model> model = kernel::build_model(run.scenario, options);
   if (!model.ok()) return model.error();
   run.model = std::move(model).value();
+  if (krauss) run.model = learner::with_krauss_parameters(run.model, krauss->parameters);
   for (const std::string* path : {static_cast<const std::string*>(&run.scenario.roadnet_path),
                                   static_cast<const std::string*>(&run.scenario.flow_path),
                                   static_cast<const std::string*>(&run.scenario.signal_plan_path), &spec.model}) {

@@ -125,7 +125,8 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--krauss-sigma", spec->krauss_sigma, "Krauss driver imperfection")->default_str("0.5");
   command->add_flag("!--no-signal-plan", spec->signal_plan, "Use the roadnet's fixed phase times");
   command->add_option("--max-vehicles", spec->max_vehicles, "Refuse scenarios creating more vehicles");
-  command->add_option("--model", spec->model, "The policy's .imn model (--driver policy)");
+  command->add_option("--model", spec->model,
+                      "The policy's .imn model (--driver policy), or a Krauss parameter file (--driver krauss1998|krauss)");
   command->add_flag("--policy-sample", spec->policy_sample, "Sample the policy's Beta head instead of its mean");
   command->add_option("--out", *out, "Output folder")->required();
   command->callback([spec, out] {

@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "expert_csv.hpp"
+#include "krauss_model_file.hpp"
+#include "learner/calibration.hpp"
 #include "hal/clock.hpp"
 #include "hal/file.hpp"
 #include "kernel/canonical_hash.hpp"
@@ -77,7 +79,7 @@ std::string eta(double elapsed_s, int done, int total) {
 void add_train_command(CLI::App& app) {
   auto options = std::make_shared<TrainOptions>();
   CLI::App* command = app.add_subcommand("train", "Train a policy (imin-gail, gail, bc, cfm-rs, cfm-ts, two-step variants)");
-  command->add_option("--method", options->method, "gail or bc (imin-gail, cfm-rs, cfm-ts arrive later)")->required();
+  command->add_option("--method", options->method, "gail, bc, cfm-rs or cfm-ts (imin-gail arrives later)")->required();
   command->add_option("--scenario", options->spec.scenario, "The expert's scenario")->required();
   command->add_option("--expert", options->expert, "The expert's folder (sparse.csv, dense.csv)")->required();
   command->add_option("--expert-points", options->expert_points, "sparse (the paper's setting) or dense")
@@ -85,7 +87,9 @@ void add_train_command(CLI::App& app) {
   command->add_option("--seed", options->seed, "Training seed")->default_str("0");
   command->add_option("--scenario-seed", options->spec.seed, "The scenario's seed, as the expert was made")
       ->default_str("0");
-  command->add_option("--iterations", options->iterations, "GAIL iterations, or BC epochs")->default_str("100")
+  command->add_option("--iterations", options->iterations,
+                      "GAIL iterations, BC epochs, CFM-RS draws (default 100) or CFM-TS moves (default 30)")
+      ->default_str("100")
       ->check(CLI::Range(1, 1000000));
   command->add_option("--threads", options->threads, "Rollout threads (results are the same for any count)")
       ->default_str("1")->check(CLI::Range(1, 256));
@@ -95,13 +99,13 @@ void add_train_command(CLI::App& app) {
   command->add_option("--cityflow-version", options->spec.cityflow_version, "current or 2019")->default_str("current");
   command->add_flag("--resume", options->resume, "Continue from <out>.ckpt");
   command->add_option("--out", options->out, "The trained .imn model")->required();
-  command->callback([options] {
+  command->callback([options, command] {
     const TrainOptions& o = *options;
-    if (o.method != "gail" && o.method != "bc") {
-      if (o.method == "imin-gail" || o.method == "cfm-rs" || o.method == "cfm-ts") {
-        throw std::runtime_error("--method " + o.method + ": not available in this build yet; expected gail or bc");
+    if (o.method != "gail" && o.method != "bc" && o.method != "cfm-rs" && o.method != "cfm-ts") {
+      if (o.method == "imin-gail") {
+        throw std::runtime_error("--method imin-gail: not available in this build yet; expected gail, bc, cfm-rs or cfm-ts");
       }
-      throw std::runtime_error("--method " + o.method + ": expected gail or bc");
+      throw std::runtime_error("--method " + o.method + ": expected gail, bc, cfm-rs or cfm-ts");
     }
     if (o.expert_points != "sparse" && o.expert_points != "dense") {
       throw std::runtime_error("--expert-points " + o.expert_points + ": expected sparse or dense");
@@ -138,6 +142,39 @@ void add_train_command(CLI::App& app) {
     const std::string checkpoint_path = o.out + ".ckpt";
     const std::uint64_t start = hal::monotonic_ns();
     const auto elapsed = [&] { return static_cast<double>(hal::monotonic_ns() - start) * 1e-9; };
+
+    if (o.method == "cfm-rs" || o.method == "cfm-ts") {
+      // Calibrate the original Krauss model (the paper's baselines) on the expert's sightings.
+      RunSpec krauss_spec = spec;
+      krauss_spec.driver = "krauss1998";
+      kernel::Expected<PreparedRun> krauss_run = prepare_run(krauss_spec);
+      if (!krauss_run.ok()) throw std::runtime_error(krauss_run.error().message);
+      const std::vector<learner::VehicleTrack> sightings = expert.value().tracks();
+      const int budget = command->count("--iterations") > 0 ? o.iterations : (o.method == "cfm-rs" ? 100 : 30);
+      kernel::random::RandomStream random(o.seed, 3);
+      const learner::CalibrationResult result =
+          o.method == "cfm-rs" ? learner::calibrate_random_search(krauss_run.value().model, sightings, budget, random)
+                               : learner::calibrate_tabu_search(krauss_run.value().model, sightings, budget);
+      for (std::size_t k = 0; k < result.evaluated.size(); ++k) {
+        const learner::CalibrationStep& s = result.evaluated[k];
+        char line[200];
+        std::snprintf(line, sizeof line, "evaluation %zu  max speed %.3f m/s  accel %.3f  decel %.3f m/s2  loss %.4f",
+                      k + 1, s.parameters.max_speed_mps, s.parameters.max_accel_mps2, s.parameters.max_decel_mps2,
+                      s.loss);
+        log += std::string(line) + "\n";
+      }
+      char best[200];
+      std::snprintf(best, sizeof best, "best: max speed %.3f m/s, accel %.3f, decel %.3f m/s2, loss %.4f (%zu evaluations, %s)",
+                    result.best.parameters.max_speed_mps, result.best.parameters.max_accel_mps2,
+                    result.best.parameters.max_decel_mps2, result.best.loss, result.evaluated.size(),
+                    eta(elapsed(), 1, 1).c_str());
+      log += std::string(best) + "\n";
+      show(best, true);
+      write_or_throw(o.out, krauss_model_text({"krauss1998", result.best.parameters, result.best.loss}));
+      write_or_throw(log_path, log);
+      std::printf("wrote %s\n", o.out.c_str());
+      return;
+    }
 
     if (o.method == "bc") {
       learner::TrainableMlp policy = learner::initial_trainable_mlp(
