@@ -9,6 +9,7 @@
 #include "kernel/spec/scenario_catalog.hpp"
 #include "learner/beta_policy.hpp"
 #include "learner/discriminator.hpp"
+#include "learner/gail_trainer.hpp"
 #include "learner/trpo.hpp"
 
 namespace {
@@ -115,6 +116,34 @@ void BM_Rollout(benchmark::State& bench, const char* scenario) {
   }
   bench.SetItemsProcessed(static_cast<std::int64_t>(samples));  // vehicle-steps
 }
+// One whole GAIL iteration on the ring (300 s, 6,600 samples): rollout, discriminator (10 epochs, minibatch 32)
+// and TRPO, reported as counters (the PyTorch peer: 0.84-0.92 s per whole update, DESIGN.md section 8).
+void BM_GailIteration(benchmark::State& bench) {
+  kernel::ModelOptions options;
+  options.driver = kernel::DriverKind::policy;
+  options.duration_ms = 300'000;
+  const kernel::Model model = kernel::build_model(kernel::spec::load_scenario("ring").value(), options).value();
+  learner::RolloutWorker worker(model);
+  learner::FloatMlp behaviour = learner::initial_mlp({11, 32, 32, 2}, nn::Activation::tanh, 9, 1);
+  const learner::RolloutBatch expert = worker.run({learner::float_model(behaviour, 20.0f), true, 99}, 0);
+  const Eigen::MatrixXd expert_inputs =
+      learner::state_action_inputs(expert.observations, expert.actions).leftCols(1500);
+  learner::GailOptions gail;
+  learner::GailTrainer trainer(model, gail, expert_inputs);
+  double rollout = 0.0, discriminator = 0.0, update = 0.0;
+  for (auto _ : bench) {
+    const learner::GailReport r = trainer.iterate();
+    rollout += r.generator.seconds_rollout;
+    discriminator += r.generator.seconds_reward;
+    update += r.generator.seconds_update;
+  }
+  const double n = static_cast<double>(bench.iterations());
+  bench.counters["rollout_s"] = rollout / n;
+  bench.counters["discriminator_s"] = discriminator / n;
+  bench.counters["trpo_s"] = update / n;
+}
+BENCHMARK(BM_GailIteration)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(BM_Rollout, ring, "ring")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Rollout, hangzhou_4x4, "hangzhou_4x4")->Unit(benchmark::kMillisecond);
 

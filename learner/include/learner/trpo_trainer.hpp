@@ -38,6 +38,10 @@ struct IterationReport {
   std::size_t samples = 0;
   double mean_return = 0.0;                   // mean over trajectories of the sum of rewards
   TrpoReport update;
+  // Wall seconds of the iteration's parts (reporting only; nothing depends on them).
+  double seconds_rollout = 0.0;
+  double seconds_reward = 0.0;                // the reward function (GAIL: the discriminator's training)
+  double seconds_update = 0.0;
 };
 
 // The loop.

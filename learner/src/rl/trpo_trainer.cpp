@@ -1,5 +1,6 @@
 #include "learner/trpo_trainer.hpp"
 
+#include "hal/clock.hpp"
 #include "kernel/canonical_hash.hpp"
 #include "kernel/observation_features.hpp"
 
@@ -57,12 +58,22 @@ IterationReport TrpoTrainer::iterate() {
   const FloatMlp behaviour = to_float_mlp(policy_);
   std::vector<std::uint64_t> seeds(static_cast<std::size_t>(std::max(options_.rollouts_per_iteration, 1)));
   for (std::uint64_t& s : seeds) s = rollout_seeds_.next_u64();
+  std::uint64_t clock = hal::monotonic_ns();
+  const auto lap = [&clock] {
+    const std::uint64_t now = hal::monotonic_ns();
+    const double seconds = static_cast<double>(now - clock) * 1e-9;
+    clock = now;
+    return seconds;
+  };
   RolloutBatch batch = collect_rollouts(model_, float_model(behaviour, static_cast<float>(options_.speed_scale_mps)),
                                         seeds, options_.threads);
+  report.seconds_rollout = lap();
   reward_(batch);
+  report.seconds_reward = lap();
   report.samples = batch.samples();
   report.mean_return = mean_return(batch);
   report.update = trpo_update(policy_, value_, value_adam_, batch, options_.trpo, shuffle_, false, &workspace_);
+  report.seconds_update = lap();
   report.iteration = ++iteration_;
   return report;
 }
