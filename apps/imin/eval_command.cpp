@@ -58,17 +58,7 @@ void add_eval_command(CLI::App& app) {
     spec.cameras = "none";
     const std::string dense = (std::filesystem::path(options->expert) / "dense.csv").string();
     // The expert's span decides the default duration; read it against a first build of the scenario.
-    if (spec.duration_s <= 0.0) {
-      RunSpec probe = spec;
-      probe.duration_s = 1.0;
-      kernel::Expected<PreparedRun> first = prepare_run(probe);
-      if (!first.ok()) throw std::runtime_error(first.error().message);
-      kernel::Expected<learner::ExpertTrajectories> expert = read_expert_csv(dense, first.value().model);
-      if (!expert.ok()) throw std::runtime_error(expert.error().message);
-      std::int64_t last_ms = 0;
-      for (const learner::ExpertPoint& p : expert.value().points) last_ms = std::max(last_ms, p.time_ms);
-      spec.duration_s = static_cast<double>(last_ms + first.value().model.interval_ms) / 1000.0;
-    }
+    if (spec.duration_s <= 0.0) spec.duration_s = std::max(1.0, expert_last_time_s(dense) + 1.0);
     kernel::Expected<PreparedRun> prepared = prepare_run(spec);
     if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
     const PreparedRun& run = prepared.value();

@@ -170,6 +170,26 @@ kernel::Expected<learner::ExpertTrajectories> parse_expert_csv(const std::string
   return out;
 }
 
+double expert_last_time_s(const std::string& path) {
+  kernel::Expected<std::string> text = kernel::spec::read_text_file(path);
+  if (!text.ok()) return 0.0;
+  double last = 0.0;
+  std::size_t at = text.value().find('\n');
+  const std::string& t = text.value();
+  while (at != std::string::npos && at + 1 < t.size()) {
+    const std::size_t start = at + 1;
+    const std::size_t comma = t.find(',', start);
+    at = t.find('\n', start);
+    if (comma == std::string::npos || (at != std::string::npos && comma > at)) continue;
+    const std::size_t second = t.find(',', comma + 1);
+    if (second == std::string::npos) continue;
+    double value = 0.0;
+    const auto parsed = std::from_chars(t.data() + comma + 1, t.data() + second, value);
+    if (parsed.ec == std::errc() && std::isfinite(value)) last = std::max(last, value);
+  }
+  return last;
+}
+
 kernel::Expected<learner::ExpertTrajectories> read_expert_csv(const std::string& path, const kernel::Model& model) {
   kernel::Expected<std::string> text = kernel::spec::read_text_file(path);
   if (!text.ok()) return text.error();

@@ -17,6 +17,10 @@ namespace imin_app {
 // The points of the CSV file at `path`, placed on `model`'s routes.
 kernel::Expected<learner::ExpertTrajectories> read_expert_csv(const std::string& path, const kernel::Model& model);
 
+// The last time in the t_s column of the CSV at `path`, seconds (0 when it has no readable row): the span a model
+// must cover before the file can be placed on it. Malformed rows are skipped here; read_expert_csv names them.
+double expert_last_time_s(const std::string& path);
+
 // The same from the file's text (`path` names it in errors).
 kernel::Expected<learner::ExpertTrajectories> parse_expert_csv(const std::string& text, const std::string& path,
                                                                const kernel::Model& model);

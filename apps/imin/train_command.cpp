@@ -115,18 +115,12 @@ void add_train_command(CLI::App& app) {
     RunSpec spec = o.spec;
     spec.driver = "cityflow";
     spec.cameras = "none";
-    if (spec.duration_s <= 0.0) spec.duration_s = 1.0;
-    kernel::Expected<PreparedRun> probe = prepare_run(spec);
-    if (!probe.ok()) throw std::runtime_error(probe.error().message);
-    kernel::Expected<learner::ExpertTrajectories> expert = read_expert_csv(expert_path, probe.value().model);
-    if (!expert.ok()) throw std::runtime_error(expert.error().message);
-    if (o.spec.duration_s <= 0.0) {
-      std::int64_t last_ms = 0;
-      for (const learner::ExpertPoint& p : expert.value().points) last_ms = std::max(last_ms, p.time_ms);
-      spec.duration_s = static_cast<double>(last_ms + probe.value().model.interval_ms) / 1000.0;
-    }
+    // The model must cover the expert's span (its spawns), then the rows are placed on it.
+    if (spec.duration_s <= 0.0) spec.duration_s = std::max(1.0, expert_last_time_s(expert_path) + 1.0);
     kernel::Expected<PreparedRun> prepared = prepare_run(spec);
     if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
+    kernel::Expected<learner::ExpertTrajectories> expert = read_expert_csv(expert_path, prepared.value().model);
+    if (!expert.ok()) throw std::runtime_error(expert.error().message);
     kernel::Model model = prepared.value().model;
     model.driver = kernel::DriverKind::policy;
 

@@ -50,6 +50,13 @@ run_imin(1 simulate --scenario ring --driver krauss --model "${w}/rs.json" --dur
 if(NOT output MATCHES "rs.json: driver: the parameters are for krauss1998, not --driver krauss")
   message(FATAL_ERROR "a Krauss file for another driver: ${output}")
 endif()
+# An expert whose vehicles enter over the whole run (the model must cover the expert's span).
+run_imin(0 simulate --scenario intersection --driver cityflow --duration 90 --out "${w}/crossing")
+run_imin(0 train --method bc --scenario intersection --expert "${w}/crossing" --iterations 2 --out "${w}/cbc.imn")
+run_imin(0 eval --model "${w}/cbc.imn" --scenario intersection --expert "${w}/crossing" --json)
+if(NOT output MATCHES "\"timed_vehicles\":[1-9]")
+  message(FATAL_ERROR "eval at the intersection: ${output}")
+endif()
 run_imin(1 train --method magic --scenario ring --expert "${w}/expert" --out "${w}/x.imn")
 if(NOT output MATCHES "--method magic: expected gail, bc, cfm-rs or cfm-ts")
   message(FATAL_ERROR "an unknown method: ${output}")
