@@ -3,22 +3,10 @@
 #include <algorithm>
 
 #include "learner/elementary_functions.hpp"
+#include "learner/shuffle.hpp"
 
 namespace learner {
 namespace {
-
-void shuffle_indices(std::vector<std::size_t>& order, kernel::random::RandomStream& shuffle) {
-  for (std::size_t k = order.size(); k > 1; --k) {
-    const std::size_t j = static_cast<std::size_t>(shuffle.next_u64() % k);
-    std::swap(order[k - 1], order[j]);
-  }
-}
-
-std::vector<std::size_t> identity_order(std::size_t n) {
-  std::vector<std::size_t> order(n);
-  for (std::size_t k = 0; k < n; ++k) order[k] = k;
-  return order;
-}
 
 // Mean BCE of one class (label 1 or 0) over the columns of `inputs`, and the fraction it gets right.
 void class_loss(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs, double label, double* loss,
@@ -89,13 +77,13 @@ DiscriminatorReport train_discriminator(TrainableMlp& discriminator, Adam& adam,
   if (n_g == 0 || n_e == 0) return report;
   const std::size_t size = static_cast<std::size_t>(std::max(minibatch, 1));
   std::vector<std::size_t> g_order = identity_order(n_g), e_order = identity_order(n_e);
-  shuffle_indices(e_order, shuffle);
+  shuffle_in_place(e_order, shuffle);
   std::size_t e_at = 0;
   DiscriminatorBatch batch;
   MlpCache cache;
   Eigen::VectorXd gradient(static_cast<Eigen::Index>(discriminator.parameter_count()));
   for (int epoch = 0; epoch < epochs; ++epoch) {
-    shuffle_indices(g_order, shuffle);
+    shuffle_in_place(g_order, shuffle);
     for (std::size_t start = 0; start < n_g; start += size) {
       const std::size_t m = std::min(size, n_g - start);
       batch.inputs.resize(generated.rows(), static_cast<Eigen::Index>(2 * m));
@@ -103,7 +91,7 @@ DiscriminatorReport train_discriminator(TrainableMlp& discriminator, Adam& adam,
       for (std::size_t k = 0; k < m; ++k) {
         batch.inputs.col(static_cast<Eigen::Index>(k)) = generated.col(static_cast<Eigen::Index>(g_order[start + k]));
         if (e_at == n_e) {  // the expert cycle starts again, in a new order
-          shuffle_indices(e_order, shuffle);
+          shuffle_in_place(e_order, shuffle);
           e_at = 0;
         }
         batch.inputs.col(static_cast<Eigen::Index>(m + k)) = expert.col(static_cast<Eigen::Index>(e_order[e_at++]));

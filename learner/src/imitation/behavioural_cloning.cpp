@@ -4,6 +4,7 @@
 
 #include "learner/beta_distribution.hpp"
 #include "learner/beta_policy.hpp"
+#include "learner/shuffle.hpp"
 
 namespace learner {
 
@@ -43,15 +44,14 @@ double train_bc(TrainableMlp& policy, Adam& adam, const Eigen::MatrixXd& observa
                 const std::vector<double>& actions, const BcOptions& options, kernel::random::RandomStream& shuffle) {
   const std::size_t n = static_cast<std::size_t>(observations.cols());
   if (n == 0) return 0.0;
-  std::vector<std::size_t> order(n);
-  for (std::size_t s = 0; s < n; ++s) order[s] = s;
+  std::vector<std::size_t> order = identity_order(n);
   const std::size_t size = static_cast<std::size_t>(std::max(options.minibatch, 1));
   Eigen::MatrixXd x;
   std::vector<double> a;
   MlpCache cache;
   Eigen::VectorXd gradient(static_cast<Eigen::Index>(policy.parameter_count()));
   for (int epoch = 0; epoch < options.epochs; ++epoch) {
-    for (std::size_t k = n; k > 1; --k) std::swap(order[k - 1], order[static_cast<std::size_t>(shuffle.next_u64() % k)]);
+    shuffle_in_place(order, shuffle);
     for (std::size_t start = 0; start < n; start += size) {
       const std::size_t m = std::min(size, n - start);
       x.resize(observations.rows(), static_cast<Eigen::Index>(m));

@@ -8,19 +8,12 @@
 #include "learner/advantage.hpp"
 #include "learner/beta_policy.hpp"
 #include "learner/conjugate_gradient.hpp"
+#include "learner/shuffle.hpp"
 
 namespace learner {
 namespace {
 
 double seconds_since(std::uint64_t start_ns) { return static_cast<double>(hal::monotonic_ns() - start_ns) * 1e-9; }
-
-// Minibatch order for one epoch: a Fisher-Yates shuffle of 0..n-1 driven by `shuffle`.
-void shuffle_indices(std::vector<std::size_t>& order, kernel::random::RandomStream& shuffle) {
-  for (std::size_t k = order.size(); k > 1; --k) {
-    const std::size_t j = static_cast<std::size_t>(shuffle.next_u64() % k);
-    std::swap(order[k - 1], order[j]);
-  }
-}
 
 }  // namespace
 
@@ -167,14 +160,13 @@ TrpoReport trpo_update(TrainableMlp& policy, TrainableMlp& value, Adam& value_ad
 
   // The value fit: Adam over shuffled minibatches.
   MlpCache& minibatch_cache = w.minibatch;
-  std::vector<std::size_t> order(n);
-  for (std::size_t s = 0; s < n; ++s) order[s] = s;
+  std::vector<std::size_t> order = identity_order(n);
   const std::size_t size = static_cast<std::size_t>(std::max(options.value_minibatch, 1));
   Eigen::MatrixXd x;
   std::vector<double> t;
   Eigen::VectorXd value_gradient(static_cast<Eigen::Index>(value.parameter_count()));
   for (int epoch = 0; epoch < options.value_epochs; ++epoch) {
-    shuffle_indices(order, shuffle);
+    shuffle_in_place(order, shuffle);
     for (std::size_t start = 0; start < n; start += size) {
       const std::size_t m = std::min(size, n - start);
       x.resize(batch.observations.rows(), static_cast<Eigen::Index>(m));

@@ -10,6 +10,7 @@
 
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
+#include "learner/central_differences.hpp"
 #include "learner/conjugate_gradient.hpp"
 
 namespace {
@@ -34,31 +35,13 @@ struct PolicyBatch {
   }
 };
 
-// Worst relative error of `gradient` against central differences of `loss` over every parameter.
-template <class Loss>
-double worst_against_central_differences(Eigen::VectorXd& parameters, const Eigen::VectorXd& gradient, Loss loss) {
-  double worst = 0.0;
-  for (Eigen::Index p = 0; p < parameters.size(); ++p) {
-    const double keep = parameters[p];
-    const double h = 1e-5;
-    parameters[p] = keep + h;
-    const double up = loss();
-    parameters[p] = keep - h;
-    const double down = loss();
-    parameters[p] = keep;
-    const double numeric = (up - down) / (2.0 * h);
-    worst = std::fmax(worst, std::fabs(gradient[p] - numeric) / std::fmax(std::fabs(numeric), 1e-4));
-  }
-  return worst;
-}
-
 TEST(BetaPolicy, MeanKlGradientMatchesFiniteDifferences) {
   PolicyBatch s;
   // Away from the old policy, where the gradient is not zero.
   s.policy.parameters() += random_matrix(static_cast<Eigen::Index>(s.policy.parameter_count()), 1, 3, 0.05);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.policy.parameter_count()));
   learner::mean_beta_kl(s.policy, s.observations, s.old, &gradient);
-  EXPECT_LT(worst_against_central_differences(s.policy.parameters(), gradient, [&] {
+  EXPECT_LT(imin_test::worst_against_central_differences(s.policy.parameters(), gradient, [&] {
               return learner::mean_beta_kl(s.policy, s.observations, s.old, nullptr);
             }),
             1e-6);
@@ -73,13 +56,13 @@ TEST(BetaPolicy, MeanLogProbAndEntropyGradientsInTheWeightsMatchCentralDifferenc
   const Eigen::Index n = static_cast<Eigen::Index>(s.policy.parameter_count());
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
   learner::mean_beta_log_prob(s.policy, s.observations, actions, &gradient);
-  EXPECT_LT(worst_against_central_differences(s.policy.parameters(), gradient, [&] {
+  EXPECT_LT(imin_test::worst_against_central_differences(s.policy.parameters(), gradient, [&] {
               return learner::mean_beta_log_prob(s.policy, s.observations, actions, nullptr);
             }),
             1e-6);
   gradient.setZero();
   learner::mean_beta_entropy(s.policy, s.observations, &gradient);
-  EXPECT_LT(worst_against_central_differences(s.policy.parameters(), gradient, [&] {
+  EXPECT_LT(imin_test::worst_against_central_differences(s.policy.parameters(), gradient, [&] {
               return learner::mean_beta_entropy(s.policy, s.observations, nullptr);
             }),
             1e-6);

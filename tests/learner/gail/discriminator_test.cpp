@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "kernel/random/samplers.hpp"
+#include "learner/central_differences.hpp"
 
 namespace {
 
@@ -32,17 +33,8 @@ TEST(Discriminator, BceGradientMatchesCentralDifferences) {
   for (int k = 0; k < 40; ++k) batch.labels.push_back(k < 20 ? 0.0 : 1.0);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(d.parameter_count()));
   learner::discriminator_loss(d, batch, &gradient);
-  double worst = 0.0;
-  for (Eigen::Index p = 0; p < gradient.size(); ++p) {
-    const double keep = d.parameters()[p];
-    d.parameters()[p] = keep + 1e-5;
-    const double up = learner::discriminator_loss(d, batch, nullptr);
-    d.parameters()[p] = keep - 1e-5;
-    const double down = learner::discriminator_loss(d, batch, nullptr);
-    d.parameters()[p] = keep;
-    const double numeric = (up - down) / 2e-5;
-    worst = std::fmax(worst, std::fabs(gradient[p] - numeric) / std::fmax(std::fabs(numeric), 1e-4));
-  }
+  const double worst = imin_test::worst_against_central_differences(
+      d.parameters(), gradient, [&] { return learner::discriminator_loss(d, batch, nullptr); });
   EXPECT_LT(worst, 1e-6);
 }
 

@@ -9,6 +9,7 @@
 #include "kernel/random/samplers.hpp"
 #include "learner/beta_distribution.hpp"
 #include "learner/beta_policy.hpp"
+#include "learner/central_differences.hpp"
 
 namespace {
 
@@ -35,17 +36,8 @@ TEST(BehaviouralCloning, BothLossGradientsMatchCentralDifferences) {
     learner::TrainableMlp policy = learner::initial_trainable_mlp({11, 16, 16, 2}, nn::Activation::tanh, 2, 1);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy.parameter_count()));
     learner::bc_loss(policy, d.observations, d.actions, loss, &gradient);
-    double worst = 0.0;
-    for (Eigen::Index p = 0; p < gradient.size(); ++p) {
-      const double keep = policy.parameters()[p];
-      policy.parameters()[p] = keep + 1e-5;
-      const double up = learner::bc_loss(policy, d.observations, d.actions, loss, nullptr);
-      policy.parameters()[p] = keep - 1e-5;
-      const double down = learner::bc_loss(policy, d.observations, d.actions, loss, nullptr);
-      policy.parameters()[p] = keep;
-      const double numeric = (up - down) / 2e-5;
-      worst = std::fmax(worst, std::fabs(gradient[p] - numeric) / std::fmax(std::fabs(numeric), 1e-4));
-    }
+    const double worst = imin_test::worst_against_central_differences(
+        policy.parameters(), gradient, [&] { return learner::bc_loss(policy, d.observations, d.actions, loss, nullptr); });
     EXPECT_LT(worst, 1e-6) << "loss " << static_cast<int>(loss);
   }
 }

@@ -10,6 +10,7 @@
 
 #include "kernel/random/samplers.hpp"
 #include "learner/beta_policy.hpp"
+#include "learner/central_differences.hpp"
 
 namespace {
 
@@ -42,23 +43,6 @@ learner::RolloutBatch synthetic_batch(const learner::TrainableMlp& policy, std::
   return batch;
 }
 
-template <class Loss>
-double worst_relative_error(Eigen::VectorXd& parameters, const Eigen::VectorXd& gradient, Loss loss) {
-  double worst = 0.0;
-  for (Eigen::Index p = 0; p < parameters.size(); ++p) {
-    const double keep = parameters[p];
-    const double h = 1e-5;
-    parameters[p] = keep + h;
-    const double up = loss();
-    parameters[p] = keep - h;
-    const double down = loss();
-    parameters[p] = keep;
-    const double numeric = (up - down) / (2.0 * h);
-    worst = std::fmax(worst, std::fabs(gradient[p] - numeric) / std::fmax(std::fabs(numeric), 1e-4));
-  }
-  return worst;
-}
-
 TEST(Trpo, SurrogateGradientMatchesCentralDifferences) {
   learner::TrainableMlp policy = learner::initial_trainable_mlp({11, 16, 16, 2}, nn::Activation::tanh, 5, 1);
   const learner::RolloutBatch batch = synthetic_batch(policy, 20);
@@ -73,7 +57,7 @@ TEST(Trpo, SurrogateGradientMatchesCentralDifferences) {
   policy.parameters() += random_matrix(static_cast<Eigen::Index>(policy.parameter_count()), 1, 4, 0.05);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy.parameter_count()));
   learner::trpo_surrogate(policy, batch.observations, batch.actions, old_log_prob, advantages, &gradient);
-  const double worst = worst_relative_error(policy.parameters(), gradient, [&] {
+  const double worst = imin_test::worst_against_central_differences(policy.parameters(), gradient, [&] {
     return learner::trpo_surrogate(policy, batch.observations, batch.actions, old_log_prob, advantages, nullptr);
   });
   EXPECT_LT(worst, 1e-6);
@@ -86,7 +70,7 @@ TEST(Trpo, ValueLossGradientMatchesCentralDifferences) {
   for (Eigen::Index s = 0; s < 50; ++s) targets.push_back(std::sin(static_cast<double>(s)));
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(value.parameter_count()));
   learner::value_loss(value, x, targets, &gradient);
-  const double worst = worst_relative_error(value.parameters(), gradient,
+  const double worst = imin_test::worst_against_central_differences(value.parameters(), gradient,
                                             [&] { return learner::value_loss(value, x, targets, nullptr); });
   EXPECT_LT(worst, 1e-6);
 }

@@ -1,0 +1,28 @@
+// The gradient check of the learner's tests: the worst relative error of an analytic gradient against central
+// differences of the loss in every parameter (step 1e-5; relative to max(|numeric|, 1e-4), so that components
+// near zero are compared absolutely).
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace imin_test {
+
+template <class Loss>
+double worst_against_central_differences(Eigen::VectorXd& parameters, const Eigen::VectorXd& gradient, Loss loss) {
+  double worst = 0.0;
+  for (Eigen::Index p = 0; p < parameters.size(); ++p) {
+    const double keep = parameters[p];
+    const double h = 1e-5;
+    parameters[p] = keep + h;
+    const double up = loss();
+    parameters[p] = keep - h;
+    const double down = loss();
+    parameters[p] = keep;
+    const double numeric = (up - down) / (2.0 * h);
+    worst = std::fmax(worst, std::fabs(gradient[p] - numeric) / std::fmax(std::fabs(numeric), 1e-4));
+  }
+  return worst;
+}
+
+}  // namespace imin_test
