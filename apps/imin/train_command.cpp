@@ -210,11 +210,13 @@ void add_train_command(CLI::App& app) {
     for (int k = static_cast<int>(trainer.generator().iteration()) + 1; k <= o.iterations; ++k) {
       const learner::GailReport r = trainer.iterate();
       const learner::TrpoReport& u = r.generator.update;
-      char line[256];
+      char line[320];
       std::snprintf(line, sizeof line,
-                    "iteration %d/%d  return %.3f  D acc %.2f/%.2f  kl %.4f  steps %d  entropy %.3f  value loss %.4f  %s",
-                    k, o.iterations, r.generator.mean_return, r.discriminator.expert_accuracy,
-                    r.discriminator.generated_accuracy, u.kl, u.line_search_steps, u.entropy, u.value_loss,
+                    "iteration %d/%d  return %.3f  reward %.4f  D acc %.2f/%.2f  kl %.4f  gain %.4f  steps %d  entropy %.3f"
+                    "  value loss %.4f  %s",
+                    k, o.iterations, r.generator.mean_return, u.mean_reward, r.discriminator.expert_accuracy,
+                    r.discriminator.generated_accuracy, u.kl, u.surrogate_gain, u.line_search_steps, u.entropy,
+                    u.value_loss,
                     eta(elapsed(), k, o.iterations).c_str());
       log += std::string(line) + "\n";
       if (kernel::Expected<void> saved = learner::save_checkpoint(checkpoint_path, trainer.checkpoint()); !saved.ok()) {
