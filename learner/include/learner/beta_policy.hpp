@@ -12,6 +12,33 @@
 
 namespace learner {
 
+// The mean over the samples of `observations` of term(s, p) (value and gradient in (alpha, beta) of sample s, whose
+// Beta head is p), with its gradient in the policy's parameters added to `gradient` when not null: the one
+// forward pass, logit chain rule and backprop that every per-sample Beta objective shares. `scratch`, when given,
+// holds the forward pass.
+template <class Term>
+double mean_beta_objective(const TrainableMlp& policy, const Eigen::MatrixXd& observations, Eigen::VectorXd* gradient,
+                           MlpCache* scratch, Term term) {
+  MlpCache local;
+  MlpCache& cache = scratch != nullptr ? *scratch : local;
+  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
+  const auto n = static_cast<double>(z.cols());
+  double total = 0.0;
+  Eigen::MatrixXd d_z(2, gradient != nullptr ? z.cols() : 0);
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    const BetaParams p = beta_from_logits(z(0, s), z(1, s));
+    BetaGradient g;
+    total += term(static_cast<std::size_t>(s), p, gradient != nullptr ? &g : nullptr);
+    if (gradient != nullptr) {
+      const BetaGradient d = logit_gradient(z(0, s), z(1, s), g);
+      d_z(0, s) = d.alpha / n;
+      d_z(1, s) = d.beta / n;
+    }
+  }
+  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
+  return total / n;
+}
+
 // The Beta parameters of every sample of a cached forward pass of a 2-output policy.
 std::vector<BetaParams> beta_params_of(const MlpCache& cache);
 

@@ -22,64 +22,29 @@ std::vector<BetaParams> beta_params_of(const MlpCache& cache) {
 
 double mean_beta_kl(const TrainableMlp& policy, const Eigen::MatrixXd& observations, const std::vector<BetaParams>& old,
                     Eigen::VectorXd* gradient, MlpCache* scratch) {
-  MlpCache local;
-  MlpCache& cache = scratch != nullptr ? *scratch : local;
-  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
-  const auto n = static_cast<double>(z.cols());
-  double total = 0.0;
-  Eigen::MatrixXd d_z(2, z.cols());
-  for (Eigen::Index s = 0; s < z.cols(); ++s) {
-    const BetaParams now = beta_from_logits(z(0, s), z(1, s));
-    total += beta_kl(old[static_cast<std::size_t>(s)], now);
-    const BetaGradient g = logit_gradient(z(0, s), z(1, s), beta_kl_gradient_new(old[static_cast<std::size_t>(s)], now));
-    d_z(0, s) = g.alpha / n;
-    d_z(1, s) = g.beta / n;
-  }
-  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
-  return total / n;
+  return mean_beta_objective(policy, observations, gradient, scratch,
+                             [&](std::size_t s, const BetaParams& p, BetaGradient* g) {
+                               if (g != nullptr) *g = beta_kl_gradient_new(old[s], p);
+                               return beta_kl(old[s], p);
+                             });
 }
 
 double mean_beta_log_prob(const TrainableMlp& policy, const Eigen::MatrixXd& observations,
                           const std::vector<double>& actions, Eigen::VectorXd* gradient, MlpCache* scratch) {
-  MlpCache local;
-  MlpCache& cache = scratch != nullptr ? *scratch : local;
-  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
-  const auto n = static_cast<double>(z.cols());
-  double total = 0.0;
-  Eigen::MatrixXd d_z(2, gradient != nullptr ? z.cols() : 0);
-  for (Eigen::Index s = 0; s < z.cols(); ++s) {
-    const BetaParams p = beta_from_logits(z(0, s), z(1, s));
-    const double x = actions[static_cast<std::size_t>(s)];
-    total += beta_log_prob(p, x);
-    if (gradient != nullptr) {
-      const BetaGradient g = logit_gradient(z(0, s), z(1, s), beta_log_prob_gradient(p, x));
-      d_z(0, s) = g.alpha / n;
-      d_z(1, s) = g.beta / n;
-    }
-  }
-  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
-  return total / n;
+  return mean_beta_objective(policy, observations, gradient, scratch,
+                             [&](std::size_t s, const BetaParams& p, BetaGradient* g) {
+                               if (g != nullptr) *g = beta_log_prob_gradient(p, actions[s]);
+                               return beta_log_prob(p, actions[s]);
+                             });
 }
 
 double mean_beta_entropy(const TrainableMlp& policy, const Eigen::MatrixXd& observations, Eigen::VectorXd* gradient,
                          MlpCache* scratch) {
-  MlpCache local;
-  MlpCache& cache = scratch != nullptr ? *scratch : local;
-  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
-  const auto n = static_cast<double>(z.cols());
-  double total = 0.0;
-  Eigen::MatrixXd d_z(2, gradient != nullptr ? z.cols() : 0);
-  for (Eigen::Index s = 0; s < z.cols(); ++s) {
-    const BetaParams p = beta_from_logits(z(0, s), z(1, s));
-    total += beta_entropy(p);
-    if (gradient != nullptr) {
-      const BetaGradient g = logit_gradient(z(0, s), z(1, s), beta_entropy_gradient(p));
-      d_z(0, s) = g.alpha / n;
-      d_z(1, s) = g.beta / n;
-    }
-  }
-  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
-  return total / n;
+  return mean_beta_objective(policy, observations, gradient, scratch,
+                             [](std::size_t, const BetaParams& p, BetaGradient* g) {
+                               if (g != nullptr) *g = beta_entropy_gradient(p);
+                               return beta_entropy(p);
+                             });
 }
 
 double mean_beta_kl_of_outputs(const Eigen::MatrixXd& z, const std::vector<BetaParams>& old) {

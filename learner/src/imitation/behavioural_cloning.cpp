@@ -18,26 +18,15 @@ double bc_loss(const TrainableMlp& policy, const Eigen::MatrixXd& observations, 
     if (gradient != nullptr) *gradient -= up;
     return -mean_log_prob;
   }
-  MlpCache local;
-  MlpCache& cache = scratch != nullptr ? *scratch : local;
-  const Eigen::MatrixXd& z = policy.forward(observations, &cache);
-  const auto n = static_cast<double>(z.cols());
-  double total = 0.0;
-  Eigen::MatrixXd d_z(2, gradient != nullptr ? z.cols() : 0);
-  for (Eigen::Index s = 0; s < z.cols(); ++s) {
-    const BetaParams p = beta_from_logits(z(0, s), z(1, s));
-    const double sum = p.alpha + p.beta;
-    const double e = p.alpha / sum - actions[static_cast<std::size_t>(s)];
-    total += e * e;
-    if (gradient != nullptr) {
-      // d mean / d alpha = beta / sum^2, d mean / d beta = -alpha / sum^2.
-      const BetaGradient g = logit_gradient(z(0, s), z(1, s), {2.0 * e * p.beta / (sum * sum), -2.0 * e * p.alpha / (sum * sum)});
-      d_z(0, s) = g.alpha / n;
-      d_z(1, s) = g.beta / n;
-    }
-  }
-  if (gradient != nullptr) policy.backward(cache, d_z, gradient);
-  return total / n;
+  // The squared error of the Beta mean alpha / (alpha + beta); d mean / d alpha = beta / sum^2, d mean / d beta =
+  // -alpha / sum^2.
+  return mean_beta_objective(policy, observations, gradient, scratch,
+                             [&](std::size_t s, const BetaParams& p, BetaGradient* g) {
+                               const double sum = p.alpha + p.beta;
+                               const double e = p.alpha / sum - actions[s];
+                               if (g != nullptr) *g = {2.0 * e * p.beta / (sum * sum), -2.0 * e * p.alpha / (sum * sum)};
+                               return e * e;
+                             });
 }
 
 double train_bc(TrainableMlp& policy, Adam& adam, const Eigen::MatrixXd& observations,

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <set>
+
 #include "kernel/sim/sim_fixtures.hpp"
 #include "learner/evaluation.hpp"
 
@@ -81,7 +84,14 @@ TEST(Calibration, RandomAndTabuSearchBeatTheDefaultParametersDeterministically) 
   EXPECT_EQ(learner::calibrate_random_search(krauss_model(), sightings(), 20, again).best.loss, rs.best.loss);
   const learner::CalibrationResult ts = learner::calibrate_tabu_search(krauss_model(), sightings(), 5);
   EXPECT_LT(ts.best.loss, baseline);
-  for (std::size_t k = 1; k < ts.evaluated.size(); ++k) EXPECT_GE(ts.evaluated[k].loss, ts.best.loss);
+  // The walk evaluates each grid point once: the space shrinks as the paper's code removes evaluated points.
+  std::set<std::array<double, 3>> seen;
+  for (const learner::CalibrationStep& step : ts.evaluated) {
+    const std::array<double, 3> p = {step.parameters.max_speed_mps, step.parameters.max_accel_mps2,
+                                     step.parameters.max_decel_mps2};
+    EXPECT_TRUE(seen.insert(p).second) << "evaluated twice: " << p[0] << ", " << p[1] << ", " << p[2];
+  }
+  EXPECT_EQ(ts.evaluated.size(), 1u + 10u * 5u) << "the start, then 10 neighbours per move";
   std::printf("default loss %.3f; random search %.3f at (%.2f m/s, %.2f, %.2f m/s2); tabu %.3f at (%.2f, %.2f, %.2f)"
               " after %zu evaluations; hidden (%.2f, %.2f, %.2f)\n",
               baseline, rs.best.loss, rs.best.parameters.max_speed_mps, rs.best.parameters.max_accel_mps2,
