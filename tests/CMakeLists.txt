@@ -138,7 +138,7 @@ add_test(NAME layering.include_rules_refuse_a_violating_tree
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
 
 imin_add_gtest(app_tests LABELS cli LIBRARIES imin_app
-  SOURCES apps/expert_csv_test.cpp)
+  SOURCES apps/expert_csv_test.cpp apps/calibration_checkpoint_test.cpp)
 
 imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::learner
   SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp
@@ -193,3 +193,10 @@ add_test(NAME cli.train_gail_and_bc
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/train_command
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/train_command.cmake)
 set_tests_properties(cli.train_gail_and_bc PROPERTIES LABELS cli)
+add_executable(make_mismatched_inputs apps/make_mismatched_inputs.cpp)
+target_link_libraries(make_mismatched_inputs PRIVATE imin::learner imin::hal)
+add_test(NAME cli.wrong_input_width_is_refused
+         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_MISMATCHED=$<TARGET_FILE:make_mismatched_inputs>
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/wrong_input_width
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/wrong_input_width.cmake)
+set_tests_properties(cli.wrong_input_width_is_refused PROPERTIES LABELS cli)

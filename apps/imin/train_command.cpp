@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "calibration_checkpoint.hpp"
 #include "expert_csv.hpp"
 #include "krauss_model_file.hpp"
 #include "learner/calibration.hpp"
@@ -65,6 +66,12 @@ void show(const std::string& line, bool last) {
   } else {
     std::fprintf(stderr, "%s\n", line.c_str());
   }
+}
+
+// The log of the run being resumed, or `fresh` when it has none.
+std::string previous_log(const std::string& path, const std::string& fresh) {
+  kernel::Expected<std::string> previous = kernel::spec::read_text_file(path);
+  return previous.ok() ? previous.value() : fresh;
 }
 
 std::string eta(double elapsed_s, int done, int total) {
@@ -143,20 +150,47 @@ void add_train_command(CLI::App& app) {
       krauss_spec.driver = "krauss1998";
       kernel::Expected<PreparedRun> krauss_run = prepare_run(krauss_spec);
       if (!krauss_run.ok()) throw std::runtime_error(krauss_run.error().message);
+      // The calibration runs draw their dawdling from the training seed (the spawns stay the scenario seed's), so
+      // a search is one stochastic optimisation per seed, not tuned to the noise of the runs it is evaluated on.
+      kernel::Model krauss_model = krauss_run.value().model;
+      krauss_model.seed = kernel::random::RandomStream(o.seed, 4).next_u64();
       const std::vector<learner::VehicleTrack> sightings = expert.value().tracks();
       const int budget = command->count("--iterations") > 0 ? o.iterations : (o.method == "cfm-rs" ? 100 : 30);
-      kernel::random::RandomStream random(o.seed, 3);
-      const learner::CalibrationResult result =
-          o.method == "cfm-rs" ? learner::calibrate_random_search(krauss_run.value().model, sightings, budget, random)
-                               : learner::calibrate_tabu_search(krauss_run.value().model, sightings, budget);
-      for (std::size_t k = 0; k < result.evaluated.size(); ++k) {
-        const learner::CalibrationStep& s = result.evaluated[k];
-        char line[200];
-        std::snprintf(line, sizeof line, "evaluation %zu  max speed %.3f m/s  accel %.3f  decel %.3f m/s2  loss %.4f",
-                      k + 1, s.parameters.max_speed_mps, s.parameters.max_accel_mps2, s.parameters.max_decel_mps2,
-                      s.loss);
-        log += std::string(line) + "\n";
+      const int most = o.method == "cfm-rs" ? budget : 1 + 10 * budget;
+      learner::CalibrationLog calibration_log;
+      if (o.resume) {
+        kernel::Expected<CalibrationCheckpoint> c = read_calibration_checkpoint(checkpoint_path);
+        if (!c.ok()) throw std::runtime_error(c.error().message);
+        if (c.value().method != o.method || c.value().seed != o.seed) {
+          throw std::runtime_error(checkpoint_path + ": the checkpoint is from --method " + c.value().method +
+                                   " --seed " + std::to_string(c.value().seed) + "; expected --method " + o.method +
+                                   " --seed " + std::to_string(o.seed));
+        }
+        calibration_log.known = c.value().evaluated;
+        log = previous_log(log_path, log) + "resumed at evaluation " + std::to_string(calibration_log.known.size()) + "\n";
       }
+      calibration_log.after_each = [&](const learner::CalibrationResult& so_far) {
+        const std::size_t k = so_far.evaluated.size();
+        const learner::CalibrationStep& s = so_far.evaluated.back();
+        char line[240];
+        std::snprintf(line, sizeof line,
+                      "evaluation %zu/%d  max speed %.3f m/s  accel %.3f  decel %.3f m/s2  loss %.4f  best %.4f  %s", k,
+                      most, s.parameters.max_speed_mps, s.parameters.max_accel_mps2, s.parameters.max_decel_mps2,
+                      s.loss, so_far.best.loss, eta(elapsed(), static_cast<int>(k), most).c_str());
+        if (k > calibration_log.known.size()) {
+          log += std::string(line) + "\n";
+          write_or_throw(checkpoint_path, calibration_checkpoint_text({o.method, o.seed, so_far.evaluated}));
+          write_or_throw(log_path, log);
+        }
+        show(line, false);
+      };
+      kernel::random::RandomStream random(o.seed, 3);
+      const kernel::Expected<learner::CalibrationResult> searched =
+          o.method == "cfm-rs"
+              ? learner::calibrate_random_search(krauss_model, sightings, budget, random, calibration_log)
+              : learner::calibrate_tabu_search(krauss_model, sightings, budget, calibration_log);
+      if (!searched.ok()) throw std::runtime_error(searched.error().within(checkpoint_path).message);
+      const learner::CalibrationResult& result = searched.value();
       char best[200];
       std::snprintf(best, sizeof best, "best: max speed %.3f m/s, accel %.3f, decel %.3f m/s2, loss %.4f (%zu evaluations, %s)",
                     result.best.parameters.max_speed_mps, result.best.parameters.max_accel_mps2,
@@ -166,28 +200,34 @@ void add_train_command(CLI::App& app) {
       show(best, true);
       write_or_throw(o.out, krauss_model_text({"krauss1998", result.best.parameters, result.best.loss}));
       write_or_throw(log_path, log);
-      std::printf("wrote %s\n", o.out.c_str());
+      std::printf("wrote %s (%s, %s)\n", o.out.c_str(), checkpoint_path.c_str(), log_path.c_str());
       return;
     }
 
     if (o.method == "bc") {
-      learner::TrainableMlp policy = learner::initial_trainable_mlp(
-          {static_cast<std::uint32_t>(kernel::kFeatureCount), 32, 32, 2}, nn::Activation::tanh, o.seed, 1);
-      learner::Adam adam(policy.parameter_count(), {});
-      kernel::random::RandomStream shuffle(o.seed, 2);
-      learner::BcOptions bc;
-      bc.epochs = 1;
-      for (int k = 1; k <= o.iterations; ++k) {
-        const double loss = learner::train_bc(policy, adam, observations, actions, bc, shuffle);
+      learner::BcTrainer trainer(observations, actions, {}, o.seed);
+      if (o.resume) {
+        kernel::Expected<learner::TrainingCheckpoint> c = learner::load_checkpoint(checkpoint_path);
+        if (!c.ok()) throw std::runtime_error(c.error().message);
+        if (kernel::Expected<void> restored = trainer.restore(c.value()); !restored.ok()) {
+          throw std::runtime_error(restored.error().within(checkpoint_path).message);
+        }
+        log = previous_log(log_path, log) + "resumed at epoch " + std::to_string(trainer.epochs_done()) + "\n";
+      }
+      for (int k = static_cast<int>(trainer.epochs_done()) + 1; k <= o.iterations; ++k) {
+        const double loss = trainer.epoch();
         char line[160];
         std::snprintf(line, sizeof line, "epoch %d/%d  loss %.5f  %s", k, o.iterations, loss,
                       eta(elapsed(), k, o.iterations).c_str());
         log += std::string(line) + "\n";
+        if (kernel::Expected<void> saved = learner::save_checkpoint(checkpoint_path, trainer.checkpoint()); !saved.ok()) {
+          throw std::runtime_error(saved.error().message);
+        }
+        write_or_throw(log_path, log);
         show(line, k == o.iterations);
       }
-      write_model(o.out, policy, o.speed_scale_mps);
-      write_or_throw(log_path, log);
-      std::printf("wrote %s\n", o.out.c_str());
+      write_model(o.out, trainer.policy(), o.speed_scale_mps);
+      std::printf("wrote %s (%s, %s)\n", o.out.c_str(), checkpoint_path.c_str(), log_path.c_str());
       return;
     }
 
@@ -203,9 +243,7 @@ void add_train_command(CLI::App& app) {
       if (kernel::Expected<void> restored = trainer.restore(c.value()); !restored.ok()) {
         throw std::runtime_error(restored.error().within(checkpoint_path).message);
       }
-      if (kernel::Expected<std::string> previous = kernel::spec::read_text_file(log_path); previous.ok()) {
-        log = previous.value() + "resumed at iteration " + std::to_string(trainer.generator().iteration()) + "\n";
-      }
+      log = previous_log(log_path, log) + "resumed at iteration " + std::to_string(trainer.generator().iteration()) + "\n";
     }
     for (int k = static_cast<int>(trainer.generator().iteration()) + 1; k <= o.iterations; ++k) {
       const learner::GailReport r = trainer.iterate();

@@ -1,6 +1,7 @@
-# `imin train` end to end on the ring: GAIL and BC write .imn models that `imin eval` and `imin simulate` take; the
-# same seed writes the same bytes and another seed others; a run resumed after iteration 1 writes the bytes of the
-# uninterrupted run; train.log records the inputs and every iteration; bad methods and experts are refused.
+# `imin train` end to end on the ring: GAIL and BC write .imn models, CFM-RS and CFM-TS Krauss parameter files, that
+# `imin eval` and `imin simulate` take; for every method the same seed writes the same bytes and another seed others,
+# and a run resumed after iteration 1 (CFM: after its first evaluations) writes the bytes of the uninterrupted run;
+# train.log records the inputs and every iteration; bad methods, experts and checkpoints are refused.
 # Usage: cmake -DIMIN=... -DWORK_DIR=... -P train_command.cmake
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -26,6 +27,36 @@ file(SHA256 "${w}/c.imn" hc)
 file(SHA256 "${w}/r.imn" hr)
 if(NOT ha STREQUAL hb OR ha STREQUAL hc OR NOT ha STREQUAL hr)
   message(FATAL_ERROR "same seed ${ha} ${hb}, other seed ${hc}, resumed ${hr}")
+endif()
+# Every method: same seed same bytes, another seed other bytes, resumed equals uninterrupted.
+function(check_method method iterations first extension)
+  set(args train --method ${method} --scenario ring --expert "${w}/expert")
+  run_imin(0 ${args} --seed 1 --iterations ${iterations} --out "${w}/${method}_a.${extension}")
+  run_imin(0 ${args} --seed 1 --iterations ${iterations} --out "${w}/${method}_b.${extension}")
+  run_imin(0 ${args} --seed 2 --iterations ${iterations} --out "${w}/${method}_c.${extension}")
+  run_imin(0 ${args} --seed 1 --iterations ${first} --out "${w}/${method}_r.${extension}")
+  run_imin(0 ${args} --seed 1 --iterations ${iterations} --resume --out "${w}/${method}_r.${extension}")
+  if(NOT output MATCHES "wrote ")
+    message(FATAL_ERROR "${method} resumed: ${output}")
+  endif()
+  file(READ "${w}/${method}_r.${extension}.train.log" resumed_log)
+  if(NOT resumed_log MATCHES "\nresumed at (epoch|evaluation) [1-9]")
+    message(FATAL_ERROR "${method}'s train.log does not record the resume: ${resumed_log}")
+  endif()
+  foreach(x a b c r)
+    file(SHA256 "${w}/${method}_${x}.${extension}" h${x})
+  endforeach()
+  if(NOT ha STREQUAL hb OR ha STREQUAL hc OR NOT ha STREQUAL hr)
+    message(FATAL_ERROR "${method}: same seed ${ha} ${hb}, other seed ${hc}, resumed ${hr}")
+  endif()
+endfunction()
+check_method(bc 4 1 imn)
+check_method(cfm-rs 6 2 json)
+check_method(cfm-ts 2 1 json)
+run_imin(1 train --method cfm-rs --scenario ring --expert "${w}/expert" --seed 3 --iterations 6 --resume
+         --out "${w}/cfm-rs_a.json")
+if(NOT output MATCHES "cfm-rs_a.json.ckpt: the checkpoint is from --method cfm-rs --seed 1; expected --method cfm-rs --seed 3\n$")
+  message(FATAL_ERROR "a CFM checkpoint of another seed: ${output}")
 endif()
 run_imin(0 train --method bc --scenario ring --expert "${w}/expert" --seed 1 --iterations 5 --out "${w}/bc.imn")
 run_imin(0 eval --model "${w}/bc.imn" --scenario ring --expert "${w}/expert" --json)

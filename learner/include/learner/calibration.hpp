@@ -12,8 +12,10 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
+#include "kernel/expected.hpp"
 #include "kernel/model.hpp"
 #include "kernel/random/random_stream.hpp"
 #include "learner/metrics.hpp"
@@ -51,16 +53,27 @@ struct CalibrationResult {
   CalibrationStep best;
 };
 
+// How a search is resumed and watched: the evaluations an interrupted run of the same search already made (their
+// losses are taken instead of simulating again; each must have the parameters the search asks for at that
+// position), and a callback after each evaluation with everything so far (to checkpoint and report).
+struct CalibrationLog {
+  std::vector<CalibrationStep> known;
+  std::function<void(const CalibrationResult&)> after_each;
+};
+
 // Random search: `draws` sets uniform in max speed [0, 1] x 20 m/s and accelerations [0, 0.5] x 20 m/s^2 (a
-// zero is raised to 0.01 so the model can move), from `random`.
-CalibrationResult calibrate_random_search(const kernel::Model& model, const std::vector<VehicleTrack>& sightings,
-                                          int draws, kernel::random::RandomStream& random);
+// zero is raised to 0.01 so the model can move), from `random`. Refuses a `log.known` from another search.
+kernel::Expected<CalibrationResult> calibrate_random_search(const kernel::Model& model,
+                                                            const std::vector<VehicleTrack>& sightings, int draws,
+                                                            kernel::random::RandomStream& random,
+                                                            const CalibrationLog& log = {});
 
 // Tabu search on the grid max speed {0.1, 0.15, ..., 0.75} x accelerations {0.1, ..., 0.45} (normalised), from
 // (0.6, 0.4, 0.4): each iteration evaluates the 10 nearest grid points of the current one that are not tabu and
 // not evaluated before, and moves to the best of them if it improves on the current loss (else stops); the tabu
-// list keeps the last 10 positions.
-CalibrationResult calibrate_tabu_search(const kernel::Model& model, const std::vector<VehicleTrack>& sightings,
-                                        int iterations);
+// list keeps the last 10 positions. Refuses a `log.known` from another search.
+kernel::Expected<CalibrationResult> calibrate_tabu_search(const kernel::Model& model,
+                                                          const std::vector<VehicleTrack>& sightings, int iterations,
+                                                          const CalibrationLog& log = {});
 
 }  // namespace learner

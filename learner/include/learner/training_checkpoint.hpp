@@ -1,12 +1,14 @@
-// Training checkpoints: everything a TRPO run needs to go on exactly as if it had not stopped — the iteration
-// count, both networks' layers and weights, the value function's Adam moments and step count, and the position of
-// every random stream — in a versioned little-endian binary file with a CRC-32, written atomically.
+// Training checkpoints: everything a training run (TRPO, GAIL, BC) needs to go on exactly as if it had not stopped
+// — the method, the iteration count, the networks' layers and weights, the Adam moments and step counts, and the
+// position of every random stream — in a versioned little-endian binary file with a CRC-32, written atomically.
 //
-//   "IMCK" magic, u32 version (1), u64 iteration, then policy and value networks (u32 layer count; per layer u32
-//   inputs, u32 outputs, u32 activation; then the flat parameters as f64), then Adam (u64 steps, f64 first and
-//   second moments, one per value parameter), then two random streams (u64 seed, stream, counter each: the
-//   rollout seeds and the minibatch shuffle), then u32 count of auxiliary networks (GAIL's discriminator, ...), each
-//   a network, its Adam state and its random stream as above, then u32 CRC-32 of every byte before it.
+//   "IMCK" magic, u32 version (3), u32 length and the bytes of the method's name ("trpo", "gail", "bc"; 1 to 32
+//   characters), u64 iteration, then policy and value networks (u32 layer count; per layer u32 inputs, u32
+//   outputs, u32 activation; then the flat parameters as f64; a value network of 0 layers is absent, as in BC),
+//   then Adam (u64 steps, f64 first and second moments, one per parameter of the value network, or of the policy
+//   when there is no value network), then two random streams (u64 seed, stream, counter each: the rollout seeds
+//   and the minibatch shuffle), then u32 count of auxiliary networks (GAIL's discriminator, ...), each a network,
+//   its Adam state and its random stream as above, then u32 CRC-32 of every byte before it.
 #pragma once
 
 #include <cstdint>
@@ -20,7 +22,7 @@
 
 namespace learner {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 // A network trained beside the policy (GAIL's discriminator), with its optimiser and random stream.
 struct AuxiliaryNetwork {
@@ -33,9 +35,11 @@ struct AuxiliaryNetwork {
 
 // The state of a training run between two iterations.
 struct TrainingCheckpoint {
+  std::string method = "trpo";      // which trainer wrote it; a trainer refuses another's checkpoint
   std::uint64_t iteration = 0;
   TrainableMlp policy;
-  TrainableMlp value;
+  TrainableMlp value;               // no layers: the method has no value function
+  // Adam of the value network, or of the policy when there is no value network.
   std::uint64_t adam_steps = 0;
   Eigen::VectorXd adam_first;
   Eigen::VectorXd adam_second;
@@ -56,5 +60,9 @@ kernel::Expected<void> save_checkpoint(const std::string& path, const TrainingCh
 
 // Reads and decodes the checkpoint at `path`; the error is "<path>: <reason>".
 kernel::Expected<TrainingCheckpoint> load_checkpoint(const std::string& path);
+
+// Why `checkpoint` (named `what`) does not fit a network of `expected` layers, or "" when it does: the first
+// difference, input count first ("the checkpoint's policy takes 12 inputs; this run's features are 11").
+std::string layer_mismatch(const TrainableMlp& checkpoint, const TrainableMlp& expected, const std::string& what);
 
 }  // namespace learner

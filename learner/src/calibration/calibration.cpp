@@ -37,6 +37,52 @@ double loss_of(const kernel::Model& model, const std::vector<VehicleTrack>& sigh
   return sighting_loss(sightings, simulated, end_ms);
 }
 
+// Evaluates parameter sets in the search's order: a known evaluation is replayed when its parameters are the
+// ones asked for (bit for bit), else the model is simulated.
+class Evaluator {
+ public:
+  Evaluator(const kernel::Model& model, const std::vector<VehicleTrack>& sightings, const CalibrationLog& log)
+      : model_(model), sightings_(sightings), log_(log) {}
+
+  // The loss of `p`, recorded in the result; false when the known evaluation at this position differs.
+  bool evaluate(const KraussParameters& p, double* loss) {
+    const std::size_t k = result_.evaluated.size();
+    if (k < log_.known.size()) {
+      const KraussParameters& q = log_.known[k].parameters;
+      if (q.max_speed_mps != p.max_speed_mps || q.max_accel_mps2 != p.max_accel_mps2 ||
+          q.max_decel_mps2 != p.max_decel_mps2) {
+        error_ = "evaluation " + std::to_string(k + 1) +
+                 " of the checkpoint has other parameters than this search draws: it is from another search (method, "
+                 "seed or expert)";
+        return false;
+      }
+      *loss = log_.known[k].loss;
+    } else {
+      *loss = loss_of(model_, sightings_, p);
+    }
+    result_.evaluated.push_back({p, *loss});
+    if (k == 0 || *loss < result_.best.loss) result_.best = result_.evaluated.back();
+    if (log_.after_each) log_.after_each(result_);
+    return true;
+  }
+
+  kernel::Expected<CalibrationResult> finish() {
+    if (result_.evaluated.size() < log_.known.size()) {
+      return kernel::Error{"the checkpoint has " + std::to_string(log_.known.size()) +
+                           " evaluations; this search makes only " + std::to_string(result_.evaluated.size())};
+    }
+    return std::move(result_);
+  }
+  const std::string& error() const { return error_; }
+
+ private:
+  const kernel::Model& model_;
+  const std::vector<VehicleTrack>& sightings_;
+  const CalibrationLog& log_;
+  CalibrationResult result_;
+  std::string error_;
+};
+
 KraussParameters from_normalised(const std::array<double, 3>& x) {
   return {std::max(x[0], 0.01) * kSpeedUnit, std::max(x[1], 0.01) * kAccelUnit, std::max(x[2], 0.01) * kAccelUnit};
 }
@@ -74,38 +120,40 @@ double sighting_loss(const std::vector<VehicleTrack>& sightings, const std::vect
   return std::sqrt(time_sq / static_cast<double>(n)) + speed_weight * std::sqrt(speed_sq / static_cast<double>(n));
 }
 
-CalibrationResult calibrate_random_search(const kernel::Model& model, const std::vector<VehicleTrack>& sightings,
-                                          int draws, kernel::random::RandomStream& random) {
-  CalibrationResult result;
+kernel::Expected<CalibrationResult> calibrate_random_search(const kernel::Model& model,
+                                                            const std::vector<VehicleTrack>& sightings, int draws,
+                                                            kernel::random::RandomStream& random,
+                                                            const CalibrationLog& log) {
+  Evaluator evaluator(model, sightings, log);
   for (int k = 0; k < draws; ++k) {
     const std::array<double, 3> x = {kernel::random::uniform01(random), 0.5 * kernel::random::uniform01(random),
                                      0.5 * kernel::random::uniform01(random)};
-    const KraussParameters p = from_normalised(x);
-    result.evaluated.push_back({p, loss_of(model, sightings, p)});
-    if (k == 0 || result.evaluated.back().loss < result.best.loss) result.best = result.evaluated.back();
+    double loss = 0.0;
+    if (!evaluator.evaluate(from_normalised(x), &loss)) return kernel::Error{evaluator.error()};
   }
-  return result;
+  return evaluator.finish();
 }
 
-CalibrationResult calibrate_tabu_search(const kernel::Model& model, const std::vector<VehicleTrack>& sightings,
-                                        int iterations) {
+kernel::Expected<CalibrationResult> calibrate_tabu_search(const kernel::Model& model,
+                                                          const std::vector<VehicleTrack>& sightings, int iterations,
+                                                          const CalibrationLog& log) {
   // Grid indices: speed 0.1 + 0.05 i (i < 14), accelerations 0.1 + 0.05 j (j < 8).
   using Point = std::array<int, 3>;
   const auto normalised = [](const Point& g) {
     return std::array<double, 3>{0.1 + 0.05 * g[0], 0.1 + 0.05 * g[1], 0.1 + 0.05 * g[2]};
   };
-  CalibrationResult result;
-  std::map<Point, double> evaluated;
+  Evaluator evaluator(model, sightings, log);
+  std::set<Point> evaluated;
+  bool refused = false;
   const auto evaluate = [&](const Point& g) {
-    const KraussParameters p = from_normalised(normalised(g));
-    const double loss = loss_of(model, sightings, p);
-    evaluated[g] = loss;
-    result.evaluated.push_back({p, loss});
-    if (result.evaluated.size() == 1 || loss < result.best.loss) result.best = result.evaluated.back();
+    evaluated.insert(g);
+    double loss = HUGE_VAL;
+    if (!evaluator.evaluate(from_normalised(normalised(g)), &loss)) refused = true;
     return loss;
   };
   Point current = {10, 6, 6};  // (0.6, 0.4, 0.4)
   double current_loss = evaluate(current);
+  if (refused) return kernel::Error{evaluator.error()};
   std::deque<Point> tabu = {current};
   for (int it = 0; it < iterations; ++it) {
     // The 10 nearest grid points (Euclidean in grid units, ties by index order) not evaluated and not tabu.
@@ -128,6 +176,7 @@ CalibrationResult calibrate_tabu_search(const kernel::Model& model, const std::v
     double best_loss = HUGE_VAL;
     for (const auto& [d, g] : candidates) {
       const double loss = evaluate(g);
+      if (refused) return kernel::Error{evaluator.error()};
       if (loss < best_loss) {
         best_loss = loss;
         best = g;
@@ -139,7 +188,7 @@ CalibrationResult calibrate_tabu_search(const kernel::Model& model, const std::v
     tabu.push_back(current);
     if (tabu.size() > 10) tabu.pop_front();
   }
-  return result;
+  return evaluator.finish();
 }
 
 }  // namespace learner

@@ -43,6 +43,7 @@ GailReport GailTrainer::iterate() {
 
 TrainingCheckpoint GailTrainer::checkpoint() const {
   TrainingCheckpoint c = generator_->checkpoint();
+  c.method = "gail";
   AuxiliaryNetwork d;
   d.network = discriminator_;
   d.adam_steps = discriminator_adam_.steps();
@@ -54,8 +55,16 @@ TrainingCheckpoint GailTrainer::checkpoint() const {
 }
 
 kernel::Expected<void> GailTrainer::restore(const TrainingCheckpoint& c) {
-  if (c.auxiliary.size() != 1 || c.auxiliary[0].network.parameter_count() != discriminator_.parameter_count()) {
-    return kernel::Error{"the checkpoint has no discriminator of the shape --discriminator-hidden gives"};
+  if (c.method != "gail") return kernel::Error{"the checkpoint is from " + c.method + " training, not gail"};
+  // The policy first: a checkpoint made for other features says so, not that its discriminator differs.
+  if (const std::string why = layer_mismatch(c.policy, generator_->policy(), "policy"); !why.empty()) {
+    return kernel::Error{why};
+  }
+  if (c.auxiliary.size() != 1) {
+    return kernel::Error{"the checkpoint has " + std::to_string(c.auxiliary.size()) + " auxiliary networks; expected 1, the discriminator"};
+  }
+  if (const std::string why = layer_mismatch(c.auxiliary[0].network, discriminator_, "discriminator"); !why.empty()) {
+    return kernel::Error{why};
   }
   if (kernel::Expected<void> restored = generator_->restore(c); !restored.ok()) return restored;
   const AuxiliaryNetwork& d = c.auxiliary[0];

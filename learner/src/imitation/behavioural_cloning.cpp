@@ -57,4 +57,63 @@ double train_bc(TrainableMlp& policy, Adam& adam, const Eigen::MatrixXd& observa
   return bc_loss(policy, observations, actions, options.loss, nullptr);
 }
 
+namespace {
+
+std::vector<std::uint32_t> bc_widths(Eigen::Index inputs, const std::vector<std::uint32_t>& hidden) {
+  std::vector<std::uint32_t> w = {static_cast<std::uint32_t>(inputs)};
+  w.insert(w.end(), hidden.begin(), hidden.end());
+  w.push_back(2);
+  return w;
+}
+
+}  // namespace
+
+BcTrainer::BcTrainer(Eigen::MatrixXd observations, std::vector<double> actions, BcOptions options,
+                     std::uint64_t seed, std::vector<std::uint32_t> hidden, AdamOptions adam)
+    : observations_(std::move(observations)),
+      actions_(std::move(actions)),
+      options_(options),
+      seed_(seed),
+      policy_(initial_trainable_mlp(bc_widths(observations_.rows(), hidden), nn::Activation::tanh, seed, 1)),
+      adam_(policy_.parameter_count(), adam),
+      shuffle_(seed, 2) {
+  options_.epochs = 1;
+}
+
+double BcTrainer::epoch() {
+  const double loss = train_bc(policy_, adam_, observations_, actions_, options_, shuffle_);
+  ++epochs_done_;
+  return loss;
+}
+
+TrainingCheckpoint BcTrainer::checkpoint() const {
+  TrainingCheckpoint c;
+  c.method = "bc";
+  c.iteration = epochs_done_;
+  c.policy = policy_;
+  c.adam_steps = adam_.steps();
+  c.adam_first = adam_.first_moment();
+  c.adam_second = adam_.second_moment();
+  c.rollout_seeds = kernel::random::RandomStream(seed_, 0);
+  c.shuffle = shuffle_;
+  return c;
+}
+
+kernel::Expected<void> BcTrainer::restore(const TrainingCheckpoint& c) {
+  if (c.method != "bc") return kernel::Error{"the checkpoint is from " + c.method + " training, not bc"};
+  if (const std::string why = layer_mismatch(c.policy, policy_, "policy"); !why.empty()) return kernel::Error{why};
+  if (!c.value.layers().empty() || !c.auxiliary.empty()) {
+    return kernel::Error{"the checkpoint has a value or auxiliary network; a bc checkpoint has neither"};
+  }
+  if (c.shuffle.seed() != seed_) {
+    return kernel::Error{"the checkpoint was made with seed " + std::to_string(c.shuffle.seed()) + "; expected " +
+                         std::to_string(seed_)};
+  }
+  policy_ = c.policy;
+  adam_.restore(c.adam_steps, c.adam_first, c.adam_second);
+  shuffle_ = c.shuffle;
+  epochs_done_ = c.iteration;
+  return {};
+}
+
 }  // namespace learner

@@ -13,6 +13,10 @@ class Writer {
   void u32(std::uint32_t v) { raw(&v, 4); }
   void u64(std::uint64_t v) { raw(&v, 8); }
   void f64(double v) { raw(&v, 8); }
+  void text(const std::string& s) {
+    u32(static_cast<std::uint32_t>(s.size()));
+    raw(s.data(), s.size());
+  }
   void stream(const kernel::random::RandomStream& s) {
     u64(s.seed());
     u64(s.stream());
@@ -50,9 +54,23 @@ class Reader {
     *s = kernel::random::RandomStream(seed, id, counter);
     return true;
   }
-  bool network(TrainableMlp* mlp, const std::string& name) {
+  bool text(std::string* s, const char* field) {
+    std::uint32_t length = 0;
+    if (!u32(&length, field)) return false;
+    if (length == 0 || length > 32) {
+      return fail(std::string(field) + ": " + std::to_string(length) + " characters; expected 1 to 32");
+    }
+    s->resize(length);
+    return raw(s->data(), length, field);
+  }
+  // `optional`: 0 layers is accepted as an absent network.
+  bool network(TrainableMlp* mlp, const std::string& name, bool optional = false) {
     std::uint32_t count = 0;
     if (!u32(&count, (name + " layer count").c_str())) return false;
+    if (count == 0 && optional) {
+      *mlp = TrainableMlp();
+      return true;
+    }
     if (count == 0 || count > nn::kMaxLayers) return fail(name + ": " + std::to_string(count) + " layers; expected 1 to " +
                                                           std::to_string(nn::kMaxLayers));
     std::vector<LayerShape> layers(count);
@@ -105,6 +123,7 @@ std::vector<std::uint8_t> encode_checkpoint(const TrainingCheckpoint& c) {
   Writer w;
   w.u32(0x4b434d49u);  // "IMCK" read as little-endian bytes
   w.u32(kCheckpointVersion);
+  w.text(c.method);
   w.u64(c.iteration);
   w.network(c.policy);
   w.network(c.value);
@@ -138,11 +157,12 @@ kernel::Expected<TrainingCheckpoint> decode_checkpoint(const std::uint8_t* bytes
   if (version != kCheckpointVersion) {
     return Error{"version " + std::to_string(version) + "; expected " + std::to_string(kCheckpointVersion)};
   }
-  if (!r.u64(&c.iteration, "iteration") || !r.network(&c.policy, "policy") || !r.network(&c.value, "value") ||
-      !r.u64(&c.adam_steps, "Adam steps")) {
+  if (!r.text(&c.method, "method") || !r.u64(&c.iteration, "iteration") || !r.network(&c.policy, "policy") ||
+      !r.network(&c.value, "value", true) || !r.u64(&c.adam_steps, "Adam steps")) {
     return Error{r.error()};
   }
-  const auto p = static_cast<Eigen::Index>(c.value.parameter_count());
+  const TrainableMlp& optimised = c.value.layers().empty() ? c.policy : c.value;
+  const auto p = static_cast<Eigen::Index>(optimised.parameter_count());
   c.adam_first.resize(p);
   c.adam_second.resize(p);
   for (Eigen::Index k = 0; k < p; ++k) {
@@ -177,6 +197,47 @@ kernel::Expected<TrainingCheckpoint> decode_checkpoint(const std::uint8_t* bytes
     return Error{std::to_string(size - 8 - r.at()) + " bytes after the last field; expected the CRC-32"};
   }
   return c;
+}
+
+namespace {
+
+const char* activation_name(nn::Activation a) {
+  switch (a) {
+    case nn::Activation::identity: return "identity";
+    case nn::Activation::relu: return "relu";
+    case nn::Activation::tanh: return "tanh";
+    case nn::Activation::sigmoid: return "sigmoid";
+    case nn::Activation::softplus: return "softplus";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+std::string layer_mismatch(const TrainableMlp& checkpoint, const TrainableMlp& expected, const std::string& what) {
+  const std::vector<LayerShape>& a = checkpoint.layers();
+  const std::vector<LayerShape>& b = expected.layers();
+  if (a.empty() != b.empty()) {
+    return "the checkpoint " + std::string(a.empty() ? "has no " : "has a ") + what + "; this run " +
+           (b.empty() ? "has none" : "needs one");
+  }
+  if (a.empty()) return "";
+  if (a[0].inputs != b[0].inputs) {
+    return "the checkpoint's " + what + " takes " + std::to_string(a[0].inputs) + " inputs; this run's are " +
+           std::to_string(b[0].inputs);
+  }
+  if (a.size() != b.size()) {
+    return "the checkpoint's " + what + " has " + std::to_string(a.size()) + " layers; this run's has " +
+           std::to_string(b.size());
+  }
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k].outputs != b[k].outputs || a[k].activation != b[k].activation) {
+      return "the checkpoint's " + what + " layer " + std::to_string(k) + " has " + std::to_string(a[k].outputs) +
+             " " + activation_name(a[k].activation) + " outputs; this run's has " + std::to_string(b[k].outputs) +
+             " " + activation_name(b[k].activation);
+    }
+  }
+  return "";
 }
 
 kernel::Expected<void> save_checkpoint(const std::string& path, const TrainingCheckpoint& checkpoint) {

@@ -20,16 +20,6 @@ std::vector<std::uint32_t> widths(const TrainerOptions& options, std::uint32_t o
   return w;
 }
 
-bool same_layers(const TrainableMlp& a, const TrainableMlp& b) {
-  if (a.layers().size() != b.layers().size()) return false;
-  for (std::size_t k = 0; k < a.layers().size(); ++k) {
-    const LayerShape& x = a.layers()[k];
-    const LayerShape& y = b.layers()[k];
-    if (x.inputs != y.inputs || x.outputs != y.outputs || x.activation != y.activation) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 double mean_return(const RolloutBatch& batch) {
@@ -80,6 +70,7 @@ IterationReport TrpoTrainer::iterate() {
 
 TrainingCheckpoint TrpoTrainer::checkpoint() const {
   TrainingCheckpoint c;
+  c.method = "trpo";
   c.iteration = iteration_;
   c.policy = policy_;
   c.value = value_;
@@ -92,8 +83,8 @@ TrainingCheckpoint TrpoTrainer::checkpoint() const {
 }
 
 kernel::Expected<void> TrpoTrainer::restore(const TrainingCheckpoint& c) {
-  if (!same_layers(c.policy, policy_) || !same_layers(c.value, value_)) {
-    return kernel::Error{"the checkpoint's networks have other layers than --hidden gives"};
+  for (const std::string& why : {layer_mismatch(c.policy, policy_, "policy"), layer_mismatch(c.value, value_, "value network")}) {
+    if (!why.empty()) return kernel::Error{why};
   }
   if (c.rollout_seeds.seed() != options_.seed || c.shuffle.seed() != options_.seed) {
     return kernel::Error{"the checkpoint was made with seed " + std::to_string(c.rollout_seeds.seed()) +

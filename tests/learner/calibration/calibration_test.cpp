@@ -1,6 +1,8 @@
 // Krauss calibration: the sighting loss is 0 for the expert's own run and grows with a parameter's distance; random
 // and tabu search on a small budget beat the scenario's default parameters on the sparse objective against an
-// expert with hidden Krauss parameters, and are deterministic.
+// expert with hidden Krauss parameters, and are deterministic; a search resumed from its first evaluations replays
+// their losses (without simulating them again) and then equals the uninterrupted search; evaluations of another
+// search are refused.
 #include "learner/calibration.hpp"
 
 #include <gtest/gtest.h>
@@ -77,12 +79,12 @@ TEST(Calibration, TheLossIsZeroAtTheHiddenParametersAndGrowsAwayFromThem) {
 TEST(Calibration, RandomAndTabuSearchBeatTheDefaultParametersDeterministically) {
   const double baseline = default_loss();
   kernel::random::RandomStream random(1, 7);
-  const learner::CalibrationResult rs = learner::calibrate_random_search(krauss_model(), sightings(), 20, random);
+  const learner::CalibrationResult rs = learner::calibrate_random_search(krauss_model(), sightings(), 20, random).value();
   EXPECT_EQ(rs.evaluated.size(), 20u);
   EXPECT_LT(rs.best.loss, baseline);
   kernel::random::RandomStream again(1, 7);
-  EXPECT_EQ(learner::calibrate_random_search(krauss_model(), sightings(), 20, again).best.loss, rs.best.loss);
-  const learner::CalibrationResult ts = learner::calibrate_tabu_search(krauss_model(), sightings(), 5);
+  EXPECT_EQ(learner::calibrate_random_search(krauss_model(), sightings(), 20, again).value().best.loss, rs.best.loss);
+  const learner::CalibrationResult ts = learner::calibrate_tabu_search(krauss_model(), sightings(), 5).value();
   EXPECT_LT(ts.best.loss, baseline);
   // The walk evaluates each grid point once: the space shrinks as the paper's code removes evaluated points.
   std::set<std::array<double, 3>> seen;
@@ -98,6 +100,46 @@ TEST(Calibration, RandomAndTabuSearchBeatTheDefaultParametersDeterministically) 
               rs.best.parameters.max_decel_mps2, ts.best.loss, ts.best.parameters.max_speed_mps,
               ts.best.parameters.max_accel_mps2, ts.best.parameters.max_decel_mps2, ts.evaluated.size(),
               kHidden.max_speed_mps, kHidden.max_accel_mps2, kHidden.max_decel_mps2);
+}
+
+bool same(const learner::CalibrationStep& a, const learner::CalibrationStep& b) {
+  return a.loss == b.loss && a.parameters.max_speed_mps == b.parameters.max_speed_mps &&
+         a.parameters.max_accel_mps2 == b.parameters.max_accel_mps2 &&
+         a.parameters.max_decel_mps2 == b.parameters.max_decel_mps2;
+}
+
+TEST(Calibration, AResumedSearchReplaysItsKnownEvaluationsAndThenEqualsTheUninterruptedOne) {
+  for (const bool tabu : {false, true}) {
+    const auto search = [&](const learner::CalibrationLog& log) {
+      kernel::random::RandomStream random(4, 7);
+      return tabu ? learner::calibrate_tabu_search(krauss_model(), sightings(), 2, log)
+                  : learner::calibrate_random_search(krauss_model(), sightings(), 8, random, log);
+    };
+    std::size_t calls = 0;
+    learner::CalibrationLog watched;
+    watched.after_each = [&](const learner::CalibrationResult& so_far) { EXPECT_EQ(so_far.evaluated.size(), ++calls); };
+    const learner::CalibrationResult whole = search(watched).value();
+    EXPECT_EQ(calls, whole.evaluated.size());
+    // Resumed after 5 evaluations: the same evaluations and best.
+    learner::CalibrationLog resumed;
+    resumed.known.assign(whole.evaluated.begin(), whole.evaluated.begin() + 5);
+    const learner::CalibrationResult again = search(resumed).value();
+    ASSERT_EQ(again.evaluated.size(), whole.evaluated.size());
+    for (std::size_t k = 0; k < whole.evaluated.size(); ++k) EXPECT_TRUE(same(again.evaluated[k], whole.evaluated[k])) << k;
+    EXPECT_TRUE(same(again.best, whole.best));
+    // A known loss is taken, not simulated again (a marked loss comes back as it was given).
+    resumed.known[1].loss = -1.0;
+    const learner::CalibrationResult marked = search(resumed).value();
+    EXPECT_EQ(marked.evaluated[1].loss, -1.0);
+    EXPECT_EQ(marked.best.loss, -1.0);
+    // Evaluations of another search are refused.
+    resumed.known[2].parameters.max_speed_mps += 1e-9;
+    const kernel::Expected<learner::CalibrationResult> other = search(resumed);
+    ASSERT_FALSE(other.ok());
+    EXPECT_EQ(other.error().message,
+              "evaluation 3 of the checkpoint has other parameters than this search draws: it is from another search "
+              "(method, seed or expert)");
+  }
 }
 
 }  // namespace

@@ -107,11 +107,14 @@ TEST(GailTrainer, AResumedRunEqualsTheUninterruptedOneAndTheSeedDecides) {
   learner::GailTrainer other(short_ring(), options(4), ring_expert().inputs);
   for (int k = 0; k < 3; ++k) other.iterate();
   EXPECT_NE(other.weight_hash(), uninterrupted.weight_hash());
-  // A TRPO checkpoint without a discriminator is refused.
+  // A TRPO checkpoint (no discriminator) is refused, and so is a GAIL one without its discriminator.
   learner::TrpoTrainer plain(short_ring(), options(3).trainer, [](learner::RolloutBatch&) {});
   const kernel::Expected<void> refused = resumed.restore(plain.checkpoint());
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error().message, "the checkpoint has no discriminator of the shape --discriminator-hidden gives");
+  EXPECT_EQ(refused.error().message, "the checkpoint is from trpo training, not gail");
+  learner::TrainingCheckpoint bare = c.value();
+  bare.auxiliary.clear();
+  EXPECT_EQ(resumed.restore(bare).error().message, "the checkpoint has 0 auxiliary networks; expected 1, the discriminator");
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // Behavioural cloning: both losses' gradients against central differences (relative 1e-6), and BC recovers the
-// action of a known rule (the action a linear function of one feature) from its samples.
+// action of a known rule (the action a linear function of one feature) from its samples; BcTrainer resumed after
+// epoch k from its checkpoint equals the uninterrupted run bit for bit, and refuses a checkpoint of another method,
+// seed or input width.
 #include "learner/behavioural_cloning.hpp"
 
 #include <gtest/gtest.h>
@@ -62,6 +64,35 @@ TEST(BehaviouralCloning, RecoversAKnownRuleFromItsSamples) {
     }
     EXPECT_LT(std::sqrt(sq / static_cast<double>(heads.size())), 0.03) << "loss " << static_cast<int>(loss);
   }
+}
+
+TEST(BehaviouralCloning, AResumedTrainerEqualsTheUninterruptedOne) {
+  const Data d = rule_data(300);
+  learner::BcTrainer whole(d.observations, d.actions, {}, 5, {16, 16});
+  for (int k = 0; k < 4; ++k) whole.epoch();
+  learner::BcTrainer first(d.observations, d.actions, {}, 5, {16, 16});
+  first.epoch();
+  first.epoch();
+  const learner::TrainingCheckpoint saved = first.checkpoint();
+  EXPECT_EQ(saved.method, "bc");
+  learner::BcTrainer resumed(d.observations, d.actions, {}, 5, {16, 16});
+  ASSERT_TRUE(resumed.restore(saved).ok());
+  EXPECT_EQ(resumed.epochs_done(), 2u);
+  resumed.epoch();
+  resumed.epoch();
+  EXPECT_EQ(resumed.policy().parameters(), whole.policy().parameters());
+  learner::BcTrainer other_seed(d.observations, d.actions, {}, 6, {16, 16});
+  for (int k = 0; k < 4; ++k) other_seed.epoch();
+  EXPECT_NE(other_seed.policy().parameters(), whole.policy().parameters());
+
+  learner::BcTrainer seed_six(d.observations, d.actions, {}, 6, {16, 16});
+  EXPECT_EQ(seed_six.restore(saved).error().message, "the checkpoint was made with seed 5; expected 6");
+  learner::TrainingCheckpoint gail = saved;
+  gail.method = "gail";
+  EXPECT_EQ(resumed.restore(gail).error().message, "the checkpoint is from gail training, not bc");
+  const Data narrow{d.observations.topRows(10), d.actions};
+  learner::BcTrainer ten_inputs(narrow.observations, narrow.actions, {}, 5, {16, 16});
+  EXPECT_EQ(ten_inputs.restore(saved).error().message, "the checkpoint's policy takes 11 inputs; this run's are 10");
 }
 
 }  // namespace

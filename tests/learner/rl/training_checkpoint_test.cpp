@@ -13,6 +13,7 @@ namespace {
 
 learner::TrainingCheckpoint example() {
   learner::TrainingCheckpoint c;
+  c.method = "gail";
   c.iteration = 17;
   c.policy = learner::initial_trainable_mlp({11, 8, 2}, nn::Activation::tanh, 1, 1);
   c.value = learner::initial_trainable_mlp({11, 8, 1}, nn::Activation::relu, 1, 2);
@@ -48,6 +49,7 @@ TEST(TrainingCheckpoint, ARoundTripKeepsEveryBit) {
   const std::vector<std::uint8_t> bytes = learner::encode_checkpoint(c);
   const kernel::Expected<learner::TrainingCheckpoint> back = learner::decode_checkpoint(bytes.data(), bytes.size());
   ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back.value().method, "gail");
   EXPECT_EQ(back.value().iteration, 17u);
   EXPECT_EQ(back.value().policy.parameters(), c.policy.parameters());
   EXPECT_EQ(back.value().value.parameters(), c.value.parameters());
@@ -75,7 +77,10 @@ TEST(TrainingCheckpoint, TheDecoderRefusesDamageNamingWhatIsWrong) {
   EXPECT_EQ(refusal(b), "CRC-32 mismatch: the checkpoint is damaged");
   b = good;
   b[4] = 9;
-  EXPECT_EQ(refusal(with_crc(b)), "version 9; expected 2");
+  EXPECT_EQ(refusal(with_crc(b)), "version 9; expected 3");
+  b = good;
+  b[8] = 0;  // the method name's length
+  EXPECT_EQ(refusal(with_crc(b)), "method: 0 characters; expected 1 to 32");
   b = good;
   b.erase(b.end() - 40, b.end() - 4);
   EXPECT_EQ(refusal(with_crc(b)).rfind("truncated at ", 0), 0u) << refusal(with_crc(b));
@@ -83,9 +88,38 @@ TEST(TrainingCheckpoint, TheDecoderRefusesDamageNamingWhatIsWrong) {
   b.insert(b.end() - 4, 8, 0);
   EXPECT_EQ(refusal(with_crc(b)), "8 bytes after the last field; expected the CRC-32");
   b = good;
-  b[20] = 0;  // the policy's first layer: 0 inputs
-  b[21] = 0;
+  b[28] = 0;  // the policy's first layer: 0 inputs (after magic, version, "gail" and the iteration)
+  b[29] = 0;
   EXPECT_EQ(refusal(with_crc(b)).rfind("policy layer 0: 0 inputs", 0), 0u) << refusal(with_crc(b));
+}
+
+TEST(TrainingCheckpoint, AMethodWithoutAValueFunctionKeepsThePolicysAdamState) {
+  learner::TrainingCheckpoint c;
+  c.method = "bc";
+  c.iteration = 3;
+  c.policy = learner::initial_trainable_mlp({11, 8, 2}, nn::Activation::tanh, 1, 1);
+  c.adam_steps = 9;
+  c.adam_first = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(c.policy.parameter_count()), 0.125);
+  c.adam_second = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(c.policy.parameter_count()), 0.5);
+  const std::vector<std::uint8_t> bytes = learner::encode_checkpoint(c);
+  const kernel::Expected<learner::TrainingCheckpoint> back = learner::decode_checkpoint(bytes.data(), bytes.size());
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back.value().method, "bc");
+  EXPECT_TRUE(back.value().value.layers().empty());
+  EXPECT_EQ(back.value().adam_first, c.adam_first);
+  EXPECT_EQ(back.value().adam_second, c.adam_second);
+  EXPECT_EQ(learner::encode_checkpoint(back.value()), bytes);
+}
+
+TEST(TrainingCheckpoint, ALayerMismatchNamesTheInputCountFirst) {
+  const learner::TrainableMlp run = learner::initial_trainable_mlp({11, 8, 2}, nn::Activation::tanh, 1, 1);
+  const learner::TrainableMlp wide = learner::initial_trainable_mlp({12, 8, 2}, nn::Activation::tanh, 1, 1);
+  const learner::TrainableMlp deep = learner::initial_trainable_mlp({11, 8, 8, 2}, nn::Activation::tanh, 1, 1);
+  EXPECT_EQ(learner::layer_mismatch(run, run, "policy"), "");
+  EXPECT_EQ(learner::layer_mismatch(wide, run, "policy"), "the checkpoint's policy takes 12 inputs; this run's are 11");
+  EXPECT_EQ(learner::layer_mismatch(deep, run, "policy"), "the checkpoint's policy has 3 layers; this run's has 2");
+  EXPECT_EQ(learner::layer_mismatch(learner::TrainableMlp(), run, "value network"),
+            "the checkpoint has no value network; this run needs one");
 }
 
 TEST(TrainingCheckpoint, AMissingFileNamesThePath) {

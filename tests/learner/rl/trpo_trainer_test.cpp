@@ -137,7 +137,7 @@ TEST(TrpoTrainer, RestoreRefusesACheckpointOfOtherNetworksOrAnotherSeed) {
   learner::TrpoTrainer other(short_ring(), wide, target_speed_reward);
   const kernel::Expected<void> shape = trainer.restore(other.checkpoint());
   ASSERT_FALSE(shape.ok());
-  EXPECT_EQ(shape.error().message, "the checkpoint's networks have other layers than --hidden gives");
+  EXPECT_EQ(shape.error().message, "the checkpoint's policy layer 0 has 64 tanh outputs; this run's has 32 tanh");
   learner::TrpoTrainer seeded(short_ring(), small_options(9, 1), target_speed_reward);
   const kernel::Expected<void> seed = trainer.restore(seeded.checkpoint());
   ASSERT_FALSE(seed.ok());

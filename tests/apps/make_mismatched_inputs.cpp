@@ -1,0 +1,63 @@
+// Writes what a user could bring from another build or scenario: a policy and training checkpoints whose networks
+// take 10 inputs instead of the 11 policy features, for the CLI test that train, eval and simulate refuse them.
+//   <dir>/narrow.imn        a 10-32-32-2 float32 policy
+//   <dir>/narrow_gail.ckpt  a GAIL checkpoint (policy, value, discriminator) for 10 features
+//   <dir>/narrow_bc.ckpt    a BC checkpoint for 10 features
+// Usage: make_mismatched_inputs <dir>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "hal/file.hpp"
+#include "learner/float_mlp.hpp"
+#include "learner/training_checkpoint.hpp"
+#include "nn/model_file.hpp"
+
+namespace {
+
+constexpr std::uint32_t kNarrow = 10;
+
+bool write(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  const hal::FileResult result =
+      hal::write_file_atomically(path.c_str(), reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (!result.ok) std::fprintf(stderr, "%s: cannot write: %s\n", path.c_str(), result.reason);
+  return result.ok;
+}
+
+learner::TrainingCheckpoint checkpoint(const std::string& method) {
+  learner::TrainingCheckpoint c;
+  c.method = method;
+  c.iteration = 1;
+  c.policy = learner::initial_trainable_mlp({kNarrow, 32, 32, 2}, nn::Activation::tanh, 1, 1);
+  if (method == "gail") c.value = learner::initial_trainable_mlp({kNarrow, 32, 32, 1}, nn::Activation::tanh, 1, 2);
+  const learner::TrainableMlp& optimised = method == "gail" ? c.value : c.policy;
+  c.adam_first = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(optimised.parameter_count()));
+  c.adam_second = c.adam_first;
+  c.rollout_seeds = kernel::random::RandomStream(1, 0);
+  c.shuffle = kernel::random::RandomStream(1, 2);
+  if (method == "gail") {
+    learner::AuxiliaryNetwork d;
+    d.network = learner::initial_trainable_mlp({kNarrow + 1, 32, 32, 1}, nn::Activation::tanh, 1, 3);
+    d.adam_first = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(d.network.parameter_count()));
+    d.adam_second = d.adam_first;
+    c.auxiliary.push_back(d);
+  }
+  return c;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fputs("usage: make_mismatched_inputs <dir>\n", stderr);
+    return 2;
+  }
+  const std::string dir = argv[1];
+  const learner::FloatMlp policy = learner::initial_mlp({kNarrow, 32, 32, 2}, nn::Activation::tanh, 11, 1);
+  std::vector<std::uint8_t> bytes(nn::model_file_bytes(policy.mlp()));
+  nn::write_model(policy.mlp(), 20.0f, bytes.data(), bytes.size());
+  if (!write(dir + "/narrow.imn", bytes)) return 1;
+  if (!write(dir + "/narrow_gail.ckpt", learner::encode_checkpoint(checkpoint("gail")))) return 1;
+  if (!write(dir + "/narrow_bc.ckpt", learner::encode_checkpoint(checkpoint("bc")))) return 1;
+  return 0;
+}

@@ -1,0 +1,37 @@
+# A policy or checkpoint whose network takes another number of inputs than the scenario's 11 policy features is
+# refused with one line naming the file: by `simulate --driver policy`, by `eval`, and by `train --resume` (GAIL and
+# BC checkpoints).
+# Usage: cmake -DIMIN=... -DMAKE_MISMATCHED=... -DWORK_DIR=... -P wrong_input_width.cmake
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+include(${CMAKE_CURRENT_LIST_DIR}/run_imin.cmake)
+set(w "${WORK_DIR}")
+execute_process(COMMAND ${MAKE_MISMATCHED} "${w}" RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "make_mismatched_inputs failed: ${status}")
+endif()
+set(policy_refusal "policy model: 10 inputs and 2 outputs; expected 11 observation features in and the 2 Beta-head outputs out")
+run_imin(1 simulate --scenario ring --driver policy --model "${w}/narrow.imn" --duration 5 --out "${w}/run")
+if(NOT output MATCHES "^imin: error: [^\n]*narrow.imn: ${policy_refusal}\n$")
+  message(FATAL_ERROR "simulate with a 10-input policy: ${output}")
+endif()
+run_imin(0 simulate --scenario ring --driver idm --duration 20 --out "${w}/expert")
+run_imin(1 eval --model "${w}/narrow.imn" --scenario ring --expert "${w}/expert")
+if(NOT output MATCHES "^imin: error: [^\n]*narrow.imn: ${policy_refusal}\n$")
+  message(FATAL_ERROR "eval of a 10-input policy: ${output}")
+endif()
+foreach(method gail bc)
+  file(COPY_FILE "${w}/narrow_${method}.ckpt" "${w}/${method}.imn.ckpt")
+  run_imin(1 train --method ${method} --scenario ring --expert "${w}/expert" --seed 1 --iterations 2 --resume
+           --out "${w}/${method}.imn")
+  if(NOT output MATCHES "^imin: error: [^\n]*${method}.imn.ckpt: the checkpoint's policy takes 10 inputs; this run's are 11\n$")
+    message(FATAL_ERROR "train --resume ${method} from a 10-input checkpoint: ${output}")
+  endif()
+endforeach()
+# A checkpoint of another method is refused by name.
+file(COPY_FILE "${w}/narrow_bc.ckpt" "${w}/cross.imn.ckpt")
+run_imin(1 train --method gail --scenario ring --expert "${w}/expert" --seed 1 --resume --out "${w}/cross.imn")
+if(NOT output MATCHES "cross.imn.ckpt: the checkpoint is from bc training, not gail\n$")
+  message(FATAL_ERROR "train --resume gail from a bc checkpoint: ${output}")
+endif()
+message(STATUS "ok: 10-input policies and checkpoints refused by simulate, eval and train")
