@@ -33,6 +33,8 @@ struct TrainOptions {
   int threads = 1;
   int rollouts = 1;
   double speed_scale_mps = 20.0;
+  int discriminator_epochs = 10;
+  double discriminator_learning_rate = 1e-3;
   bool resume = false;
   std::string out;
 };
@@ -102,6 +104,12 @@ void add_train_command(CLI::App& app) {
       ->default_str("1")->check(CLI::Range(1, 256));
   command->add_option("--rollouts", options->rollouts, "Rollouts per GAIL iteration")->default_str("1")
       ->check(CLI::Range(1, 1024));
+  command->add_option("--discriminator-epochs", options->discriminator_epochs,
+                      "GAIL: discriminator epochs per iteration (DESIGN.md: 10; 0 freezes it)")
+      ->default_str("10")->check(CLI::Range(0, 1000));
+  command->add_option("--discriminator-lr", options->discriminator_learning_rate,
+                      "GAIL: the discriminator's Adam learning rate (DESIGN.md: 1e-3)")
+      ->default_str("0.001")->check(CLI::PositiveNumber);
   command->add_option("--duration", options->spec.duration_s, "Seconds per rollout (default: the expert's span)");
   command->add_option("--cityflow-version", options->spec.cityflow_version, "current or 2019")->default_str("current");
   command->add_flag("--resume", options->resume, "Continue from <out>.ckpt");
@@ -139,6 +147,10 @@ void add_train_command(CLI::App& app) {
           std::to_string(actions.size()) + "\nduration_s " + std::to_string(spec.duration_s) + "\niterations " +
           std::to_string(o.iterations) + "\nrollouts " + std::to_string(o.rollouts) + "\nthreads " +
           std::to_string(o.threads) + "\ncityflow_version " + o.spec.cityflow_version + "\n";
+    if (o.method == "gail") {
+      log += "discriminator_epochs " + std::to_string(o.discriminator_epochs) + "\ndiscriminator_lr " +
+             std::to_string(o.discriminator_learning_rate) + "\n";
+    }
     const std::string log_path = o.out + ".train.log";
     const std::string checkpoint_path = o.out + ".ckpt";
     const std::uint64_t start = hal::monotonic_ns();
@@ -236,6 +248,8 @@ void add_train_command(CLI::App& app) {
     gail.trainer.threads = o.threads;
     gail.trainer.rollouts_per_iteration = o.rollouts;
     gail.trainer.speed_scale_mps = o.speed_scale_mps;
+    gail.discriminator_epochs = o.discriminator_epochs;
+    gail.discriminator_adam.learning_rate = o.discriminator_learning_rate;
     learner::GailTrainer trainer(model, gail, learner::state_action_inputs(observations, actions));
     if (o.resume) {
       kernel::Expected<learner::TrainingCheckpoint> c = learner::load_checkpoint(checkpoint_path);
