@@ -193,10 +193,10 @@ add_test(NAME cli.train_gail_and_bc
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/train_command
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/train_command.cmake)
 set_tests_properties(cli.train_gail_and_bc PROPERTIES LABELS cli)
-add_executable(make_mismatched_inputs apps/make_mismatched_inputs.cpp)
-target_link_libraries(make_mismatched_inputs PRIVATE imin::learner imin::hal)
-add_test(NAME cli.wrong_input_width_is_refused
-         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_MISMATCHED=$<TARGET_FILE:make_mismatched_inputs>
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/wrong_input_width
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/wrong_input_width.cmake)
-set_tests_properties(cli.wrong_input_width_is_refused PROPERTIES LABELS cli)
+add_executable(make_problem_models apps/make_problem_models.cpp)
+target_link_libraries(make_problem_models PRIVATE imin::learner imin::hal)
+add_test(NAME cli.problem_models_are_refused
+         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_PROBLEM_MODELS=$<TARGET_FILE:make_problem_models>
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/problem_models
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/problem_models.cmake)
+set_tests_properties(cli.problem_models_are_refused PROPERTIES LABELS cli)

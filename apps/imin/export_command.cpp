@@ -6,6 +6,9 @@
 
 #include "c_header_export.hpp"
 #include "hal/file.hpp"
+#include "kernel/observation_features.hpp"
+#include "kernel/random/random_stream.hpp"
+#include "kernel/random/samplers.hpp"
 #include "learner/quantizer.hpp"
 #include "model_io.hpp"
 
@@ -18,7 +21,26 @@ struct ExportOptions {
   std::string format = "c-header";
   std::string out;
   std::string prefix = "imin_policy";
+  double max_action_error = 0.01;
 };
+
+// Points of the box every policy feature can span (kernel/observation_features.hpp): interval 0.1-1 s, speeds and
+// limits 0-30 m/s, distances 0-1000 m, flags 0-1; its two extreme corners first, then `count` uniform points from
+// a fixed stream, as rows of kFeatureCount.
+std::vector<float> feature_box_points(std::size_t count) {
+  constexpr int n = kernel::kFeatureCount;
+  const float lo[n] = {0.1f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  const float hi[n] = {1.0f, 1.5f, 1, 1.5f, 1, 1, 1, 1, 1, 1.5f, 1};
+  std::vector<float> rows(lo, lo + n);
+  rows.insert(rows.end(), hi, hi + n);
+  kernel::random::RandomStream random(0x6578706f7274ull, 1);  // "export"
+  for (std::size_t r = 0; r < count; ++r) {
+    for (int i = 0; i < n; ++i) {
+      rows.push_back(lo[i] + static_cast<float>(kernel::random::uniform01(random)) * (hi[i] - lo[i]));
+    }
+  }
+  return rows;
+}
 
 void write_or_throw(const std::string& path, const std::string& text) {
   const hal::FileResult result = hal::write_file_atomically(path.c_str(), text.data(), text.size());
@@ -35,6 +57,9 @@ void add_export_command(CLI::App& app) {
       ->default_str("none");
   command->add_option("--format", options->format, "c-header or imn")->default_str("c-header");
   command->add_option("--prefix", options->prefix, "Prefix of every C identifier")->default_str("imin_policy");
+  command->add_option("--max-action-error", options->max_action_error,
+                      "int16: refuse when the action (0-1) differs from float32 by more than this on the feature box")
+      ->default_str("0.01")->check(CLI::NonNegativeNumber);
   command->add_option("--out", options->out, "Output file")->required();
   command->callback([options] {
     if (options->quantize != "none" && options->quantize != "int16") {
@@ -62,6 +87,28 @@ void add_export_command(CLI::App& app) {
         std::printf("layer %u: weights x 2^-%u, worst-case accumulator %lld of 2^31\n", k,
                     quantized.layers[k].weight_frac_bits,
                     static_cast<long long>(nn::worst_case_accumulator(quantized.layers[k])));
+      }
+      // Whether the int16 network still decides as the float one: Q3.12 saturates at +-8, so a trained policy
+      // whose Beta heads reach beyond it loses its action (both heads clip, the mean goes to 0.5).
+      if (model.mlp_f32().layers[0].inputs == static_cast<std::uint32_t>(kernel::kFeatureCount)) {
+        constexpr std::size_t kPoints = 2000;
+        const learner::QuantizationReport report =
+            learner::report_quantization(model.mlp_f32(), quantized, feature_box_points(kPoints));
+        const learner::LayerQuantization& last = report.layers.back();
+        std::printf("action error of int16 against float32 over %zu points of the feature box: worst %.2e, mean "
+                    "%.2e; guaranteed bound %.2e; output pre-activations up to %.2f (Q3.12 holds 8)\n",
+                    kPoints + 2, report.worst_action_error, report.mean_action_error, report.action_error_bound,
+                    last.pre_activation_bound);
+        if (!(report.worst_action_error <= options->max_action_error)) {
+          char why[400];
+          std::snprintf(why, sizeof why,
+                        "%s: --quantize int16: the int16 action differs from the float32 action by up to %.3f (of 1) "
+                        "on the feature box, above --max-action-error %g; the output layer's pre-activations are bounded by "
+                        "%.2f there (Q3.12 saturates at 8); keep float32 (--quantize none) or raise --max-action-error",
+                        options->model.c_str(), report.worst_action_error, options->max_action_error,
+                        last.pre_activation_bound);
+          throw std::runtime_error(why);
+        }
       }
       bytes.assign(nn::model_file_bytes(quantized.mlp()), 0);
       nn::write_model(quantized.mlp(), model.output_scale, bytes.data(), bytes.size());

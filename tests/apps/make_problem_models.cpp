@@ -1,9 +1,10 @@
-// Writes what a user could bring from another build or scenario: a policy and training checkpoints whose networks
-// take 10 inputs instead of the 11 policy features, for the CLI test that train, eval and simulate refuse them.
+// Writes models a user could bring that imin must refuse: a policy and training checkpoints whose networks take 10
+// inputs instead of the 11 policy features (train, eval and simulate refuse them), and a confident policy whose Beta
+// heads reach beyond Q3.12's range of 8 (`export --quantize int16` refuses it: its int16 action would differ).
 //   <dir>/narrow.imn        a 10-32-32-2 float32 policy
 //   <dir>/narrow_gail.ckpt  a GAIL checkpoint (policy, value, discriminator) for 10 features
 //   <dir>/narrow_bc.ckpt    a BC checkpoint for 10 features
-// Usage: make_mismatched_inputs <dir>
+// Usage: make_problem_models <dir>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -49,7 +50,7 @@ learner::TrainingCheckpoint checkpoint(const std::string& method) {
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::fputs("usage: make_mismatched_inputs <dir>\n", stderr);
+    std::fputs("usage: make_problem_models <dir>\n", stderr);
     return 2;
   }
   const std::string dir = argv[1];
@@ -59,5 +60,10 @@ int main(int argc, char** argv) {
   if (!write(dir + "/narrow.imn", bytes)) return 1;
   if (!write(dir + "/narrow_gail.ckpt", learner::encode_checkpoint(checkpoint("gail")))) return 1;
   if (!write(dir + "/narrow_bc.ckpt", learner::encode_checkpoint(checkpoint("bc")))) return 1;
+  learner::FloatMlp confident = learner::initial_mlp({11, 32, 32, 2}, nn::Activation::tanh, 11, 1);
+  confident.biases[2] = {12.0f, 3.0f};
+  bytes.assign(nn::model_file_bytes(confident.mlp()), 0);
+  nn::write_model(confident.mlp(), 20.0f, bytes.data(), bytes.size());
+  if (!write(dir + "/confident.imn", bytes)) return 1;
   return 0;
 }

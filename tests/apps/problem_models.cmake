@@ -1,14 +1,15 @@
 # A policy or checkpoint whose network takes another number of inputs than the scenario's 11 policy features is
 # refused with one line naming the file: by `simulate --driver policy`, by `eval`, and by `train --resume` (GAIL and
-# BC checkpoints).
-# Usage: cmake -DIMIN=... -DMAKE_MISMATCHED=... -DWORK_DIR=... -P wrong_input_width.cmake
+# BC checkpoints). A policy whose heads saturate Q3.12 is refused by `export --quantize int16` unless the user
+# raises --max-action-error.
+# Usage: cmake -DIMIN=... -DMAKE_PROBLEM_MODELS=... -DWORK_DIR=... -P problem_models.cmake
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 include(${CMAKE_CURRENT_LIST_DIR}/run_imin.cmake)
 set(w "${WORK_DIR}")
-execute_process(COMMAND ${MAKE_MISMATCHED} "${w}" RESULT_VARIABLE status)
+execute_process(COMMAND ${MAKE_PROBLEM_MODELS} "${w}" RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
-  message(FATAL_ERROR "make_mismatched_inputs failed: ${status}")
+  message(FATAL_ERROR "make_problem_models failed: ${status}")
 endif()
 set(policy_refusal "policy model: 10 inputs and 2 outputs; expected 11 observation features in and the 2 Beta-head outputs out")
 run_imin(1 simulate --scenario ring --driver policy --model "${w}/narrow.imn" --duration 5 --out "${w}/run")
@@ -34,4 +35,16 @@ run_imin(1 train --method gail --scenario ring --expert "${w}/expert" --seed 1 -
 if(NOT output MATCHES "cross.imn.ckpt: the checkpoint is from bc training, not gail\n$")
   message(FATAL_ERROR "train --resume gail from a bc checkpoint: ${output}")
 endif()
-message(STATUS "ok: 10-input policies and checkpoints refused by simulate, eval and train")
+# A confident policy (heads beyond +-8) would lose its action in int16: refused, naming the error and the range.
+run_imin(1 export --model "${w}/confident.imn" --quantize int16 --format imn --out "${w}/confident_q16.imn")
+if(NOT output MATCHES "confident.imn: --quantize int16: the int16 action differs from the float32 action by up to 0\.0[0-9]+ \(of 1\) on the feature box, above --max-action-error 0.01; the output layer's pre-activations are bounded by [0-9.]+ there \(Q3.12 saturates at 8\)")
+  message(FATAL_ERROR "export of a saturating policy: ${output}")
+endif()
+if(EXISTS "${w}/confident_q16.imn")
+  message(FATAL_ERROR "a refused export wrote its output")
+endif()
+run_imin(0 export --model "${w}/confident.imn" --quantize int16 --format imn --max-action-error 1 --out "${w}/confident_q16.imn")
+if(NOT output MATCHES "action error of int16 against float32 over 2002 points of the feature box: worst ")
+  message(FATAL_ERROR "export with a raised --max-action-error: ${output}")
+endif()
+message(STATUS "ok: 10-input policies and checkpoints refused by simulate, eval and train; a saturating int16 export refused")
