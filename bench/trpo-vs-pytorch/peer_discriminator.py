@@ -12,14 +12,7 @@ import time
 
 import torch
 
-
-def mlp(widths, dtype):
-    layers = []
-    for i in range(len(widths) - 1):
-        layers.append(torch.nn.Linear(widths[i], widths[i + 1]))
-        if i + 2 < len(widths):
-            layers.append(torch.nn.Tanh())
-    return torch.nn.Sequential(*layers).to(dtype)
+from peer_trpo import mlp  # the same tanh MLP as the TRPO peer's networks
 
 
 def train(discriminator, expert, generated, epochs, minibatch):
