@@ -21,6 +21,9 @@ add_library(imin_learner STATIC
   src/gail/gail_trainer.cpp
   src/imitation/behavioural_cloning.cpp
   src/calibration/calibration.cpp
+  src/interpolation/interpolation_set.cpp
+  src/interpolation/indnet.cpp
+  src/interpolation/imin_gail_trainer.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

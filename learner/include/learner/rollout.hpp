@@ -35,6 +35,7 @@ struct RolloutBatch {
   std::vector<double> next_speeds_mps;  // driven at the end of the step (after the collision guard)
   std::vector<double> route_m;      // distance travelled along the route at the point
   std::vector<std::int64_t> time_ms;
+  std::vector<std::uint8_t> sighted;  // 1 where the model's cameras see the point (ImIn-GAIL's downsampler)
   std::vector<double> rewards;      // one per sample, filled by a reward function after the rollout
   std::vector<Trajectory> trajectories;
   // Per trajectory: the features of the state after its last point (for a time-limit cut, whose value is
@@ -70,6 +71,7 @@ class RolloutWorker {
     kernel::TrajectoryEnd end;
     std::int64_t time_ms;
     double action, speed, next_speed, route;
+    bool sighted;
     float features[kernel::kFeatureCount];
   };
   class Recorder;

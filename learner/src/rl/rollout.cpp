@@ -28,6 +28,7 @@ class RolloutWorker::Recorder final : public kernel::ObservationSink {
     q.speed = p.speed_mps;
     q.next_speed = p.next_speed_mps;
     q.route = p.route_m;
+    q.sighted = p.sighted;
     std::copy(p.features, p.features + kernel::kFeatureCount, q.features);
   }
   void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
@@ -81,6 +82,7 @@ RolloutBatch RolloutWorker::finish(std::uint32_t rollout) const {
   batch.next_speeds_mps.resize(n);
   batch.route_m.resize(n);
   batch.time_ms.resize(n);
+  batch.sighted.resize(n);
   batch.rewards.assign(n, 0.0);
   for (std::size_t s = 0; s < n; ++s) {
     const Point& p = points_[order[s]];
@@ -90,6 +92,7 @@ RolloutBatch RolloutWorker::finish(std::uint32_t rollout) const {
     batch.next_speeds_mps[s] = p.next_speed;
     batch.route_m[s] = p.route;
     batch.time_ms[s] = p.time_ms;
+    batch.sighted[s] = p.sighted ? 1 : 0;
   }
   for (std::uint32_t ordinal = 0; ordinal < model_.spawns.size(); ++ordinal) {
     const std::size_t count = first[ordinal + 1] - first[ordinal];
@@ -141,6 +144,7 @@ RolloutBatch concatenate(std::vector<RolloutBatch> parts) {
     append(all.next_speeds_mps, part.next_speeds_mps);
     append(all.route_m, part.route_m);
     append(all.time_ms, part.time_ms);
+    append(all.sighted, part.sighted);
     append(all.rewards, part.rewards);
     for (Trajectory trajectory : part.trajectories) {
       trajectory.first += at;
