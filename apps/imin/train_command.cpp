@@ -18,6 +18,7 @@
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "learner/behavioural_cloning.hpp"
 #include "learner/gail_trainer.hpp"
+#include "learner/imin_gail_trainer.hpp"
 #include "run_spec.hpp"
 
 namespace imin_app {
@@ -35,6 +36,9 @@ struct TrainOptions {
   double speed_scale_mps = 20.0;
   int discriminator_epochs = 10;
   double discriminator_learning_rate = 1e-3;
+  learner::InDNetOptions indnet;
+  bool no_observed_expert = false;
+  bool stop_discrimination_gradient = false;
   bool resume = false;
   std::string out;
 };
@@ -61,6 +65,12 @@ void write_model(const std::string& path, const learner::TrainableMlp& policy, d
   write_or_throw(path, bytes);
 }
 
+// Where ImIn-GAIL writes its trained interpolator: beside the policy, `<out without .imn>.interpolator.imn`.
+std::string interpolator_model_path(const std::string& out) {
+  const std::string stem = out.size() > 4 && out.compare(out.size() - 4, 4, ".imn") == 0 ? out.substr(0, out.size() - 4) : out;
+  return stem + ".interpolator.imn";
+}
+
 // One line per iteration: rewritten in place on a terminal, plain lines otherwise.
 void show(const std::string& line, bool last) {
   if (isatty(2) != 0) {
@@ -81,6 +91,46 @@ std::string eta(double elapsed_s, int done, int total) {
   const double left = done > 0 ? elapsed_s / done * (total - done) : 0.0;
   std::snprintf(text, sizeof text, "%.0f s, ETA %.0f s", elapsed_s, left);
   return text;
+}
+
+// The iterations of an adversarial trainer (GAIL, ImIn-GAIL) from where it stands to `o.iterations`: one line per
+// iteration (from `describe`), the checkpoint and the log written after each.
+template <class Trainer, class Describe>
+void iterate_and_checkpoint(Trainer& trainer, const TrainOptions& o, std::string& log, const std::string& log_path,
+                            const std::string& checkpoint_path, Describe describe) {
+  if (o.resume) {
+    kernel::Expected<learner::TrainingCheckpoint> c = learner::load_checkpoint(checkpoint_path);
+    if (!c.ok()) throw std::runtime_error(c.error().message);
+    if (kernel::Expected<void> restored = trainer.restore(c.value()); !restored.ok()) {
+      throw std::runtime_error(restored.error().within(checkpoint_path).message);
+    }
+    log = previous_log(log_path, log) + "resumed at iteration " + std::to_string(trainer.generator().iteration()) + "\n";
+  }
+  const std::uint64_t start = hal::monotonic_ns();
+  const int first = static_cast<int>(trainer.generator().iteration()) + 1;
+  for (int k = first; k <= o.iterations; ++k) {
+    const std::string line = describe(trainer.iterate(), k) + "  " +
+                             eta(static_cast<double>(hal::monotonic_ns() - start) * 1e-9, k - first + 1, o.iterations - first + 1);
+    log += line + "\n";
+    if (kernel::Expected<void> saved = learner::save_checkpoint(checkpoint_path, trainer.checkpoint()); !saved.ok()) {
+      throw std::runtime_error(saved.error().message);
+    }
+    write_or_throw(log_path, log);
+    show(line, k == o.iterations);
+  }
+}
+
+// An iteration's line: the generator's figures with the discriminator's accuracies after the reward.
+std::string generator_line(const learner::IterationReport& g, int k, int iterations, double expert_accuracy,
+                           double generated_accuracy) {
+  const learner::TrpoReport& u = g.update;
+  char line[260];
+  std::snprintf(line, sizeof line,
+                "iteration %d/%d  return %.3f  reward %.4f  D acc %.2f/%.2f  kl %.4f  gain %.4f  steps %d  entropy %.3f"
+                "  value loss %.4f",
+                k, iterations, g.mean_return, u.mean_reward, expert_accuracy, generated_accuracy, u.kl,
+                u.surrogate_gain, u.line_search_steps, u.entropy, u.value_loss);
+  return line;
 }
 
 }  // namespace
@@ -110,17 +160,27 @@ void add_train_command(CLI::App& app) {
   command->add_option("--discriminator-lr", options->discriminator_learning_rate,
                       "GAIL: the discriminator's Adam learning rate (DESIGN.md: 1e-3)")
       ->default_str("0.001")->check(CLI::PositiveNumber);
+  command->add_option("--lambda", options->indnet.lambda, "imin-gail: the weight of L_INT in InDNet's loss")
+      ->default_str("0.5")->check(CLI::Range(0.0, 1.0));
+  command->add_flag("--gap-input", options->indnet.gap_input, "imin-gail: give the interpolator t_e - t_s too");
+  command->add_flag("--no-observed-expert", options->no_observed_expert,
+                    "imin-gail: keep the observed sparse points out of the expert class (interpolated points only)");
+  command->add_flag("--stop-discrimination-gradient", options->stop_discrimination_gradient,
+                    "imin-gail: L_D does not train the interpolator (the ablation of the paper's joint training)");
+  command->add_option("--indnet-epochs", options->indnet.epochs, "imin-gail: InDNet epochs per iteration")
+      ->default_str("10")->check(CLI::Range(0, 1000));
+  command->add_option("--indnet-lr", options->indnet.adam.learning_rate, "imin-gail: InDNet's Adam learning rate")
+      ->default_str("0.0001")->check(CLI::PositiveNumber);
+  command->add_option("--cameras", options->spec.cameras,
+                      "imin-gail: the cameras that observed the expert, for the downsampler (default: the scenario's)");
   command->add_option("--duration", options->spec.duration_s, "Seconds per rollout (default: the expert's span)");
   command->add_option("--cityflow-version", options->spec.cityflow_version, "current or 2019")->default_str("current");
   command->add_flag("--resume", options->resume, "Continue from <out>.ckpt");
   command->add_option("--out", options->out, "The trained .imn model")->required();
   command->callback([options, command] {
     const TrainOptions& o = *options;
-    if (o.method != "gail" && o.method != "bc" && o.method != "cfm-rs" && o.method != "cfm-ts") {
-      if (o.method == "imin-gail") {
-        throw std::runtime_error("--method imin-gail: not available in this build yet; expected gail, bc, cfm-rs or cfm-ts");
-      }
-      throw std::runtime_error("--method " + o.method + ": expected gail, bc, cfm-rs or cfm-ts");
+    if (o.method != "imin-gail" && o.method != "gail" && o.method != "bc" && o.method != "cfm-rs" && o.method != "cfm-ts") {
+      throw std::runtime_error("--method " + o.method + ": expected imin-gail, gail, bc, cfm-rs or cfm-ts");
     }
     if (o.expert_points != "sparse" && o.expert_points != "dense") {
       throw std::runtime_error("--expert-points " + o.expert_points + ": expected sparse or dense");
@@ -129,7 +189,7 @@ void add_train_command(CLI::App& app) {
     // The policy's model: the scenario with the policy driver (the network is given per run).
     RunSpec spec = o.spec;
     spec.driver = "cityflow";
-    spec.cameras = "none";
+    if (o.method != "imin-gail") spec.cameras = "none";  // ImIn-GAIL's downsampler needs the expert's cameras
     // The model must cover the expert's span (its spawns), then the rows are placed on it.
     if (spec.duration_s <= 0.0) spec.duration_s = std::max(1.0, expert_last_time_s(expert_path) + 1.0);
     kernel::Expected<PreparedRun> prepared = prepare_run(spec);
@@ -147,6 +207,16 @@ void add_train_command(CLI::App& app) {
           std::to_string(actions.size()) + "\nduration_s " + std::to_string(spec.duration_s) + "\niterations " +
           std::to_string(o.iterations) + "\nrollouts " + std::to_string(o.rollouts) + "\nthreads " +
           std::to_string(o.threads) + "\ncityflow_version " + o.spec.cityflow_version + "\n";
+    if (o.method == "imin-gail") {
+      char settings[240];
+      std::snprintf(settings, sizeof settings,
+                    "cameras %s\nlambda %g\ngap_input %d\nobserved_expert %d\ndiscrimination_into_interpolator %d\n"
+                    "indnet_epochs %d\nindnet_lr %g\n",
+                    prepared.value().cameras.c_str(), o.indnet.lambda, o.indnet.gap_input ? 1 : 0,
+                    o.no_observed_expert ? 0 : 1, o.stop_discrimination_gradient ? 0 : 1, o.indnet.epochs,
+                    o.indnet.adam.learning_rate);
+      log += settings;
+    }
     if (o.method == "gail") {
       log += "discriminator_epochs " + std::to_string(o.discriminator_epochs) + "\ndiscriminator_lr " +
              std::to_string(o.discriminator_learning_rate) + "\n";
@@ -243,40 +313,52 @@ void add_train_command(CLI::App& app) {
       return;
     }
 
+    learner::TrainerOptions generator;
+    generator.seed = o.seed;
+    generator.threads = o.threads;
+    generator.rollouts_per_iteration = o.rollouts;
+    generator.speed_scale_mps = o.speed_scale_mps;
+    if (o.method == "imin-gail") {
+      learner::ImInGailOptions imin;
+      imin.trainer = generator;
+      imin.indnet = o.indnet;
+      imin.indnet.observed_expert = !o.no_observed_expert;
+      imin.indnet.discrimination_into_interpolator = !o.stop_discrimination_gradient;
+      learner::ImInGailTrainer trainer(model, imin, expert.value());
+      const learner::ExpertGaps& gaps = trainer.expert_gaps();
+      char gap_line[240];
+      std::snprintf(gap_line, sizeof gap_line, "expert_gaps %zu points to interpolate; %zu of %zu vehicles have no gap\n",
+                    gaps.queries.size(), gaps.vehicles_without_gaps, gaps.vehicles);
+      log += gap_line;
+      if (gaps.vehicles_without_gaps > 0) {
+        std::fprintf(stderr, "warning: %s: %zu of %zu vehicles have a single point or sightings on consecutive steps only; "
+                     "they give no interpolation gaps (their points still count as expert points)\n",
+                     expert_path.c_str(), gaps.vehicles_without_gaps, gaps.vehicles);
+      }
+      iterate_and_checkpoint(trainer, o, log, log_path, checkpoint_path, [&](const learner::ImInGailReport& r, int k) {
+        char tail[260];
+        std::snprintf(tail, sizeof tail,
+                      "  indnet loss %.4f (int %.4f, D %.4f)  interpolation rmse %.4f -> %.4f (speed %.3f m/s, %zu examples)",
+                      r.indnet.loss.total, r.indnet.loss.interpolation, r.indnet.loss.discrimination,
+                      r.indnet.before.rmse, r.indnet.after.rmse, r.indnet.before.speed_rmse_mps, r.examples);
+        return generator_line(r.generator, k, o.iterations, r.indnet.expert_accuracy, r.indnet.generated_accuracy) + tail;
+      });
+      write_model(o.out, trainer.generator().policy(), o.speed_scale_mps);
+      const std::string interpolator_path = interpolator_model_path(o.out);
+      write_model(interpolator_path, trainer.indnet().interpolator(), 1.0);
+      std::printf("wrote %s and %s (%s, %s)\n", o.out.c_str(), interpolator_path.c_str(), checkpoint_path.c_str(),
+                  log_path.c_str());
+      return;
+    }
     learner::GailOptions gail;
-    gail.trainer.seed = o.seed;
-    gail.trainer.threads = o.threads;
-    gail.trainer.rollouts_per_iteration = o.rollouts;
-    gail.trainer.speed_scale_mps = o.speed_scale_mps;
+    gail.trainer = generator;
     gail.discriminator_epochs = o.discriminator_epochs;
     gail.discriminator_adam.learning_rate = o.discriminator_learning_rate;
     learner::GailTrainer trainer(model, gail, learner::state_action_inputs(observations, actions));
-    if (o.resume) {
-      kernel::Expected<learner::TrainingCheckpoint> c = learner::load_checkpoint(checkpoint_path);
-      if (!c.ok()) throw std::runtime_error(c.error().message);
-      if (kernel::Expected<void> restored = trainer.restore(c.value()); !restored.ok()) {
-        throw std::runtime_error(restored.error().within(checkpoint_path).message);
-      }
-      log = previous_log(log_path, log) + "resumed at iteration " + std::to_string(trainer.generator().iteration()) + "\n";
-    }
-    for (int k = static_cast<int>(trainer.generator().iteration()) + 1; k <= o.iterations; ++k) {
-      const learner::GailReport r = trainer.iterate();
-      const learner::TrpoReport& u = r.generator.update;
-      char line[320];
-      std::snprintf(line, sizeof line,
-                    "iteration %d/%d  return %.3f  reward %.4f  D acc %.2f/%.2f  kl %.4f  gain %.4f  steps %d  entropy %.3f"
-                    "  value loss %.4f  %s",
-                    k, o.iterations, r.generator.mean_return, u.mean_reward, r.discriminator.expert_accuracy,
-                    r.discriminator.generated_accuracy, u.kl, u.surrogate_gain, u.line_search_steps, u.entropy,
-                    u.value_loss,
-                    eta(elapsed(), k, o.iterations).c_str());
-      log += std::string(line) + "\n";
-      if (kernel::Expected<void> saved = learner::save_checkpoint(checkpoint_path, trainer.checkpoint()); !saved.ok()) {
-        throw std::runtime_error(saved.error().message);
-      }
-      write_or_throw(log_path, log);
-      show(line, k == o.iterations);
-    }
+    iterate_and_checkpoint(trainer, o, log, log_path, checkpoint_path, [&](const learner::GailReport& r, int k) {
+      return generator_line(r.generator, k, o.iterations, r.discriminator.expert_accuracy,
+                            r.discriminator.generated_accuracy);
+    });
     write_model(o.out, trainer.generator().policy(), o.speed_scale_mps);
     std::printf("wrote %s (%s, %s)\n", o.out.c_str(), checkpoint_path.c_str(), log_path.c_str());
   });
