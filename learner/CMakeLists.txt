@@ -24,6 +24,7 @@ add_library(imin_learner STATIC
   src/interpolation/interpolation_set.cpp
   src/interpolation/indnet.cpp
   src/interpolation/imin_gail_trainer.cpp
+  src/interpolation/gap_filling.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

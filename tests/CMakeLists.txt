@@ -44,7 +44,7 @@ imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel
           learner/gail/discriminator_test.cpp learner/gail/gail_trainer_test.cpp learner/imitation/behavioural_cloning_test.cpp
           learner/calibration/calibration_test.cpp
           learner/interpolation/interpolation_set_test.cpp learner/interpolation/indnet_test.cpp
-          learner/interpolation/imin_gail_trainer_test.cpp)
+          learner/interpolation/imin_gail_trainer_test.cpp learner/interpolation/gap_filling_test.cpp)
 
 # The include rules of DESIGN.md section 2 and STYLE.md, read from the sources themselves.
 add_test(NAME layering.include_rules

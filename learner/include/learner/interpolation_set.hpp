@@ -55,6 +55,7 @@ Eigen::MatrixXd expert_driving_points(const ExpertTrajectories& sparse, double s
 // What the expert's sparse data offers the interpolator.
 struct ExpertGaps {
   InterpolationSet queries;                  // no targets; anchors index sparse.points
+  std::int64_t interval_ms = 1000;           // the step between queries
   std::size_t vehicles = 0;
   std::size_t vehicles_without_gaps = 0;     // a single point, or sightings on consecutive steps only
 };

@@ -85,6 +85,7 @@ Eigen::MatrixXd expert_driving_points(const ExpertTrajectories& sparse, double s
 ExpertGaps expert_gaps(const ExpertTrajectories& sparse, double speed_scale_mps, std::int64_t interval_ms,
                        bool gap_input) {
   ExpertGaps gaps;
+  gaps.interval_ms = interval_ms;
   gaps.queries.inputs.resize(interpolator_input_size(gap_input), 0);
   const Eigen::MatrixXd points = expert_driving_points(sparse, speed_scale_mps);
   const std::vector<ExpertPoint>& p = sparse.points;
