@@ -25,6 +25,7 @@ add_library(imin_learner STATIC
   src/interpolation/indnet.cpp
   src/interpolation/imin_gail_trainer.cpp
   src/interpolation/gap_filling.cpp
+  src/interpolation/interpolator_pretraining.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "eval_command.hpp"
+#include "interpolate_command.hpp"
 #include "train_command.hpp"
 #include "export_command.hpp"
 #include "simulate_command.hpp"
@@ -27,7 +28,6 @@ struct PlannedCommand {
 
 // Subcommands of DESIGN.md section 1 whose implementation lands with a later issue; each one says so plainly.
 constexpr PlannedCommand kPlannedCommands[] = {
-    {"interpolate", "Fill the gaps of sparse trajectories (linear, pchip, kalman, indnet)", "the learner"},
     {"experiment", "Regenerate the paper's tables and figures over scenarios and seeds", "the experiment runner"},
 };
 
@@ -43,6 +43,7 @@ void add_commands(CLI::App& app) {
   add_export_command(app);
   add_train_command(app);
   add_eval_command(app);
+  add_interpolate_command(app);
   for (const PlannedCommand& planned : kPlannedCommands) {
     CLI::App* command = app.add_subcommand(planned.name, planned.summary);
     // Until the command exists, accept and ignore its arguments so the message below is what the user sees.

@@ -10,6 +10,9 @@
 
 #include "calibration_checkpoint.hpp"
 #include "expert_csv.hpp"
+#include "filled_gaps.hpp"
+#include "learner/interpolator_pretraining.hpp"
+#include "model_io.hpp"
 #include "krauss_model_file.hpp"
 #include "learner/calibration.hpp"
 #include "hal/clock.hpp"
@@ -39,6 +42,10 @@ struct TrainOptions {
   learner::InDNetOptions indnet;
   bool no_observed_expert = false;
   bool stop_discrimination_gradient = false;
+  std::string two_step;
+  std::string interpolator;
+  int interpolator_epochs = 20;
+  double interpolator_learning_rate = 1e-4;
   bool resume = false;
   std::string out;
 };
@@ -91,6 +98,58 @@ std::string eta(double elapsed_s, int done, int total) {
   const double left = done > 0 ? elapsed_s / done * (total - done) : 0.0;
   std::snprintf(text, sizeof text, "%.0f s, ETA %.0f s", elapsed_s, left);
   return text;
+}
+
+// The two-step variants' expert: the sparse `expert` with its gaps filled by a pretrained interpolator (the one
+// given, or one trained here on a default-Krauss simulation of the scenario seen by the same cameras, written
+// beside the output) or linearly; what was done goes to `log`.
+learner::ExpertTrajectories two_step_expert(const TrainOptions& o, const RunSpec& spec, const kernel::Model& model,
+                                            const learner::ExpertTrajectories& expert, const std::string& expert_path,
+                                            std::string* log) {
+  *log += "two_step " + o.two_step + "\n";
+  LoadedModelFile file;
+  if (o.two_step == "interpolator") {
+    if (!o.interpolator.empty()) {
+      kernel::Expected<LoadedModelFile> loaded = load_model_file(o.interpolator);
+      if (!loaded.ok()) throw std::runtime_error(loaded.error().message);
+      file = std::move(loaded).value();
+      *log += "interpolator " + o.interpolator + " " + hash_hex(o.interpolator) + "\n";
+    } else {
+      RunSpec krauss = spec;
+      krauss.driver = "krauss1998";
+      krauss.cameras = o.spec.cameras;  // the expert's cameras (default: the scenario's)
+      kernel::Expected<PreparedRun> run = prepare_run(krauss);
+      if (!run.ok()) throw std::runtime_error(run.error().message);
+      learner::InDNetOptions options;
+      options.epochs = o.interpolator_epochs;
+      options.adam.learning_rate = o.interpolator_learning_rate;
+      const learner::PretrainedInterpolator pre =
+          learner::pretrain_interpolator(run.value().model, options, o.seed, o.speed_scale_mps);
+      const std::string path = interpolator_model_path(o.out);
+      write_model(path, pre.net.interpolator(), 1.0);
+      char line[300];
+      std::snprintf(line, sizeof line,
+                    "interpolator pretrained on krauss1998 (cameras %s): %zu examples, %d epochs, lr %g, rmse %.4f -> %.4f "
+                    "(speed %.3f -> %.3f m/s), written to %s\n",
+                    run.value().cameras.c_str(), pre.examples, o.interpolator_epochs, o.interpolator_learning_rate,
+                    pre.before.rmse, pre.after.rmse, pre.before.speed_rmse_mps, pre.after.speed_rmse_mps, path.c_str());
+      *log += line;
+      std::fputs(line, stderr);
+      kernel::Expected<LoadedModelFile> loaded = load_model_file(path);
+      if (!loaded.ok()) throw std::runtime_error(loaded.error().message);
+      file = std::move(loaded).value();
+    }
+  }
+  kernel::Expected<FilledGaps> filled =
+      fill_expert_gaps(o.two_step == "interpolator" ? "indnet" : "linear", expert, model.interval_ms,
+                       o.two_step == "interpolator" ? &file.model : nullptr, o.interpolator, o.speed_scale_mps);
+  if (!filled.ok()) throw std::runtime_error(filled.error().message);
+  const FilledGaps& f = filled.value();
+  if (const std::string warning = vehicles_without_gaps_warning(f.gaps, expert_path); !warning.empty()) {
+    std::fprintf(stderr, "%s\n", warning.c_str());
+  }
+  *log += "filled_points " + std::to_string(f.gaps.queries.size()) + "\n";
+  return learner::filled_expert(expert, f.gaps, f.points, f.where, o.speed_scale_mps);
 }
 
 // The iterations of an adversarial trainer (GAIL, ImIn-GAIL) from where it stands to `o.iterations`: one line per
@@ -171,6 +230,17 @@ void add_train_command(CLI::App& app) {
       ->default_str("10")->check(CLI::Range(0, 1000));
   command->add_option("--indnet-lr", options->indnet.adam.learning_rate, "imin-gail: InDNet's Adam learning rate")
       ->default_str("0.0001")->check(CLI::PositiveNumber);
+  command->add_option("--two-step", options->two_step,
+                      "bc, gail, cfm-rs, cfm-ts: fill the sparse expert's gaps first, by a pretrained interpolator or "
+                      "linearly (interpolator or linear)");
+  command->add_option("--interpolator", options->interpolator,
+                      "--two-step interpolator: use this trained interpolator (.imn) instead of pretraining one");
+  command->add_option("--interpolator-epochs", options->interpolator_epochs,
+                      "--two-step interpolator: epochs of pretraining on the default-Krauss simulation")
+      ->default_str("20")->check(CLI::Range(1, 100000));
+  command->add_option("--interpolator-lr", options->interpolator_learning_rate,
+                      "--two-step interpolator: the pretraining's Adam learning rate")
+      ->default_str("0.0001")->check(CLI::PositiveNumber);
   command->add_option("--cameras", options->spec.cameras,
                       "imin-gail: the cameras that observed the expert, for the downsampler (default: the scenario's)");
   command->add_option("--duration", options->spec.duration_s, "Seconds per rollout (default: the expert's span)");
@@ -185,6 +255,18 @@ void add_train_command(CLI::App& app) {
     if (o.expert_points != "sparse" && o.expert_points != "dense") {
       throw std::runtime_error("--expert-points " + o.expert_points + ": expected sparse or dense");
     }
+    if (!o.two_step.empty()) {
+      if (o.two_step != "interpolator" && o.two_step != "linear") {
+        throw std::runtime_error("--two-step " + o.two_step + ": expected interpolator or linear");
+      }
+      if (o.method == "imin-gail") {
+        throw std::runtime_error("--two-step: imin-gail interpolates as it learns; expected bc, gail, cfm-rs or cfm-ts");
+      }
+      if (o.expert_points != "sparse") throw std::runtime_error("--two-step: fills a sparse expert; expected --expert-points sparse");
+    }
+    if (!o.interpolator.empty() && o.two_step != "interpolator") {
+      throw std::runtime_error("--interpolator: used by --two-step interpolator only");
+    }
     const std::string expert_path = (std::filesystem::path(o.expert) / (o.expert_points + ".csv")).string();
     // The policy's model: the scenario with the policy driver (the network is given per run).
     RunSpec spec = o.spec;
@@ -194,19 +276,22 @@ void add_train_command(CLI::App& app) {
     if (spec.duration_s <= 0.0) spec.duration_s = std::max(1.0, expert_last_time_s(expert_path) + 1.0);
     kernel::Expected<PreparedRun> prepared = prepare_run(spec);
     if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
-    kernel::Expected<learner::ExpertTrajectories> expert = read_expert_csv(expert_path, prepared.value().model);
-    if (!expert.ok()) throw std::runtime_error(expert.error().message);
+    kernel::Expected<learner::ExpertTrajectories> read = read_expert_csv(expert_path, prepared.value().model);
+    if (!read.ok()) throw std::runtime_error(read.error().message);
+    learner::ExpertTrajectories expert = std::move(read).value();
     kernel::Model model = prepared.value().model;
     model.driver = kernel::DriverKind::policy;
+    std::string two_step_log;
+    if (!o.two_step.empty()) expert = two_step_expert(o, spec, model, expert, expert_path, &two_step_log);
 
-    const Eigen::MatrixXd observations = expert.value().observations();
-    const std::vector<double> actions = expert.value().actions(o.speed_scale_mps);
+    const Eigen::MatrixXd observations = expert.observations();
+    const std::vector<double> actions = expert.actions(o.speed_scale_mps);
     std::string log = "method " + o.method + "\nscenario " + o.spec.scenario + "\nseed " + std::to_string(o.seed) +
           "\nscenario_seed " + std::to_string(o.spec.seed) +
           "\nexpert " + expert_path + " " + hash_hex(expert_path) + "\nexpert_points " +
           std::to_string(actions.size()) + "\nduration_s " + std::to_string(spec.duration_s) + "\niterations " +
           std::to_string(o.iterations) + "\nrollouts " + std::to_string(o.rollouts) + "\nthreads " +
-          std::to_string(o.threads) + "\ncityflow_version " + o.spec.cityflow_version + "\n";
+          std::to_string(o.threads) + "\ncityflow_version " + o.spec.cityflow_version + "\n" + two_step_log;
     if (o.method == "imin-gail") {
       char settings[240];
       std::snprintf(settings, sizeof settings,
@@ -236,7 +321,7 @@ void add_train_command(CLI::App& app) {
       // a search is one stochastic optimisation per seed, not tuned to the noise of the runs it is evaluated on.
       kernel::Model krauss_model = krauss_run.value().model;
       krauss_model.seed = kernel::random::RandomStream(o.seed, 4).next_u64();
-      const std::vector<learner::VehicleTrack> sightings = expert.value().tracks();
+      const std::vector<learner::VehicleTrack> sightings = expert.tracks();
       const int budget = command->count("--iterations") > 0 ? o.iterations : (o.method == "cfm-rs" ? 100 : 30);
       const int most = o.method == "cfm-rs" ? budget : 1 + 10 * budget;
       learner::CalibrationLog calibration_log;
@@ -324,16 +409,14 @@ void add_train_command(CLI::App& app) {
       imin.indnet = o.indnet;
       imin.indnet.observed_expert = !o.no_observed_expert;
       imin.indnet.discrimination_into_interpolator = !o.stop_discrimination_gradient;
-      learner::ImInGailTrainer trainer(model, imin, expert.value());
+      learner::ImInGailTrainer trainer(model, imin, expert);
       const learner::ExpertGaps& gaps = trainer.expert_gaps();
       char gap_line[240];
       std::snprintf(gap_line, sizeof gap_line, "expert_gaps %zu points to interpolate; %zu of %zu vehicles have no gap\n",
                     gaps.queries.size(), gaps.vehicles_without_gaps, gaps.vehicles);
       log += gap_line;
-      if (gaps.vehicles_without_gaps > 0) {
-        std::fprintf(stderr, "warning: %s: %zu of %zu vehicles have a single point or sightings on consecutive steps only; "
-                     "they give no interpolation gaps (their points still count as expert points)\n",
-                     expert_path.c_str(), gaps.vehicles_without_gaps, gaps.vehicles);
+      if (const std::string warning = vehicles_without_gaps_warning(gaps, expert_path); !warning.empty()) {
+        std::fprintf(stderr, "%s (their points still join the expert class)\n", warning.c_str());
       }
       iterate_and_checkpoint(trainer, o, log, log_path, checkpoint_path, [&](const learner::ImInGailReport& r, int k) {
         char tail[260];
