@@ -7,6 +7,8 @@
 #include "c_header_export.hpp"
 #include "hal/file.hpp"
 #include "kernel/observation_features.hpp"
+#include "learner/interpolation_set.hpp"
+#include "learner/interpolator_pretraining.hpp"
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
 #include "learner/quantizer.hpp"
@@ -42,6 +44,20 @@ std::vector<float> feature_box_points(std::size_t count) {
   return rows;
 }
 
+// Inputs an interpolator can see (learner/interpolation_set.hpp), one column each: anchors anywhere in [-1, 1], the
+// time since the first sighting in [0, 1] (100 s) and, with the gap as an input, a gap at least that long.
+Eigen::MatrixXd interpolator_box_points(std::uint32_t inputs, std::size_t count) {
+  constexpr int k = learner::kDrivingPointSize;
+  Eigen::MatrixXd x(inputs, static_cast<Eigen::Index>(count));
+  kernel::random::RandomStream random(0x6578706f7274ull, 2);
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    for (int i = 0; i < 2 * k; ++i) x(i, c) = -1.0 + 2.0 * kernel::random::uniform01(random);
+    x(2 * k, c) = kernel::random::uniform01(random);
+    if (inputs > 2 * k + 1) x(2 * k + 1, c) = x(2 * k, c) + (1.0 - x(2 * k, c)) * kernel::random::uniform01(random);
+  }
+  return x;
+}
+
 void write_or_throw(const std::string& path, const std::string& text) {
   const hal::FileResult result = hal::write_file_atomically(path.c_str(), text.data(), text.size());
   if (!result.ok) throw std::runtime_error(path + ": cannot write: " + result.reason);
@@ -58,7 +74,8 @@ void add_export_command(CLI::App& app) {
   command->add_option("--format", options->format, "c-header or imn")->default_str("c-header");
   command->add_option("--prefix", options->prefix, "Prefix of every C identifier")->default_str("imin_policy");
   command->add_option("--max-action-error", options->max_action_error,
-                      "int16: refuse when the action (0-1) differs from float32 by more than this on the feature box")
+                      "int16: refuse when the action (0-1) differs from float32 by more than this on the feature box "
+                      "(an interpolator: its outputs, as a fraction of their range)")
       ->default_str("0.01")->check(CLI::NonNegativeNumber);
   command->add_option("--out", options->out, "Output file")->required();
   command->callback([options] {
@@ -107,6 +124,26 @@ void add_export_command(CLI::App& app) {
                         "%.2f there (Q3.12 saturates at 8); keep float32 (--quantize none) or raise --max-action-error",
                         options->model.c_str(), report.worst_action_error, options->max_action_error,
                         last.pre_activation_bound);
+          throw std::runtime_error(why);
+        }
+      }
+      const std::uint32_t inputs = model.mlp_f32().layers[0].inputs;
+      const std::uint32_t outputs = model.mlp_f32().layers[model.layer_count - 1].outputs;
+      if ((inputs == static_cast<std::uint32_t>(learner::interpolator_input_size(false)) ||
+           inputs == static_cast<std::uint32_t>(learner::interpolator_input_size(true))) &&
+          outputs == static_cast<std::uint32_t>(learner::kDrivingPointSize)) {
+        // An interpolator: its outputs are normalised driving points in [-1, 1]; the error is a fraction of that range.
+        constexpr std::size_t kPoints = 2000;
+        const Eigen::MatrixXd x = interpolator_box_points(inputs, kPoints);
+        const Eigen::MatrixXd error = (learner::run_interpolator(chosen, x) - learner::run_interpolator(model, x)).cwiseAbs() / 2.0;
+        std::printf("output error of int16 against float32 over %zu interpolator inputs: worst %.2e, mean %.2e (of the "
+                    "[-1, 1] range)\n", kPoints, error.maxCoeff(), error.mean());
+        if (!(error.maxCoeff() <= options->max_action_error)) {
+          char why[300];
+          std::snprintf(why, sizeof why,
+                        "%s: --quantize int16: the int16 interpolator's outputs differ from float32 by up to %.3f of their "
+                        "range, above --max-action-error %g; keep float32 (--quantize none) or raise --max-action-error",
+                        options->model.c_str(), error.maxCoeff(), options->max_action_error);
           throw std::runtime_error(why);
         }
       }
