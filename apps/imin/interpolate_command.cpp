@@ -48,7 +48,7 @@ void add_interpolate_command(CLI::App& app) {
   command->add_option("--expert", options->expert, "The expert's folder: sparse.csv (and dense.csv to score against)")
       ->required();
   command->add_option("--kalman-q", options->noise.acceleration_density,
-                      "kalman: white-acceleration density, m^2/s^3")->default_str("1")->check(CLI::PositiveNumber);
+                      "kalman: white-acceleration density, m^2/s^3")->default_str("3")->check(CLI::PositiveNumber);
   command->add_option("--out", options->out,
                       "The recovered trajectories: CSV vehicle_id,t_s,route_m,speed_mps,observed")->required();
   command->add_flag("--json", options->json, "Print one JSON object");

@@ -419,10 +419,10 @@ void add_train_command(CLI::App& app) {
         std::fprintf(stderr, "%s (their points still join the expert class)\n", warning.c_str());
       }
       iterate_and_checkpoint(trainer, o, log, log_path, checkpoint_path, [&](const learner::ImInGailReport& r, int k) {
-        char tail[260];
+        char tail[320];
         std::snprintf(tail, sizeof tail,
-                      "  indnet loss %.4f (int %.4f, D %.4f)  interpolation rmse %.4f -> %.4f (speed %.3f m/s, %zu examples)",
-                      r.indnet.loss.total, r.indnet.loss.interpolation, r.indnet.loss.discrimination,
+                      "  D on interpolated %.2f observed %.2f  indnet loss %.4f (int %.4f, D %.4f)  interpolation rmse %.4f -> %.4f (speed %.3f m/s, %zu examples)",
+                      r.indnet.interpolated_accuracy, r.indnet.observed_accuracy, r.indnet.loss.total, r.indnet.loss.interpolation, r.indnet.loss.discrimination,
                       r.indnet.before.rmse, r.indnet.after.rmse, r.indnet.before.speed_rmse_mps, r.examples);
         return generator_line(r.generator, k, o.iterations, r.indnet.expert_accuracy, r.indnet.generated_accuracy) + tail;
       });

@@ -13,7 +13,7 @@ run_imin(0 simulate --scenario ring --driver idm --idm-spread 0.1 --duration 40 
 set(imin_gail train --method imin-gail --scenario ring)
 set(train ${imin_gail} --expert "${w}/expert")
 run_imin(0 ${train} --seed 1 --iterations 2 --out "${w}/a.imn")
-if(NOT output MATCHES "iteration 2/2  return [-0-9.]+  reward [-0-9.]+  D acc [0-9.]+/[0-9.]+  kl .*  indnet loss [0-9.]+ \\(int [0-9.]+, D [0-9.]+\\)  interpolation rmse [0-9.]+ -> [0-9.]+ \\(speed [0-9.]+ m/s, [1-9][0-9]* examples\\)")
+if(NOT output MATCHES "iteration 2/2  return [-0-9.]+  reward [-0-9.]+  D acc [0-9.]+/[0-9.]+  kl .*  D on interpolated [0-9.]+ observed [0-9.]+  indnet loss [0-9.]+ \\(int [0-9.]+, D [0-9.]+\\)  interpolation rmse [0-9.]+ -> [0-9.]+ \\(speed [0-9.]+ m/s, [1-9][0-9]* examples\\)")
   message(FATAL_ERROR "imin-gail's iteration lines: ${output}")
 endif()
 if(NOT output MATCHES "wrote .*/a.imn and .*/a.interpolator.imn")

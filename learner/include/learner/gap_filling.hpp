@@ -24,7 +24,7 @@ struct RecoveredPoint {
 // The constant-velocity smoother's noise: white acceleration of spectral density q (m^2/s^3), and the cameras'
 // position and speed errors (standard deviations).
 struct KalmanNoise {
-  double acceleration_density = 1.0;
+  double acceleration_density = 3.0;   // chosen on the tuning expert (ring, scenario seed 2): flat above 3
   double position_sd_m = 1.0;
   double speed_sd_mps = 0.5;
 };

@@ -102,6 +102,8 @@ struct InDNetReport {
   InDNetLoss loss;                       // over the last epoch's minibatches, averaged
   double expert_accuracy = 0.0;          // after training: the expert class (gaps and observed points) with D > 0.5
   double generated_accuracy = 0.0;       // generated points with D < 0.5
+  double interpolated_accuracy = 0.0;    // the interpolated expert points alone with D > 0.5
+  double observed_accuracy = 0.0;        // the observed expert points alone with D > 0.5 (whether or not they train)
   InterpolationError before;             // on this round's generated examples before training on them (held out)
   InterpolationError after;
   std::uint64_t steps = 0;

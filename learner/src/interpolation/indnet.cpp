@@ -258,14 +258,18 @@ InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discrimina
   std::size_t right = 0;
   for (double d : d_g) right += d < 0.5 ? 1 : 0;
   report.generated_accuracy = static_cast<double>(right) / static_cast<double>(n_g);
-  if (n_e > 0) {
-    Eigen::MatrixXd expert(K, static_cast<Eigen::Index>(n_e));
-    expert.leftCols(static_cast<Eigen::Index>(n_q)) = net.interpolate(expert_gaps);
-    if (n_o > 0) expert.rightCols(static_cast<Eigen::Index>(n_o)) = expert_points;
-    right = 0;
-    for (double d : discriminator_probabilities(net.discriminator(), expert)) right += d > 0.5 ? 1 : 0;
-    report.expert_accuracy = static_cast<double>(right) / static_cast<double>(n_e);
-  }
+  // The expert class by its two parts: the interpolated points, and the observed ones (scored even when they are
+  // kept out of training, to show whether D tells real expert points from generated ones).
+  const auto share_expert = [&net](const Eigen::MatrixXd& points) {
+    std::size_t said_expert = 0;
+    for (double d : discriminator_probabilities(net.discriminator(), points)) said_expert += d > 0.5 ? 1 : 0;
+    return said_expert;
+  };
+  const std::size_t right_q = n_q > 0 ? share_expert(net.interpolate(expert_gaps)) : 0;
+  const std::size_t right_o = expert_points.cols() > 0 ? share_expert(expert_points) : 0;
+  if (n_q > 0) report.interpolated_accuracy = static_cast<double>(right_q) / static_cast<double>(n_q);
+  if (expert_points.cols() > 0) report.observed_accuracy = static_cast<double>(right_o) / static_cast<double>(expert_points.cols());
+  if (n_e > 0) report.expert_accuracy = static_cast<double>(right_q + (n_o > 0 ? right_o : 0)) / static_cast<double>(n_e);
   return report;
 }
 
