@@ -224,6 +224,10 @@ void add_train_command(CLI::App& app) {
   command->add_flag("--gap-input", options->indnet.gap_input, "imin-gail: give the interpolator t_e - t_s too");
   command->add_flag("--no-observed-expert", options->no_observed_expert,
                     "imin-gail: keep the observed sparse points out of the expert class (interpolated points only)");
+  command->add_option("--observed-share", options->indnet.observed_share,
+                      "imin-gail: the share of each expert minibatch taken from the observed points (default: pooled "
+                      "with the interpolated ones, in proportion to their counts)")
+      ->check(CLI::Range(0.0, 1.0));
   command->add_flag("--stop-discrimination-gradient", options->stop_discrimination_gradient,
                     "imin-gail: L_D does not train the interpolator (the ablation of the paper's joint training)");
   command->add_option("--indnet-epochs", options->indnet.epochs, "imin-gail: InDNet epochs per iteration")
@@ -293,13 +297,14 @@ void add_train_command(CLI::App& app) {
           std::to_string(o.iterations) + "\nrollouts " + std::to_string(o.rollouts) + "\nthreads " +
           std::to_string(o.threads) + "\ncityflow_version " + o.spec.cityflow_version + "\n" + two_step_log;
     if (o.method == "imin-gail") {
-      char settings[240];
+      char settings[300];
       std::snprintf(settings, sizeof settings,
-                    "cameras %s\nlambda %g\ngap_input %d\nobserved_expert %d\ndiscrimination_into_interpolator %d\n"
-                    "indnet_epochs %d\nindnet_lr %g\n",
+                    "cameras %s\nlambda %g\ngap_input %d\nobserved_expert %d\nobserved_share %s\n"
+                    "discrimination_into_interpolator %d\nindnet_epochs %d\nindnet_lr %g\n",
                     prepared.value().cameras.c_str(), o.indnet.lambda, o.indnet.gap_input ? 1 : 0,
-                    o.no_observed_expert ? 0 : 1, o.stop_discrimination_gradient ? 0 : 1, o.indnet.epochs,
-                    o.indnet.adam.learning_rate);
+                    o.no_observed_expert ? 0 : 1,
+                    o.indnet.observed_share < 0.0 ? "pooled" : std::to_string(o.indnet.observed_share).c_str(),
+                    o.stop_discrimination_gradient ? 0 : 1, o.indnet.epochs, o.indnet.adam.learning_rate);
       log += settings;
     }
     if (o.method == "gail") {

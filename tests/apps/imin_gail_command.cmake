@@ -21,7 +21,7 @@ if(NOT output MATCHES "wrote .*/a.imn and .*/a.interpolator.imn")
 endif()
 file(READ "${w}/a.imn.train.log" log)
 if(NOT log MATCHES "method imin-gail\n" OR
-   NOT log MATCHES "\ncameras points:0,57.5,115,172.5\nlambda 0.5\ngap_input 0\nobserved_expert 1\ndiscrimination_into_interpolator 1\nindnet_epochs 10\nindnet_lr 0.0001\n" OR
+   NOT log MATCHES "\ncameras points:0,57.5,115,172.5\nlambda 0.5\ngap_input 0\nobserved_expert 1\nobserved_share pooled\ndiscrimination_into_interpolator 1\nindnet_epochs 10\nindnet_lr 0.0001\n" OR
    NOT log MATCHES "\nexpert_gaps [1-9][0-9]* points to interpolate; 0 of 22 vehicles have no gap\n")
   message(FATAL_ERROR "imin-gail's train.log: ${log}")
 endif()
@@ -41,7 +41,7 @@ if(NOT rlog MATCHES "\nresumed at iteration 1\n")
   message(FATAL_ERROR "the resume in train.log: ${rlog}")
 endif()
 # Each ablation flag is recorded and changes the interpolator.
-foreach(flags "--lambda;0.2" "--gap-input" "--no-observed-expert" "--stop-discrimination-gradient" "--indnet-epochs;3"
+foreach(flags "--lambda;0.2" "--gap-input" "--observed-share;0.5" "--no-observed-expert" "--stop-discrimination-gradient" "--indnet-epochs;3"
               "--indnet-lr;0.001")
   string(MAKE_C_IDENTIFIER "${flags}" name)
   run_imin(0 ${train} --seed 1 --iterations 2 ${flags} --out "${w}/${name}.imn")
@@ -54,8 +54,9 @@ file(READ "${w}/__lambda_0_2.imn.train.log" l1)
 file(READ "${w}/__gap_input.imn.train.log" l2)
 file(READ "${w}/__no_observed_expert.imn.train.log" l3)
 file(READ "${w}/__stop_discrimination_gradient.imn.train.log" l4)
+file(READ "${w}/__observed_share_0_5.imn.train.log" l5)
 if(NOT l1 MATCHES "\nlambda 0.2\n" OR NOT l2 MATCHES "\ngap_input 1\n" OR NOT l3 MATCHES "\nobserved_expert 0\n" OR
-   NOT l4 MATCHES "\ndiscrimination_into_interpolator 0\n")
+   NOT l4 MATCHES "\ndiscrimination_into_interpolator 0\n" OR NOT l5 MATCHES "\nobserved_share 0.500000\n")
   message(FATAL_ERROR "the ablation flags in train.log")
 endif()
 # A GAIL checkpoint is not an ImIn-GAIL one.

@@ -33,6 +33,9 @@ struct InDNetOptions {
   bool gap_input = false;                                // (t_e - t_s) as a further interpolator input
   double lambda = 0.5;
   bool observed_expert = true;                           // the observed sparse points join the expert class
+  // The share of every expert minibatch drawn from the observed points (the rest interpolated), or below 0 to pool
+  // both and draw from the pool (the paper: each in proportion to its count).
+  double observed_share = -1.0;
   bool discrimination_into_interpolator = true;          // false: L_D's gradient stops at the interpolated points
   int epochs = 10;
   int minibatch = 32;

@@ -194,6 +194,17 @@ InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discrimina
   shuffle_in_place(t_order, shuffle);
   shuffle_in_place(e_order, shuffle);
   std::size_t t_at = 0, e_at = 0;
+  // With a fixed observed share, the two parts of the expert class cycle apart (only then drawn, so that the pooled
+  // default draws exactly as before).
+  const bool split = options.observed_share >= 0.0 && n_e > 0;
+  std::vector<std::size_t> q_order, o_order;
+  std::size_t q_at = 0, o_at = 0;
+  if (split) {
+    q_order = identity_order(n_q);
+    o_order = identity_order(n_o);
+    shuffle_in_place(q_order, shuffle);
+    shuffle_in_place(o_order, shuffle);
+  }
   // The next index of a cycle, reshuffled whenever it starts again.
   const auto next = [&shuffle](std::vector<std::size_t>& order, std::size_t& at) {
     if (at == order.size()) {
@@ -226,9 +237,15 @@ InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discrimina
       }
       gaps.clear();
       observed.clear();
-      for (std::size_t k = 0; k < m_e; ++k) {
-        const std::size_t e = next(e_order, e_at);
-        (e < n_q ? gaps : observed).push_back(e < n_q ? e : e - n_q);
+      if (split) {  // a fixed share from each part's own cycle
+        const std::size_t m_o = n_q == 0 ? m : (n_o == 0 ? 0 : static_cast<std::size_t>(std::llround(options.observed_share * static_cast<double>(m))));
+        for (std::size_t k = 0; k < m_o; ++k) observed.push_back(next(o_order, o_at));
+        for (std::size_t k = m_o; k < m && n_q > 0; ++k) gaps.push_back(next(q_order, q_at));
+      } else {
+        for (std::size_t k = 0; k < m_e; ++k) {
+          const std::size_t e = next(e_order, e_at);
+          (e < n_q ? gaps : observed).push_back(e < n_q ? e : e - n_q);
+        }
       }
       batch.expert_gaps.resize(expert_gaps.rows(), static_cast<Eigen::Index>(gaps.size()));
       for (std::size_t k = 0; k < gaps.size(); ++k) {

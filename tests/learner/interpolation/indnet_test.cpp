@@ -184,6 +184,32 @@ TEST(InDNet, TrainingLowersTheInterpolationErrorAndKeepsTheStructure) {
   EXPECT_EQ(again.discriminator().parameters(), net.discriminator().parameters());
 }
 
+TEST(InDNet, AnExpertClassOfObservedPointsAloneLeavesTheInterpolatorToL_Int) {
+  // observed_share 1: every expert sample is an observed point, so with lambda 0 nothing reaches the interpolator;
+  // a share of 0.5 trains it, and differently from the pooled default.
+  kernel::random::RandomStream r(9, 9);
+  learner::InterpolationSet examples;
+  examples.inputs = inputs_of(64, false, r);
+  examples.targets = uniform(K, 64, r);
+  examples.places.resize(64);
+  const Eigen::MatrixXd generated = uniform(K, 64, r), gaps = inputs_of(40, false, r), observed = uniform(K, 10, r);
+  const auto trained = [&](double lambda, double share) {
+    learner::InDNetOptions options;
+    options.lambda = lambda;
+    options.observed_share = share;
+    options.epochs = 2;
+    learner::InDNet net(options, 4);
+    learner::Adam a(net.interpolator().parameter_count(), options.adam), b(net.discriminator().parameter_count(), options.adam);
+    kernel::random::RandomStream shuffle(4, 4);
+    learner::train_indnet(net, a, b, generated, examples, gaps, observed, options, shuffle);
+    return net;
+  };
+  const learner::InDNet untrained(learner::InDNetOptions{}, 4);
+  EXPECT_EQ(trained(0.0, 1.0).interpolator().parameters(), untrained.interpolator().parameters());
+  EXPECT_NE(trained(0.0, 0.5).interpolator().parameters(), untrained.interpolator().parameters());
+  EXPECT_NE(trained(0.5, 0.5).interpolator().parameters(), trained(0.5, -1.0).interpolator().parameters());
+}
+
 TEST(InDNet, TheInterpolatorRunsThroughNnAsAFloatNetwork) {
   learner::InDNetOptions options;
   const learner::InDNet net(options, 6);
