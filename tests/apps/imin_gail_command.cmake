@@ -174,4 +174,12 @@ run_imin(0 interpolate --method pchip --scenario ring --expert "${w}/once" --out
 if(NOT output MATCHES "warning: .*22 of 22 vehicles" OR NOT output MATCHES "0 filled points")
   message(FATAL_ERROR "interpolating single points: ${output}")
 endif()
+# The sparsity study's sampler: an expert seen by rate:0.2 cameras, and rollouts downsampled by the same rule.
+run_imin(0 simulate --scenario ring --driver idm --idm-spread 0.1 --duration 40 --cameras rate:0.2 --out "${w}/rate")
+run_imin(0 ${imin_gail} --expert "${w}/rate" --cameras rate:0.2 --seed 1 --iterations 1 --out "${w}/rate.imn")
+file(READ "${w}/rate.imn.train.log" ratelog)
+if(NOT ratelog MATCHES "\ncameras rate:0.2\n" OR NOT ratelog MATCHES "\nexpert_gaps [1-9][0-9]* points" OR
+   NOT ratelog MATCHES "[1-9][0-9]* examples\\)")
+  message(FATAL_ERROR "imin-gail with rate:0.2 cameras: ${ratelog}")
+endif()
 message(STATUS "ok: imin-gail deterministic per seed, resume exact, ablations recorded; every interpolator scored; two-step variants train")
