@@ -238,7 +238,8 @@ void add_train_command(CLI::App& app) {
                       "bc, gail, cfm-rs, cfm-ts: fill the sparse expert's gaps first, by a pretrained interpolator or "
                       "linearly (interpolator or linear)");
   command->add_option("--interpolator", options->interpolator,
-                      "--two-step interpolator: use this trained interpolator (.imn) instead of pretraining one");
+                      "--two-step interpolator: use this trained interpolator (.imn) instead of pretraining one; "
+                      "imin-gail: start InDNet's interpolator from it");
   command->add_option("--interpolator-epochs", options->interpolator_epochs,
                       "--two-step interpolator: epochs of pretraining on the default-Krauss simulation")
       ->default_str("20")->check(CLI::Range(1, 100000));
@@ -268,8 +269,8 @@ void add_train_command(CLI::App& app) {
       }
       if (o.expert_points != "sparse") throw std::runtime_error("--two-step: fills a sparse expert; expected --expert-points sparse");
     }
-    if (!o.interpolator.empty() && o.two_step != "interpolator") {
-      throw std::runtime_error("--interpolator: used by --two-step interpolator only");
+    if (!o.interpolator.empty() && o.two_step != "interpolator" && o.method != "imin-gail") {
+      throw std::runtime_error("--interpolator: used by --two-step interpolator and by imin-gail (its starting point) only");
     }
     const std::string expert_path = (std::filesystem::path(o.expert) / (o.expert_points + ".csv")).string();
     // The policy's model: the scenario with the policy driver (the network is given per run).
@@ -415,6 +416,18 @@ void add_train_command(CLI::App& app) {
       imin.indnet.observed_expert = !o.no_observed_expert;
       imin.indnet.discrimination_into_interpolator = !o.stop_discrimination_gradient;
       learner::ImInGailTrainer trainer(model, imin, expert);
+      if (!o.interpolator.empty()) {
+        kernel::Expected<LoadedModelFile> file = load_model_file(o.interpolator);
+        if (!file.ok()) throw std::runtime_error(file.error().message);
+        if (file.value().model.format != nn::NumberFormat::float32) {
+          throw std::runtime_error(o.interpolator + ": an int16 interpolator; expected the float32 model to train on");
+        }
+        if (kernel::Expected<void> started = trainer.start_from_interpolator(learner::from_float_mlp(file.value().model.mlp_f32()));
+            !started.ok()) {
+          throw std::runtime_error(started.error().within(o.interpolator).message);
+        }
+        log += "interpolator_start " + o.interpolator + " " + hash_hex(o.interpolator) + "\n";
+      }
       const learner::ExpertGaps& gaps = trainer.expert_gaps();
       char gap_line[240];
       std::snprintf(gap_line, sizeof gap_line, "expert_gaps %zu points to interpolate; %zu of %zu vehicles have no gap\n",

@@ -36,6 +36,10 @@ class ImInGailTrainer {
   ImInGailTrainer(const ImInGailTrainer&) = delete;
   ImInGailTrainer& operator=(const ImInGailTrainer&) = delete;
 
+  // Replaces the interpolator's initial weights by `pretrained` (an interpolator of this run's shape, e.g. one
+  // pretrained for the two-step variants) before the first iteration; refuses another shape or structure.
+  kernel::Expected<void> start_from_interpolator(const TrainableMlp& pretrained);
+
   // One iteration of Algorithm 1.
   ImInGailReport iterate();
 

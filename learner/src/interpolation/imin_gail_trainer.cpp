@@ -41,6 +41,20 @@ ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions opt
         last_batch_ = b;
       })) {}
 
+kernel::Expected<void> ImInGailTrainer::start_from_interpolator(const TrainableMlp& pretrained) {
+  if (generator_->iteration() != 0) return kernel::Error{"the interpolator can be replaced before the first iteration only"};
+  if (std::string why = layer_mismatch(pretrained, net_.interpolator(), "interpolator"); !why.empty()) {
+    const std::string checkpoint = "the checkpoint's ";
+    if (why.rfind(checkpoint, 0) == 0) why = "the given " + why.substr(checkpoint.size());
+    return kernel::Error{why};
+  }
+  if (const std::string why = interpolator_structure_error(pretrained); !why.empty()) {
+    return kernel::Error{"the interpolator " + why};
+  }
+  net_.interpolator() = pretrained;
+  return {};
+}
+
 ImInGailReport ImInGailTrainer::iterate() {
   ImInGailReport report;
   report.generator = generator_->iterate();
