@@ -44,8 +44,8 @@ struct TrainOptions {
   bool stop_discrimination_gradient = false;
   std::string two_step;
   std::string interpolator;
-  int interpolator_epochs = 20;
-  double interpolator_learning_rate = 1e-4;
+  int interpolator_epochs = 50;              // chosen on the tuning expert (ring, scenario seed 2) over 20 and lr 1e-4
+  double interpolator_learning_rate = 1e-3;
   bool resume = false;
   std::string out;
 };
@@ -197,7 +197,7 @@ std::string generator_line(const learner::IterationReport& g, int k, int iterati
 void add_train_command(CLI::App& app) {
   auto options = std::make_shared<TrainOptions>();
   CLI::App* command = app.add_subcommand("train", "Train a policy (imin-gail, gail, bc, cfm-rs, cfm-ts, two-step variants)");
-  command->add_option("--method", options->method, "gail, bc, cfm-rs or cfm-ts (imin-gail arrives later)")->required();
+  command->add_option("--method", options->method, "imin-gail, gail, bc, cfm-rs or cfm-ts")->required();
   command->add_option("--scenario", options->spec.scenario, "The expert's scenario")->required();
   command->add_option("--expert", options->expert, "The expert's folder (sparse.csv, dense.csv)")->required();
   command->add_option("--expert-points", options->expert_points, "sparse (the paper's setting) or dense")
@@ -242,10 +242,10 @@ void add_train_command(CLI::App& app) {
                       "imin-gail: start InDNet's interpolator from it");
   command->add_option("--interpolator-epochs", options->interpolator_epochs,
                       "--two-step interpolator: epochs of pretraining on the default-Krauss simulation")
-      ->default_str("20")->check(CLI::Range(1, 100000));
+      ->default_str("50")->check(CLI::Range(1, 100000));
   command->add_option("--interpolator-lr", options->interpolator_learning_rate,
                       "--two-step interpolator: the pretraining's Adam learning rate")
-      ->default_str("0.0001")->check(CLI::PositiveNumber);
+      ->default_str("0.001")->check(CLI::PositiveNumber);
   command->add_option("--cameras", options->spec.cameras,
                       "imin-gail: the cameras that observed the expert, for the downsampler (default: the scenario's)");
   command->add_option("--duration", options->spec.duration_s, "Seconds per rollout (default: the expert's span)");
