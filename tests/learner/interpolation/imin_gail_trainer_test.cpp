@@ -84,7 +84,9 @@ double rmse_pos_km(const learner::ImInGailTrainer& trainer) {
 
 TEST(ImInGailTrainer, OnTheSparseRingExpertTheInterpolatorLearnsAndThePositionErrorFalls) {
   ASSERT_LT(ring_expert().sparse.points.size(), ring_expert().dense.points.size() / 5);
-  learner::ImInGailTrainer trainer(ring_model(kSeconds), options(1), ring_expert().sparse);
+  learner::ImInGailOptions one_rollout = options(1);
+  one_rollout.trainer.rollouts_per_iteration = 1;  // the smallest budget that shows it (ASan runs this test too)
+  learner::ImInGailTrainer trainer(ring_model(kSeconds), one_rollout, ring_expert().sparse);
   EXPECT_GT(trainer.expert_gaps().queries.size(), 0u);
   EXPECT_EQ(trainer.expert_gaps().vehicles, 22u);
   const double before = rmse_pos_km(trainer);
