@@ -8,10 +8,13 @@
 
 namespace imin_test {
 
+// Parameters where `mask` (when given) is 0 are skipped: fixed entries whose gradient is zeroed on purpose.
 template <class Loss>
-double worst_against_central_differences(Eigen::VectorXd& parameters, const Eigen::VectorXd& gradient, Loss loss) {
+double worst_against_central_differences(Eigen::VectorXd& parameters, const Eigen::VectorXd& gradient, Loss loss,
+                                         const Eigen::VectorXd* mask = nullptr) {
   double worst = 0.0;
   for (Eigen::Index p = 0; p < parameters.size(); ++p) {
+    if (mask != nullptr && (*mask)[p] == 0.0) continue;
     const double keep = parameters[p];
     const double h = 1e-5;
     parameters[p] = keep + h;

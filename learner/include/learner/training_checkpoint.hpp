@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kernel/expected.hpp"
@@ -60,6 +61,16 @@ kernel::Expected<void> save_checkpoint(const std::string& path, const TrainingCh
 
 // Reads and decodes the checkpoint at `path`; the error is "<path>: <reason>".
 kernel::Expected<TrainingCheckpoint> load_checkpoint(const std::string& path);
+
+// The auxiliary network record of `network` trained by `adam` with minibatch orders from `stream`.
+AuxiliaryNetwork auxiliary_network(const TrainableMlp& network, const Adam& adam,
+                                   const kernel::random::RandomStream& stream);
+
+// Why `checkpoint` cannot resume a run of `method` whose policy is `policy` and whose auxiliary networks are
+// `auxiliary` (each with its name, e.g. "discriminator"), or "" when it can: the method, the policy's layers, the
+// count of auxiliary networks, then each one's layers.
+std::string resume_mismatch(const TrainingCheckpoint& checkpoint, const std::string& method, const TrainableMlp& policy,
+                            const std::vector<std::pair<const TrainableMlp*, std::string>>& auxiliary);
 
 // Why `checkpoint` (named `what`) does not fit a network of `expected` layers, or "" when it does: the first
 // difference, input count first ("the checkpoint's policy takes 12 inputs; this run's features are 11").

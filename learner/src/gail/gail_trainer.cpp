@@ -44,26 +44,13 @@ GailReport GailTrainer::iterate() {
 TrainingCheckpoint GailTrainer::checkpoint() const {
   TrainingCheckpoint c = generator_->checkpoint();
   c.method = "gail";
-  AuxiliaryNetwork d;
-  d.network = discriminator_;
-  d.adam_steps = discriminator_adam_.steps();
-  d.adam_first = discriminator_adam_.first_moment();
-  d.adam_second = discriminator_adam_.second_moment();
-  d.stream = discriminator_stream_;
-  c.auxiliary.push_back(std::move(d));
+  c.auxiliary.push_back(auxiliary_network(discriminator_, discriminator_adam_, discriminator_stream_));
   return c;
 }
 
 kernel::Expected<void> GailTrainer::restore(const TrainingCheckpoint& c) {
-  if (c.method != "gail") return kernel::Error{"the checkpoint is from " + c.method + " training, not gail"};
-  // The policy first: a checkpoint made for other features says so, not that its discriminator differs.
-  if (const std::string why = layer_mismatch(c.policy, generator_->policy(), "policy"); !why.empty()) {
-    return kernel::Error{why};
-  }
-  if (c.auxiliary.size() != 1) {
-    return kernel::Error{"the checkpoint has " + std::to_string(c.auxiliary.size()) + " auxiliary networks; expected 1, the discriminator"};
-  }
-  if (const std::string why = layer_mismatch(c.auxiliary[0].network, discriminator_, "discriminator"); !why.empty()) {
+  if (const std::string why = resume_mismatch(c, "gail", generator_->policy(), {{&discriminator_, "discriminator"}});
+      !why.empty()) {
     return kernel::Error{why};
   }
   if (kernel::Expected<void> restored = generator_->restore(c); !restored.ok()) return restored;

@@ -14,16 +14,6 @@ void add_vector(kernel::CanonicalHasher& hasher, const Eigen::VectorXd& v) {
   for (Eigen::Index k = 0; k < v.size(); ++k) hasher.add_f64(v[k]);
 }
 
-AuxiliaryNetwork auxiliary(const TrainableMlp& network, const Adam& adam, const kernel::random::RandomStream& stream) {
-  AuxiliaryNetwork a;
-  a.network = network;
-  a.adam_steps = adam.steps();
-  a.adam_first = adam.first_moment();
-  a.adam_second = adam.second_moment();
-  a.stream = stream;
-  return a;
-}
-
 }  // namespace
 
 ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions options, const ExpertTrajectories& sparse)
@@ -71,29 +61,19 @@ ImInGailReport ImInGailTrainer::iterate() {
 TrainingCheckpoint ImInGailTrainer::checkpoint() const {
   TrainingCheckpoint c = generator_->checkpoint();
   c.method = "imin-gail";
-  c.auxiliary.push_back(auxiliary(net_.interpolator(), interpolator_adam_, shuffle_));
-  c.auxiliary.push_back(auxiliary(net_.discriminator(), discriminator_adam_, shuffle_));
+  c.auxiliary.push_back(auxiliary_network(net_.interpolator(), interpolator_adam_, shuffle_));
+  c.auxiliary.push_back(auxiliary_network(net_.discriminator(), discriminator_adam_, shuffle_));
   return c;
 }
 
 kernel::Expected<void> ImInGailTrainer::restore(const TrainingCheckpoint& c) {
-  if (c.method != "imin-gail") return kernel::Error{"the checkpoint is from " + c.method + " training, not imin-gail"};
-  if (const std::string why = layer_mismatch(c.policy, generator_->policy(), "policy"); !why.empty()) {
-    return kernel::Error{why};
-  }
-  if (c.auxiliary.size() != 2) {
-    return kernel::Error{"the checkpoint has " + std::to_string(c.auxiliary.size()) +
-                         " auxiliary networks; expected 2, the interpolator and the discriminator"};
-  }
-  if (const std::string why = layer_mismatch(c.auxiliary[0].network, net_.interpolator(), "interpolator"); !why.empty()) {
+  if (const std::string why = resume_mismatch(c, "imin-gail", generator_->policy(),
+                                              {{&net_.interpolator(), "interpolator"}, {&net_.discriminator(), "discriminator"}});
+      !why.empty()) {
     return kernel::Error{why};
   }
   if (const std::string why = interpolator_structure_error(c.auxiliary[0].network); !why.empty()) {
     return kernel::Error{"the checkpoint's interpolator " + why};
-  }
-  if (const std::string why = layer_mismatch(c.auxiliary[1].network, net_.discriminator(), "discriminator");
-      !why.empty()) {
-    return kernel::Error{why};
   }
   if (kernel::Expected<void> restored = generator_->restore(c); !restored.ok()) return restored;
   net_.interpolator() = c.auxiliary[0].network;

@@ -240,6 +240,36 @@ std::string layer_mismatch(const TrainableMlp& checkpoint, const TrainableMlp& e
   return "";
 }
 
+AuxiliaryNetwork auxiliary_network(const TrainableMlp& network, const Adam& adam,
+                                   const kernel::random::RandomStream& stream) {
+  AuxiliaryNetwork a;
+  a.network = network;
+  a.adam_steps = adam.steps();
+  a.adam_first = adam.first_moment();
+  a.adam_second = adam.second_moment();
+  a.stream = stream;
+  return a;
+}
+
+std::string resume_mismatch(const TrainingCheckpoint& c, const std::string& method, const TrainableMlp& policy,
+                            const std::vector<std::pair<const TrainableMlp*, std::string>>& auxiliary) {
+  if (c.method != method) return "the checkpoint is from " + c.method + " training, not " + method;
+  // The policy first: a checkpoint made for other features says so, not that an auxiliary network differs.
+  if (std::string why = layer_mismatch(c.policy, policy, "policy"); !why.empty()) return why;
+  if (c.auxiliary.size() != auxiliary.size()) {
+    std::string names;
+    for (std::size_t k = 0; k < auxiliary.size(); ++k) names += (k == 0 ? "the " : " and the ") + auxiliary[k].second;
+    return "the checkpoint has " + std::to_string(c.auxiliary.size()) + " auxiliary networks; expected " +
+           std::to_string(auxiliary.size()) + ", " + names;
+  }
+  for (std::size_t k = 0; k < auxiliary.size(); ++k) {
+    if (std::string why = layer_mismatch(c.auxiliary[k].network, *auxiliary[k].first, auxiliary[k].second); !why.empty()) {
+      return why;
+    }
+  }
+  return "";
+}
+
 kernel::Expected<void> save_checkpoint(const std::string& path, const TrainingCheckpoint& checkpoint) {
   const std::vector<std::uint8_t> bytes = encode_checkpoint(checkpoint);
   const hal::FileResult written =

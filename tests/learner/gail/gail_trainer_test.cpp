@@ -9,6 +9,7 @@
 
 #include "kernel/observation_features.hpp"
 #include "kernel/sim/sim_fixtures.hpp"
+#include "learner/ring_expert.hpp"
 #include "learner/evaluation.hpp"
 
 namespace {
@@ -21,31 +22,10 @@ struct Expert {
   Eigen::MatrixXd inputs;
 };
 
-struct ExpertSink final : kernel::ObservationSink {
-  const kernel::Model& model;
-  learner::ExpertTrajectories* out;
-  ExpertSink(const kernel::Model& m, learner::ExpertTrajectories* o) : model(m), out(o) {}
-  void on_point(const kernel::DensePoint& p) override {
-    learner::ExpertPoint e{p.ordinal, p.time_ms, p.drivable, p.route_m, p.speed_mps, p.next_speed_mps, {}};
-    kernel::observation_features(model, p, e.features);
-    out->points.push_back(e);
-  }
-  void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-};
-
 const Expert& ring_expert() {
   static const Expert expert = [] {
-    kernel::ModelOptions options;
-    options.idm_spread = 0.1;
-    const kernel::Model model = imin_test::model_of("ring", kernel::DriverKind::idm, kSeconds, options);
-    kernel::Simulator simulator(model);
-    kernel::State state(model);
     Expert e;
-    ExpertSink sink(model, &e.data);
-    for (int k = 0; k < kSeconds; ++k) simulator.step(state, &sink);
-    std::stable_sort(e.data.points.begin(), e.data.points.end(), [](const auto& a, const auto& b) {
-      return a.ordinal != b.ordinal ? a.ordinal < b.ordinal : a.time_ms < b.time_ms;
-    });
+    e.data = imin_test::simulate_ring_expert(kSeconds).dense;
     e.inputs = learner::state_action_inputs(e.data.observations(), e.data.actions(20.0));
     return e;
   }();

@@ -10,60 +10,21 @@
 
 #include "kernel/observation_features.hpp"
 #include "kernel/sim/sim_fixtures.hpp"
+#include "learner/ring_expert.hpp"
 #include "learner/evaluation.hpp"
 
 namespace {
 
 constexpr int kSeconds = 120;
 
-kernel::ModelOptions ring_cameras() {
-  kernel::ModelOptions options;
-  options.cameras = kernel::parse_camera_options("points:0,57.5,115,172.5").value();
-  return options;
-}
-
-struct ExpertSink final : kernel::ObservationSink {
-  const kernel::Model& model;
-  learner::ExpertTrajectories* dense;
-  learner::ExpertTrajectories* sparse;
-  ExpertSink(const kernel::Model& m, learner::ExpertTrajectories* d, learner::ExpertTrajectories* s)
-      : model(m), dense(d), sparse(s) {}
-  void on_point(const kernel::DensePoint& p) override {
-    learner::ExpertPoint e{p.ordinal, p.time_ms, p.drivable, p.route_m, p.speed_mps, p.next_speed_mps, {}};
-    kernel::observation_features(model, p, e.features);
-    dense->points.push_back(e);
-    if (p.sighted) sparse->points.push_back(e);
-  }
-  void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-};
-
-struct Expert {
-  learner::ExpertTrajectories dense, sparse;
-};
-
-const Expert& ring_expert() {
-  static const Expert expert = [] {
-    kernel::ModelOptions options = ring_cameras();
-    options.idm_spread = 0.1;
-    const kernel::Model model = imin_test::model_of("ring", kernel::DriverKind::idm, kSeconds, options);
-    kernel::Simulator simulator(model);
-    kernel::State state(model);
-    Expert e;
-    ExpertSink sink(model, &e.dense, &e.sparse);
-    for (int k = 0; k < kSeconds; ++k) simulator.step(state, &sink);
-    const auto by_vehicle = [](const auto& a, const auto& b) {
-      return a.ordinal != b.ordinal ? a.ordinal < b.ordinal : a.time_ms < b.time_ms;
-    };
-    std::stable_sort(e.dense.points.begin(), e.dense.points.end(), by_vehicle);
-    std::stable_sort(e.sparse.points.begin(), e.sparse.points.end(), by_vehicle);
-    return e;
-  }();
+const imin_test::RingExpert& ring_expert() {
+  static const imin_test::RingExpert expert = imin_test::simulate_ring_expert(kSeconds);
   return expert;
 }
 
 const kernel::Model& ring_model(int seconds) {
-  static const kernel::Model full = imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds, ring_cameras());
-  static const kernel::Model short_one = imin_test::model_of("ring", kernel::DriverKind::policy, 30, ring_cameras());
+  static const kernel::Model full = imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds, imin_test::ring_cameras());
+  static const kernel::Model short_one = imin_test::model_of("ring", kernel::DriverKind::policy, 30, imin_test::ring_cameras());
   return seconds == kSeconds ? full : short_one;
 }
 

@@ -10,6 +10,7 @@
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
 #include "learner/float_mlp.hpp"
+#include "learner/central_differences.hpp"
 
 namespace {
 
@@ -43,26 +44,6 @@ learner::InDNetBatch random_batch(bool gap_input, std::uint64_t seed) {
   return b;
 }
 
-// The worst relative error of `analytic` against central differences of the loss over the parameters where
-// `mask` is 1 (relative to max(|numeric|, 1e-4)); the parameters are `params`, perturbed in place and restored.
-template <class Loss>
-double worst_error(Eigen::VectorXd& params, const Eigen::VectorXd& analytic, const Eigen::VectorXd& mask, Loss loss) {
-  double worst = 0.0;
-  for (Eigen::Index p = 0; p < params.size(); ++p) {
-    if (mask[p] == 0.0) continue;
-    const double keep = params[p];
-    const double h = 1e-5;
-    params[p] = keep + h;
-    const double up = loss();
-    params[p] = keep - h;
-    const double down = loss();
-    params[p] = keep;
-    const double numeric = (up - down) / (2.0 * h);
-    worst = std::fmax(worst, std::fabs(analytic[p] - numeric) / std::fmax(std::fabs(numeric), 1e-4));
-  }
-  return worst;
-}
-
 void check_gradients(double lambda, bool gap_input) {
   learner::InDNetOptions options;
   options.lambda = lambda;
@@ -73,9 +54,9 @@ void check_gradients(double lambda, bool gap_input) {
   Eigen::VectorXd g_disc = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(net.discriminator().parameter_count()));
   learner::indnet_loss(net, batch, options, &g_int, &g_disc);
   const auto loss = [&] { return learner::indnet_loss(net, batch, options, nullptr, nullptr).total; };
-  const double worst_int = worst_error(net.interpolator().parameters(), g_int, net.interpolator_mask(), loss);
-  const double worst_disc = worst_error(net.discriminator().parameters(), g_disc,
-                                        Eigen::VectorXd::Ones(g_disc.size()), loss);
+  const double worst_int = imin_test::worst_against_central_differences(net.interpolator().parameters(), g_int, loss,
+                                                                       &net.interpolator_mask());
+  const double worst_disc = imin_test::worst_against_central_differences(net.discriminator().parameters(), g_disc, loss);
   EXPECT_LT(worst_int, 1e-6) << "lambda " << lambda;
   EXPECT_LT(worst_disc, 1e-6) << "lambda " << lambda;
   // The fixed entries get exactly no gradient.
