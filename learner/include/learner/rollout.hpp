@@ -49,8 +49,9 @@ struct RolloutBatch {
 // Steps one rollout at a time of a Model's policy run, reusing its buffers.
 class RolloutWorker {
  public:
-  // A worker for `model` (policy driver; must outlive the worker). Reserves room for every point of a run, up to
-  // kReservedPoints, so that stepping allocates nothing.
+  // A worker for `model` (must outlive the worker). Reserves room for every point of a run, up to kReservedPoints,
+  // so that stepping allocates nothing. With another driver than the policy, the run is the model's own: the
+  // features are computed from each point, and the actions are NaN (the driver decides no x).
   explicit RolloutWorker(const kernel::Model& model);
 
   // Points reserved at most (about 100 bytes each); longer runs grow their buffer as they go.
@@ -58,12 +59,16 @@ class RolloutWorker {
 
   // Starts a rollout from the model's initial state with `policy` (its layers must outlive the rollout).
   void start(const kernel::PolicyInput& policy);
+  // Starts a run of a model whose driver is not the policy.
+  void start();
   // Takes one step; false once the run (Model::duration_ms) and the bootstrap step after it are done.
   bool step();
   // The finished rollout as a batch of one rollout, numbered `rollout`.
   RolloutBatch finish(std::uint32_t rollout) const;
   // start, step to the end, finish.
   RolloutBatch run(const kernel::PolicyInput& policy, std::uint32_t rollout);
+  // The same for a model whose driver is not the policy.
+  RolloutBatch run(std::uint32_t rollout);
 
  private:
   struct Point {

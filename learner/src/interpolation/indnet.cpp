@@ -20,6 +20,11 @@ std::size_t first_layer_weight(const TrainableMlp& mlp, std::size_t o, std::size
   return mlp.weight_offset(0) + o * mlp.layers()[0].inputs + i;
 }
 
+// Unit o's bias in layer 0 (the biases follow the weights).
+std::size_t first_layer_bias(const TrainableMlp& mlp, std::size_t o) {
+  return mlp.weight_offset(0) + static_cast<std::size_t>(mlp.layers()[0].inputs) * mlp.layers()[0].outputs + o;
+}
+
 // Whether layer 0's weight (o, i) is trained: inside one of the two embedding blocks.
 bool embedding_entry(std::size_t o, std::size_t i, std::size_t m) {
   return (o < m && i < static_cast<std::size_t>(K)) ||
@@ -60,7 +65,7 @@ InDNet::InDNet(const InDNetOptions& options, std::uint64_t seed) {
       }
     }
     if (o >= 2 * m) {  // a pass-through unit's bias
-      const std::size_t at = interpolator_.weight_offset(0) + static_cast<std::size_t>(in) * (2 * m + times) + o;
+      const std::size_t at = first_layer_bias(interpolator_, o);
       interpolator_.parameters()[static_cast<Eigen::Index>(at)] = 0.0;
       mask_[static_cast<Eigen::Index>(at)] = 0.0;
     }
@@ -100,6 +105,9 @@ std::string interpolator_structure_error(const TrainableMlp& mlp) {
         return "has a first layer whose weight (" + std::to_string(o) + ", " + std::to_string(i) +
                ") breaks the embeddings' block structure";
       }
+    }
+    if (o >= 2 * m && mlp.parameters()[static_cast<Eigen::Index>(first_layer_bias(mlp, o))] != 0.0) {
+      return "has a first layer whose time unit " + std::to_string(o) + " has a bias; it passes a time through";
     }
   }
   return "";
@@ -238,7 +246,8 @@ InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discrimina
       gaps.clear();
       observed.clear();
       if (split) {  // a fixed share from each part's own cycle
-        const std::size_t m_o = n_q == 0 ? m : (n_o == 0 ? 0 : static_cast<std::size_t>(std::llround(options.observed_share * static_cast<double>(m))));
+        const std::size_t m_o =
+            n_q == 0 ? m : (n_o == 0 ? 0 : static_cast<std::size_t>(std::llround(options.observed_share * static_cast<double>(m))));
         for (std::size_t k = 0; k < m_o; ++k) observed.push_back(next(o_order, o_at));
         for (std::size_t k = m_o; k < m && n_q > 0; ++k) gaps.push_back(next(q_order, q_at));
       } else {
@@ -270,23 +279,24 @@ InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discrimina
     report.loss = {sum.total / b, sum.interpolation / b, sum.discrimination / b};
   }
   report.after = interpolation_error(net, examples);
-  // Accuracies over every sample of each class.
-  const std::vector<double> d_g = discriminator_probabilities(net.discriminator(), generated);
-  std::size_t right = 0;
-  for (double d : d_g) right += d < 0.5 ? 1 : 0;
-  report.generated_accuracy = static_cast<double>(right) / static_cast<double>(n_g);
-  // The expert class by its two parts: the interpolated points, and the observed ones (scored even when they are
-  // kept out of training, to show whether D tells real expert points from generated ones).
-  const auto share_expert = [&net](const Eigen::MatrixXd& points) {
-    std::size_t said_expert = 0;
-    for (double d : discriminator_probabilities(net.discriminator(), points)) said_expert += d > 0.5 ? 1 : 0;
-    return said_expert;
+  // Accuracies over every sample of each class; the expert class also by its two parts, the interpolated points
+  // and the observed ones (scored even when they are kept out of training, to show whether D tells real expert
+  // points from generated ones).
+  const auto called_expert = [&net](const Eigen::MatrixXd& points) {
+    std::size_t count = 0;
+    for (double d : discriminator_probabilities(net.discriminator(), points)) count += d > 0.5 ? 1 : 0;
+    return count;
   };
-  const std::size_t right_q = n_q > 0 ? share_expert(net.interpolate(expert_gaps)) : 0;
-  const std::size_t right_o = expert_points.cols() > 0 ? share_expert(expert_points) : 0;
-  if (n_q > 0) report.interpolated_accuracy = static_cast<double>(right_q) / static_cast<double>(n_q);
-  if (expert_points.cols() > 0) report.observed_accuracy = static_cast<double>(right_o) / static_cast<double>(expert_points.cols());
-  if (n_e > 0) report.expert_accuracy = static_cast<double>(right_q + (n_o > 0 ? right_o : 0)) / static_cast<double>(n_e);
+  const auto share = [](std::size_t part, std::size_t whole) {
+    return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+  };
+  const std::size_t n_observed = static_cast<std::size_t>(expert_points.cols());
+  const std::size_t right_q = n_q > 0 ? called_expert(net.interpolate(expert_gaps)) : 0;
+  const std::size_t right_o = n_observed > 0 ? called_expert(expert_points) : 0;
+  report.generated_accuracy = share(n_g - called_expert(generated), n_g);
+  report.interpolated_accuracy = share(right_q, n_q);
+  report.observed_accuracy = share(right_o, n_observed);
+  report.expert_accuracy = share(right_q + (n_o > 0 ? right_o : 0), n_e);
   return report;
 }
 

@@ -1,6 +1,7 @@
 #include "learner/interpolation_set.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "learner/beta_distribution.hpp"
 
@@ -111,30 +112,26 @@ ExpertGaps expert_gaps(const ExpertTrajectories& sparse, double speed_scale_mps,
 
 InterpolationSet with_answers(const InterpolationSet& queries, const ExpertTrajectories& dense,
                               double speed_scale_mps) {
-  InterpolationSet set;
-  set.inputs.resize(queries.inputs.rows(), 0);
-  set.targets.resize(K, 0);
-  // Dense points sorted by (ordinal, time): a binary search per query.
+  // The dense point of each query (dense points are sorted by ordinal and time: a binary search each).
   const std::vector<ExpertPoint>& d = dense.points;
-  double target[K];
+  std::vector<std::pair<std::size_t, const ExpertPoint*>> answered;
   for (std::size_t q = 0; q < queries.size(); ++q) {
     const InterpolationPlace& place = queries.places[q];
     const auto at = std::lower_bound(d.begin(), d.end(), place, [](const ExpertPoint& p, const InterpolationPlace& w) {
       return p.ordinal != w.ordinal ? p.ordinal < w.ordinal : p.time_ms < w.time_ms;
     });
-    if (at == d.end() || at->ordinal != place.ordinal || at->time_ms != place.time_ms) continue;
-    normalise_driving_point(at->features, clamp_action(at->next_speed_mps / speed_scale_mps), target);
-    const auto n = static_cast<Eigen::Index>(set.size());
-    if (n == set.inputs.cols()) {
-      const Eigen::Index grown = std::max<Eigen::Index>(64, 2 * n);
-      set.inputs.conservativeResize(set.inputs.rows(), grown);
-      set.targets.conservativeResize(K, grown);
-    }
-    set.inputs.col(n) = queries.inputs.col(static_cast<Eigen::Index>(q));
-    std::copy(target, target + K, set.targets.col(n).data());
-    set.places.push_back(place);
+    if (at != d.end() && at->ordinal == place.ordinal && at->time_ms == place.time_ms) answered.emplace_back(q, &*at);
   }
-  trim(set, true);
+  InterpolationSet set;
+  set.inputs.resize(queries.inputs.rows(), static_cast<Eigen::Index>(answered.size()));
+  set.targets.resize(K, static_cast<Eigen::Index>(answered.size()));
+  for (std::size_t k = 0; k < answered.size(); ++k) {
+    const auto [q, point] = answered[k];
+    const auto c = static_cast<Eigen::Index>(k);
+    set.inputs.col(c) = queries.inputs.col(static_cast<Eigen::Index>(q));
+    normalise_driving_point(point->features, clamp_action(point->next_speed_mps / speed_scale_mps), set.targets.col(c).data());
+    set.places.push_back(queries.places[q]);
+  }
   return set;
 }
 

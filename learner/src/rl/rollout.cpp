@@ -13,10 +13,8 @@ class RolloutWorker::Recorder final : public kernel::ObservationSink {
   explicit Recorder(RolloutWorker& worker) : worker_(worker) {}
   bool bootstrap = false;  // the step after the run: features only
   void on_point(const kernel::DensePoint& p) override {
-    IMIN_ASSERT(p.features != nullptr, "a rollout needs the policy driver");
     if (bootstrap) {
-      std::copy(p.features, p.features + kernel::kFeatureCount,
-                worker_.bootstrap_.begin() + static_cast<std::ptrdiff_t>(p.ordinal) * kernel::kFeatureCount);
+      features_of(p, worker_.bootstrap_.data() + static_cast<std::ptrdiff_t>(p.ordinal) * kernel::kFeatureCount);
       worker_.has_bootstrap_[p.ordinal] = 1;
       return;
     }
@@ -29,17 +27,24 @@ class RolloutWorker::Recorder final : public kernel::ObservationSink {
     q.next_speed = p.next_speed_mps;
     q.route = p.route_m;
     q.sighted = p.sighted;
-    std::copy(p.features, p.features + kernel::kFeatureCount, q.features);
+    features_of(p, q.features);
   }
   void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
 
  private:
+  // The features the policy saw at `p`, or, under another driver, the ones it would have seen.
+  void features_of(const kernel::DensePoint& p, float* out) const {
+    if (p.features != nullptr) {
+      std::copy(p.features, p.features + kernel::kFeatureCount, out);
+    } else {
+      kernel::observation_features(worker_.model_, p, out);
+    }
+  }
   RolloutWorker& worker_;
 };
 
 RolloutWorker::RolloutWorker(const kernel::Model& model)
     : model_(model), simulator_(model), initial_(model), state_(model) {
-  IMIN_ASSERT(model.driver == kernel::DriverKind::policy, "a rollout needs the policy driver");
   steps_ = model.duration_ms / model.interval_ms;
   const std::size_t vehicles = std::min<std::size_t>(model.max_running, model.spawns.size());
   points_.reserve(std::min(kReservedPoints, vehicles * static_cast<std::size_t>(steps_)));
@@ -48,8 +53,13 @@ RolloutWorker::RolloutWorker(const kernel::Model& model)
 }
 
 void RolloutWorker::start(const kernel::PolicyInput& policy) {
+  IMIN_ASSERT(model_.driver == kernel::DriverKind::policy, "a policy rollout needs the policy driver");
   const kernel::Expected<void> set = simulator_.set_policy(policy);
   IMIN_ASSERT(set.ok(), "the policy network has the policy driver's shape");
+  start();
+}
+
+void RolloutWorker::start() {
   state_ = initial_;
   taken_ = 0;
   points_.clear();
@@ -117,6 +127,13 @@ RolloutBatch RolloutWorker::finish(std::uint32_t rollout) const {
 
 RolloutBatch RolloutWorker::run(const kernel::PolicyInput& policy, std::uint32_t rollout) {
   start(policy);
+  while (step()) {
+  }
+  return finish(rollout);
+}
+
+RolloutBatch RolloutWorker::run(std::uint32_t rollout) {
+  start();
   while (step()) {
   }
   return finish(rollout);

@@ -118,6 +118,9 @@ TEST(InDNet, TheFirstLayerHoldsTwoSeparateEmbeddingsAndPassesTheTimeThrough) {
   broken.parameters()[static_cast<Eigen::Index>(K)] = 0.1;  // h_s unit 0 sees p_e entry 0
   EXPECT_EQ(learner::interpolator_structure_error(broken),
             "has a first layer whose weight (0, 12) breaks the embeddings' block structure");
+  learner::TrainableMlp biased = mlp;  // the first time unit's bias, right after layer 0's weights
+  biased.parameters()[static_cast<Eigen::Index>(mlp.layers()[0].inputs * mlp.layers()[0].outputs + 20)] = 0.1;
+  EXPECT_EQ(learner::interpolator_structure_error(biased), "has a first layer whose time unit 20 has a bias; it passes a time through");
 }
 
 TEST(InDNet, TrainingLowersTheInterpolationErrorAndKeepsTheStructure) {
