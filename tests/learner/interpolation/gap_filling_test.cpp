@@ -32,7 +32,7 @@ struct Accelerating {
   }
 };
 
-TEST(GapFilling, LinearIsExactAtConstantSpeedAndPchipAndKalmanComeClose) {
+TEST(GapFilling, EveryMethodIsExactAtConstantSpeed) {
   learner::ExpertTrajectories sparse, dense;
   for (int t = 0; t <= 20; ++t) {
     dense.points.push_back(at(3, t, 5.0 + 8.0 * t, 8.0));
@@ -44,9 +44,10 @@ TEST(GapFilling, LinearIsExactAtConstantSpeedAndPchipAndKalmanComeClose) {
     const auto filled = learner::fill_positions(method, sparse, gaps);
     ASSERT_TRUE(filled.ok());
     const learner::RecoveryError e = learner::recovery_error(gaps, filled.value(), dense);
+    std::printf("%s at constant speed: position %.2e m, speed %.2e m/s\n", method, e.position_m, e.speed_mps);
     EXPECT_EQ(e.points, 16u);
-    EXPECT_LT(e.position_m, std::string(method) == "kalman" ? 0.05 : 1e-9) << method;
-    EXPECT_LT(e.speed_mps, std::string(method) == "kalman" ? 0.05 : 1e-9) << method;
+    EXPECT_LT(e.position_m, 1e-9) << method;  // observations a constant velocity fits: every method is exact
+    EXPECT_LT(e.speed_mps, 1e-9) << method;
   }
   EXPECT_EQ(learner::fill_positions("spline", sparse, gaps).error().message,
             "--method spline: expected linear, pchip, kalman or indnet");
@@ -81,6 +82,17 @@ TEST(GapFilling, PchipNeverGoesBackwardsThroughAStop) {
   }
   // Standing still between 10 and 40 s: exactly at 100 m.
   EXPECT_DOUBLE_EQ(r[9 + 15].route_m, 100.0);
+  // A crawl (1 m in 10 s) between two fast stretches: slopes from the mean of the neighbouring secants would
+  // overshoot 101 m and come back; Fritsch-Carlson's harmonic mean keeps the crawl monotone.
+  learner::ExpertTrajectories crawl;
+  crawl.points = {at(2, 0, 0, 10), at(2, 10, 100, 1), at(2, 20, 101, 1), at(2, 30, 200, 10)};
+  const learner::ExpertGaps crawl_gaps = learner::expert_gaps(crawl, 20.0, 1000, false);
+  const std::vector<learner::RecoveredPoint> c = learner::fill_positions("pchip", crawl, crawl_gaps).value();
+  for (std::size_t q = 9; q < 18; ++q) {
+    EXPECT_GE(c[q].route_m, 100.0) << q;
+    EXPECT_LE(c[q].route_m, 101.0) << q;
+    EXPECT_GE(c[q].speed_mps, 0.0) << q;
+  }
 }
 
 TEST(GapFilling, PositionsOfInterpolatedPointsArriveAtTheNextSighting) {
