@@ -135,6 +135,7 @@ learner::ExpertTrajectories two_step_expert(const TrainOptions& o, const RunSpec
                     pre.before.rmse, pre.after.rmse, pre.before.speed_rmse_mps, pre.after.speed_rmse_mps, path.c_str());
       *log += line;
       std::fputs(line, stderr);
+      // Read back, so that a pretrained and a given interpolator fill the gaps alike: as an .imn through nn/.
       kernel::Expected<LoadedModelFile> loaded = load_model_file(path);
       if (!loaded.ok()) throw std::runtime_error(loaded.error().message);
       file = std::move(loaded).value();

@@ -12,10 +12,8 @@ set(w "${WORK_DIR}")
 run_imin(0 simulate --scenario ring --driver idm --idm-spread 0.1 --duration 40 --out "${w}/expert")
 set(imin_gail train --method imin-gail --scenario ring)
 set(train ${imin_gail} --expert "${w}/expert")
-run_imin(0 ${train} --seed 1 --iterations 2 --out "${w}/a.imn")
-if(NOT output MATCHES "iteration 2/2  return [-0-9.]+  reward [-0-9.]+  D acc [0-9.]+/[0-9.]+  kl .*  D on interpolated [0-9.]+ observed [0-9.]+  indnet loss [0-9.]+ \\(int [0-9.]+, D [0-9.]+\\)  interpolation rmse [0-9.]+ -> [0-9.]+ \\(speed [0-9.]+ m/s, [1-9][0-9]* examples\\)")
-  message(FATAL_ERROR "imin-gail's iteration lines: ${output}")
-endif()
+expect_imin(0 "iteration 2/2  return [-0-9.]+  reward [-0-9.]+  D acc [0-9.]+/[0-9.]+  kl .*  D on interpolated [0-9.]+ observed [0-9.]+  indnet loss [0-9.]+ \\(int [0-9.]+, D [0-9.]+\\)  interpolation rmse [0-9.]+ -> [0-9.]+ \\(speed [0-9.]+ m/s, [1-9][0-9]* examples\\)"
+  ${train} --seed 1 --iterations 2 --out "${w}/a.imn")
 if(NOT output MATCHES "wrote .*/a.imn and .*/a.interpolator.imn")
   message(FATAL_ERROR "imin-gail's outputs: ${output}")
 endif()
@@ -62,15 +60,11 @@ endif()
 # A GAIL checkpoint is not an ImIn-GAIL one.
 run_imin(0 train --method gail --scenario ring --expert "${w}/expert" --seed 1 --iterations 1 --out "${w}/g.imn")
 file(COPY_FILE "${w}/g.imn.ckpt" "${w}/x.imn.ckpt")
-run_imin(1 ${train} --seed 1 --iterations 2 --resume --out "${w}/x.imn")
-if(NOT output MATCHES "x.imn.ckpt: the checkpoint is from gail training, not imin-gail\n$")
-  message(FATAL_ERROR "a GAIL checkpoint given to imin-gail: ${output}")
-endif()
+expect_imin(1 "x.imn.ckpt: the checkpoint is from gail training, not imin-gail\n$"
+  ${train} --seed 1 --iterations 2 --resume --out "${w}/x.imn")
 # The policy is a policy like any other: evaluated and exported.
-run_imin(0 eval --model "${w}/a.imn" --scenario ring --expert "${w}/expert" --json)
-if(NOT output MATCHES "\"rmse_pos_km\":[0-9.e-]+")
-  message(FATAL_ERROR "eval of an ImIn-GAIL policy: ${output}")
-endif()
+expect_imin(0 "\"rmse_pos_km\":[0-9.e-]+"
+  eval --model "${w}/a.imn" --scenario ring --expert "${w}/expert" --json)
 
 # Every interpolation method, scored against the expert's dense.csv.
 foreach(method linear pchip kalman)
@@ -86,16 +80,12 @@ foreach(method linear pchip kalman)
     message(FATAL_ERROR "interpolate ${method}'s CSV: ${rows}")
   endif()
 endforeach()
-run_imin(0 interpolate --method indnet --model "${w}/a.interpolator.imn" --scenario ring --expert "${w}/expert"
+expect_imin(0 "against .*dense.csv at [1-9][0-9]* filled points: rmse position [0-9.]+ m, speed [0-9.]+ m/s"
+  interpolate --method indnet --model "${w}/a.interpolator.imn" --scenario ring --expert "${w}/expert"
          --out "${w}/indnet.csv")
-if(NOT output MATCHES "against .*dense.csv at [1-9][0-9]* filled points: rmse position [0-9.]+ m, speed [0-9.]+ m/s")
-  message(FATAL_ERROR "interpolate indnet: ${output}")
-endif()
 # The interpolator exports to int16 (its outputs checked against float32), runs as int16 and exports as a C header.
-run_imin(0 export --model "${w}/a.interpolator.imn" --quantize int16 --format imn --out "${w}/a_q16.interpolator.imn")
-if(NOT output MATCHES "output error of int16 against float32 over 2000 interpolator inputs: worst [0-9.e-]+")
-  message(FATAL_ERROR "export of the interpolator: ${output}")
-endif()
+expect_imin(0 "output error of int16 against float32 over 2000 interpolator inputs: worst [0-9.e-]+"
+  export --model "${w}/a.interpolator.imn" --quantize int16 --format imn --out "${w}/a_q16.interpolator.imn")
 run_imin(0 interpolate --method indnet --model "${w}/a_q16.interpolator.imn" --scenario ring --expert "${w}/expert"
          --out "${w}/indnet_q16.csv")
 run_imin(0 export --model "${w}/a.interpolator.imn" --format c-header --prefix roadside_interpolator --out "${w}/i.h")
@@ -103,18 +93,12 @@ file(READ "${w}/i.h" header)
 if(NOT header MATCHES "roadside_interpolator")
   message(FATAL_ERROR "the interpolator's C header")
 endif()
-run_imin(1 interpolate --method indnet --scenario ring --expert "${w}/expert" --out "${w}/x.csv")
-if(NOT output MATCHES "--method indnet: expected --model with a trained interpolator \\(.imn\\)\n$")
-  message(FATAL_ERROR "indnet without a model: ${output}")
-endif()
-run_imin(1 interpolate --method indnet --model "${w}/a.imn" --scenario ring --expert "${w}/expert" --out "${w}/x.csv")
-if(NOT output MATCHES "a.imn: the network takes 11 inputs; an interpolator takes 25 or 26; expected an interpolator")
-  message(FATAL_ERROR "a policy given as the interpolator: ${output}")
-endif()
-run_imin(1 interpolate --method spline --scenario ring --expert "${w}/expert" --out "${w}/x.csv")
-if(NOT output MATCHES "--method spline: expected linear, pchip, kalman or indnet\n$")
-  message(FATAL_ERROR "an unknown interpolation method: ${output}")
-endif()
+expect_imin(1 "--method indnet: expected --model with a trained interpolator \\(.imn\\)\n$"
+  interpolate --method indnet --scenario ring --expert "${w}/expert" --out "${w}/x.csv")
+expect_imin(1 "a.imn: the network takes 11 inputs; an interpolator takes 25 or 26; expected an interpolator"
+  interpolate --method indnet --model "${w}/a.imn" --scenario ring --expert "${w}/expert" --out "${w}/x.csv")
+expect_imin(1 "--method spline: expected linear, pchip, kalman or indnet\n$"
+  interpolate --method spline --scenario ring --expert "${w}/expert" --out "${w}/x.csv")
 
 # The two-step variants.
 run_imin(0 train --method bc --two-step linear --scenario ring --expert "${w}/expert" --seed 1 --iterations 2
@@ -141,18 +125,12 @@ file(READ "${w}/started.imn.train.log" slog)
 if(NOT slog MATCHES "\ninterpolator_start .*bc_interp.interpolator.imn [0-9a-f]+\n")
   message(FATAL_ERROR "imin-gail from a pretrained interpolator: ${slog}")
 endif()
-run_imin(1 ${train} --seed 1 --iterations 1 --interpolator "${w}/a.imn" --out "${w}/x.imn")
-if(NOT output MATCHES "a.imn: the given interpolator takes 11 inputs; this run's are 25\n$")
-  message(FATAL_ERROR "a policy as imin-gail's starting interpolator: ${output}")
-endif()
-run_imin(1 train --method imin-gail --two-step linear --scenario ring --expert "${w}/expert" --out "${w}/x.imn")
-if(NOT output MATCHES "--two-step: imin-gail interpolates as it learns; expected bc, gail, cfm-rs or cfm-ts\n$")
-  message(FATAL_ERROR "imin-gail two-step: ${output}")
-endif()
-run_imin(1 train --method bc --two-step cubic --scenario ring --expert "${w}/expert" --out "${w}/x.imn")
-if(NOT output MATCHES "--two-step cubic: expected interpolator or linear\n$")
-  message(FATAL_ERROR "an unknown two-step: ${output}")
-endif()
+expect_imin(1 "a.imn: the given interpolator takes 11 inputs; this run's are 25\n$"
+  ${train} --seed 1 --iterations 1 --interpolator "${w}/a.imn" --out "${w}/x.imn")
+expect_imin(1 "--two-step: imin-gail interpolates as it learns; expected bc, gail, cfm-rs or cfm-ts\n$"
+  train --method imin-gail --two-step linear --scenario ring --expert "${w}/expert" --out "${w}/x.imn")
+expect_imin(1 "--two-step cubic: expected interpolator or linear\n$"
+  train --method bc --two-step cubic --scenario ring --expert "${w}/expert" --out "${w}/x.imn")
 
 # One sighting per vehicle, all at one time (no cameras: each vehicle is seen as it starts), and an expert that
 # lacks most vehicles: ImIn-GAIL trains and warns.
@@ -172,10 +150,8 @@ foreach(row IN LISTS sparse_rows)
   endif()
 endforeach()
 file(WRITE "${w}/few/sparse.csv" "${few}")
-run_imin(0 ${imin_gail} --expert "${w}/few" --seed 1 --iterations 1 --out "${w}/few.imn")
-if(NOT output MATCHES "wrote ")
-  message(FATAL_ERROR "an expert of three vehicles: ${output}")
-endif()
+expect_imin(0 "wrote "
+  ${imin_gail} --expert "${w}/few" --seed 1 --iterations 1 --out "${w}/few.imn")
 file(READ "${w}/few.imn.train.log" flog)
 if(NOT flog MATCHES "of 3 vehicles have no gap")
   message(FATAL_ERROR "an expert of three vehicles in train.log: ${flog}")

@@ -7,3 +7,13 @@ function(run_imin expected_status)
   endif()
   set(output "${out}${err}" PARENT_SCOPE)
 endfunction()
+
+# expect_imin(<expected exit status> <regular expression> <arguments...>): run_imin, then fails the test unless the
+# combined output matches the expression; for the one-line refusals and reports the CLI tests check.
+function(expect_imin expected_status pattern)
+  run_imin(${expected_status} ${ARGN})
+  if(NOT output MATCHES "${pattern}")
+    message(FATAL_ERROR "`imin ${ARGN}` printed:\n${output}\nexpected to match: ${pattern}")
+  endif()
+  set(output "${output}" PARENT_SCOPE)
+endfunction()
