@@ -64,6 +64,7 @@ class ImInGailTrainer {
   Adam discriminator_adam_;
   kernel::random::RandomStream shuffle_;
   RolloutBatch last_batch_;       // the rollouts the TRPO step just used, for the InDNet update
+  Eigen::MatrixXd last_points_;   // their normalised driving points (rewarded, downsampled and discriminated)
   std::unique_ptr<TrpoTrainer> generator_;
 };
 

@@ -45,9 +45,10 @@ void interpolator_input(const double* p_s, const double* p_e, std::int64_t t_s_m
 // The normalised driving points of a batch (kDrivingPointSize x samples): its features and sampled actions.
 Eigen::MatrixXd generated_driving_points(const RolloutBatch& batch);
 
-// The downsampler: the generated examples of `batch`, from its camera sightings (RolloutBatch::sighted) and with the
-// dense points between them as the answers; anchors index the batch's samples.
-InterpolationSet downsample(const RolloutBatch& batch, bool gap_input);
+// The downsampler: the generated examples of `batch` (its normalised points `points`, generated_driving_points of
+// it), from its camera sightings (RolloutBatch::sighted) and with the dense points between them as the answers;
+// anchors index the batch's samples.
+InterpolationSet downsample(const RolloutBatch& batch, const Eigen::MatrixXd& points, bool gap_input);
 
 // The expert's sparse points normalised (kDrivingPointSize x points), actions x = next speed / `speed_scale_mps`.
 Eigen::MatrixXd expert_driving_points(const ExpertTrajectories& sparse, double speed_scale_mps);

@@ -27,7 +27,8 @@ ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions opt
       generator_(std::make_unique<TrpoTrainer>(model, options_.trainer, [this](RolloutBatch& b) {
         // Algorithm 1: the rewards come from the discriminator as it is; InDNet learns from these rollouts after
         // the TRPO step.
-        b.rewards = gail_rewards(net_.discriminator(), generated_driving_points(b));
+        last_points_ = generated_driving_points(b);
+        b.rewards = gail_rewards(net_.discriminator(), last_points_);
         last_batch_ = b;
       })) {}
 
@@ -49,12 +50,13 @@ ImInGailReport ImInGailTrainer::iterate() {
   ImInGailReport report;
   report.generator = generator_->iterate();
   const std::uint64_t start = hal::monotonic_ns();
-  const InterpolationSet examples = downsample(last_batch_, options_.indnet.gap_input);
+  const InterpolationSet examples = downsample(last_batch_, last_points_, options_.indnet.gap_input);
   report.examples = examples.size();
-  report.indnet = train_indnet(net_, interpolator_adam_, discriminator_adam_, generated_driving_points(last_batch_),
-                               examples, gaps_.queries.inputs, expert_points_, options_.indnet, shuffle_);
+  report.indnet = train_indnet(net_, interpolator_adam_, discriminator_adam_, last_points_, examples,
+                               gaps_.queries.inputs, expert_points_, options_.indnet, shuffle_);
   report.seconds_indnet = static_cast<double>(hal::monotonic_ns() - start) * 1e-9;
   last_batch_ = RolloutBatch{};
+  last_points_.resize(0, 0);
   return report;
 }
 

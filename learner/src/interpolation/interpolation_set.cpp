@@ -48,11 +48,10 @@ Eigen::MatrixXd generated_driving_points(const RolloutBatch& batch) {
   return points;
 }
 
-InterpolationSet downsample(const RolloutBatch& batch, bool gap_input) {
+InterpolationSet downsample(const RolloutBatch& batch, const Eigen::MatrixXd& points, bool gap_input) {
   InterpolationSet set;
   set.inputs.resize(interpolator_input_size(gap_input), 0);
   set.targets.resize(K, 0);
-  const Eigen::MatrixXd points = generated_driving_points(batch);
   for (const Trajectory& t : batch.trajectories) {
     std::size_t last_seen = t.count;  // none yet
     for (std::size_t k = 0; k < t.count; ++k) {

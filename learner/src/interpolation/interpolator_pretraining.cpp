@@ -24,7 +24,7 @@ PretrainedInterpolator pretrain_interpolator(const kernel::Model& model, InDNetO
   PretrainedInterpolator out;
   out.net = InDNet(options, seed);
   const RolloutBatch batch = simulated_batch(model, speed_scale_mps);
-  const InterpolationSet examples = downsample(batch, options.gap_input);
+  const InterpolationSet examples = downsample(batch, generated_driving_points(batch), options.gap_input);
   out.examples = examples.size();
   Adam interpolator_adam(out.net.interpolator().parameter_count(), options.adam);
   Adam discriminator_adam(out.net.discriminator().parameter_count(), options.adam);

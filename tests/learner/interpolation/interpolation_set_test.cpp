@@ -23,9 +23,13 @@ learner::RolloutBatch batch_of(std::size_t n, const std::vector<std::size_t>& se
   return b;
 }
 
+learner::InterpolationSet downsample_of(const learner::RolloutBatch& b, bool gap_input) {
+  return learner::downsample(b, learner::generated_driving_points(b), gap_input);
+}
+
 TEST(Downsampler, EveryPointBetweenTwoSightingsIsAnExampleWithItsDensePointAsTheAnswer) {
   const learner::RolloutBatch b = batch_of(8, {0, 3, 5});
-  const learner::InterpolationSet set = learner::downsample(b, false);
+  const learner::InterpolationSet set = downsample_of(b, false);
   // Points 1 and 2 lie between sightings 0 and 3, point 4 between 3 and 5; 6 and 7 follow the last sighting.
   ASSERT_EQ(set.size(), 3u);
   EXPECT_EQ(set.inputs.rows(), learner::interpolator_input_size(false));
@@ -45,15 +49,15 @@ TEST(Downsampler, EveryPointBetweenTwoSightingsIsAnExampleWithItsDensePointAsThe
     EXPECT_DOUBLE_EQ(set.inputs(2 * K, c), static_cast<double>(times[e] - static_cast<std::int64_t>(starts[e]) * 1000) / 1e5);
   }
   // With the gap as an input: one more row, (t_e - t_s) / 100 s.
-  const learner::InterpolationSet with_gap = learner::downsample(b, true);
+  const learner::InterpolationSet with_gap = downsample_of(b, true);
   ASSERT_EQ(with_gap.inputs.rows(), 2 * K + 2);
   EXPECT_DOUBLE_EQ(with_gap.inputs(2 * K + 1, 2), 0.02);
 }
 
 TEST(Downsampler, SightingsOnConsecutiveStepsOrASingleSightingGiveNoExamples) {
-  EXPECT_EQ(learner::downsample(batch_of(5, {0, 1, 2, 3, 4}), false).size(), 0u);
-  EXPECT_EQ(learner::downsample(batch_of(5, {2}), false).size(), 0u);
-  EXPECT_EQ(learner::downsample(batch_of(5, {}), false).size(), 0u);
+  EXPECT_EQ(downsample_of(batch_of(5, {0, 1, 2, 3, 4}), false).size(), 0u);
+  EXPECT_EQ(downsample_of(batch_of(5, {2}), false).size(), 0u);
+  EXPECT_EQ(downsample_of(batch_of(5, {}), false).size(), 0u);
 }
 
 learner::ExpertPoint point(std::uint32_t ordinal, std::int64_t t_ms, double speed) {
