@@ -19,6 +19,17 @@ std::vector<VehicleTrack> policy_tracks(const kernel::Model& model, const nn::Mo
 // The same for a model whose driver needs no policy (cityflow, krauss, idm, ...).
 std::vector<VehicleTrack> driver_tracks(const kernel::Model& model, std::int64_t* end_ms);
 
+// How an expert's dense.csv recorded its vehicles, so that generated tracks can be read the same way.
+struct RecordingRule {
+  bool from_first_step = false;  // each vehicle first recorded after its first step (the paper's environment)
+};
+
+// The trajectories of one run of `model` (with `network` for the policy driver, else nullptr) as a dense.csv
+// records them: points on lanes only (lane links left out), each vehicle's travel time read from its points as
+// expert_tracks reads an expert's (first to last point, for those whose last point comes before the run's last).
+std::vector<VehicleTrack> recorded_tracks(const kernel::Model& model, const nn::Model* network,
+                                          const RecordingRule& rule, std::int64_t* end_ms);
+
 // The expert's tracks, a vehicle counted as having completed its trip when its last point comes before the last
 // second of the data (it left the network; the others were still driving when the recording stopped).
 std::vector<VehicleTrack> expert_tracks(const ExpertTrajectories& expert);
