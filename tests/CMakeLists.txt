@@ -73,8 +73,11 @@ imin_add_cli_test(help_lists_every_command 0
 imin_add_cli_test(no_arguments_prints_help 0 "Subcommands:")
 imin_add_cli_test(unknown_command_is_a_usage_error 2 "bogus" bogus)
 imin_add_cli_test(unknown_flag_is_a_usage_error 2 "--frobnicate" --frobnicate)
-imin_add_cli_test(unbuilt_command_says_so 3 "imin experiment: not available in imin ${PROJECT_VERSION}; it arrives with"
-  experiment --quick)
+imin_add_cli_test(experiment_refuses_an_unknown_dataset 1
+  "^imin: error: --scenarios ring,nowhere: unknown dataset 'nowhere'; expected ring, intersection, la_1x4 or hangzhou_4x4"
+  experiment --scenarios ring,nowhere --out unused)
+imin_add_cli_test(experiment_refuses_a_bad_rate 1
+  "^imin: error: --rates 2,150: '150' is not a whole percentage from 1 to 100" experiment --rates 2,150 --out unused)
 imin_add_cli_test(simulate_refuses_an_unknown_scenario 1
   "^imin: error: --scenario nowhere: unknown scenario; expected one of ring, ring:N, intersection, grid:RxC, hangzhou_4x4"
   simulate --scenario nowhere --out unused)

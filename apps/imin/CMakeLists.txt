@@ -8,7 +8,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # Everything but main, as a library the unit tests link too.
 add_library(imin_app STATIC commands.cpp run_spec.cpp run_log.cpp simulate_command.cpp trajectory_csv.cpp
                             expert_csv.cpp krauss_model_file.cpp calibration_checkpoint.cpp eval_command.cpp train_command.cpp model_io.cpp c_header_export.cpp export_command.cpp
-                            filled_gaps.cpp interpolate_command.cpp)
+                            filled_gaps.cpp interpolate_command.cpp experiment_command.cpp
+                            experiment/child_process.cpp experiment/experiment_plan.cpp
+                            experiment/experiment_experts.cpp experiment/experiment_tables.cpp
+                            experiment/experiment_plots.cpp)
 target_include_directories(imin_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(imin_app PUBLIC imin::learner imin::kernel_spec imin::kernel imin::hal CLI11::CLI11
                                       nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "eval_command.hpp"
+#include "experiment_command.hpp"
 #include "interpolate_command.hpp"
 #include "train_command.hpp"
 #include "export_command.hpp"
@@ -17,20 +18,6 @@ namespace {
 
 // Exit status of a command line CLI11 cannot parse.
 constexpr int kUsageError = 2;
-// Exit status of a subcommand that exists in the interface but not yet in this build.
-constexpr int kNotBuiltYet = 3;
-
-struct PlannedCommand {
-  const char* name;
-  const char* summary;
-  const char* arrives_with;
-};
-
-// Subcommands of DESIGN.md section 1 whose implementation lands with a later issue; each one says so plainly.
-constexpr PlannedCommand kPlannedCommands[] = {
-    {"experiment", "Regenerate the paper's tables and figures over scenarios and seeds", "the experiment runner"},
-};
-
 }  // namespace
 
 std::string version_line() {
@@ -44,16 +31,7 @@ void add_commands(CLI::App& app) {
   add_train_command(app);
   add_eval_command(app);
   add_interpolate_command(app);
-  for (const PlannedCommand& planned : kPlannedCommands) {
-    CLI::App* command = app.add_subcommand(planned.name, planned.summary);
-    // Until the command exists, accept and ignore its arguments so the message below is what the user sees.
-    command->allow_extras();
-    command->callback([planned] {
-      std::fprintf(stderr, "imin %s: not available in imin %s; it arrives with %s\n", planned.name, kVersion,
-                   planned.arrives_with);
-      throw CLI::RuntimeError(kNotBuiltYet);
-    });
-  }
+  add_experiment_command(app);
 }
 
 int run_command_line(int argc, char** argv) {
