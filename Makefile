@@ -7,7 +7,7 @@ run:
 	tools/install-deps build
 	cmake --preset release
 	cmake --build --preset release --target imin
-	tools/run-main-job build/release/apps/imin/imin
+	build/release/apps/imin/imin experiment --quick --scenarios ring --out results-quick
 
 test:
 	tools/install-deps all

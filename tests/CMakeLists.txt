@@ -202,6 +202,10 @@ add_test(NAME cli.imin_gail_interpolate_and_two_step
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/imin_gail_command
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/imin_gail_command.cmake)
 set_tests_properties(cli.imin_gail_interpolate_and_two_step PROPERTIES LABELS cli)
+add_test(NAME cli.experiment_tables_figures_and_resume
+         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/experiment_command
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/experiment_command.cmake)
+set_tests_properties(cli.experiment_tables_figures_and_resume PROPERTIES LABELS cli TIMEOUT 600)
 add_executable(make_problem_models apps/make_problem_models.cpp)
 target_link_libraries(make_problem_models PRIVATE imin::learner imin::hal)
 add_test(NAME cli.problem_models_are_refused

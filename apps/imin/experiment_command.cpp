@@ -281,7 +281,9 @@ void add_experiment_command(CLI::App& app) {
   command->add_option("--scenarios", o->scenarios, "Table 2's datasets (ring, intersection, la_1x4, hangzhou_4x4)")
       ->capture_default_str();
   command->add_option("--methods", o->methods, "Table 2's methods")->capture_default_str();
-  command->add_option("--seeds", o->seeds, "Training seeds per method (1..N)")->check(CLI::Range(1, 100))->capture_default_str();
+  CLI::Option* seeds = command->add_option("--seeds", o->seeds, "Training seeds per method (1..N; --quick: 1)")
+                           ->check(CLI::Range(1, 100))
+                           ->capture_default_str();
   command->add_option("--jobs", o->jobs, "Runs at once (default: the processor count); results do not depend on it")
       ->check(CLI::Range(1, 256));
   command->add_flag("--quick", o->quick, "Small budgets (20 iterations; the README's main job uses this on ring)");
@@ -308,7 +310,11 @@ void add_experiment_command(CLI::App& app) {
                       "Two-step: the interpolator's pretraining epochs (default 50; --quick 20)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--out", o->out, "The experiment's folder")->required();
-  command->callback([o] { run_experiment(*o); });
+  command->callback([o, seeds] {
+    ExperimentOptions options = *o;
+    if (options.quick && seeds->count() == 0) options.seeds = 1;
+    run_experiment(options);
+  });
 }
 
 }  // namespace imin_app
