@@ -24,18 +24,19 @@ void draw(const std::string& out, const std::string& stem, const std::string& sc
   for (const auto& [extension, terminal] :
        {std::pair<const char*, const char*>{"png", "pngcairo size 1000,600 font 'sans,11'"},
         {"svg", "svg size 1000,600 dynamic font 'sans,11'"}}) {
-    const std::string gp = (fs::path(out) / (stem + "." + extension + ".gp")).string();
-    const std::string image = (fs::path(out) / (stem + "." + extension)).string();
+    // gnuplot runs in `out`, so the scripts name their data files without a folder and can be rerun there.
+    const std::string gp = stem + "." + extension + ".gp";
+    const std::string image = stem + "." + extension;
     const std::string temporary = image + ".tmp";
-    write_text(gp, std::string("set terminal ") + terminal + " noenhanced\nset output '" + temporary + "'\n" + script +
-                       "unset output\n");
+    write_text((fs::path(out) / gp).string(), std::string("set terminal ") + terminal + " noenhanced\nset output '" +
+                                                 temporary + "'\n" + script + "unset output\n");
     const std::string log = (fs::path(out) / (stem + ".gnuplot.log")).string();
-    const ChildOutcome drawn = run_child("gnuplot", {gp}, log, log);
+    const ChildOutcome drawn = run_child("gnuplot", {gp}, log, log, out);
     if (!drawn.ok) {
       throw std::runtime_error("gnuplot " + gp + ": " + drawn.how + " (see " + log +
                                "; Debian's gnuplot-nox draws the figures: tools/install-deps installs it)");
     }
-    fs::rename(temporary, image);
+    fs::rename(fs::path(out) / temporary, fs::path(out) / image);
   }
 }
 
@@ -77,8 +78,8 @@ std::string plot_case_study(const std::string& out, const std::map<std::string, 
   if (vehicle.empty()) throw std::runtime_error("case study: the tracks files have no points");
   std::string plot = "plot ";
   const auto add = [&](const std::string& name, const std::string& style, const std::string& title) {
-    const std::string data = (fs::path(out) / ("case_study_" + name + ".dat")).string();
-    write_text(data, series[name]);
+    const std::string data = "case_study_" + name + ".dat";
+    write_text((fs::path(out) / data).string(), series[name]);
     plot += std::string(plot.size() > 5 ? ", \\\n     " : "") + quoted(data) + " using 1:2 " + style + " title '" + title + "'";
   };
   add("expert", "with points pt 7 ps 0.5 lc rgb '#999999'", "expert (dense, unobserved)");
@@ -110,8 +111,8 @@ void plot_sparsity(const std::string& out, const nlohmann::json& sparsity) {
     std::sort(lines.begin(), lines.end());
     std::string text;
     for (const auto& l : lines) text += l.second;
-    const std::string data = (fs::path(out) / ("sparsity_" + dataset + ".dat")).string();
-    write_text(data, text);
+    const std::string data = "sparsity_" + dataset + ".dat";
+    write_text((fs::path(out) / data).string(), text);
     const std::string sep = index++ > 0 ? ", \\\n     " : "";
     const std::string title = dataset == "ring" ? "Ring" : dataset == "intersection" ? "Intersection"
                               : dataset == "la_1x4" ? "LA 1x4" : dataset == "hangzhou_4x4" ? "HZ 4x4" : dataset;
