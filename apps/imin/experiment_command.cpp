@@ -252,6 +252,22 @@ void run_experiment(const ExperimentOptions& o) {
     figures.push_back((root / "sparsity.png").string());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  // Each invocation of the command on this folder is recorded, so a folder finished by a rerun still shows what
+  // the runs took when they were made.
+  json invocations = json::array();
+  if (fs::exists(root / "experiment.json")) {
+    const json previous = json::parse(read_text(root / "experiment.json"), nullptr, false);
+    if (!previous.is_discarded() && previous.contains("invocations") && previous["invocations"].is_array()) {
+      invocations = previous["invocations"];
+    } else if (!previous.is_discarded() && previous.contains("wall_seconds")) {
+      invocations.push_back({{"wall_seconds", previous["wall_seconds"]},
+                             {"runs_made", previous.value("runs", 0) - previous.value("runs_kept_from_earlier", 0)},
+                             {"jobs", previous.value("jobs", 0)}});
+    }
+  }
+  invocations.push_back({{"wall_seconds", wall}, {"runs_made", runs.size() - kept_count}, {"jobs", jobs}});
+  double run_seconds = 0.0;
+  for (const ex::RunResult& r : results) run_seconds += r.train_seconds + r.eval_seconds;
   const json record = {{"runs", runs.size()},
                        {"runs_kept_from_earlier", kept_count},
                        {"experts", experts.size()},
@@ -265,7 +281,9 @@ void run_experiment(const ExperimentOptions& o) {
                                    {"cfm_rs_draws", plan.budget.cfm_draws},
                                    {"cfm_ts_moves", plan.budget.cfm_moves},
                                    {"interpolator_epochs", plan.budget.interpolator_epochs}}},
-                       {"wall_seconds", wall}};
+                       {"run_seconds_summed", run_seconds},
+                       {"wall_seconds", wall},
+                       {"invocations", invocations}};
   write_text(root / "experiment.json", record.dump(2) + "\n");
   if (!t2.empty()) std::printf("\nTable 2 (RMSE, mean ± std over %d seeds):\n\n%s", plan.seeds, ex::table2_markdown(t2).c_str());
   std::printf("\nwrote %s/: table1-3, sparsity and timing (.md, .csv, .json), experiment.json; %.0f s\n", root.c_str(),
