@@ -285,7 +285,10 @@ void run_experiment(const ExperimentOptions& o) {
                        {"wall_seconds", wall},
                        {"invocations", invocations}};
   write_text(root / "experiment.json", record.dump(2) + "\n");
-  if (!t2.empty()) std::printf("\nTable 2 (RMSE, mean ± std over %d seeds):\n\n%s", plan.seeds, ex::table2_markdown(t2).c_str());
+  if (!t2.empty()) {
+    std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
+                ex::table2_markdown(t2).c_str());
+  }
   std::printf("\nwrote %s/: table1-3, sparsity and timing (.md, .csv, .json), experiment.json; %.0f s\n", root.c_str(),
               wall);
   for (const std::string& f : figures) std::printf("plot: %s (and .svg)\n", f.c_str());

@@ -27,4 +27,23 @@ run_imin(1 eval --model "${WORK_DIR}/policy.imn" --scenario intersection --exper
 if(NOT output MATCHES "expert/dense.csv: row 2, column vehicle_id: 'placed_0' is not a vehicle the scenario spawns")
   message(FATAL_ERROR "an expert of another scenario: ${output}")
 endif()
+# The oracle: the expert's own driver model re-simulated scores 0; --tracks writes every expert, sighted and
+# generated point; --model or --driver, one of them.
+run_imin(0 eval --driver idm --idm-spread 0.1 --scenario ring --expert "${WORK_DIR}/expert" --json
+         --tracks "${WORK_DIR}/tracks.csv")
+if(NOT output MATCHES "\"rmse_pos_km\":0\.0," OR NOT output MATCHES "\"rmse_time_s\":0\.0,")
+  message(FATAL_ERROR "the oracle against its own expert: ${output}")
+endif()
+file(STRINGS "${WORK_DIR}/tracks.csv" rows)
+list(GET rows 0 header)
+list(FILTER rows INCLUDE REGEX "^(expert|observed|generated),placed_0,")
+if(NOT header STREQUAL "source,vehicle_id,t_s,route_m,speed_mps" OR NOT rows)
+  message(FATAL_ERROR "tracks.csv: ${header}")
+endif()
+run_imin(0 eval --driver idm --scenario ring --expert "${WORK_DIR}/expert" --json)
+if(output MATCHES "\"rmse_pos_km\":0\.0,")
+  message(FATAL_ERROR "an IDM without the expert's spread scores 0: ${output}")
+endif()
+expect_imin(1 "^imin: error: eval: expected --model or --driver\n$" eval --scenario ring --expert "${WORK_DIR}/expert")
+expect_imin(2 "excludes" eval --model "${WORK_DIR}/policy.imn" --driver idm --scenario ring --expert "${WORK_DIR}/expert")
 message(STATUS "ok: eval scores a policy against itself 0 and against the expert more; bad experts refused")

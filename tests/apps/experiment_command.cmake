@@ -2,7 +2,7 @@
 # sampling rates): every table is written as JSON, CSV and Markdown with the shapes of the schema, the oracle scores
 # 0, both figures are real PNG and SVG files with their axis labels and legend; the same command again keeps every
 # run; a run whose result.json is gone (an interrupted run) is the only one redone; --jobs 1 and --jobs 2 give the
-# same numbers; bad options are refused in one line.
+# same numbers; bad options and a damaged expert record are refused in one line.
 # Usage: cmake -DIMIN=... -DWORK_DIR=... -P experiment_command.cmake
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -138,4 +138,7 @@ expect_imin(1 "^imin: error: --methods gail,nope: unknown method 'nope'; expecte
   experiment --methods gail,nope --out "${w}/c")
 expect_imin(1 "^imin: error: --two-step-scenarios ring,x: unknown dataset 'x'"
   experiment --two-step-scenarios ring,x --out "${w}/c")
+file(WRITE "${w}/a/experts/ring/expert.json" "{\"vehicles\": 3}")
+expect_imin(1 "\nimin: error: [^\n]*/a/experts/ring/expert.json: [^\n]*'dense_points' not found; expected the record imin experiment writes \\(remove [^\n]*/a/experts/ring to make the expert again\\)\n$"
+  ${tiny} --out "${w}/a")
 message(STATUS "ok: imin experiment writes every table and figure, keeps finished runs, redoes only the missing ones, and does not depend on --jobs")

@@ -1,6 +1,6 @@
 // Evaluation: a policy measured against its own trajectories has no error; against a slower policy, the error is
 // there and grows with the difference; on the ring the travel time is the first lap; a vehicle that leaves
-// before the data's end counts as having completed its trip.
+// before the data's end counts as having completed its trip; recorded tracks hold what a dense.csv holds.
 #include "learner/evaluation.hpp"
 
 #include <gtest/gtest.h>
@@ -53,6 +53,32 @@ TEST(Evaluation, AnExpertVehicleThatLeavesBeforeTheDataEndsHasCompletedItsTrip) 
   EXPECT_TRUE(tracks[0].completed);
   EXPECT_EQ(tracks[0].travel_time_s, 4.0);
   EXPECT_FALSE(tracks[1].completed) << "still driving when the data ends";
+}
+
+TEST(Evaluation, RecordedTracksHoldTheLanePointsADenseCsvHoldsAndTimeTripsByThem) {
+  const kernel::Model model = imin_test::model_of("intersection", kernel::DriverKind::cityflow, 200);
+  std::int64_t end = 0;
+  const std::vector<learner::VehicleTrack> all = learner::driver_tracks(model, &end);
+  const std::vector<learner::VehicleTrack> lanes = learner::recorded_tracks(model, nullptr, {}, &end);
+  learner::RecordingRule later;
+  later.from_first_step = true;
+  const std::vector<learner::VehicleTrack> first_step = learner::recorded_tracks(model, nullptr, later, &end);
+  ASSERT_EQ(all.size(), lanes.size());
+  ASSERT_EQ(lanes.size(), first_step.size());
+  std::size_t all_points = 0, lane_points = 0, completed = 0;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    all_points += all[k].samples.size();
+    lane_points += lanes[k].samples.size();
+    ASSERT_EQ(first_step[k].samples.size() + 1, lanes[k].samples.size()) << "the entry point is left out";
+    EXPECT_EQ(first_step[k].samples.front().time_ms, lanes[k].samples.front().time_ms + model.interval_ms);
+    if (!lanes[k].completed) continue;
+    ++completed;
+    EXPECT_EQ(lanes[k].travel_time_s,
+              static_cast<double>(lanes[k].samples.back().time_ms - lanes[k].samples.front().time_ms) / 1000.0);
+    EXPECT_LT(lanes[k].samples.back().time_ms, 199000);
+  }
+  EXPECT_LT(lane_points, all_points) << "vehicles cross the intersection on lane links";
+  EXPECT_GT(completed, 5u);
 }
 
 }  // namespace

@@ -185,14 +185,20 @@ ExpertStats prepare_expert(const ExpertSpec& spec, const std::string& root, cons
                                    {"sparse_from", stats.sparse_from}};
     write_text(marker.string(), record.dump(2) + "\n");
   }
-  const nlohmann::json record = nlohmann::json::parse(read_text(marker.string()));
-  stats.vehicles = record.at("vehicles").get<std::size_t>();
-  stats.dense_points = record.at("dense_points").get<std::size_t>();
-  stats.sparse_points = record.at("sparse_points").get<std::size_t>();
-  stats.sparse_vehicles = record.at("sparse_vehicles").get<std::size_t>();
-  stats.collision_interventions = record.at("collision_interventions").get<std::size_t>();
-  stats.dense_from = record.at("dense_from").get<std::string>();
-  stats.sparse_from = record.at("sparse_from").get<std::string>();
+  const nlohmann::json record = nlohmann::json::parse(read_text(marker.string()), nullptr, false);
+  try {
+    if (record.is_discarded()) throw std::runtime_error("not JSON");
+    stats.vehicles = record.at("vehicles").get<std::size_t>();
+    stats.dense_points = record.at("dense_points").get<std::size_t>();
+    stats.sparse_points = record.at("sparse_points").get<std::size_t>();
+    stats.sparse_vehicles = record.at("sparse_vehicles").get<std::size_t>();
+    stats.collision_interventions = record.at("collision_interventions").get<std::size_t>();
+    stats.dense_from = record.at("dense_from").get<std::string>();
+    stats.sparse_from = record.at("sparse_from").get<std::string>();
+  } catch (const std::exception& error) {
+    throw std::runtime_error(marker.string() + ": " + error.what() + "; expected the record imin experiment writes " +
+                             "(remove " + folder.string() + " to make the expert again)");
+  }
   return stats;
 }
 
