@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -158,9 +157,8 @@ TEST(CommittedResults, TheTablesAreTheirJsonAndResultsMdQuotesThem) {
     }
   }
   EXPECT_GE(cells, 4u * 6u * 3u);  // the full run: 4 datasets x 6 rows x 3 metrics
-  const std::regex cell("([0-9]+\\.[0-9]{3}) ± ([0-9]+\\.[0-9]{3})");
-  std::size_t parsed = 0;
-  for (auto it = std::sregex_iterator(md.begin(), md.end(), cell); it != std::sregex_iterator(); ++it) ++parsed;
+  std::size_t parsed = 0;  // every "mean ± std" cell of the file (std::regex trips GCC 12's warnings under ASan)
+  for (std::size_t at = md.find(" ± "); at != std::string::npos; at = md.find(" ± ", at + 1)) ++parsed;
   EXPECT_EQ(parsed, cells) << "cells in results/table2.md that are not in its JSON";
 }
 
