@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <stdexcept>
 
@@ -202,14 +203,14 @@ std::vector<std::string> rows_in_plan_order(const json& table) {
       if (std::find(present.begin(), present.end(), m + suffix) != present.end()) order.push_back(m + suffix);
     }
   }
-  for (const std::string& r : present) {  // the sparsity study's rates, in number order
-    if (std::find(order.begin(), order.end(), r) == order.end()) order.push_back(r);
+  std::vector<std::string> rates;  // the sparsity study's rows: its rates, in number order after the methods
+  for (const std::string& r : present) {
+    if (std::find(order.begin(), order.end(), r) == order.end()) rates.push_back(r);
   }
-  std::stable_sort(order.begin(), order.end(), [](const std::string& a, const std::string& b) {
-    const bool na = !a.empty() && std::isdigit(static_cast<unsigned char>(a[0]));
-    const bool nb = !b.empty() && std::isdigit(static_cast<unsigned char>(b[0]));
-    return na && nb ? std::stoi(a) < std::stoi(b) : false;
+  std::sort(rates.begin(), rates.end(), [](const std::string& a, const std::string& b) {
+    return std::strtol(a.c_str(), nullptr, 10) < std::strtol(b.c_str(), nullptr, 10);
   });
+  order.insert(order.end(), rates.begin(), rates.end());
   return order;
 }
 
