@@ -16,6 +16,7 @@ endif()
 
 option(IMIN_BUILD_TESTS "Build the test suite" ON)
 option(IMIN_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+option(IMIN_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; the fuzz preset)" OFF)
 set(IMIN_SANITIZERS "" CACHE STRING "Semicolon-separated -fsanitize= list for every target, e.g. address;undefined")
 
 include(cmake/ProjectOptions.cmake)
@@ -42,4 +43,5 @@ if(NOT IMIN_EMBEDDED)
   if(IMIN_BUILD_BENCHMARKS)
     add_subdirectory(bench)
   endif()
+  add_subdirectory(fuzz)
 endif()

@@ -1,6 +1,7 @@
 # The two commands of the README. Each one installs what is missing (Debian packages), configures, builds and runs.
 #   make run    the main job
-#   make test   the whole test suite: release preset, then the asan-ubsan preset
+#   make test   the whole test suite: release preset, then the asan-ubsan preset, then a bounded fuzz run of every
+#               reader (the fuzz preset: clang, ASan + UBSan; docs/RELIABILITY.md)
 .PHONY: run test
 
 run:
@@ -17,3 +18,6 @@ test:
 	cmake --preset asan-ubsan
 	cmake --build --preset asan-ubsan
 	ctest --preset asan-ubsan
+	cmake --preset fuzz
+	cmake --build --preset fuzz
+	tools/fuzz --seconds 30

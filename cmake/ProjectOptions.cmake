@@ -13,6 +13,11 @@ if(IMIN_SANITIZERS)
   add_link_options(-fsanitize=${imin_sanitizer_list})
 endif()
 
+# Fuzzing: every translation unit gets libFuzzer's coverage instrumentation; fuzz/ links the fuzzer's main.
+if(IMIN_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Applies the project's warning and language settings to one of our own targets (not to third-party code).
 function(imin_target_defaults target)
   get_target_property(target_type ${target} TYPE)

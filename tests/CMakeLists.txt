@@ -213,3 +213,7 @@ add_test(NAME cli.problem_models_are_refused
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/problem_models
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/problem_models.cmake)
 set_tests_properties(cli.problem_models_are_refused PROPERTIES LABELS cli)
+
+# Every reader of user files, through fuzz/'s probe: the seeds are accepted, the bad inputs refused clearly.
+imin_add_gtest(reader_probe_tests LABELS reliability LIBRARIES imin_reader_probe
+  SOURCES fuzz/reader_probe_test.cpp)

@@ -23,9 +23,14 @@ std::string calibration_checkpoint_text(const CalibrationCheckpoint& c) {
 kernel::Expected<CalibrationCheckpoint> read_calibration_checkpoint(const std::string& path) {
   kernel::Expected<std::string> text = kernel::spec::read_text_file(path);
   if (!text.ok()) return text.error();
-  const nlohmann::json j = nlohmann::json::parse(text.value(), nullptr, false);
+  return parse_calibration_checkpoint(text.value(), path);
+}
+
+kernel::Expected<CalibrationCheckpoint> parse_calibration_checkpoint(const std::string& text, const std::string& path) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return kernel::Error{path + ": not a JSON object"};
-  if (j.value("format", "") != "imin-calibration-checkpoint") {
+  if (!j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != "imin-calibration-checkpoint") {
     return kernel::Error{path + ": format: expected \"imin-calibration-checkpoint\""};
   }
   if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1) {

@@ -27,4 +27,7 @@ std::string calibration_checkpoint_text(const CalibrationCheckpoint& checkpoint)
 // Reads and checks the checkpoint at `path`; the error names the path and the field or entry.
 kernel::Expected<CalibrationCheckpoint> read_calibration_checkpoint(const std::string& path);
 
+// The same from the checkpoint's text (`path` names it in errors).
+kernel::Expected<CalibrationCheckpoint> parse_calibration_checkpoint(const std::string& text, const std::string& path);
+
 }  // namespace imin_app

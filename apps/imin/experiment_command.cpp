@@ -141,8 +141,9 @@ ex::RunResult run_one(const ex::Run& run, const ex::Budget& budget, const fs::pa
   const fs::path result_path = root / folder / "result.json";
   if (fs::exists(result_path)) {
     const json previous = json::parse(read_text(result_path), nullptr, false);
-    if (!previous.is_discarded() && previous.value("train_command", std::vector<std::string>{}) == train &&
-        previous.value("eval_command", std::vector<std::string>{}) == eval) {
+    // Compared as JSON values: a damaged file (a field of another type) is simply not a match.
+    if (previous.is_object() && previous.contains("train_command") && previous["train_command"] == json(train) &&
+        previous.contains("eval_command") && previous["eval_command"] == json(eval)) {
       *kept = true;
       return ex::result_from_json(previous, run, result_path.string());
     }
@@ -257,12 +258,8 @@ void run_experiment(const ExperimentOptions& o) {
   json invocations = json::array();
   if (fs::exists(root / "experiment.json")) {
     const json previous = json::parse(read_text(root / "experiment.json"), nullptr, false);
-    if (!previous.is_discarded() && previous.contains("invocations") && previous["invocations"].is_array()) {
+    if (previous.is_object() && previous.contains("invocations") && previous["invocations"].is_array()) {
       invocations = previous["invocations"];
-    } else if (!previous.is_discarded() && previous.contains("wall_seconds")) {
-      invocations.push_back({{"wall_seconds", previous["wall_seconds"]},
-                             {"runs_made", previous.value("runs", 0) - previous.value("runs_kept_from_earlier", 0)},
-                             {"jobs", previous.value("jobs", 0)}});
     }
   }
   invocations.push_back({{"wall_seconds", wall}, {"runs_made", runs.size() - kept_count}, {"jobs", jobs}});

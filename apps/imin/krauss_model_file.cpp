@@ -17,17 +17,24 @@ bool is_krauss_model_file(const std::string& path) {
 kernel::Expected<KraussModelFile> read_krauss_model_file(const std::string& path) {
   kernel::Expected<std::string> text = kernel::spec::read_text_file(path);
   if (!text.ok()) return text.error();
-  const nlohmann::json j = nlohmann::json::parse(text.value(), nullptr, false);
+  return parse_krauss_model_file(text.value(), path);
+}
+
+kernel::Expected<KraussModelFile> parse_krauss_model_file(const std::string& text, const std::string& path) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return kernel::Error{path + ": not a JSON object"};
-  if (j.value("format", "") != "imin-krauss-parameters") {
+  const auto is_text = [&j](const char* key, const char* wanted) {
+    return j.contains(key) && j[key].is_string() && (wanted == nullptr || j[key].get<std::string>() == wanted);
+  };
+  if (!is_text("format", "imin-krauss-parameters")) {
     return kernel::Error{path + ": format: expected \"imin-krauss-parameters\""};
   }
   if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1) {
     return kernel::Error{path + ": version: expected 1"};
   }
   KraussModelFile file;
-  file.driver = j.value("driver", "");
-  if (file.driver != "krauss" && file.driver != "krauss1998") {
+  if (is_text("driver", nullptr)) file.driver = j["driver"].get<std::string>();
+  if (!is_text("driver", nullptr) || (file.driver != "krauss" && file.driver != "krauss1998")) {
     return kernel::Error{path + ": driver: expected \"krauss\" or \"krauss1998\""};
   }
   for (const auto& [key, target] : {std::pair<const char*, double*>{"max_speed_mps", &file.parameters.max_speed_mps},
@@ -38,7 +45,12 @@ kernel::Expected<KraussModelFile> read_krauss_model_file(const std::string& path
     }
     *target = j[key].get<double>();
   }
-  file.loss = j.value("loss", 0.0);
+  if (j.contains("loss")) {
+    if (!j["loss"].is_number() || !std::isfinite(j["loss"].get<double>())) {
+      return kernel::Error{path + ": loss: expected a finite number"};
+    }
+    file.loss = j["loss"].get<double>();
+  }
   return file;
 }
 

@@ -25,6 +25,9 @@ bool is_krauss_model_file(const std::string& path);
 // Reads and checks the file; the error names the path and the field.
 kernel::Expected<KraussModelFile> read_krauss_model_file(const std::string& path);
 
+// The same from the file's text (`path` names it in errors).
+kernel::Expected<KraussModelFile> parse_krauss_model_file(const std::string& text, const std::string& path);
+
 // The file's text.
 std::string krauss_model_text(const KraussModelFile& file);
 

@@ -21,4 +21,7 @@ struct LoadedModelFile {
 // Reads and checks the .imn file at `path`; the error is "<path>: <reason>".
 kernel::Expected<LoadedModelFile> load_model_file(const std::string& path);
 
+// Checks the bytes of an .imn file (`path` names it in errors).
+kernel::Expected<LoadedModelFile> parse_model_file(std::vector<std::uint8_t> bytes, const std::string& path);
+
 }  // namespace imin_app

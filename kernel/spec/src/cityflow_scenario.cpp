@@ -99,8 +99,13 @@ Expected<std::string> read_text_file(const std::string& path) {
 }
 
 Expected<ScenarioSpec> load_cityflow_scenario(const std::string& config_path) {
+  const Expected<std::string> text = read_text_file(config_path);
+  if (!text.ok()) return text.error();
+  return parse_cityflow_scenario(text.value(), config_path);
+}
+
+Expected<ScenarioSpec> parse_cityflow_scenario(std::string_view text, const std::string& config_path) {
   try {
-    const std::string text = take(read_text_file(config_path));
     const nlohmann::json document = parse_json_document(text, config_path);
     ScenarioSpec scenario = read_scenario(JsonField(document, config_path), config_path);
     scenario.name = config_path;

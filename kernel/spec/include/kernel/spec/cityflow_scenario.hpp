@@ -18,6 +18,9 @@ Expected<std::string> read_text_file(const std::string& path);
 // folder, and an error names both places. `laneChange: true` is refused: imin has no lane-change model.
 Expected<ScenarioSpec> load_cityflow_scenario(const std::string& config_path);
 
+// The same from the config's text, as if read from `config_path` (whose folder the file names are relative to).
+Expected<ScenarioSpec> parse_cityflow_scenario(std::string_view text, const std::string& config_path);
+
 // Loads a scenario from its roadnet and flow files (and a signal plan unless the path is empty) with CityFlow's
 // defaults for the rest: interval 1 s, seed 0, fixed-time signals. `name` is how messages refer to it.
 Expected<ScenarioSpec> load_cityflow_files(const std::string& name, const std::string& roadnet_path,
