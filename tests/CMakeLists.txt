@@ -217,3 +217,9 @@ set_tests_properties(cli.problem_models_are_refused PROPERTIES LABELS cli)
 # Every reader of user files, through fuzz/'s probe: the seeds are accepted, the bad inputs refused clearly.
 imin_add_gtest(reader_probe_tests LABELS reliability LIBRARIES imin_reader_probe
   SOURCES fuzz/reader_probe_test.cpp)
+
+# SIGINT, SIGTERM and SIGKILL at pseudo-random points of train and experiment: reruns end bit-identical.
+add_test(NAME cli.interruption_loses_nothing
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/interruption_test.sh $<TARGET_FILE:imin>
+                 ${CMAKE_CURRENT_BINARY_DIR}/interruption)
+set_tests_properties(cli.interruption_loses_nothing PROPERTIES LABELS "cli;reliability" TIMEOUT 900)

@@ -8,6 +8,7 @@
 #include "eval_command.hpp"
 #include "experiment_command.hpp"
 #include "interpolate_command.hpp"
+#include "interruption.hpp"
 #include "train_command.hpp"
 #include "export_command.hpp"
 #include "simulate_command.hpp"
@@ -46,6 +47,9 @@ int run_command_line(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     // CLI11 prints help or the version (success) or the usage error itself.
     return app.exit(error) == 0 ? 0 : kUsageError;
+  } catch (const Interrupted& stopped) {
+    std::fprintf(stderr, "imin: interrupted by %s: %s\n", signal_name(stopped.signal()).c_str(), stopped.what());
+    return 128 + stopped.signal();
   } catch (const std::runtime_error& error) {
     std::fprintf(stderr, "imin: error: %s\n", error.what());
     return 1;

@@ -1,9 +1,15 @@
 #include "experiment_command.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -14,6 +20,7 @@
 #include <thread>
 
 #include "experiment/child_process.hpp"
+#include "interruption.hpp"
 #include "experiment/experiment_experts.hpp"
 #include "experiment/experiment_plan.hpp"
 #include "experiment/experiment_plots.hpp"
@@ -55,6 +62,26 @@ void write_text(const fs::path& path, const std::string& text) {
   const hal::FileResult written = hal::write_file_atomically(path.c_str(), text.data(), text.size());
   if (!written.ok) throw std::runtime_error(path.string() + ": cannot write: " + written.reason);
 }
+
+// One experiment at a time in a folder: an exclusive flock(2) on a file in it, held while the object lives (and
+// released by the system when the process ends, however it ends).
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& path) : fd_(open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
+    if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      close(fd_);
+      throw std::runtime_error(path.parent_path().string() +
+                               ": another imin experiment is running in this folder; wait for it or stop it first");
+    }
+  }
+  ~FolderLock() { close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
 
 std::string read_text(const fs::path& path) {
   kernel::Expected<std::string> text = kernel::spec::read_text_file(path.string());
@@ -149,15 +176,24 @@ ex::RunResult run_one(const ex::Run& run, const ex::Budget& budget, const fs::pa
     }
   }
   *kept = false;
-  fs::remove_all(root / folder);  // an interrupted or outdated run starts again
+  // An interrupted run's folder is kept: its `imin train` continues from the checkpoint when the command is the
+  // same, and starts over otherwise (train_command.cpp); eval.json is remade.
   fs::create_directories(root / folder);
   ex::RunResult result;
   result.run = run;
   const auto child = [&](const std::vector<std::string>& args, const std::string& stdout_name,
                          const std::string& stderr_name) {
     // Children run in the experiment's folder, so the commands recorded are the same wherever it is.
-    const ex::ChildOutcome outcome = ex::run_child(program, args, (root / folder / stdout_name).string(),
-                                                   (root / folder / stderr_name).string(), root.string());
+    // Standard output goes to a .part file renamed when the child succeeds: a killed child leaves no half-written
+    // eval.json.
+    const fs::path written = root / folder / stdout_name;
+    const fs::path part = written.string() + ".part";
+    const ex::ChildOutcome outcome =
+        ex::run_child(program, args, part.string(), (root / folder / stderr_name).string(), root.string());
+    if (outcome.ok) fs::rename(part, written);
+    if (!outcome.ok && interruption_signal() != 0) {
+      throw Interrupted(interruption_signal(), run.key() + " stopped");
+    }
     if (!outcome.ok) {
       throw std::runtime_error(run.key() + ": imin " + join(args) + ": " + outcome.how + " (see " +
                                (root / folder / stderr_name).string() + ")");
@@ -183,6 +219,7 @@ void run_experiment(const ExperimentOptions& o) {
   const std::vector<ex::ExpertSpec> experts = ex::plan_experts(runs);
   const fs::path root = fs::absolute(o.out);
   fs::create_directories(root);
+  const FolderLock folder_lock(root / "experiment.lock");
   const std::string program = ex::this_program();
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::printf("imin experiment: %zu runs on %zu experts, %d at a time, in %s\n", runs.size(), experts.size(), jobs,
@@ -216,6 +253,11 @@ void run_experiment(const ExperimentOptions& o) {
                 kept ? "kept from an earlier run" : (std::to_string(static_cast<int>(r.train_seconds + r.eval_seconds + 0.5)) + " s").c_str());
     std::fflush(stdout);
   });
+  if (interruption_signal() != 0) {
+    throw Interrupted(interruption_signal(), std::to_string(finished) + " of " + std::to_string(runs.size()) +
+                                                 " runs finished and kept in " + root.string() +
+                                                 "; rerun the same command to continue");
+  }
   if (!failures.empty()) {
     for (const std::string& f : failures) std::fprintf(stderr, "imin experiment: %s\n", f.c_str());
     throw std::runtime_error(std::to_string(failures.size()) + " of " + std::to_string(runs.size()) +
@@ -331,7 +373,19 @@ void add_experiment_command(CLI::App& app) {
   command->callback([o, seeds] {
     ExperimentOptions options = *o;
     if (options.quick && seeds->count() == 0) options.seeds = 1;
-    run_experiment(options);
+    install_interruption_handlers();
+    try {
+      run_experiment(options);
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& error) {
+      // A child stopped by the signal fails its step; what the user needs to know is that nothing was lost.
+      if (interruption_signal() != 0) {
+        throw Interrupted(interruption_signal(), "finished runs are kept in " + options.out +
+                                                     "; rerun the same command to continue");
+      }
+      throw;
+    }
   });
 }
 

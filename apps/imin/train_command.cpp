@@ -11,6 +11,7 @@
 #include "calibration_checkpoint.hpp"
 #include "expert_csv.hpp"
 #include "filled_gaps.hpp"
+#include "interruption.hpp"
 #include "learner/interpolator_pretraining.hpp"
 #include "model_io.hpp"
 #include "krauss_model_file.hpp"
@@ -47,6 +48,7 @@ struct TrainOptions {
   int interpolator_epochs = 50;              // chosen on the tuning expert (ring, scenario seed 2) over 20 and lr 1e-4
   double interpolator_learning_rate = 1e-3;
   bool resume = false;
+  bool fresh = false;
   std::string out;
 };
 
@@ -91,6 +93,45 @@ void show(const std::string& line, bool last) {
 std::string previous_log(const std::string& path, const std::string& fresh) {
   kernel::Expected<std::string> previous = kernel::spec::read_text_file(path);
   return previous.ok() ? previous.value() : fresh;
+}
+
+// The log's lines that say what was trained, for comparing two runs: without `iterations` (a rerun may ask for
+// more) and `threads` (results are the same for any count).
+std::string training_identity(const std::string& log) {
+  std::string out;
+  std::size_t begin = 0;
+  while (begin < log.size()) {
+    std::size_t end = log.find('\n', begin);
+    end = end == std::string::npos ? log.size() : end + 1;
+    const std::string_view line(log.data() + begin, end - begin);
+    if (line.substr(0, 11) != "iterations " && line.substr(0, 8) != "threads ") out.append(line);
+    begin = end;
+  }
+  return out;
+}
+
+// Whether to continue from the checkpoint: always with --resume, never with --fresh, and otherwise when the
+// checkpoint is there and the log beside it starts as this command's (`header`): rerunning an interrupted command
+// continues it.
+bool continue_from_checkpoint(const TrainOptions& o, const std::string& checkpoint_path, const std::string& log_path,
+                              const std::string& header) {
+  if (o.resume) return true;
+  if (o.fresh || !std::filesystem::exists(checkpoint_path)) return false;
+  const kernel::Expected<std::string> previous = kernel::spec::read_text_file(log_path);
+  const std::string identity = training_identity(header);
+  if (previous.ok() && training_identity(previous.value()).compare(0, identity.size(), identity) == 0) {
+    std::fprintf(stderr, "imin train: continuing from %s, left by the same command (--fresh starts over)\n",
+                 checkpoint_path.c_str());
+    return true;
+  }
+  std::fprintf(stderr, "imin train: %s was left by a different command (see %s); starting over\n",
+               checkpoint_path.c_str(), log_path.c_str());
+  return false;
+}
+
+// What an interrupted run keeps: the checkpoint after `done` iterations (epochs, evaluations).
+std::string kept_checkpoint(const std::string& checkpoint_path, const std::string& unit, std::size_t done) {
+  return checkpoint_path + " holds " + std::to_string(done) + " " + unit + "; rerun the same command to continue";
 }
 
 std::string eta(double elapsed_s, int done, int total) {
@@ -156,9 +197,9 @@ learner::ExpertTrajectories two_step_expert(const TrainOptions& o, const RunSpec
 // The iterations of an adversarial trainer (GAIL, ImIn-GAIL) from where it stands to `o.iterations`: one line per
 // iteration (from `describe`), the checkpoint and the log written after each.
 template <class Trainer, class Describe>
-void iterate_and_checkpoint(Trainer& trainer, const TrainOptions& o, std::string& log, const std::string& log_path,
-                            const std::string& checkpoint_path, Describe describe) {
-  if (o.resume) {
+void iterate_and_checkpoint(Trainer& trainer, const TrainOptions& o, bool resume, std::string& log,
+                            const std::string& log_path, const std::string& checkpoint_path, Describe describe) {
+  if (resume) {
     kernel::Expected<learner::TrainingCheckpoint> c = learner::load_checkpoint(checkpoint_path);
     if (!c.ok()) throw std::runtime_error(c.error().message);
     if (kernel::Expected<void> restored = trainer.restore(c.value()); !restored.ok()) {
@@ -168,6 +209,7 @@ void iterate_and_checkpoint(Trainer& trainer, const TrainOptions& o, std::string
   }
   const std::uint64_t start = hal::monotonic_ns();
   const int first = static_cast<int>(trainer.generator().iteration()) + 1;
+  stop_if_interrupted(kept_checkpoint(checkpoint_path, "iterations", first - 1));
   for (int k = first; k <= o.iterations; ++k) {
     const std::string line = describe(trainer.iterate(), k) + "  " +
                              eta(static_cast<double>(hal::monotonic_ns() - start) * 1e-9, k - first + 1, o.iterations - first + 1);
@@ -177,6 +219,7 @@ void iterate_and_checkpoint(Trainer& trainer, const TrainOptions& o, std::string
     }
     write_or_throw(log_path, log);
     show(line, k == o.iterations);
+    if (k < o.iterations) stop_if_interrupted(kept_checkpoint(checkpoint_path, "iterations", k));
   }
 }
 
@@ -251,10 +294,14 @@ void add_train_command(CLI::App& app) {
                       "imin-gail: the cameras that observed the expert, for the downsampler (default: the scenario's)");
   command->add_option("--duration", options->spec.duration_s, "Seconds per rollout (default: the expert's span)");
   command->add_option("--cityflow-version", options->spec.cityflow_version, "current or 2019")->default_str("current");
-  command->add_flag("--resume", options->resume, "Continue from <out>.ckpt");
+  command->add_flag("--resume", options->resume,
+                    "Continue from <out>.ckpt (a rerun of the same command does so by itself; this insists)");
+  command->add_flag("--fresh", options->fresh, "Start over even if <out>.ckpt was left by the same command");
   command->add_option("--out", options->out, "The trained .imn model")->required();
   command->callback([options, command] {
     const TrainOptions& o = *options;
+    if (o.resume && o.fresh) throw std::runtime_error("--resume and --fresh: expected one of them at most");
+    install_interruption_handlers();
     if (o.method != "imin-gail" && o.method != "gail" && o.method != "bc" && o.method != "cfm-rs" && o.method != "cfm-ts") {
       throw std::runtime_error("--method " + o.method + ": expected imin-gail, gail, bc, cfm-rs or cfm-ts");
     }
@@ -315,6 +362,7 @@ void add_train_command(CLI::App& app) {
     }
     const std::string log_path = o.out + ".train.log";
     const std::string checkpoint_path = o.out + ".ckpt";
+    const bool resume = continue_from_checkpoint(o, checkpoint_path, log_path, log);
     const std::uint64_t start = hal::monotonic_ns();
     const auto elapsed = [&] { return static_cast<double>(hal::monotonic_ns() - start) * 1e-9; };
 
@@ -332,7 +380,7 @@ void add_train_command(CLI::App& app) {
       const int budget = command->count("--iterations") > 0 ? o.iterations : (o.method == "cfm-rs" ? 100 : 30);
       const int most = o.method == "cfm-rs" ? budget : 1 + 10 * budget;
       learner::CalibrationLog calibration_log;
-      if (o.resume) {
+      if (resume) {
         kernel::Expected<CalibrationCheckpoint> c = read_calibration_checkpoint(checkpoint_path);
         if (!c.ok()) throw std::runtime_error(c.error().message);
         if (c.value().method != o.method || c.value().seed != o.seed) {
@@ -357,6 +405,7 @@ void add_train_command(CLI::App& app) {
           write_or_throw(log_path, log);
         }
         show(line, false);
+        if (static_cast<int>(k) < most) stop_if_interrupted(kept_checkpoint(checkpoint_path, "evaluations", k));
       };
       kernel::random::RandomStream random(o.seed, 3);
       const kernel::Expected<learner::CalibrationResult> searched =
@@ -380,7 +429,7 @@ void add_train_command(CLI::App& app) {
 
     if (o.method == "bc") {
       learner::BcTrainer trainer(observations, actions, {}, o.seed);
-      if (o.resume) {
+      if (resume) {
         kernel::Expected<learner::TrainingCheckpoint> c = learner::load_checkpoint(checkpoint_path);
         if (!c.ok()) throw std::runtime_error(c.error().message);
         if (kernel::Expected<void> restored = trainer.restore(c.value()); !restored.ok()) {
@@ -388,6 +437,7 @@ void add_train_command(CLI::App& app) {
         }
         log = previous_log(log_path, log) + "resumed at epoch " + std::to_string(trainer.epochs_done()) + "\n";
       }
+      stop_if_interrupted(kept_checkpoint(checkpoint_path, "epochs", trainer.epochs_done()));
       for (int k = static_cast<int>(trainer.epochs_done()) + 1; k <= o.iterations; ++k) {
         const double loss = trainer.epoch();
         char line[160];
@@ -399,6 +449,7 @@ void add_train_command(CLI::App& app) {
         }
         write_or_throw(log_path, log);
         show(line, k == o.iterations);
+        if (k < o.iterations) stop_if_interrupted(kept_checkpoint(checkpoint_path, "epochs", k));
       }
       write_model(o.out, trainer.policy(), o.speed_scale_mps);
       std::printf("wrote %s (%s, %s)\n", o.out.c_str(), checkpoint_path.c_str(), log_path.c_str());
@@ -437,7 +488,7 @@ void add_train_command(CLI::App& app) {
       if (const std::string warning = vehicles_without_gaps_warning(gaps, expert_path); !warning.empty()) {
         std::fprintf(stderr, "%s (their points still join the expert class)\n", warning.c_str());
       }
-      iterate_and_checkpoint(trainer, o, log, log_path, checkpoint_path, [&](const learner::ImInGailReport& r, int k) {
+      iterate_and_checkpoint(trainer, o, resume, log, log_path, checkpoint_path, [&](const learner::ImInGailReport& r, int k) {
         char tail[320];
         std::snprintf(tail, sizeof tail,
                       "  D on interpolated %.2f observed %.2f  indnet loss %.4f (int %.4f, D %.4f)  interpolation rmse %.4f -> %.4f (speed %.3f m/s, %zu examples)",
@@ -457,7 +508,7 @@ void add_train_command(CLI::App& app) {
     gail.discriminator_epochs = o.discriminator_epochs;
     gail.discriminator_adam.learning_rate = o.discriminator_learning_rate;
     learner::GailTrainer trainer(model, gail, learner::state_action_inputs(observations, actions));
-    iterate_and_checkpoint(trainer, o, log, log_path, checkpoint_path, [&](const learner::GailReport& r, int k) {
+    iterate_and_checkpoint(trainer, o, resume, log, log_path, checkpoint_path, [&](const learner::GailReport& r, int k) {
       return generator_line(r.generator, k, o.iterations, r.discriminator.expert_accuracy,
                             r.discriminator.generated_accuracy);
     });

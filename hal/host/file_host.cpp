@@ -1,6 +1,9 @@
 // Host backend of the file seam over POSIX open/read/write/fsync/rename.
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -24,6 +27,37 @@ FileResult failure_from_errno() {
 }
 
 constexpr FileResult kSuccess{true, ""};
+
+// Splits `path` into its folder ("." when it has none) and its file name, in `folder` (PATH_MAX-sized).
+const char* split_path(const char* path, char* folder, std::size_t folder_size) {
+  const char* slash = strrchr(path, '/');
+  if (slash == nullptr) {
+    snprintf(folder, folder_size, ".");
+    return path;
+  }
+  const std::size_t length = slash == path ? 1 : static_cast<std::size_t>(slash - path);
+  snprintf(folder, folder_size, "%.*s", static_cast<int>(length), path);
+  return slash + 1;
+}
+
+// Removes the temporaries `<name>.tmp.<pid>` left beside `path` by writers that were killed mid-write (their
+// process is gone); a live writer's temporary is left alone.
+void remove_stale_temporaries(const char* folder, const char* name) {
+  DIR* directory = opendir(folder);
+  if (directory == nullptr) return;
+  const std::size_t name_length = strlen(name);
+  while (const dirent* entry = readdir(directory)) {
+    const char* candidate = entry->d_name;
+    if (strncmp(candidate, name, name_length) != 0 || strncmp(candidate + name_length, ".tmp.", 5) != 0) continue;
+    char* end = nullptr;
+    const long pid = strtol(candidate + name_length + 5, &end, 10);
+    if (end == candidate + name_length + 5 || *end != '\0' || pid <= 0) continue;
+    if (pid == static_cast<long>(getpid()) || kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    char stale[4096];
+    if (snprintf(stale, sizeof stale, "%s/%s", folder, candidate) < static_cast<int>(sizeof stale)) unlink(stale);
+  }
+  closedir(directory);
+}
 
 // Repeats `transfer` (read or write) until `size` bytes have moved, retrying interruptions; stops early when the
 // transfer moves nothing (end of file), which the caller reports.
@@ -75,7 +109,20 @@ FileResult write_file_atomically(const char* path, const char* bytes, std::size_
   if (result.ok && fsync(descriptor) != 0) result = failure_from_errno();
   if (close(descriptor) != 0 && result.ok) result = failure_from_errno();
   if (result.ok && rename(temporary, path) != 0) result = failure_from_errno();
-  if (!result.ok) unlink(temporary);
+  if (!result.ok) {
+    unlink(temporary);
+    return result;
+  }
+  // The rename itself reaches the disk only with the folder's entry: flushed too, so that after a power cut the
+  // file is the new one or the old one.
+  char folder[4096];
+  const char* name = split_path(path, folder, sizeof folder);
+  const int folder_descriptor = open(folder, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (folder_descriptor >= 0) {
+    fsync(folder_descriptor);
+    close(folder_descriptor);
+  }
+  remove_stale_temporaries(folder, name);
   return result;
 }
 

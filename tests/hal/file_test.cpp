@@ -1,8 +1,9 @@
 // Tests for hal/file (host backend): sizes and whole reads, clear reasons for missing files and directories,
-// and atomic writes that replace a file whole and leave no temporary behind.
+// and atomic writes that replace a file whole and leave no temporary behind (nor one of a killed writer).
 #include "hal/file.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -56,6 +57,19 @@ TEST_F(HalFile, AtomicWriteReplacesTheFileWholeAndLeavesNoTemporary) {
   int entries = 0;
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder_)) ++entries;
   EXPECT_EQ(entries, 1) << "a temporary file was left behind";
+}
+
+TEST_F(HalFile, AtomicWriteRemovesTheTemporariesOfKilledWritersOnly) {
+  // A pid above the largest the kernel hands out (2^22) belongs to no process: a writer killed mid-write.
+  std::ofstream(path("model.ckpt.tmp.4194305")) << "half a checkpoint";
+  // The parent's pid is alive: its temporary may be a write in progress.
+  const std::string live = "model.ckpt.tmp." + std::to_string(getppid());
+  std::ofstream(path(live.c_str())) << "being written";
+  std::ofstream(path("other.ckpt.tmp.4194305")) << "another file's";
+  ASSERT_TRUE(hal::write_file_atomically(path("model.ckpt").c_str(), "new", 3).ok);
+  EXPECT_FALSE(std::filesystem::exists(path("model.ckpt.tmp.4194305")));
+  EXPECT_TRUE(std::filesystem::exists(path(live.c_str())));
+  EXPECT_TRUE(std::filesystem::exists(path("other.ckpt.tmp.4194305")));
 }
 
 TEST_F(HalFile, AtomicWriteIntoAMissingFolderFailsCleanly) {

@@ -1,7 +1,7 @@
 #include "experiment/child_process.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,7 +16,7 @@
 #include <mutex>
 #include <thread>
 
-extern char** environ;
+#include "interruption.hpp"
 
 namespace imin_app::experiment {
 
@@ -33,32 +33,64 @@ ChildOutcome run_child(const std::string& program, const std::vector<std::string
   argv.push_back(const_cast<char*>(program.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  if (!working_directory.empty()) posix_spawn_file_actions_addchdir_np(&files, working_directory.c_str());
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const auto start = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  const int spawned = program.find('/') == std::string::npos
-                          ? posix_spawnp(&pid, program.c_str(), &files, nullptr, argv.data(), environ)
-                          : posix_spawn(&pid, program.c_str(), &files, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  if (spawned != 0) {
-    outcome.how = "cannot start " + program + ": " + std::strerror(spawned);
+  // The child's files are opened here, so that a failure is reported as what it is.
+  const int out = open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int err = out < 0                        ? -1
+                  : stderr_path == stdout_path ? fcntl(out, F_DUPFD_CLOEXEC, 0)  // one file, one offset
+                                               : open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (out < 0 || err < 0) {
+    outcome.how = "cannot open " + (out < 0 ? stdout_path : stderr_path) + ": " + std::strerror(errno);
+    if (out >= 0) close(out);
     return outcome;
   }
+  const pid_t parent = getpid();
+  const auto start = std::chrono::steady_clock::now();
+  // fork + exec rather than posix_spawn, for what the child must do before exec: die with this process (a
+  // SIGKILLed experiment leaves no run going, as after a power cut), and sit in a process group of its own, so a
+  // Ctrl-C on the terminal reaches only this process, which passes one SIGTERM on (interruption.hpp). Between fork
+  // and exec only async-signal-safe calls are made.
+  const pid_t pid = fork();
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);
+    setpgid(0, 0);
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    if (dup2(out, STDOUT_FILENO) < 0 || dup2(err, STDERR_FILENO) < 0) _exit(126);
+    if (!working_directory.empty() && chdir(working_directory.c_str()) != 0) {
+      const char message[] = "imin experiment: cannot enter the experiment's folder\n";
+      const ssize_t ignored = write(STDERR_FILENO, message, sizeof message - 1);
+      (void)ignored;
+      _exit(126);
+    }
+    if (program.find('/') == std::string::npos) {
+      execvp(program.c_str(), argv.data());
+    } else {
+      execv(program.c_str(), argv.data());
+    }
+    _exit(127);
+  }
+  close(out);
+  close(err);
+  if (pid < 0) {
+    outcome.how = "cannot start " + program + ": " + std::strerror(errno);
+    return outcome;
+  }
+  register_child(pid);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {
+      unregister_child(pid);
       outcome.how = std::string("cannot wait for ") + program + ": " + std::strerror(errno);
       return outcome;
     }
   }
+  unregister_child(pid);
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (WIFEXITED(status)) {
     outcome.ok = WEXITSTATUS(status) == 0;
-    // posix_spawnp reports a program missing from PATH as the child's exit status 127.
+    // A program that cannot be executed (missing from PATH, say) is the child's exit status 127.
     outcome.how = WEXITSTATUS(status) == 127 ? "cannot start " + program + " (not found)"
                                              : "exit status " + std::to_string(WEXITSTATUS(status));
   } else if (WIFSIGNALED(status)) {
@@ -74,7 +106,8 @@ std::vector<std::string> run_pool(std::size_t count, int jobs, const std::functi
   std::mutex failures_mutex;
   std::map<std::size_t, std::string> failures;
   const auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
+    // After a stop was asked for, no new task starts; the running ones end at their next safe point.
+    for (std::size_t i = next++; i < count && interruption_signal() == 0; i = next++) {
       try {
         task(i);
       } catch (const std::exception& error) {

@@ -20,7 +20,9 @@ FileResult file_size(const char* path, std::size_t* size);
 FileResult read_file(const char* path, char* buffer, std::size_t size);
 
 // Writes `size` bytes to `path` atomically: a temporary file beside it is written, flushed to disk and renamed
-// over `path`, so a reader sees the old content or the new, never a part. The temporary is removed on failure.
+// over `path` and the folder flushed, so a reader sees the old content or the new, never a part, even after a power
+// cut. The temporary is removed on failure; temporaries of the same path left by killed writers (whose process is
+// gone) are removed after a success.
 FileResult write_file_atomically(const char* path, const char* bytes, std::size_t size);
 
 }  // namespace hal
