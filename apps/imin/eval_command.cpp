@@ -9,6 +9,7 @@
 
 #include "expert_csv.hpp"
 #include "hal/file.hpp"
+#include "kernel/simulator.hpp"
 #include "trajectory_csv.hpp"
 #include "krauss_model_file.hpp"
 #include "learner/evaluation.hpp"
@@ -113,8 +114,12 @@ void add_eval_command(CLI::App& app) {
     // Generated trajectories are read as the expert's dense.csv was recorded (lane points, travel times from them).
     learner::RecordingRule rule;
     rule.from_first_step = options->from_first_step;
+    kernel::StateCounters counters;
     std::vector<learner::VehicleTrack> generated =
-        learner::recorded_tracks(run.model, krauss ? nullptr : &run.policy.network, rule, &end_ms);
+        learner::recorded_tracks(run.model, krauss ? nullptr : &run.policy.network, rule, &end_ms, &counters);
+    if (kernel::Expected<void> finite = kernel::check_finite_speeds(run.model, counters); !finite.ok()) {
+      throw std::runtime_error(spec.model + ": " + finite.error().message);
+    }
     std::vector<learner::VehicleTrack> reference = learner::expert_tracks(expert.value());
     if (lap > 0.0) {
       learner::use_first_lap_times(generated, lap);

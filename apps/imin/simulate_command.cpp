@@ -148,6 +148,10 @@ void add_simulate_command(CLI::App& app) {
     log.version = version_line();
     log.inputs = run.input_hashes;
     const RunOutcome outcome = run_steps(run, &sink, &log.steps);
+    if (kernel::Expected<void> finite = kernel::check_finite_speeds(run.model, outcome.counters); !finite.ok()) {
+      throw std::runtime_error((spec->model.empty() ? "--driver " + spec->driver : spec->model) + ": " +
+                               finite.error().message + "; nothing was written");
+    }
     const double wall_s = static_cast<double>(hal::monotonic_ns() - wall_start) / 1e9;
 
     write_output(*out + "/dense.csv", sink.dense());

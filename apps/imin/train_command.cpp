@@ -134,6 +134,15 @@ std::string kept_checkpoint(const std::string& checkpoint_path, const std::strin
   return checkpoint_path + " holds " + std::to_string(done) + " " + unit + "; rerun the same command to continue";
 }
 
+// Training that diverged (a weight NaN or infinite) stops before its checkpoint is overwritten.
+void require_finite(const learner::TrainableMlp& policy, const std::string& checkpoint_path, const std::string& unit,
+                    int k) {
+  if (policy.parameters().allFinite()) return;
+  throw std::runtime_error("training diverged at " + unit + " " + std::to_string(k) +
+                           ": the policy's weights are no longer finite; " + checkpoint_path + " keeps " + unit + " " +
+                           std::to_string(k - 1));
+}
+
 std::string eta(double elapsed_s, int done, int total) {
   char text[64];
   const double left = done > 0 ? elapsed_s / done * (total - done) : 0.0;
@@ -205,6 +214,10 @@ void iterate_and_checkpoint(Trainer& trainer, const TrainOptions& o, bool resume
     if (kernel::Expected<void> restored = trainer.restore(c.value()); !restored.ok()) {
       throw std::runtime_error(restored.error().within(checkpoint_path).message);
     }
+    if (!trainer.generator().policy().parameters().allFinite()) {
+      throw std::runtime_error(checkpoint_path + ": the policy's weights are not all finite; expected a checkpoint "
+                                                 "of a training that had not diverged (--fresh starts over)");
+    }
     log = previous_log(log_path, log) + "resumed at iteration " + std::to_string(trainer.generator().iteration()) + "\n";
   }
   const std::uint64_t start = hal::monotonic_ns();
@@ -213,6 +226,7 @@ void iterate_and_checkpoint(Trainer& trainer, const TrainOptions& o, bool resume
   for (int k = first; k <= o.iterations; ++k) {
     const std::string line = describe(trainer.iterate(), k) + "  " +
                              eta(static_cast<double>(hal::monotonic_ns() - start) * 1e-9, k - first + 1, o.iterations - first + 1);
+    require_finite(trainer.generator().policy(), checkpoint_path, "iteration", k);
     log += line + "\n";
     if (kernel::Expected<void> saved = learner::save_checkpoint(checkpoint_path, trainer.checkpoint()); !saved.ok()) {
       throw std::runtime_error(saved.error().message);
@@ -440,6 +454,7 @@ void add_train_command(CLI::App& app) {
       stop_if_interrupted(kept_checkpoint(checkpoint_path, "epochs", trainer.epochs_done()));
       for (int k = static_cast<int>(trainer.epochs_done()) + 1; k <= o.iterations; ++k) {
         const double loss = trainer.epoch();
+        require_finite(trainer.policy(), checkpoint_path, "epoch", k);
         char line[160];
         std::snprintf(line, sizeof line, "epoch %d/%d  loss %.5f  %s", k, o.iterations, loss,
                       eta(elapsed(), k, o.iterations).c_str());

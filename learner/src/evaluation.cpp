@@ -66,7 +66,8 @@ class TrackSink final : public kernel::ObservationSink {
 namespace {
 
 std::vector<VehicleTrack> run_tracks(const kernel::Model& model, const nn::Model* network, std::int64_t* end_ms,
-                                     const RecordingRule* recorded = nullptr) {
+                                     const RecordingRule* recorded = nullptr,
+                                     kernel::StateCounters* counters = nullptr) {
   kernel::Simulator simulator(model);
   if (network != nullptr) {
     const kernel::Expected<void> set = simulator.set_policy({*network, false, 0});
@@ -77,6 +78,7 @@ std::vector<VehicleTrack> run_tracks(const kernel::Model& model, const nn::Model
   const std::int64_t steps = model.duration_ms / model.interval_ms;
   for (std::int64_t k = 0; k < steps; ++k) simulator.step(state, &sink);
   if (end_ms != nullptr) *end_ms = steps * model.interval_ms;
+  if (counters != nullptr) *counters = state.counters();
   return sink.take();
 }
 
@@ -92,10 +94,11 @@ std::vector<VehicleTrack> driver_tracks(const kernel::Model& model, std::int64_t
 }
 
 std::vector<VehicleTrack> recorded_tracks(const kernel::Model& model, const nn::Model* network,
-                                          const RecordingRule& rule, std::int64_t* end_ms) {
+                                          const RecordingRule& rule, std::int64_t* end_ms,
+                                          kernel::StateCounters* counters) {
   IMIN_ASSERT((network != nullptr) == (model.driver == kernel::DriverKind::policy),
               "a network exactly when the driver is the policy");
-  return run_tracks(model, network, end_ms, &rule);
+  return run_tracks(model, network, end_ms, &rule, counters);
 }
 
 std::vector<VehicleTrack> expert_tracks(const ExpertTrajectories& expert) {

@@ -4,8 +4,12 @@
 //   <dir>/narrow.imn        a 10-32-32-2 float32 policy
 //   <dir>/narrow_gail.ckpt  a GAIL checkpoint (policy, value, discriminator) for 10 features
 //   <dir>/narrow_bc.ckpt    a BC checkpoint for 10 features
+//   <dir>/confident.imn     a policy whose heads saturate Q3.12
+//   <dir>/diverged.imn      a policy whose heads overflow to infinity (its actions are NaN)
+//   <dir>/nan_gail.ckpt     a GAIL checkpoint for 11 features whose policy weights are NaN
 // Usage: make_problem_models <dir>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,7 +29,8 @@ bool write(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   return result.ok;
 }
 
-learner::TrainingCheckpoint checkpoint(const std::string& method) {
+learner::TrainingCheckpoint checkpoint(const std::string& method, std::uint32_t features = kNarrow) {
+  const std::uint32_t kNarrow = features;
   learner::TrainingCheckpoint c;
   c.method = method;
   c.iteration = 1;
@@ -65,5 +70,16 @@ int main(int argc, char** argv) {
   bytes.assign(nn::model_file_bytes(confident.mlp()), 0);
   nn::write_model(confident.mlp(), 20.0f, bytes.data(), bytes.size());
   if (!write(dir + "/confident.imn", bytes)) return 1;
+  // A diverged policy: finite weights so large that its heads overflow to infinity, whose Beta mean is NaN.
+  learner::FloatMlp diverged = learner::initial_mlp({11, 32, 32, 2}, nn::Activation::tanh, 11, 1);
+  for (float& w : diverged.weights[2]) w = 3e38f;
+  diverged.biases[2] = {3e38f, 3e38f};
+  bytes.assign(nn::model_file_bytes(diverged.mlp()), 0);
+  nn::write_model(diverged.mlp(), 20.0f, bytes.data(), bytes.size());
+  if (!write(dir + "/diverged.imn", bytes)) return 1;
+  // A GAIL checkpoint whose policy weights are NaN: training from it diverges at once.
+  learner::TrainingCheckpoint nan_gail = checkpoint("gail", 11);
+  nan_gail.policy.parameters().setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (!write(dir + "/nan_gail.ckpt", learner::encode_checkpoint(nan_gail))) return 1;
   return 0;
 }

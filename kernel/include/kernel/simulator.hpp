@@ -17,6 +17,10 @@ namespace kernel {
 
 class Integrator;
 
+// Refuses a run in which a driver gave a NaN or infinite next speed (StateCounters::non_finite_speeds), naming how
+// many, and the first one's vehicle (spawn ordinal) and time; the caller prefixes the model's file.
+Expected<void> check_finite_speeds(const Model& model, const StateCounters& counters);
+
 // The step pipeline of one Model.
 class Simulator {
  public:
@@ -47,7 +51,7 @@ class Simulator {
   void look_ahead(const State& state, std::uint32_t i, std::uint32_t d);
   void notify_crosses(const State& state);
   void find_yield_points(State& state);
-  void decide(const State& state);
+  void decide(State& state);
   void integrate(State& state);
   void assemble_points(const State& state);
   void resolve(State& state, ObservationSink* sink);

@@ -26,6 +26,12 @@ struct StateCounters {
   std::uint64_t vehicle_steps = 0;         // sum over steps of the running count after the step
   std::uint64_t collision_interventions = 0;
   std::int64_t finished_travel_ms = 0;     // sum of (exit - entry) over finished vehicles
+  // A driver's next speed that was NaN or infinite (a diverged policy network): set to 0 m/s so that the state
+  // stays finite, and counted, with the first one's step and vehicle, for the caller to refuse the run
+  // (Simulator::check_finite_speeds). Not part of the state hash (always 0 in a usable run).
+  std::uint64_t non_finite_speeds = 0;
+  std::int64_t first_non_finite_tick = -1;
+  std::uint32_t first_non_finite_ordinal = 0;
 };
 
 // The mutable simulation state of one Model.

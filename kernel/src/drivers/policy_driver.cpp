@@ -5,6 +5,7 @@
 // Q3.12 and its mean in Q1.15. Each point records the features, the action and the head's alpha and beta.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "drivers/drivers.hpp"
 #include "kernel/observation_features.hpp"
@@ -38,7 +39,9 @@ class PolicyDriver final : public Driver {
       const float z1 = fixed ? static_cast<float>(w.outputs_q12[2 * i + 1]) / 4096.0f : w.outputs[2 * i + 1];
       const nn::BetaParams head = nn::beta_head(z0, z1);
       double action = head.mean;
-      if (w.input.sample) {
+      if (!std::isfinite(head.alpha) || !std::isfinite(head.beta)) {
+        action = std::numeric_limits<double>::quiet_NaN();  // a diverged network: counted by the simulator
+      } else if (w.input.sample) {
         random::RandomStream stream = random::vehicle_stream(w.input.sample_seed, random::VehiclePurpose::policy_sample,
                                                              w.points[i].ordinal, context.state.counters().tick);
         action = random::beta_variate(stream, head.alpha, head.beta);
@@ -50,7 +53,9 @@ class PolicyDriver final : public Driver {
       point.action = action;
       point.alpha = head.alpha;
       point.beta = head.beta;
-      next_speed[i] = std::max(0.0, action * static_cast<double>(network.output_scale));
+      // NaN passes (std::max would turn it into 0): the simulator counts it and the run is refused.
+      const double speed = action * static_cast<double>(network.output_scale);
+      next_speed[i] = std::isnan(speed) ? speed : std::max(0.0, speed);
     }
   }
 };

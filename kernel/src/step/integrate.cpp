@@ -3,6 +3,7 @@
 // integrates. The dense points of the step are assembled here, while the start-of-step state is at hand.
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "dynamics/integrator.hpp"
 #include "kernel/random/vehicle_stream.hpp"
@@ -18,13 +19,32 @@ constexpr double kNoLeaderGap = 1000.0;
 
 }  // namespace
 
-void Simulator::decide(const State& state) {
+void Simulator::decide(State& state) {
   const Sensed sensed{leader_, gap_, next_drivable_, stop_distance_, green_, yield_distance_, near_junction_,
                       holds_at_line_};
   const std::uint32_t n = state.counters().running;
   policy_.points = std::span<DensePoint>(points_.data(), n);
   const DecideContext context{model_, state, sensed, static_cast<double>(model_.interval_ms) / 1000.0, &policy_};
   driver_for(model_.driver).decide(context, std::span<double>(next_speed_.data(), n));
+  // A diverged network's NaN must not reach the integrator: the vehicle stops and the run is marked unusable.
+  StateCounters& counters = state.counters();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (std::isfinite(next_speed_[i])) continue;
+    next_speed_[i] = 0.0;
+    if (counters.non_finite_speeds++ == 0) {
+      counters.first_non_finite_tick = counters.tick;
+      counters.first_non_finite_ordinal = state.ordinal()[i];
+    }
+  }
+}
+
+Expected<void> check_finite_speeds(const Model& model, const StateCounters& counters) {
+  if (counters.non_finite_speeds == 0) return {};
+  const std::int64_t ms = counters.first_non_finite_tick * model.interval_ms;
+  return Error{"the driver gave " + std::to_string(counters.non_finite_speeds) +
+               " NaN or infinite next speeds (the first to vehicle " + std::to_string(counters.first_non_finite_ordinal) +
+               " of the spawn schedule at t = " + std::to_string(ms / 1000) + "." + std::to_string(ms % 1000 / 100) +
+               " s); a network that produces them cannot drive"};
 }
 
 void Simulator::integrate(State& state) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "kernel/model.hpp"
+#include "kernel/state.hpp"
 #include "learner/expert_data.hpp"
 #include "learner/metrics.hpp"
 #include "nn/model_file.hpp"
@@ -27,8 +28,10 @@ struct RecordingRule {
 // The trajectories of one run of `model` (with `network` for the policy driver, else nullptr) as a dense.csv
 // records them: points on lanes only (lane links left out), each vehicle's travel time read from its points as
 // expert_tracks reads an expert's (first to last point, for those whose last point comes before the run's last).
+// `counters` (may be null) receives the run's final counters (kernel::check_finite_speeds takes them).
 std::vector<VehicleTrack> recorded_tracks(const kernel::Model& model, const nn::Model* network,
-                                          const RecordingRule& rule, std::int64_t* end_ms);
+                                          const RecordingRule& rule, std::int64_t* end_ms,
+                                          kernel::StateCounters* counters = nullptr);
 
 // The expert's tracks, a vehicle counted as having completed its trip when its last point comes before the last
 // second of the data (it left the network; the others were still driving when the recording stopped).
