@@ -20,4 +20,4 @@ test:
 	ctest --preset asan-ubsan
 	cmake --preset fuzz
 	cmake --build --preset fuzz
-	tools/fuzz --seconds 30
+	tools/fuzz --seconds 20

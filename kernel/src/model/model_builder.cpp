@@ -20,6 +20,9 @@ using model::Polyline;
 // Random streams the build phase draws from (the run phase uses others, see state.hpp).
 constexpr std::uint64_t kDriverSpreadStream = 0x53505244;   // "SPRD": per-vehicle IDM parameters
 
+// Longest lagged-dynamics substep, in actuator lags, that RK4 steps stably with a margin (see build()).
+constexpr double kStableLagMultiple = 2.5;
+
 std::string fmt(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", value);
@@ -620,6 +623,21 @@ Expected<Model> Builder::build() {
     return Error{"scenario " + scenario_.name + ": interval " + std::to_string(model_.interval_ms) +
                      " ms, duration " + std::to_string(options_.duration_ms) +
                      " ms; expected a positive interval and a non-negative duration"};
+  }
+  // The lagged actuator a' = (u - a) / lag is stiff for long substeps: classic RK4 grows without bound past
+  // h = 2.785 lag (where |R(-h / lag)| = 1), which SUNDIALS ends as "too much accuracy requested". Refused with a
+  // margin (|R(-2.5)| = 0.65) rather than diverging.
+  if (model_.dynamics == DynamicsMode::lagged) {
+    const double substep_s = static_cast<double>(model_.interval_ms) / 1000.0 / model_.substeps;
+    const double most_s = kStableLagMultiple * model_.lagged.actuator_lag_s;
+    if (substep_s > most_s) {
+      const auto fewest = static_cast<std::uint32_t>(std::ceil(static_cast<double>(model_.interval_ms) / 1000.0 / most_s));
+      return Error{"--substeps " + std::to_string(model_.substeps) + ": substeps of " + fmt(substep_s) +
+                   " s are beyond what RK4 integrates stably for the lagged dynamics (at most " +
+                   fmt(kStableLagMultiple) + " x the actuator lag of " + fmt(model_.lagged.actuator_lag_s) + " s = " +
+                   fmt(most_s) + " s); expected at least " + std::to_string(fewest) + " substeps per interval of " +
+                   fmt(static_cast<double>(model_.interval_ms) / 1000.0) + " s, or 0 (automatic)"};
+    }
   }
   if (auto error = build_lanes()) return *error;
   build_links();

@@ -81,6 +81,34 @@ TEST(ModelBuilder, RefusesMoreVehiclesThanALaneCanHold) {
             "230 m");
 }
 
+TEST(ModelBuilder, RefusesLaggedSubstepsThatRk4CannotIntegrateStably) {
+  // A 5 s interval in one substep is 10 actuator lags: RK4 would diverge (SUNDIALS stopped the run with "too much
+  // accuracy requested" at t = 25 s on cityflow_example). Four substeps (1.25 s, 2.5 lags) are the most allowed.
+  spec::ScenarioSpec scenario = spec::load_scenario("cityflow_example").value();
+  scenario.interval_ms = 5000;
+  ModelOptions options;
+  options.driver = DriverKind::idm;
+  options.dynamics = DynamicsMode::lagged;
+  options.duration_ms = 60'000;
+  options.substeps = 1;
+  const Expected<Model> diverging = build_model(scenario, options);
+  ASSERT_FALSE(diverging.ok());
+  EXPECT_EQ(diverging.error().message,
+            "--substeps 1: substeps of 5 s are beyond what RK4 integrates stably for the lagged dynamics (at most 2.5 x "
+            "the actuator lag of 0.5 s = 1.25 s); expected at least 4 substeps per interval of 5 s, or 0 (automatic)");
+  options.substeps = 4;
+  const Expected<Model> stable = build_model(scenario, options);
+  ASSERT_TRUE(stable.ok()) << stable.error().message;
+  Simulator simulator(stable.value());
+  State state(stable.value());
+  for (int k = 0; k < 12; ++k) simulator.step(state, nullptr);
+  for (std::uint32_t i = 0; i < state.counters().running; ++i) {
+    EXPECT_TRUE(std::isfinite(state.speed_mps()[i]) && state.speed_mps()[i] < 40.0) << state.speed_mps()[i];
+  }
+  options.substeps = 0;  // automatic: 10 per second
+  EXPECT_TRUE(build_model(scenario, options).ok());
+}
+
 TEST(ModelBuilder, RefusesMoreVehiclesThanTheVehicleCapacity) {
   ModelOptions options;
   options.max_vehicles = 1000;
