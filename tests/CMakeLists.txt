@@ -219,7 +219,11 @@ imin_add_gtest(reader_probe_tests LABELS reliability LIBRARIES imin_reader_probe
   SOURCES fuzz/reader_probe_test.cpp)
 
 # SIGINT, SIGTERM and SIGKILL at pseudo-random points of train and experiment: reruns end bit-identical.
+# Under the sanitizers (several times slower) with smaller budgets.
+if(IMIN_SANITIZERS)
+  set(imin_interruption_budget small)
+endif()
 add_test(NAME cli.interruption_loses_nothing
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/interruption_test.sh $<TARGET_FILE:imin>
-                 ${CMAKE_CURRENT_BINARY_DIR}/interruption)
+                 ${CMAKE_CURRENT_BINARY_DIR}/interruption ${imin_interruption_budget})
 set_tests_properties(cli.interruption_loses_nothing PROPERTIES LABELS "cli;reliability" TIMEOUT 900)

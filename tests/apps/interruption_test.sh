@@ -4,10 +4,13 @@
 # command each time ends with models bit-identical to an uninterrupted run's (and, for the experiment, the same
 # tables). Each stop must say what it kept (SIGINT/SIGTERM), exit with 128 + the signal, leave no half-written file
 # and no child process behind.
-# Usage: interruption_test.sh IMIN WORK_DIR   (IMIN_KILL_SEED picks other stop points; the default is fixed)
+# Usage: interruption_test.sh IMIN WORK_DIR [small]   (IMIN_KILL_SEED picks other stop points; the default is fixed)
+#   small: budgets about a third as large, for the sanitizer build, still with every stop landing during a run
 set -euo pipefail
 imin=$1
 work=$2
+small=${3:-}
+budget() { if [[ -n $small ]]; then echo "$2"; else echo "$1"; fi; }  # budget FULL SMALL
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -67,6 +70,7 @@ check_train() {
   local name=$1 unit=$2 signals=$3
   shift 3
   echo "train $name: stops by $signals"
+  local started=$SECONDS
   mkdir -p "ref-$name" "cut-$name"
   "$imin" train "$@" --out "ref-$name/model" > /dev/null 2> "ref-$name/stderr" || { cat "ref-$name/stderr"; fail "reference run"; }
   for signal in $signals; do
@@ -80,19 +84,22 @@ check_train() {
   done
   leftovers=$(find "cut-$name" -name '*.tmp*' -o -name '*.part')
   [[ -z $leftovers ]] || fail "half-written files left: $leftovers"
-  echo "  identical to the uninterrupted run"
+  echo "  identical to the uninterrupted run ($((SECONDS - started)) s)"
 }
 
 "$imin" simulate --scenario ring --duration 120 --seed 1 --out ring > /dev/null
 expert=(--scenario ring --scenario-seed 1 --expert ring)
-check_train gail "iteration [0-9]" "INT TERM KILL INT KILL TERM" --method gail "${expert[@]}" --iterations 24
-check_train imin-gail "iteration [0-9]" "TERM KILL" --method imin-gail "${expert[@]}" --iterations 8 --indnet-epochs 2
-check_train bc "epoch [0-9]" "INT KILL" --method bc "${expert[@]}" --iterations 1500
-check_train cfm-rs "evaluation [0-9]" "TERM KILL" --method cfm-rs "${expert[@]}" --iterations 1500
+check_train gail "iteration [0-9]" "INT TERM KILL INT KILL TERM" --method gail "${expert[@]}" \
+  --iterations "$(budget 24 12)"
+check_train imin-gail "iteration [0-9]" "TERM KILL" --method imin-gail "${expert[@]}" --iterations "$(budget 8 5)" \
+  --indnet-epochs 2
+check_train bc "epoch [0-9]" "INT KILL" --method bc "${expert[@]}" --iterations "$(budget 1500 500)"
+check_train cfm-rs "evaluation [0-9]" "TERM KILL" --method cfm-rs "${expert[@]}" --iterations "$(budget 1500 500)"
 
 echo "experiment: stops by TERM KILL INT"
+started=$SECONDS
 grid=(experiment --quick --scenarios ring --methods gail,bc,cfm-rs --two-step-scenarios none --sparsity-scenarios none
-      --iterations 24 --bc-epochs 60 --cfm-draws 30 --jobs 2)
+      --iterations "$(budget 24 10)" --bc-epochs 60 --cfm-draws 30 --jobs 2)
 "$imin" "${grid[@]}" --out ex-ref > ex-ref.stdout 2> ex-ref.stderr || { cat ex-ref.stderr; fail "reference experiment"; }
 for signal in TERM KILL INT; do
   # Progress of an experiment: iterations of its GAIL run (the longest, started first).
@@ -112,7 +119,7 @@ for t in table1.json table2.json; do
 done
 leftovers=$(find ex-cut -name '*.tmp*' -o -name '*.part')
 [[ -z $leftovers ]] || fail "half-written files left: $leftovers"
-echo "  identical to the uninterrupted experiment"
+echo "  identical to the uninterrupted experiment ($((SECONDS - started)) s)"
 
 echo "stops: $interrupted by SIGINT/SIGTERM (checkpoint written, clean exit), $killed by SIGKILL"
 [[ $interrupted -ge 3 && $killed -ge 2 ]] || fail "too few stops landed during a run ($interrupted + $killed)"
