@@ -90,11 +90,22 @@ void run_model_once(const nn::Model& model) {
 const std::vector<std::string>& reader_names() {
   static const std::vector<std::string> names = {
       "cityflow_config", "cityflow_roadnet", "cityflow_flow",       "signal_plan",       "trajectory_csv",
-      "model_file",      "run_log",          "training_checkpoint", "krauss_model_file", "calibration_checkpoint"};
+      "model_file",      "run_log",          "training_checkpoint", "krauss_model_file", "calibration_checkpoint",
+      "model_file_body", "training_checkpoint_body"};
   return names;
 }
 
 ProbeOutcome probe_reader(const std::string& reader, const std::uint8_t* data, std::size_t size) {
+  // The *_body readers get the input with its trailing CRC-32 made right, so that mutations reach the checks
+  // behind it (a fuzzer seldom guesses a CRC).
+  if (reader == "model_file_body" || reader == "training_checkpoint_body") {
+    std::vector<std::uint8_t> fixed(data, data + size);
+    if (fixed.size() >= 4) {
+      const std::uint32_t crc = nn::crc32(fixed.data(), fixed.size() - 4);
+      for (int k = 0; k < 4; ++k) fixed[fixed.size() - 4 + k] = static_cast<std::uint8_t>(crc >> (8 * k));
+    }
+    return probe_reader(reader.substr(0, reader.size() - 5), fixed.data(), fixed.size());
+  }
   const std::string text(reinterpret_cast<const char*>(data), size);
   if (reader == "cityflow_roadnet") return outcome_of(kernel::spec::load_cityflow_roadnet(text, kInputName), kInputName);
   if (reader == "cityflow_flow") {

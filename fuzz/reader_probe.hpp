@@ -23,7 +23,8 @@ struct ProbeOutcome {
 
 // The readers, by the names of fixtures/fuzz-seeds/ and fixtures/bad-inputs/ folders: cityflow_config,
 // cityflow_roadnet, cityflow_flow, signal_plan, trajectory_csv, model_file, run_log, training_checkpoint,
-// krauss_model_file, calibration_checkpoint.
+// krauss_model_file, calibration_checkpoint, and model_file_body and training_checkpoint_body (the same readers
+// with the input's trailing CRC-32 made right first).
 const std::vector<std::string>& reader_names();
 
 // Runs `reader` on `size` bytes at `data`. Readers that need a network or a model get hangzhou_1x1's (data/);
