@@ -143,13 +143,14 @@ add_test(NAME layering.include_rules_refuse_a_violating_tree
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
 
 imin_add_gtest(app_tests LABELS cli LIBRARIES imin_app
-  SOURCES apps/expert_csv_test.cpp apps/calibration_checkpoint_test.cpp apps/experiment_tables_test.cpp)
+  SOURCES apps/expert_csv_test.cpp apps/calibration_checkpoint_test.cpp apps/experiment_tables_test.cpp
+          apps/trajectory_row_formatter_test.cpp apps/streamed_file_test.cpp)
 
 imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::learner
   SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp
           kernel/sim/physics_test.cpp kernel/sim/model_builder_test.cpp
           kernel/sim/golden_runs_test.cpp kernel/sim/la_floor_test.cpp kernel/sim/policy_driver_test.cpp
-          kernel/sim/idm_driver_test.cpp)
+          kernel/sim/idm_driver_test.cpp kernel/sim/state_digester_test.cpp)
 
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
   SOURCES nn/activation_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp)

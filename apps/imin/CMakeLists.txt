@@ -14,7 +14,8 @@ target_link_libraries(imin_formats PUBLIC imin::learner imin::kernel_spec imin::
 imin_target_defaults(imin_formats)
 
 # Everything but main, as a library the unit tests link too.
-add_library(imin_app STATIC commands.cpp interruption.cpp simulate_command.cpp eval_command.cpp train_command.cpp
+add_library(imin_app STATIC commands.cpp interruption.cpp simulate_command.cpp streamed_file.cpp
+                            trajectory_row_formatter.cpp eval_command.cpp train_command.cpp
                             c_header_export.cpp export_command.cpp
                             filled_gaps.cpp interpolate_command.cpp experiment_command.cpp
                             experiment/child_process.cpp experiment/experiment_plan.cpp

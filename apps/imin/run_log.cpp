@@ -3,6 +3,7 @@
 #include "kernel/canonical_hash.hpp"
 
 #include <charconv>
+#include <cstring>
 #include <sstream>
 #include <string_view>
 
@@ -25,7 +26,7 @@ std::string hex(std::uint64_t value) {
   return text;
 }
 
-std::string format_run_log(const RunLog& log) {
+std::string format_run_log_header(const RunLog& log) {
   std::string out;
   const auto line = [&out](std::initializer_list<std::string_view> words) {
     bool first = true;
@@ -40,18 +41,31 @@ std::string format_run_log(const RunLog& log) {
   line({"version", log.version});
   for (const auto& [key, value] : run_spec_fields(log.spec)) line({key, value});
   for (const auto& [path, hash] : log.inputs) line({"input", hex(hash), path});
-  out.reserve(out.size() + log.steps.size() * (8 + 17 * (kernel::kStateFieldCount + 1)));
-  for (std::size_t k = 0; k < log.steps.size(); ++k) {
-    out.append("step ").append(std::to_string(k + 1));
-    out.push_back(' ');
-    out.append(hex(log.steps[k].total));
-    for (const std::uint64_t field : log.steps[k].fields) {
-      out.push_back(' ');
-      out.append(hex(field));
-    }
-    out.push_back('\n');
-  }
-  out.append("end\n");
+  return out;
+}
+
+char* write_run_log_step(std::size_t step, const kernel::StateDigest& digest, char* out) {
+  std::memcpy(out, "step ", 5);
+  out = std::to_chars(out + 5, out + 5 + 20, step).ptr;
+  const auto put_hash = [&out](std::uint64_t hash) {
+    char text[17];
+    kernel::format_hash_hex(hash, text);
+    *out++ = ' ';
+    std::memcpy(out, text, 16);
+    out += 16;
+  };
+  put_hash(digest.total);
+  for (const std::uint64_t field : digest.fields) put_hash(field);
+  *out++ = '\n';
+  return out;
+}
+
+std::string format_run_log(const RunLog& log) {
+  std::string out = format_run_log_header(log);
+  out.reserve(out.size() + log.steps.size() * kRunLogStepMaxBytes + 4);
+  char line[kRunLogStepMaxBytes];
+  for (std::size_t k = 0; k < log.steps.size(); ++k) out.append(line, write_run_log_step(k + 1, log.steps[k], line));
+  out.append(kRunLogEnd);
   return out;
 }
 

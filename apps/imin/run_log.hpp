@@ -26,6 +26,14 @@ std::string hex(std::uint64_t value);
 // The text of `log`.
 std::string format_run_log(const RunLog& log);
 
+// The pieces of that text, for writing it as a run goes: the lines before the steps (`log.steps` is not read),
+// one step's line, and the last line.
+std::string format_run_log_header(const RunLog& log);
+inline constexpr std::size_t kRunLogStepMaxBytes = 5 + 20 + 17 * (kernel::kStateFieldCount + 1) + 1;
+// Writes the line of step `step` (1-based) with `digest` at `out` (kRunLogStepMaxBytes of room); returns its end.
+char* write_run_log_step(std::size_t step, const kernel::StateDigest& digest, char* out);
+inline constexpr const char* kRunLogEnd = "end\n";
+
 // Parses the run.log text read from `path`; the error names the path, the line and what was expected there.
 kernel::Expected<RunLog> parse_run_log(const std::string& text, const std::string& path);
 

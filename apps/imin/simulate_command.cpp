@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "hal/clock.hpp"
@@ -12,6 +14,9 @@
 #include "kernel/canonical_hash.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "hal/file.hpp"
+#include "interruption.hpp"
+#include "streamed_file.hpp"
+#include "trajectory_row_formatter.hpp"
 #include "kernel/simulator.hpp"
 #include "commands.hpp"
 #include "run_log.hpp"
@@ -21,35 +26,124 @@
 namespace imin_app {
 namespace {
 
-// Collects the dense and sparse CSV text of a run (points on lane links are not written, as in the paper's data).
-class CsvSink final : public kernel::ObservationSink {
- public:
-  explicit CsvSink(const kernel::Model& model) : model_(model) {
-    dense_ = std::string(kTrajectoryHeader) + "\n";
-    sparse_ = dense_;
+// The outputs `--outputs` asks for.
+struct OutputSelection {
+  bool dense = false;
+  bool sparse = false;
+  bool summary = false;
+  bool log = false;
+};
+
+constexpr const char* kOutputNames = "dense, sparse, summary, log";
+
+// Parses `--outputs`: a comma-separated list of kOutputNames, or throws the one-line reason.
+OutputSelection parse_outputs(const std::string& list) {
+  OutputSelection selection;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    if (name == "dense") selection.dense = true;
+    else if (name == "sparse") selection.sparse = true;
+    else if (name == "summary") selection.summary = true;
+    else if (name == "log") selection.log = true;
+    else throw std::runtime_error("--outputs: `" + name + "` is not an output; expected a list of " + kOutputNames);
+    start = comma + 1;
   }
+  return selection;
+}
+
+// Keeps the points of one step that the CSV files write (points on lane links are not written, as in the paper's
+// data; without dense.csv only the sighted ones), for formatting after the step. Its memory is one step's
+// running vehicles at most.
+class StepPoints final : public kernel::ObservationSink {
+ public:
+  StepPoints(const kernel::Model& model, bool every_point) : model_(model), every_point_(every_point) {}
   void on_point(const kernel::DensePoint& point) override {
-    if (model_.is_link(point.drivable)) return;
-    const std::size_t start = dense_.size();
-    append_trajectory_row(model_, point, dense_);
-    ++dense_rows_;
-    if (point.sighted) {
-      sparse_.append(dense_, start, std::string::npos);
-      ++sparse_rows_;
-    }
+    if (model_.is_link(point.drivable) || !(every_point_ || point.sighted)) return;
+    points_.push_back(point);
+    points_.back().features = nullptr;  // valid only during on_point
   }
   void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-  const std::string& dense() const { return dense_; }
-  const std::string& sparse() const { return sparse_; }
-  std::size_t dense_rows() const { return dense_rows_; }
-  std::size_t sparse_rows() const { return sparse_rows_; }
+  const std::vector<kernel::DensePoint>& points() const { return points_; }
+  void clear() { points_.clear(); }
 
  private:
   const kernel::Model& model_;
-  std::string dense_;
-  std::string sparse_;
+  bool every_point_;
+  std::vector<kernel::DensePoint> points_;
+};
+
+// The outputs of `imin simulate`, written as the run goes and published together at its end.
+class SimulationOutputs {
+ public:
+  SimulationOutputs(const kernel::Model& model, const std::string& folder, const OutputSelection& selection,
+                    const RunLog& header)
+      : formatter_(model), digester_(model.spawns.size()) {
+    if (selection.dense) dense_.emplace(folder + "/dense.csv");
+    if (selection.sparse) sparse_.emplace(folder + "/sparse.csv");
+    if (selection.log) log_.emplace(folder + "/run.log");
+    const std::string csv_header = std::string(kTrajectoryHeader) + "\n";
+    if (dense_) dense_->append(csv_header);
+    if (sparse_) sparse_->append(csv_header);
+    if (log_) log_->append(format_run_log_header(header));
+  }
+
+  // Whether the steps' points are needed, and all of them (dense) or the sighted ones.
+  bool wants_points() const { return dense_ || sparse_; }
+  bool wants_every_point() const { return dense_.has_value(); }
+
+  // Writes the rows of one step's points and, for run.log, the line of step `step` (1-based) after which `state`
+  // is.
+  void write_step(std::size_t step, const std::vector<kernel::DensePoint>& points, const kernel::State& state) {
+    const std::size_t room = formatter_.max_row_bytes();
+    for (const kernel::DensePoint& point : points) {
+      if (dense_) {
+        char* row = dense_->reserve(room);
+        const std::size_t length = static_cast<std::size_t>(formatter_.format(point, row) - row);
+        dense_->advance(length);
+        ++dense_rows_;
+        if (sparse_ && point.sighted) {
+          sparse_->append(std::string_view(row, length));
+          ++sparse_rows_;
+        }
+      } else if (sparse_ && point.sighted) {
+        char* row = sparse_->reserve(room);
+        sparse_->advance(static_cast<std::size_t>(formatter_.format(point, row) - row));
+        ++sparse_rows_;
+      }
+    }
+    if (log_) {
+      char* line = log_->reserve(kRunLogStepMaxBytes);
+      log_->advance(static_cast<std::size_t>(write_run_log_step(step, digester_.digest(state), line) - line));
+      ++log_steps_;
+    }
+  }
+
+  // Publishes the files (dense.csv, sparse.csv, run.log, in that order), saying so on stdout.
+  void commit(const std::string& folder) {
+    if (dense_) {
+      dense_->commit();
+      std::printf("wrote %s/dense.csv (%zu points)\n", folder.c_str(), dense_rows_);
+    }
+    if (sparse_) {
+      sparse_->commit();
+      std::printf("wrote %s/sparse.csv (%zu points)\n", folder.c_str(), sparse_rows_);
+    }
+    if (log_) {
+      log_->append(kRunLogEnd);
+      log_->commit();
+      std::printf("wrote %s/run.log (%zu steps)\n", folder.c_str(), log_steps_);
+    }
+  }
+
+ private:
+  TrajectoryRowFormatter formatter_;
+  kernel::StateDigester digester_;
+  std::optional<StreamedFile> dense_, sparse_, log_;
   std::size_t dense_rows_ = 0;
   std::size_t sparse_rows_ = 0;
+  std::size_t log_steps_ = 0;
 };
 
 // Writes `text` to `path` atomically, or throws the one-line reason.
@@ -81,7 +175,7 @@ class Progress {
 }  // namespace
 
 RunOutcome run_steps(const PreparedRun& run, kernel::ObservationSink* sink,
-                     std::vector<kernel::StateDigest>* digests) {
+                     const std::function<void(std::int64_t step, const kernel::State& state)>& after_step) {
   kernel::Simulator simulator(run.model);
   if (run.model.driver == kernel::DriverKind::policy) {
     const kernel::Expected<void> set = simulator.set_policy(run.policy);
@@ -92,7 +186,7 @@ RunOutcome run_steps(const PreparedRun& run, kernel::ObservationSink* sink,
   Progress progress(steps);
   for (std::int64_t k = 0; k < steps; ++k) {
     simulator.step(state, sink);
-    if (digests != nullptr) digests->push_back(kernel::digest_state(state));
+    if (after_step) after_step(k + 1, state);
     progress.update(k + 1);
   }
   return RunOutcome{kernel::digest_state(state), state.counters()};
@@ -129,8 +223,15 @@ void add_simulate_command(CLI::App& app) {
                       "The policy's .imn model (--driver policy), or a Krauss parameter file (--driver krauss1998|krauss)");
   command->add_flag("--policy-sample", spec->policy_sample, "Sample the policy's Beta head instead of its mean");
   command->add_option("--out", *out, "Output folder")->required();
-  command->callback([spec, out] {
+  auto outputs = std::make_shared<std::string>("dense,sparse,summary,log");
+  command->add_option("--outputs", *outputs,
+                      "The files to write, a comma-separated list of dense, sparse, summary, log (a user who needs "
+                      "counts pays for counts)")
+      ->default_str("dense,sparse,summary,log");
+  command->callback([spec, out, outputs] {
     const std::uint64_t wall_start = hal::monotonic_ns();
+    const OutputSelection selection = parse_outputs(*outputs);
+    install_interruption_handlers();
     // A config path is recorded absolute, so that `imin replay` finds it from any folder.
     if (spec->scenario.size() > 5 && spec->scenario.ends_with(".json")) {
       spec->scenario = std::filesystem::absolute(spec->scenario).lexically_normal().string();
@@ -142,40 +243,57 @@ void add_simulate_command(CLI::App& app) {
     std::error_code error;
     std::filesystem::create_directories(*out, error);
     if (error) throw std::runtime_error(*out + ": cannot create the output folder: " + error.message());
-    CsvSink sink(run.model);
-    RunLog log;
-    log.spec = *spec;
-    log.version = version_line();
-    log.inputs = run.input_hashes;
-    const RunOutcome outcome = run_steps(run, &sink, &log.steps);
+    RunLog header;
+    header.spec = *spec;
+    header.version = version_line();
+    header.inputs = run.input_hashes;
+    // Every file is written as the run goes into a temporary beside it; an error or an interruption before the
+    // end removes them all, and the files appear only once the whole run has succeeded.
+    SimulationOutputs files(run.model, *out, selection, header);
+    StepPoints points(run.model, files.wants_every_point());
+    // The stepping time is the kernel's (with the points' copy), the output time the rest of the loop and the
+    // files' completion.
+    std::uint64_t stepping_ns = 0;
+    std::uint64_t output_ns = 0;
+    std::uint64_t mark = hal::monotonic_ns();
+    const RunOutcome outcome = run_steps(
+        run, files.wants_points() ? &points : nullptr, [&](std::int64_t step, const kernel::State& state) {
+          const std::uint64_t stepped = hal::monotonic_ns();
+          stepping_ns += stepped - mark;
+          files.write_step(static_cast<std::size_t>(step), points.points(), state);
+          points.clear();
+          stop_if_interrupted("nothing was written");
+          mark = hal::monotonic_ns();
+          output_ns += mark - stepped;
+        });
     if (kernel::Expected<void> finite = kernel::check_finite_speeds(run.model, outcome.counters); !finite.ok()) {
       throw std::runtime_error((spec->model.empty() ? "--driver " + spec->driver : spec->model) + ": " +
                                finite.error().message + "; nothing was written");
     }
-    const double wall_s = static_cast<double>(hal::monotonic_ns() - wall_start) / 1e9;
-
-    write_output(*out + "/dense.csv", sink.dense());
-    std::printf("wrote %s/dense.csv (%zu points)\n", out->c_str(), sink.dense_rows());
-    write_output(*out + "/sparse.csv", sink.sparse());
-    std::printf("wrote %s/sparse.csv (%zu points)\n", out->c_str(), sink.sparse_rows());
-    const kernel::StateCounters& c = outcome.counters;
-    nlohmann::ordered_json summary;
-    summary["scenario"] = spec->scenario;
-    summary["driver"] = spec->driver;
-    summary["cityflow_version"] = spec->cityflow_version;
-    summary["seed"] = spec->seed;
-    summary["vehicles"] = c.entered;
-    summary["vehicles_finished"] = c.finished;
-    summary["mean_travel_time_s"] = c.finished == 0 ? 0.0 : static_cast<double>(c.finished_travel_ms) / 1000.0 / c.finished;
-    summary["vehicle_steps"] = c.vehicle_steps;
-    summary["sim_seconds"] = static_cast<double>(c.tick * run.model.interval_ms) / 1000.0;
-    summary["wall_seconds"] = wall_s;
-    summary["state_hash"] = hex(outcome.digest.total);
-    summary["collision_interventions"] = c.collision_interventions;
-    write_output(*out + "/summary.json", summary.dump(2) + "\n");
-    std::printf("wrote %s/summary.json (state_hash %s)\n", out->c_str(), hex(outcome.digest.total).c_str());
-    write_output(*out + "/run.log", format_run_log(log));
-    std::printf("wrote %s/run.log (%zu steps)\n", out->c_str(), log.steps.size());
+    const std::uint64_t committing = hal::monotonic_ns();
+    files.commit(*out);
+    output_ns += hal::monotonic_ns() - committing;
+    if (selection.summary) {
+      const kernel::StateCounters& c = outcome.counters;
+      nlohmann::ordered_json summary;
+      summary["scenario"] = spec->scenario;
+      summary["driver"] = spec->driver;
+      summary["cityflow_version"] = spec->cityflow_version;
+      summary["seed"] = spec->seed;
+      summary["vehicles"] = c.entered;
+      summary["vehicles_finished"] = c.finished;
+      summary["mean_travel_time_s"] =
+          c.finished == 0 ? 0.0 : static_cast<double>(c.finished_travel_ms) / 1000.0 / c.finished;
+      summary["vehicle_steps"] = c.vehicle_steps;
+      summary["sim_seconds"] = static_cast<double>(c.tick * run.model.interval_ms) / 1000.0;
+      summary["wall_seconds"] = static_cast<double>(hal::monotonic_ns() - wall_start) / 1e9;
+      summary["stepping_seconds"] = static_cast<double>(stepping_ns) / 1e9;
+      summary["output_seconds"] = static_cast<double>(output_ns) / 1e9;
+      summary["state_hash"] = hex(outcome.digest.total);
+      summary["collision_interventions"] = c.collision_interventions;
+      write_output(*out + "/summary.json", summary.dump(2) + "\n");
+      std::printf("wrote %s/summary.json (state_hash %s)\n", out->c_str(), hex(outcome.digest.total).c_str());
+    }
   });
 }
 
@@ -206,7 +324,9 @@ void add_replay_command(CLI::App& app) {
       }
     }
     std::vector<kernel::StateDigest> now;
-    run_steps(prepared.value(), nullptr, &now);
+    kernel::StateDigester digester(prepared.value().model.spawns.size());
+    run_steps(prepared.value(), nullptr,
+              [&](std::int64_t, const kernel::State& state) { now.push_back(digester.digest(state)); });
     const std::size_t common = std::min(now.size(), recorded.steps.size());
     for (std::size_t k = 0; k < common; ++k) {
       if (now[k].total == recorded.steps[k].total && now[k].fields == recorded.steps[k].fields) continue;

@@ -1,6 +1,7 @@
 // `imin simulate` and `imin replay`: run a scenario and write its outputs; re-run a run.log and compare.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,10 +21,10 @@ struct RunOutcome {
   kernel::StateCounters counters;
 };
 
-// Steps `run` to its duration from time 0, reporting to `sink` (may be null) and appending the digest after
-// every step to `digests` (may be null).
+// Steps `run` to its duration from time 0, reporting to `sink` (may be null) and calling `after_step` (may be
+// empty) with the step's number (1-based) and the state after it.
 RunOutcome run_steps(const PreparedRun& run, kernel::ObservationSink* sink,
-                     std::vector<kernel::StateDigest>* digests);
+                     const std::function<void(std::int64_t step, const kernel::State& state)>& after_step);
 
 // Registers `simulate` on `app`.
 void add_simulate_command(CLI::App& app);

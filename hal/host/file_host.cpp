@@ -97,33 +97,67 @@ FileResult read_file(const char* path, char* buffer, std::size_t size) {
   return result;
 }
 
-FileResult write_file_atomically(const char* path, const char* bytes, std::size_t size) {
-  char temporary[4096];
-  const int length = snprintf(temporary, sizeof temporary, "%s.tmp.%ld", path, static_cast<long>(getpid()));
-  if (length < 0 || static_cast<std::size_t>(length) >= sizeof temporary) return {false, "path too long"};
-  const int descriptor = open(temporary, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (descriptor < 0) return failure_from_errno();
+FileResult AtomicFileWriter::open(const char* path) {
+  if (descriptor_ >= 0) return {false, "already open"};
+  const int length = snprintf(temporary_, sizeof temporary_, "%s.tmp.%ld", path, static_cast<long>(getpid()));
+  if (length < 0 || static_cast<std::size_t>(length) >= sizeof temporary_) return {false, "path too long"};
+  snprintf(path_, sizeof path_, "%s", path);
+  written_ = 0;
+  descriptor_ = ::open(temporary_, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (descriptor_ < 0) return failure_from_errno();
+  return kSuccess;
+}
+
+FileResult AtomicFileWriter::write(const char* bytes, std::size_t size) {
+  if (descriptor_ < 0) return {false, "not open"};
   std::size_t done = 0;
-  FileResult result =
-      transfer_all(size, &done, [&](std::size_t offset) { return write(descriptor, bytes + offset, size - offset); });
-  if (result.ok && fsync(descriptor) != 0) result = failure_from_errno();
-  if (close(descriptor) != 0 && result.ok) result = failure_from_errno();
-  if (result.ok && rename(temporary, path) != 0) result = failure_from_errno();
+  const FileResult result = transfer_all(
+      size, &done, [&](std::size_t offset) { return ::write(descriptor_, bytes + offset, size - offset); });
+  if (!result.ok) return result;
+  // Starts the disk write of these bytes now, in the background, so that commit()'s flush finds little left to
+  // do: a large file's data reaches the disk while its writer computes the rest. Only a hint; errors surface at
+  // the flush.
+  sync_file_range(descriptor_, static_cast<off_t>(written_), static_cast<off_t>(size), SYNC_FILE_RANGE_WRITE);
+  written_ += size;
+  return result;
+}
+
+FileResult AtomicFileWriter::commit() {
+  if (descriptor_ < 0) return {false, "not open"};
+  FileResult result = kSuccess;
+  if (fsync(descriptor_) != 0) result = failure_from_errno();
+  if (close(descriptor_) != 0 && result.ok) result = failure_from_errno();
+  descriptor_ = -1;
+  if (result.ok && rename(temporary_, path_) != 0) result = failure_from_errno();
   if (!result.ok) {
-    unlink(temporary);
+    unlink(temporary_);
     return result;
   }
   // The rename itself reaches the disk only with the folder's entry: flushed too, so that after a power cut the
   // file is the new one or the old one.
   char folder[4096];
-  const char* name = split_path(path, folder, sizeof folder);
-  const int folder_descriptor = open(folder, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const char* name = split_path(path_, folder, sizeof folder);
+  const int folder_descriptor = ::open(folder, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (folder_descriptor >= 0) {
     fsync(folder_descriptor);
     close(folder_descriptor);
   }
   remove_stale_temporaries(folder, name);
   return result;
+}
+
+void AtomicFileWriter::abandon() {
+  if (descriptor_ < 0) return;
+  close(descriptor_);
+  descriptor_ = -1;
+  unlink(temporary_);
+}
+
+FileResult write_file_atomically(const char* path, const char* bytes, std::size_t size) {
+  AtomicFileWriter writer;
+  if (const FileResult opened = writer.open(path); !opened.ok) return opened;
+  if (const FileResult written = writer.write(bytes, size); !written.ok) return written;
+  return writer.commit();
 }
 
 }  // namespace hal

@@ -1,31 +1,7 @@
 // CanonicalHasher: word absorption by rotate-xor-multiply over a SplitMix64-finalised word.
 #include "kernel/canonical_hash.hpp"
 
-#include <bit>
-
 namespace kernel {
-namespace {
-
-// SplitMix64's finaliser (Steele, Lea, Flood 2014): a bijective avalanche of one word.
-constexpr std::uint64_t mix64(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xBF58476D1CE4E5B9u;
-  x ^= x >> 27;
-  x *= 0x94D049BB133111EBu;
-  x ^= x >> 31;
-  return x;
-}
-
-constexpr std::uint64_t kAbsorbMultiplier = 0x9E3779B97F4A7C15u;  // odd, so multiplication is a bijection
-
-}  // namespace
-
-void CanonicalHasher::add_u64(std::uint64_t value) {
-  state_ = (std::rotl(state_, 23) ^ mix64(value)) * kAbsorbMultiplier;
-  ++words_;
-}
-
-void CanonicalHasher::add_f64(double value) { add_u64(std::bit_cast<std::uint64_t>(value)); }
 
 void CanonicalHasher::add_f32(float value) { add_u32(std::bit_cast<std::uint32_t>(value)); }
 

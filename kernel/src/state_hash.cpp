@@ -1,5 +1,9 @@
 #include "kernel/state_hash.hpp"
 
+#include <algorithm>
+#include <utility>
+
+#include "hal/fatal.hpp"
 #include "kernel/canonical_hash.hpp"
 
 namespace kernel {
@@ -22,7 +26,73 @@ const char* state_field_name(StateField field) {
   return "?";
 }
 
+namespace {
+
+// The hashes of the three per-spawn sequences over [0, next_spawn): lifetimes (status, entry, exit), the waiting
+// queues' links and the 2019 build's first leaders (0 when the State has none).
+struct SpawnHashes {
+  std::uint64_t lifetimes = 0;
+  std::uint64_t wait_next = 0;
+  std::uint64_t first_leader = 0;
+};
+
+// Absorbs spawn `o`'s words into the three sequences' hashers.
+inline void absorb_spawn(const State& state, std::size_t o, CanonicalHasher& lifetimes, CanonicalHasher& wait_next,
+                         CanonicalHasher& first_leader, bool has_first_leader) {
+  lifetimes.add_u32(static_cast<std::uint32_t>(state.status()[o]));
+  lifetimes.add_i64(state.entry_ms()[o]);
+  lifetimes.add_i64(state.exit_ms()[o]);
+  wait_next.add_u32(state.wait_next()[o]);
+  if (has_first_leader) first_leader.add_u32(state.first_leader()[o]);
+}
+
+StateDigest digest_with(const State& state, const SpawnHashes& spawned);
+
+// The hashes of two sequences of the same length, absorbed in one loop so that their chains overlap.
+std::pair<std::uint64_t, std::uint64_t> hash_u32_pair(std::span<const std::uint32_t> a,
+                                                      std::span<const std::uint32_t> b) {
+  IMIN_ASSERT(a.size() == b.size(), "hash_u32_pair of sequences of different lengths");
+  CanonicalHasher ha, hb;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ha.add_u32(a[i]);
+    hb.add_u32(b[i]);
+  }
+  return {ha.digest(), hb.digest()};
+}
+
+}  // namespace
+
 StateDigest digest_state(const State& state) {
+  CanonicalHasher lifetimes, wait_next, first_leader;
+  const bool has_first_leader = !state.first_leader().empty();
+  for (std::size_t o = 0; o < state.counters().next_spawn; ++o) {
+    absorb_spawn(state, o, lifetimes, wait_next, first_leader, has_first_leader);
+  }
+  return digest_with(state, {lifetimes.digest(), wait_next.digest(), first_leader.digest()});
+}
+
+StateDigester::StateDigester(std::size_t spawns) : checkpoints_(spawns / kChunk + 1) {}
+
+StateDigest StateDigester::digest(const State& state) {
+  const StateCounters& c = state.counters();
+  // Sequence elements below the floor did not change in the last step; when this state is not the one after the
+  // last digested (or the first), nothing is known.
+  std::size_t chunk = c.tick == last_tick_ + 1 && last_tick_ >= 0 ? std::min(valid_chunks_, c.lifetime_change_floor / kChunk) : 0;
+  last_tick_ = c.tick;
+  IMIN_ASSERT(c.next_spawn / kChunk < checkpoints_.size(), "a StateDigester made for fewer spawns");
+  const bool has_first_leader = !state.first_leader().empty();
+  Checkpoint at = checkpoints_[chunk];
+  for (std::size_t o = chunk * kChunk; o < c.next_spawn; ++o) {
+    absorb_spawn(state, o, at.lifetimes, at.wait_next, at.first_leader, has_first_leader);
+    if ((o + 1) % kChunk == 0) checkpoints_[(o + 1) / kChunk] = at;
+  }
+  valid_chunks_ = c.next_spawn / kChunk;
+  return digest_with(state, {at.lifetimes.digest(), at.wait_next.digest(), at.first_leader.digest()});
+}
+
+namespace {
+
+StateDigest digest_with(const State& state, const SpawnHashes& spawned) {
   StateDigest digest;
   const StateCounters& c = state.counters();
   const std::uint32_t n = c.running;
@@ -52,69 +122,50 @@ StateDigest digest_state(const State& state) {
     h.add_i64(c.finished_travel_ms);
     set(StateField::counters, h.digest());
   }
-  {
-    CanonicalHasher h;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      h.add_u32(state.ordinal()[i]);
-      h.add_u32(state.path()[i]);
-      h.add_u32(state.cursor()[i]);
-      h.add_u32(state.steps_run()[i]);
-      h.add_f64(state.previous_route_m()[i]);
-    }
-    set(StateField::vehicles, h.digest());
+  // The per-vehicle fields' hashers are independent chains: absorbed in one loop, their multiplications overlap.
+  CanonicalHasher vehicles, route, speed, accel, drivable, links, conflicts;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    vehicles.add_u32(state.ordinal()[i]);
+    route.add_f64(state.route_m()[i]);
+    speed.add_f64(state.speed_mps()[i]);
+    accel.add_f64(state.accel_mps2()[i]);
+    drivable.add_u32(state.drivable()[i]);
+    links.add_u32(state.ahead()[i]);
+    conflicts.add_u32(state.blocker()[i]);
+    vehicles.add_u32(state.path()[i]);
+    drivable.add_f64(state.drivable_start_m()[i]);
+    links.add_u32(state.behind()[i]);
+    conflicts.add_i64(state.link_entry_tick()[i]);
+    vehicles.add_u32(state.cursor()[i]);
+    vehicles.add_u32(state.steps_run()[i]);
+    vehicles.add_f64(state.previous_route_m()[i]);
   }
-  set(StateField::route, hash_f64(state.route_m(), n));
-  set(StateField::speed, hash_f64(state.speed_mps(), n));
-  set(StateField::accel, hash_f64(state.accel_mps2(), n));
+  set(StateField::vehicles, vehicles.digest());
+  set(StateField::route, route.digest());
+  set(StateField::speed, speed.digest());
+  set(StateField::accel, accel.digest());
+  set(StateField::drivable, drivable.digest());
+  const auto [head, tail] = hash_u32_pair(state.head(), state.tail());
+  links.add_u64(head);
+  links.add_u64(tail);
+  set(StateField::links, links.digest());
+  set(StateField::conflicts, conflicts.digest());
   {
     CanonicalHasher h;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      h.add_u32(state.drivable()[i]);
-      h.add_f64(state.drivable_start_m()[i]);
-    }
-    set(StateField::drivable, h.digest());
-  }
-  {
-    CanonicalHasher h;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      h.add_u32(state.ahead()[i]);
-      h.add_u32(state.behind()[i]);
-    }
-    h.add_u64(hash_u32(state.head(), state.head().size()));
-    h.add_u64(hash_u32(state.tail(), state.tail().size()));
-    set(StateField::links, h.digest());
-  }
-  {
-    CanonicalHasher h;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      h.add_u32(state.blocker()[i]);
-      h.add_i64(state.link_entry_tick()[i]);
-    }
-    set(StateField::conflicts, h.digest());
-  }
-  {
-    CanonicalHasher h;
-    h.add_u64(hash_u32(state.wait_head(), state.wait_head().size()));
-    h.add_u64(hash_u32(state.wait_tail(), state.wait_tail().size()));
+    const auto [wait_head, wait_tail] = hash_u32_pair(state.wait_head(), state.wait_tail());
+    h.add_u64(wait_head);
+    h.add_u64(wait_tail);
     // Per spawn, only the vehicles already due: the rest are still as the Model made them, so a change of the
     // schedule shows at the step it first acts, not from step 1 on.
-    h.add_u64(hash_u32(state.wait_next(), c.next_spawn));
-    if (!state.first_leader().empty()) h.add_u64(hash_u32(state.first_leader(), c.next_spawn));
+    h.add_u64(spawned.wait_next);
+    if (!state.first_leader().empty()) h.add_u64(spawned.first_leader);
     if (!state.previous_notice_vehicle().empty()) {
       h.add_u64(hash_u32(state.previous_notice_vehicle(), state.previous_notice_vehicle().size()));
       h.add_u64(hash_f64(state.previous_notice_distance(), state.previous_notice_distance().size()));
     }
     set(StateField::queues, h.digest());
   }
-  {
-    CanonicalHasher h;
-    for (std::size_t o = 0; o < c.next_spawn; ++o) {
-      h.add_u32(static_cast<std::uint32_t>(state.status()[o]));
-      h.add_i64(state.entry_ms()[o]);
-      h.add_i64(state.exit_ms()[o]);
-    }
-    set(StateField::lifetimes, h.digest());
-  }
+  set(StateField::lifetimes, spawned.lifetimes);
   {
     CanonicalHasher h;
     for (std::size_t s = 0; s < state.phase().size(); ++s) {
@@ -128,5 +179,7 @@ StateDigest digest_state(const State& state) {
   digest.total = all.digest();
   return digest;
 }
+
+}  // namespace
 
 }  // namespace kernel

@@ -78,4 +78,43 @@ TEST_F(HalFile, AtomicWriteIntoAMissingFolderFailsCleanly) {
   EXPECT_STREQ(result.reason, "no such file");
 }
 
+TEST_F(HalFile, AtomicFileWriterPublishesItsPiecesOnlyAtCommit) {
+  std::ofstream(path("dense.csv")) << "old\n";
+  hal::AtomicFileWriter writer;
+  ASSERT_TRUE(writer.open(path("dense.csv").c_str()).ok);
+  EXPECT_FALSE(writer.open(path("dense.csv").c_str()).ok) << "a second open of an open writer";
+  ASSERT_TRUE(writer.write("a,b\n", 4).ok);
+  ASSERT_TRUE(writer.write("1,2\n", 4).ok);
+  std::ifstream before(path("dense.csv"));
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(before)), std::istreambuf_iterator<char>()), "old\n");
+  ASSERT_TRUE(writer.commit().ok);
+  EXPECT_FALSE(writer.is_open());
+  std::ifstream after(path("dense.csv"));
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after)), std::istreambuf_iterator<char>()), "a,b\n1,2\n");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder_)) ++entries;
+  EXPECT_EQ(entries, 1) << "a temporary file was left behind";
+}
+
+TEST_F(HalFile, AnAbandonedAtomicFileWriterLeavesThePathAsItWas) {
+  std::ofstream(path("dense.csv")) << "old\n";
+  {
+    hal::AtomicFileWriter writer;
+    ASSERT_TRUE(writer.open(path("dense.csv").c_str()).ok);
+    ASSERT_TRUE(writer.write("half", 4).ok);
+  }  // destroyed without commit: an error or exception mid-run
+  {
+    hal::AtomicFileWriter writer;
+    ASSERT_TRUE(writer.open(path("fresh.csv").c_str()).ok);
+    writer.abandon();
+    EXPECT_FALSE(writer.write("x", 1).ok);
+    EXPECT_FALSE(writer.commit().ok);
+  }
+  std::ifstream in(path("dense.csv"));
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), "old\n");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder_)) ++entries;
+  EXPECT_EQ(entries, 1) << "a temporary was left behind, or fresh.csv appeared";
+}
+
 }  // namespace

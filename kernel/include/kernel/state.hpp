@@ -32,6 +32,10 @@ struct StateCounters {
   std::uint64_t non_finite_speeds = 0;
   std::int64_t first_non_finite_tick = -1;
   std::uint32_t first_non_finite_ordinal = 0;
+  // The lowest spawn ordinal whose lifetime (status, entry, exit) or waiting-queue link (wait_next) Simulator::step
+  // changed in the step just taken, or the step's first new ordinal when none: what StateDigester must hash again.
+  // 0 in a State not stepped yet. Not part of the state hash.
+  std::uint32_t lifetime_change_floor = 0;
 };
 
 // The mutable simulation state of one Model.

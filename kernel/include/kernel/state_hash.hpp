@@ -6,6 +6,9 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
+
+#include "kernel/canonical_hash.hpp"
 
 #include "kernel/state.hpp"
 
@@ -29,5 +32,28 @@ struct StateDigest {
 
 // The digest of `state`.
 StateDigest digest_state(const State& state);
+
+// digest_state for the states after each step of one run, with the same results at a cost that follows the
+// vehicles that changed rather than all spawned so far: it keeps the per-spawn sequences' hashers at every 64th
+// spawn and re-hashes from below the lowest spawn the last step changed (StateCounters::lifetime_change_floor).
+// A state that is not one step after the last one digested is hashed whole. Allocates only when constructed.
+class StateDigester {
+ public:
+  // For a run of `spawns` spawns at most (Model::spawns.size()).
+  explicit StateDigester(std::size_t spawns);
+
+  // The digest of `state`, equal to digest_state(state), when `state` is the first or the one step after the last
+  // one given here, of the same run.
+  StateDigest digest(const State& state);
+
+ private:
+  static constexpr std::size_t kChunk = 64;
+  struct Checkpoint {
+    CanonicalHasher lifetimes, wait_next, first_leader;
+  };
+  std::vector<Checkpoint> checkpoints_;  // [k]: after spawns [0, 64 k)
+  std::size_t valid_chunks_ = 0;         // checkpoints [0, valid_chunks_] are of the last state digested
+  std::int64_t last_tick_ = -1;
+};
 
 }  // namespace kernel

@@ -72,6 +72,7 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
       const std::uint32_t ordinal = state.ordinal()[i];
       state.status()[ordinal] = VehicleStatus::finished;
       state.exit_ms()[ordinal] = now;
+      counters.lifetime_change_floor = std::min(counters.lifetime_change_floor, ordinal);
       ++counters.finished;
       counters.finished_travel_ms += now - state.entry_ms()[ordinal];
       if (sink != nullptr) sink->on_exit(ordinal, state.entry_ms()[ordinal], now);

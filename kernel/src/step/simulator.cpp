@@ -75,6 +75,7 @@ Simulator::~Simulator() = default;
 
 void Simulator::step(State& state, ObservationSink* sink) {
   IMIN_ASSERT(model_.driver != DriverKind::policy || policy_.ready, "the policy driver needs set_policy before step");
+  state.counters().lifetime_change_floor = state.counters().next_spawn;
   spawn(state);
   sense(state);
   if (sink != nullptr || model_.driver == DriverKind::policy) assemble_points(state);
@@ -108,6 +109,7 @@ std::uint32_t start_running(const Model& model, State& state, std::uint32_t ordi
   state.previous_route_m()[i] = -std::numeric_limits<double>::infinity();
   state.status()[ordinal] = VehicleStatus::running;
   state.entry_ms()[ordinal] = counters.tick * model.interval_ms;
+  counters.lifetime_change_floor = std::min(counters.lifetime_change_floor, ordinal);
   ++counters.entered;
   return i;
 }
@@ -142,9 +144,11 @@ void Simulator::spawn(State& state) {
       state.wait_head()[lane] = ordinal;
     } else {
       state.wait_next()[state.wait_tail()[lane]] = ordinal;
+      counters.lifetime_change_floor = std::min(counters.lifetime_change_floor, state.wait_tail()[lane]);
     }
     state.wait_tail()[lane] = ordinal;
     state.status()[ordinal] = VehicleStatus::waiting;
+    counters.lifetime_change_floor = std::min(counters.lifetime_change_floor, ordinal);
     ++counters.waiting;
   }
   // CityFlow's rule: per lane, the first waiting vehicle enters if the lane's last vehicle has moved more than
