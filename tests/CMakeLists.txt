@@ -114,6 +114,13 @@ add_test(NAME cli.replay_finds_real_divergences
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/replay_finds_real_divergences.cmake)
 set_tests_properties(cli.replay_finds_real_divergences PROPERTIES LABELS cli)
 
+# --outputs subsets write exactly their files, identical to the full run's; streamed outputs appear only at the
+# end (SIGINT leaves nothing, SIGKILL only temporaries that the next run removes).
+add_test(NAME cli.simulate_outputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/simulate_outputs.sh $<TARGET_FILE:imin>
+                 ${CMAKE_CURRENT_BINARY_DIR}/simulate_outputs)
+set_tests_properties(cli.simulate_outputs PROPERTIES LABELS "cli;reliability" TIMEOUT 300)
+
 # The paper's CityFlow build: recorded in run.log and summary.json, replayed identical; a bad value refused.
 add_test(NAME cli.simulate_and_replay_la_1x4_cityflow_2019
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:imin> -DSCENARIO=la_1x4 -DDRIVER=cityflow -DCITYFLOW_VERSION=2019
