@@ -20,3 +20,9 @@ imin_target_defaults(imin_nn_bench)
 add_executable(imin_learner_bench trpo_bench.cpp)
 target_link_libraries(imin_learner_bench PRIVATE imin::learner imin::kernel_spec benchmark::benchmark_main)
 imin_target_defaults(imin_learner_bench)
+
+# The output side of `imin simulate`: rows formatted per second and run.log's digests (bench/simulate-end-to-end
+# times the whole command).
+add_executable(imin_output_bench output_bench.cpp)
+target_link_libraries(imin_output_bench PRIVATE imin_app benchmark::benchmark_main)
+imin_target_defaults(imin_output_bench)
