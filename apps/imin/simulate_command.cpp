@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "hal/clock.hpp"
@@ -15,8 +16,7 @@
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "hal/file.hpp"
 #include "interruption.hpp"
-#include "streamed_file.hpp"
-#include "trajectory_row_formatter.hpp"
+#include "simulation_outputs.hpp"
 #include "kernel/simulator.hpp"
 #include "commands.hpp"
 #include "run_log.hpp"
@@ -25,33 +25,6 @@
 
 namespace imin_app {
 namespace {
-
-// The outputs `--outputs` asks for.
-struct OutputSelection {
-  bool dense = false;
-  bool sparse = false;
-  bool summary = false;
-  bool log = false;
-};
-
-constexpr const char* kOutputNames = "dense, sparse, summary, log";
-
-// Parses `--outputs`: a comma-separated list of kOutputNames, or throws the one-line reason.
-OutputSelection parse_outputs(const std::string& list) {
-  OutputSelection selection;
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    const std::string name = list.substr(start, comma - start);
-    if (name == "dense") selection.dense = true;
-    else if (name == "sparse") selection.sparse = true;
-    else if (name == "summary") selection.summary = true;
-    else if (name == "log") selection.log = true;
-    else throw std::runtime_error("--outputs: `" + name + "` is not an output; expected a list of " + kOutputNames);
-    start = comma + 1;
-  }
-  return selection;
-}
 
 // Keeps the points of one step that the CSV files write (points on lane links are not written, as in the paper's
 // data; without dense.csv only the sighted ones), for formatting after the step. Its memory is one step's
@@ -65,85 +38,12 @@ class StepPoints final : public kernel::ObservationSink {
     points_.back().features = nullptr;  // valid only during on_point
   }
   void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-  const std::vector<kernel::DensePoint>& points() const { return points_; }
-  void clear() { points_.clear(); }
+  std::vector<kernel::DensePoint>& points() { return points_; }
 
  private:
   const kernel::Model& model_;
   bool every_point_;
   std::vector<kernel::DensePoint> points_;
-};
-
-// The outputs of `imin simulate`, written as the run goes and published together at its end.
-class SimulationOutputs {
- public:
-  SimulationOutputs(const kernel::Model& model, const std::string& folder, const OutputSelection& selection,
-                    const RunLog& header)
-      : formatter_(model), digester_(model.spawns.size()) {
-    if (selection.dense) dense_.emplace(folder + "/dense.csv");
-    if (selection.sparse) sparse_.emplace(folder + "/sparse.csv");
-    if (selection.log) log_.emplace(folder + "/run.log");
-    const std::string csv_header = std::string(kTrajectoryHeader) + "\n";
-    if (dense_) dense_->append(csv_header);
-    if (sparse_) sparse_->append(csv_header);
-    if (log_) log_->append(format_run_log_header(header));
-  }
-
-  // Whether the steps' points are needed, and all of them (dense) or the sighted ones.
-  bool wants_points() const { return dense_ || sparse_; }
-  bool wants_every_point() const { return dense_.has_value(); }
-
-  // Writes the rows of one step's points and, for run.log, the line of step `step` (1-based) after which `state`
-  // is.
-  void write_step(std::size_t step, const std::vector<kernel::DensePoint>& points, const kernel::State& state) {
-    const std::size_t room = formatter_.max_row_bytes();
-    for (const kernel::DensePoint& point : points) {
-      if (dense_) {
-        char* row = dense_->reserve(room);
-        const std::size_t length = static_cast<std::size_t>(formatter_.format(point, row) - row);
-        dense_->advance(length);
-        ++dense_rows_;
-        if (sparse_ && point.sighted) {
-          sparse_->append(std::string_view(row, length));
-          ++sparse_rows_;
-        }
-      } else if (sparse_ && point.sighted) {
-        char* row = sparse_->reserve(room);
-        sparse_->advance(static_cast<std::size_t>(formatter_.format(point, row) - row));
-        ++sparse_rows_;
-      }
-    }
-    if (log_) {
-      char* line = log_->reserve(kRunLogStepMaxBytes);
-      log_->advance(static_cast<std::size_t>(write_run_log_step(step, digester_.digest(state), line) - line));
-      ++log_steps_;
-    }
-  }
-
-  // Publishes the files (dense.csv, sparse.csv, run.log, in that order), saying so on stdout.
-  void commit(const std::string& folder) {
-    if (dense_) {
-      dense_->commit();
-      std::printf("wrote %s/dense.csv (%zu points)\n", folder.c_str(), dense_rows_);
-    }
-    if (sparse_) {
-      sparse_->commit();
-      std::printf("wrote %s/sparse.csv (%zu points)\n", folder.c_str(), sparse_rows_);
-    }
-    if (log_) {
-      log_->append(kRunLogEnd);
-      log_->commit();
-      std::printf("wrote %s/run.log (%zu steps)\n", folder.c_str(), log_steps_);
-    }
-  }
-
- private:
-  TrajectoryRowFormatter formatter_;
-  kernel::StateDigester digester_;
-  std::optional<StreamedFile> dense_, sparse_, log_;
-  std::size_t dense_rows_ = 0;
-  std::size_t sparse_rows_ = 0;
-  std::size_t log_steps_ = 0;
 };
 
 // Writes `text` to `path` atomically, or throws the one-line reason.
@@ -228,7 +128,11 @@ void add_simulate_command(CLI::App& app) {
                       "The files to write, a comma-separated list of dense, sparse, summary, log (a user who needs "
                       "counts pays for counts)")
       ->default_str("dense,sparse,summary,log");
-  command->callback([spec, out, outputs] {
+  auto single_thread = std::make_shared<bool>(false);
+  command->add_flag("--single-thread", *single_thread,
+                    "Format and write the outputs on the stepping thread (default: on a writer thread of their own "
+                    "when the machine has two cores or more; the files are the same)");
+  command->callback([spec, out, outputs, single_thread] {
     const std::uint64_t wall_start = hal::monotonic_ns();
     const OutputSelection selection = parse_outputs(*outputs);
     install_interruption_handlers();
@@ -249,9 +153,11 @@ void add_simulate_command(CLI::App& app) {
     header.inputs = run.input_hashes;
     // Every file is written as the run goes into a temporary beside it; an error or an interruption before the
     // end removes them all, and the files appear only once the whole run has succeeded.
-    SimulationOutputs files(run.model, *out, selection, header);
+    const bool writer_thread = !*single_thread && std::thread::hardware_concurrency() >= 2;
+    SimulationOutputs files(run.model, *out, selection, header, writer_thread);
     StepPoints points(run.model, files.wants_every_point());
-    // The stepping time is the kernel's (with the points' copy), the output time the rest of the loop and the
+    // The stepping time is the kernel's (with the points' copy); the output time is what the outputs add to the
+    // run: the rest of the loop (the digest, the hand-over or the writing itself, waits for the writer) and the
     // files' completion.
     std::uint64_t stepping_ns = 0;
     std::uint64_t output_ns = 0;
@@ -260,8 +166,7 @@ void add_simulate_command(CLI::App& app) {
         run, files.wants_points() ? &points : nullptr, [&](std::int64_t step, const kernel::State& state) {
           const std::uint64_t stepped = hal::monotonic_ns();
           stepping_ns += stepped - mark;
-          files.write_step(static_cast<std::size_t>(step), points.points(), state);
-          points.clear();
+          files.add_step(static_cast<std::size_t>(step), points.points(), state);
           stop_if_interrupted("nothing was written");
           mark = hal::monotonic_ns();
           output_ns += mark - stepped;
@@ -289,6 +194,7 @@ void add_simulate_command(CLI::App& app) {
       summary["wall_seconds"] = static_cast<double>(hal::monotonic_ns() - wall_start) / 1e9;
       summary["stepping_seconds"] = static_cast<double>(stepping_ns) / 1e9;
       summary["output_seconds"] = static_cast<double>(output_ns) / 1e9;
+      summary["writer_thread"] = writer_thread;
       summary["state_hash"] = hex(outcome.digest.total);
       summary["collision_interventions"] = c.collision_interventions;
       write_output(*out + "/summary.json", summary.dump(2) + "\n");

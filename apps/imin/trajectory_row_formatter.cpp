@@ -1,8 +1,11 @@
 #include "trajectory_row_formatter.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cstring>
+
+#include "shortest_decimal.hpp"
 
 namespace imin_app {
 namespace {
@@ -26,8 +29,7 @@ char* put(const char* text, std::size_t length, char* out) {
 char* write_cached_number(double value, CachedNumber& cache, char* out) {
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
   if (cache.length == 0 || cache.bits != bits) {
-    const auto result = std::to_chars(cache.text, cache.text + kNumberRoom, value);
-    cache.length = static_cast<std::uint8_t>(result.ptr - cache.text);
+    cache.length = static_cast<std::uint8_t>(write_shortest_decimal(value, cache.text) - cache.text);
     cache.bits = bits;
   }
   return put_fixed(cache.text, cache.length, out);

@@ -115,8 +115,13 @@ FileResult AtomicFileWriter::write(const char* bytes, std::size_t size) {
       size, &done, [&](std::size_t offset) { return ::write(descriptor_, bytes + offset, size - offset); });
   if (!result.ok) return result;
   // Starts the disk write of these bytes now, in the background, so that commit()'s flush finds little left to
-  // do: a large file's data reaches the disk while its writer computes the rest. Only a hint; errors surface at
-  // the flush.
+  // do: a large file's data reaches the disk while its writer computes the rest. Waiting for all but the last
+  // 8 MiB to be on its way keeps the dirty pages (and the final flush) bounded, however long the file grows. Only
+  // hints; errors surface at the flush.
+  constexpr unsigned long long kLag = 8ull << 20;
+  if (written_ > kLag) {
+    sync_file_range(descriptor_, 0, static_cast<off_t>(written_ - kLag), SYNC_FILE_RANGE_WAIT_BEFORE);
+  }
   sync_file_range(descriptor_, static_cast<off_t>(written_), static_cast<off_t>(size), SYNC_FILE_RANGE_WRITE);
   written_ += size;
   return result;

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # `imin simulate --outputs`: each subset writes exactly its files, each identical to the full run's (the state hash
-# too); an unknown output is refused in one line. Streamed outputs appear only at the end: a run stopped by SIGINT
-# exits 130 and leaves no file and no temporary; one killed by SIGKILL leaves only temporaries, which the next
-# successful run into the folder removes.
+# too), and so does --single-thread (no writer thread); an unknown output is refused in one line. Streamed outputs
+# appear only at the end: a run stopped by SIGINT exits 130 and leaves no file and no temporary; one killed by
+# SIGKILL leaves only temporaries, which the next successful run into the folder removes.
 # Usage: simulate_outputs.sh IMIN WORK_DIR
 set -euo pipefail
 imin=$1
@@ -31,6 +31,12 @@ for subset in summary dense sparse,log dense,summary log,sparse,summary; do
   wanted=$(printf '%s\n' "${expected[@]}" | sort | tr '\n' ' ')
   [[ $actual == "$wanted" ]] || fail "--outputs $subset wrote [$actual], expected [$wanted]"
 done
+# The writer thread and the stepping thread write the same bytes.
+"$imin" "${run[@]}" --single-thread --out "$work/single" > /dev/null
+for file in dense.csv sparse.csv run.log; do
+  cmp -s "$work/single/$file" "$work/all/$file" || fail "--single-thread wrote another $file"
+done
+grep -q '"writer_thread": false' "$work/single/summary.json" || fail "--single-thread: summary.json says otherwise"
 if message=$("$imin" "${run[@]}" --outputs dense,counts --out "$work/bad" 2>&1); then fail "--outputs counts accepted"; fi
 [[ $message == "imin: error: --outputs: \`counts\` is not an output; expected a list of dense, sparse, summary, log" ]] ||
   fail "--outputs counts: $message"
