@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <set>
+#include <vector>
 
 namespace imin_app {
 namespace {
@@ -64,7 +65,8 @@ std::string c_header(const nn::Model& model, const std::string& p) {
          "   Clang do on every target (and C++20 requires). */\n";
   out += "#ifndef " + guard + "_H\n#define " + guard + "_H\n\n#include <stdint.h>\n";
   if (fixed) {
-    out += "#if defined(__ARM_FEATURE_DSP)\n#include <arm_acle.h>\n#include <string.h>\n#endif\n";
+    out += "#if defined(__ARM_FEATURE_DSP) || defined(__ARM_FEATURE_SAT)\n#include <arm_acle.h>\n#endif\n"
+           "#if defined(__ARM_FEATURE_DSP)\n#include <string.h>\n#endif\n";
   }
   if (!fixed) out += "#include <math.h>\n";
   out += "\n#define " + guard + "_INPUTS " + std::to_string(inputs) + "\n#define " + guard + "_OUTPUTS " +
@@ -76,7 +78,11 @@ std::string c_header(const nn::Model& model, const std::string& p) {
       const nn::DenseQ16& l = model.q16[k];
       array(out, "int16_t", p + "_w" + index, l.weights, static_cast<std::size_t>(l.inputs) * l.outputs,
             [](std::int16_t v) { return std::to_string(v); });
-      array(out, "int32_t", p + "_b" + index, l.bias, l.outputs, int32_literal);
+      // The biases carry the rounding half of the requantising shift: (acc + half) >> frac in one shift.
+      const std::int32_t half = l.weight_frac_bits == 0 ? 0 : std::int32_t{1} << (l.weight_frac_bits - 1);
+      std::vector<std::int32_t> rounded(l.bias, l.bias + l.outputs);
+      for (std::int32_t& b : rounded) b += half;
+      array(out, "int32_t", p + "_b" + index, rounded.data(), l.outputs, int32_literal);
       if (nn::activation_table_q12(l.activation) != nullptr) tables.insert(l.activation);
     } else {
       const nn::DenseF32& l = model.f32[k];
@@ -86,17 +92,27 @@ std::string c_header(const nn::Model& model, const std::string& p) {
   }
   if (fixed) {
     tables.insert(nn::Activation::softplus);  // the Beta head
+    // nn/'s 257-entry tables t, as the interpolation uses them: base[k] = 256 t[k] + 128 (the rounding half
+    // included) and step[k] = t[k + 1] - t[k], so that one multiply-accumulate and one shift interpolate.
     for (const nn::Activation kind : tables) {
-      array(out, "int16_t", p + "_table_" + activation_name(kind), nn::activation_table_q12(kind), 257,
+      const std::int16_t* table = nn::activation_table_q12(kind);
+      std::int32_t base[256];
+      std::int16_t step[256];
+      for (int k = 0; k < 256; ++k) {
+        base[k] = 256 * std::int32_t{table[k]} + 128;
+        step[k] = static_cast<std::int16_t>(table[k + 1] - table[k]);
+      }
+      array(out, "int32_t", p + "_base_" + activation_name(kind), base, 256, int32_literal);
+      array(out, "int16_t", p + "_step_" + activation_name(kind), step, 256,
             [](std::int16_t v) { return std::to_string(v); });
     }
-    out += "\nstatic inline int16_t " + p + "_interpolate(const int16_t* table, int16_t x) {\n"
+    out += "\nstatic inline int16_t " + p + "_interpolate(const int32_t* base, const int16_t* step, int16_t x) {\n"
            "  const int32_t offset = (int32_t)x + 32768;\n"
-           "  const int32_t a = table[offset >> 8], b = table[(offset >> 8) + 1];\n"
-           "  return (int16_t)((a * 256 + (b - a) * (offset & 0xFF) + 128) >> 8);\n}\n\n";
+           "  const int32_t k = offset >> 8;\n"
+           "  return (int16_t)((base[k] + step[k] * (offset & 0xFF)) >> 8);\n}\n\n";
     out += "static inline void " + p + "_dense(const int16_t* w, const int32_t* b, int inputs, int outputs, int frac,\n"
-           "                                   const int16_t* table, int relu, const int16_t* x, int16_t* y) {\n"
-           "  const int32_t half = frac == 0 ? 0 : ((int32_t)1 << (frac - 1));\n"
+           "                                   const int32_t* base, const int16_t* step, int relu, const int16_t* x,\n"
+           "                                   int16_t* y) {\n"
            "  for (int o = 0; o < outputs; ++o) {\n"
            "    int32_t acc = b[o];\n"
            "    int i = 0;\n"
@@ -110,9 +126,13 @@ std::string c_header(const nn::Model& model, const std::string& p) {
            "    }\n"
            "#endif\n"
            "    for (; i < inputs; ++i) acc += (int32_t)w[o * inputs + i] * x[i];\n"
-           "    int32_t s = (acc + half) >> frac;\n"
+           "    const int32_t s = acc >> frac;\n"
+           "#if defined(__ARM_FEATURE_SAT)\n"
+           "    int16_t v = (int16_t)__ssat(s, 16); /* one SSAT */\n"
+           "#else\n"
            "    int16_t v = (int16_t)(s > 32767 ? 32767 : (s < -32768 ? -32768 : s));\n"
-           "    if (table) v = " + p + "_interpolate(table, v);\n"
+           "#endif\n"
+           "    if (base) v = " + p + "_interpolate(base, step, v);\n"
            "    else if (relu && v < 0) v = 0;\n"
            "    y[o] = v;\n  }\n}\n\n";
     out += "/* Q3.12 inputs to Q3.12 outputs, bit for bit as imin's nn/ computes them. */\n";
@@ -126,13 +146,16 @@ std::string c_header(const nn::Model& model, const std::string& p) {
       const bool has_table = nn::activation_table_q12(l.activation) != nullptr;
       out += "  " + p + "_dense(" + p + "_w" + std::to_string(k) + ", " + p + "_b" + std::to_string(k) + ", " +
              std::to_string(l.inputs) + ", " + std::to_string(l.outputs) + ", " + std::to_string(l.weight_frac_bits) +
-             ", " + (has_table ? p + "_table_" + activation_name(l.activation) : std::string("0")) + ", " +
+             ", " +
+             (has_table ? p + "_base_" + activation_name(l.activation) + ", " + p + "_step_" + activation_name(l.activation)
+                        : std::string("0, 0")) +
+             ", " +
              (l.activation == nn::Activation::relu ? "1" : "0") + ", " + src + ", " + dst + ");\n";
     }
     out += "}\n\n/* The Beta head's mean in Q1.15 from the two Q3.12 outputs (alpha, beta = 1 + softplus). */\n";
     out += "static inline int32_t " + p + "_beta_mean_q15(int16_t z0, int16_t z1) {\n"
-           "  const int32_t alpha = 4096 + " + p + "_interpolate(" + p + "_table_softplus, z0);\n"
-           "  const int32_t beta = 4096 + " + p + "_interpolate(" + p + "_table_softplus, z1);\n"
+           "  const int32_t alpha = 4096 + " + p + "_interpolate(" + p + "_base_softplus, " + p + "_step_softplus, z0);\n"
+           "  const int32_t beta = 4096 + " + p + "_interpolate(" + p + "_base_softplus, " + p + "_step_softplus, z1);\n"
            "  return (int32_t)(((int64_t)alpha << 15) / (alpha + beta));\n}\n";
   } else {
     out += "\nstatic inline float " + p + "_activate(int kind, float x) {\n"
