@@ -1,6 +1,8 @@
 // The cost of integrating through SUNDIALS: the kernel's Integrator (ERKStep, classic RK4, our N_Vector) against
 // a hand-fused RK4 loop over the same system (route, speed, acceleration with a per-vehicle jerk), same vehicle
 // counts, one 1 s step per interval as in the ideal dynamics. DESIGN.md section 8 asks for at most 2x at 1,000.
+// BM_IntegratorIdealFused is the Integrator's own path for the ideal dynamics (ideal_rk4.hpp: ERKStep's
+// arithmetic, bit-identical, in one pass), which the kernel uses since 2026-12-18.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -20,11 +22,12 @@ std::vector<double> initial_dynamics(std::size_t n) {
   return y;
 }
 
-void BM_SundialsErkStep(benchmark::State& bench) {
+// The kernel's Integrator on the ideal dynamics through `path`: ERKStep, or the fused pass the kernel uses.
+void run_ideal(benchmark::State& bench, kernel::IdealPath path) {
   const auto n = static_cast<std::uint32_t>(bench.range(0));
   kernel::Model model;
   model.max_running = n;
-  kernel::Integrator integrator(model, n);
+  kernel::Integrator integrator(model, n, path);
   std::vector<double> y = initial_dynamics(n);
   const std::vector<double> jerk(n, -0.01);
   double t = 0.0;
@@ -35,7 +38,12 @@ void BM_SundialsErkStep(benchmark::State& bench) {
   }
   bench.SetItemsProcessed(bench.iterations() * n);  // vehicle-steps
 }
+
+void BM_SundialsErkStep(benchmark::State& bench) { run_ideal(bench, kernel::IdealPath::sundials); }
 BENCHMARK(BM_SundialsErkStep)->Arg(100)->Arg(1000)->Arg(10000);
+
+void BM_IntegratorIdealFused(benchmark::State& bench) { run_ideal(bench, kernel::IdealPath::fused); }
+BENCHMARK(BM_IntegratorIdealFused)->Arg(100)->Arg(1000)->Arg(10000);
 
 void BM_HandFusedRk4(benchmark::State& bench) {
   const auto n = static_cast<std::size_t>(bench.range(0));

@@ -14,6 +14,7 @@ add_library(imin_kernel STATIC
   src/step/integrate.cpp
   src/step/resolve.cpp
   src/dynamics/integrator.cpp
+  src/dynamics/ideal_rk4.cpp
   src/drivers/driver_for.cpp
   src/drivers/cityflow_driver.cpp
   src/drivers/krauss_driver.cpp

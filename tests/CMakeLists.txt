@@ -31,6 +31,11 @@ imin_add_gtest(kernel_tests LABELS kernel LIBRARIES imin::kernel
   SOURCES kernel/canonical_hash_test.cpp kernel/random/philox_test.cpp kernel/random/random_stream_test.cpp
           kernel/random/samplers_test.cpp)
 
+# The kernel's private dynamics code (kernel/src), against ERKStep.
+imin_add_gtest(kernel_dynamics_tests LABELS kernel LIBRARIES imin::kernel
+  SOURCES kernel/dynamics/ideal_rk4_test.cpp)
+target_include_directories(kernel_dynamics_tests PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
+
 imin_add_gtest(kernel_spec_tests LABELS kernel LIBRARIES imin::kernel_spec nlohmann_json::nlohmann_json
   SOURCES kernel/spec/cityflow_roadnet_test.cpp kernel/spec/cityflow_flow_test.cpp kernel/spec/signal_plan_test.cpp
           kernel/spec/cityflow_scenario_test.cpp kernel/spec/route_planner_test.cpp)

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "dynamics/ideal_rk4.hpp"
 #include "hal/fatal.hpp"
 
 namespace kernel {
@@ -308,6 +309,7 @@ struct Integrator::Impl {
   double* warmup_memory = nullptr;
   double step_s = 1.0;
   bool weights_set = false;
+  IdealPath ideal = IdealPath::fused;
 };
 
 namespace {
@@ -368,8 +370,9 @@ int clamp_speed(double, N_Vector y, void* user) {
 
 }  // namespace
 
-Integrator::Integrator(const Model& model, std::uint32_t capacity) : impl_(new Impl) {
+Integrator::Integrator(const Model& model, std::uint32_t capacity, IdealPath ideal) : impl_(new Impl) {
   impl_->model = &model;
+  impl_->ideal = ideal;
   impl_->capacity = capacity == 0 ? 1 : capacity;
   impl_->step_s = static_cast<double>(model.interval_ms) / 1000.0 / static_cast<double>(model.substeps);
   IMIN_ASSERT(SUNContext_Create(nullptr, &impl_->context) == 0, "SUNDIALS call failed");
@@ -411,6 +414,12 @@ void Integrator::advance(std::span<double> dynamics, std::uint32_t count, std::s
                          double t0_s) {
   if (count == 0) return;
   IMIN_ASSERT(count <= impl_->capacity && dynamics.size() >= 3u * impl_->capacity, "SUNDIALS call failed");
+  if (impl_->model->dynamics == DynamicsMode::ideal && impl_->ideal == IdealPath::fused) {
+    const std::size_t cap = impl_->capacity;
+    advance_ideal_rk4(dynamics.data(), dynamics.data() + cap, dynamics.data() + 2 * cap, control.data(), count,
+                      impl_->step_s, impl_->model->substeps);
+    return;
+  }
   impl_->count = count;
   impl_->control = control.data();
   content(impl_->y)->data = dynamics.data();
