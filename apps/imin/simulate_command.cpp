@@ -26,24 +26,24 @@
 namespace imin_app {
 namespace {
 
-// Keeps the points of one step that the CSV files write (points on lane links are not written, as in the paper's
-// data; without dense.csv only the sighted ones), for formatting after the step. Its memory is one step's
-// running vehicles at most.
+// Hands the points the CSV files write to the outputs' current batch (points on lane links are not written, as in
+// the paper's data; without dense.csv only the sighted ones).
 class StepPoints final : public kernel::ObservationSink {
  public:
-  StepPoints(const kernel::Model& model, bool every_point) : model_(model), every_point_(every_point) {}
+  StepPoints(const kernel::Model& model, SimulationOutputs& outputs)
+      : model_(model), outputs_(outputs), every_point_(outputs.wants_every_point()) {}
   void on_point(const kernel::DensePoint& point) override {
     if (model_.is_link(point.drivable) || !(every_point_ || point.sighted)) return;
-    points_.push_back(point);
-    points_.back().features = nullptr;  // valid only during on_point
+    std::vector<kernel::DensePoint>& points = outputs_.step_points();
+    points.push_back(point);
+    points.back().features = nullptr;  // valid only during on_point
   }
   void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-  std::vector<kernel::DensePoint>& points() { return points_; }
 
  private:
   const kernel::Model& model_;
+  SimulationOutputs& outputs_;
   bool every_point_;
-  std::vector<kernel::DensePoint> points_;
 };
 
 // Writes `text` to `path` atomically, or throws the one-line reason.
@@ -155,7 +155,7 @@ void add_simulate_command(CLI::App& app) {
     // end removes them all, and the files appear only once the whole run has succeeded.
     const bool writer_thread = !*single_thread && std::thread::hardware_concurrency() >= 2;
     SimulationOutputs files(run.model, *out, selection, header, writer_thread);
-    StepPoints points(run.model, files.wants_every_point());
+    StepPoints points(run.model, files);
     // The stepping time is the kernel's (with the points' copy); the output time is what the outputs add to the
     // run: the rest of the loop (the digest, the hand-over or the writing itself, waits for the writer) and the
     // files' completion.
@@ -166,7 +166,7 @@ void add_simulate_command(CLI::App& app) {
         run, files.wants_points() ? &points : nullptr, [&](std::int64_t step, const kernel::State& state) {
           const std::uint64_t stepped = hal::monotonic_ns();
           stepping_ns += stepped - mark;
-          files.add_step(static_cast<std::size_t>(step), points.points(), state);
+          files.end_step(static_cast<std::size_t>(step), state);
           stop_if_interrupted("nothing was written");
           mark = hal::monotonic_ns();
           output_ns += mark - stepped;

@@ -27,7 +27,7 @@ OutputSelection parse_outputs(const std::string& list) {
 
 SimulationOutputs::SimulationOutputs(const kernel::Model& model, const std::string& folder,
                                      const OutputSelection& selection, const RunLog& header, bool writer_thread)
-    : formatter_(model), digester_(model.spawns.size()) {
+    : formatter_(model), stepping_formatter_(model), digester_(model.spawns.size()) {
   if (selection.dense) dense_.emplace(folder + "/dense.csv");
   if (selection.sparse) sparse_.emplace(folder + "/sparse.csv");
   if (selection.log) log_.emplace(folder + "/run.log");
@@ -40,29 +40,48 @@ SimulationOutputs::SimulationOutputs(const kernel::Model& model, const std::stri
 
 SimulationOutputs::~SimulationOutputs() { stop_writer(false); }
 
-void SimulationOutputs::write(const StepRecord& record) {
-  const std::size_t room = formatter_.max_row_bytes();
-  for (const kernel::DensePoint& point : record.points) {
-    if (dense_) {
-      char* row = dense_->reserve(room);
-      const std::size_t length = static_cast<std::size_t>(formatter_.format(point, row) - row);
-      dense_->advance(length);
-      ++dense_rows_;
-      if (sparse_ && point.sighted) {
-        sparse_->append(std::string_view(row, length));
-        ++sparse_rows_;
+template <class Out>
+void SimulationOutputs::format_rows(TrajectoryRowFormatter& formatter, const std::vector<kernel::DensePoint>& points,
+                                    Out* dense, Out* sparse, std::size_t& dense_rows, std::size_t& sparse_rows) {
+  const std::size_t room = formatter.max_row_bytes();
+  for (const kernel::DensePoint& point : points) {
+    if (dense != nullptr) {
+      char* row = dense->reserve(room);
+      const std::size_t length = static_cast<std::size_t>(formatter.format(point, row) - row);
+      dense->advance(length);
+      ++dense_rows;
+      if (sparse != nullptr && point.sighted) {
+        sparse->append(std::string_view(row, length));
+        ++sparse_rows;
       }
-    } else if (sparse_ && point.sighted) {
-      char* row = sparse_->reserve(room);
-      sparse_->advance(static_cast<std::size_t>(formatter_.format(point, row) - row));
-      ++sparse_rows_;
+    } else if (sparse != nullptr && point.sighted) {
+      char* row = sparse->reserve(room);
+      sparse->advance(static_cast<std::size_t>(formatter.format(point, row) - row));
+      ++sparse_rows;
     }
   }
-  if (log_) {
-    char* line = log_->reserve(kRunLogStepMaxBytes);
-    log_->advance(static_cast<std::size_t>(write_run_log_step(record.step, record.digest, line) - line));
-    ++log_steps_;
+}
+
+void SimulationOutputs::write(Batch& batch) {
+  if (batch.formatted) {
+    if (dense_) dense_->append(std::string_view(batch.dense_text.bytes.data(), batch.dense_text.used));
+    if (sparse_) sparse_->append(std::string_view(batch.sparse_text.bytes.data(), batch.sparse_text.used));
+    dense_rows_ += batch.dense_rows;
+    sparse_rows_ += batch.sparse_rows;
+  } else {
+    format_rows(formatter_, batch.points, dense_ ? &*dense_ : nullptr, sparse_ ? &*sparse_ : nullptr, dense_rows_,
+                sparse_rows_);
   }
+  if (log_) {
+    for (std::size_t k = 0; k < batch.steps; ++k) {
+      char* line = log_->reserve(kRunLogStepMaxBytes);
+      log_->advance(static_cast<std::size_t>(write_run_log_step(batch.step[k], batch.digest[k], line) - line));
+      ++log_steps_;
+    }
+  }
+  batch.points.clear();
+  batch.steps = 0;
+  batch.formatted = false;
 }
 
 void SimulationOutputs::run_writer() {
@@ -70,48 +89,58 @@ void SimulationOutputs::run_writer() {
   for (;;) {
     changed_.wait(lock, [this] { return count_ > 0 || finishing_ || abandoning_; });
     if (abandoning_ || (count_ == 0 && finishing_)) return;
-    StepRecord& record = ring_[head_];
+    Batch& batch = ring_[head_];
     lock.unlock();
     try {
-      write(record);
+      write(batch);
     } catch (...) {
       lock.lock();
       error_ = std::current_exception();
       changed_.notify_all();
       return;
     }
-    record.points.clear();
     lock.lock();
-    head_ = (head_ + 1) % kDepth;
+    head_ = (head_ + 1) % ring_.size();
     --count_;
     changed_.notify_all();
   }
 }
 
-void SimulationOutputs::add_step(std::size_t step, std::vector<kernel::DensePoint>& points,
-                                 const kernel::State& state) {
+void SimulationOutputs::end_step(std::size_t step, const kernel::State& state) {
+  Batch& batch = *open_;
+  batch.step[batch.steps] = step;
+  if (log_) batch.digest[batch.steps] = digester_.digest(state);
+  ++batch.steps;
+  if (batch.steps == kBatchSteps || batch.points.size() >= kBatchRows) publish();
+}
+
+void SimulationOutputs::publish() {
+  Batch& batch = *open_;
+  if (batch.steps == 0) return;
   if (!writer_.joinable()) {
-    direct_.step = step;
-    std::swap(direct_.points, points);
-    if (log_) direct_.digest = digester_.digest(state);
-    write(direct_);
-    std::swap(direct_.points, points);
-    points.clear();
+    write(batch);
     return;
   }
-  // The digest needs the state, which changes with the next step: taken here, before the record is queued.
-  const kernel::StateDigest digest = log_ ? digester_.digest(state) : kernel::StateDigest{};
   std::unique_lock<std::mutex> lock(mutex_);
+  if (error_) std::rethrow_exception(error_);
+  // With the writer behind (every slot but the open one full), this thread formats the batch itself rather than
+  // wait, and waits only for a slot to hand it over.
+  if (count_ + 1 >= kDepth) {
+    lock.unlock();
+    batch.dense_text.used = batch.sparse_text.used = 0;
+    batch.dense_rows = batch.sparse_rows = 0;
+    format_rows(stepping_formatter_, batch.points, dense_ ? &batch.dense_text : nullptr,
+                sparse_ ? &batch.sparse_text : nullptr, batch.dense_rows, batch.sparse_rows);
+    batch.points.clear();
+    batch.formatted = true;
+    lock.lock();
+  }
   changed_.wait(lock, [this] { return count_ < kDepth || error_; });
   if (error_) std::rethrow_exception(error_);
-  StepRecord& record = ring_[(head_ + count_) % kDepth];
-  lock.unlock();
-  // The record is outside [head_, head_ + count_): the writer does not touch it until count_ grows.
-  record.step = step;
-  record.digest = digest;
-  std::swap(record.points, points);
-  lock.lock();
+  // The open batch is the slot just after the waiting ones: publishing it extends their range by one, and the
+  // next slot, free since count_ < kDepth, becomes the open one.
   ++count_;
+  open_ = &ring_[(head_ + count_) % ring_.size()];
   changed_.notify_all();
 }
 
@@ -126,6 +155,7 @@ void SimulationOutputs::stop_writer(bool finish_the_work) {
 }
 
 void SimulationOutputs::commit(const std::string& folder) {
+  publish();
   stop_writer(true);
   if (error_) std::rethrow_exception(error_);
   if (dense_) {

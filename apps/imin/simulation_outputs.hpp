@@ -1,10 +1,14 @@
 // SimulationOutputs: the files `imin simulate` writes as the run goes (dense.csv, sparse.csv, run.log; which of
-// them `--outputs` says), each streamed to a temporary and published at the end (StreamedFile). The rows are
-// formatted and written either on the stepping thread or on a writer thread of their own, a few steps behind:
-// the bytes are the same either way (one writer, steps in order), and memory stays bounded (at most kDepth steps
-// of points wait). A run that ends with an error or an interruption drops them all: nothing appears.
+// them `--outputs` says), each streamed to a temporary and published at the end (StreamedFile). The steps' points
+// gather in batches of up to kBatchSteps steps (or kBatchRows rows); a batch is formatted and written either on
+// the stepping thread or by a writer thread of its own, while the next batches gather. When the writer falls
+// behind, the stepping thread formats a batch itself instead of waiting and hands over its text. The bytes are the
+// same either way: a row's text does not depend on who formats it, and the writer writes the batches in order.
+// Memory stays bounded: kDepth batches at most. A run that ends with an error or an interruption drops every
+// file: nothing appears.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <condition_variable>
 #include <cstddef>
@@ -12,6 +16,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -51,41 +56,73 @@ class SimulationOutputs {
   bool wants_points() const { return dense_.has_value() || sparse_.has_value(); }
   bool wants_every_point() const { return dense_.has_value(); }
 
-  // Takes the points of step `step` (1-based; swapped out of `points`, which comes back empty with some capacity)
-  // and `state`, the state after the step (digested here for run.log). Rethrows a write error of the writer.
-  void add_step(std::size_t step, std::vector<kernel::DensePoint>& points, const kernel::State& state);
+  // Where the next step's points go (appended by the caller's sink); valid until the next end_step().
+  std::vector<kernel::DensePoint>& step_points() { return open_->points; }
 
-  // Waits for the writer, then publishes the files (dense.csv, sparse.csv, run.log), saying so on stdout.
+  // Ends step `step` (1-based), whose points are in step_points() and after which the run is in `state` (digested
+  // here for run.log). Rethrows a write error of the writer.
+  void end_step(std::size_t step, const kernel::State& state);
+
+  // Writes what is left, waits for the writer, then publishes the files (dense.csv, sparse.csv, run.log), saying
+  // so on stdout.
   void commit(const std::string& folder);
 
-  // How many steps of points may wait for the writer thread.
+  // Batches that may wait for the writer thread, and the size of a batch.
   static constexpr std::size_t kDepth = 4;
+  static constexpr std::size_t kBatchSteps = 16;
+  static constexpr std::size_t kBatchRows = 8192;
 
  private:
-  struct StepRecord {
-    std::size_t step = 0;
-    std::vector<kernel::DensePoint> points;
-    kernel::StateDigest digest;
+  // Text formatted ahead of the writer: a buffer that grows to the largest batch and is reused.
+  struct TextBuffer {
+    std::vector<char> bytes;
+    std::size_t used = 0;
+    char* reserve(std::size_t n) {
+      if (bytes.size() - used < n) bytes.resize(used + n);
+      return bytes.data() + used;
+    }
+    void advance(std::size_t n) { used += n; }
+    void append(std::string_view text) {
+      std::copy(text.begin(), text.end(), reserve(text.size()));
+      used += text.size();
+    }
   };
 
-  void write(const StepRecord& record);  // formats and writes one step (on one thread only)
+  // Consecutive steps: their points and, for run.log, the digest after each.
+  struct Batch {
+    std::vector<kernel::DensePoint> points;  // to format, unless `formatted`
+    std::array<std::size_t, kBatchSteps> step{};
+    std::array<kernel::StateDigest, kBatchSteps> digest{};
+    std::size_t steps = 0;
+    bool formatted = false;  // the stepping thread formatted the rows into the texts
+    TextBuffer dense_text, sparse_text;
+    std::size_t dense_rows = 0, sparse_rows = 0;
+  };
+
+  // Formats `points`' rows with `formatter` into `dense` and `sparse` (either may be null), counting them.
+  template <class Out>
+  static void format_rows(TrajectoryRowFormatter& formatter, const std::vector<kernel::DensePoint>& points,
+                          Out* dense, Out* sparse, std::size_t& dense_rows, std::size_t& sparse_rows);
+  void write(Batch& batch);  // writes one batch (on one thread at a time) and empties it
+  void publish();            // hands the open batch to the writer (or writes it) and opens the next
   void run_writer();
   void stop_writer(bool finish_the_work);
 
-  TrajectoryRowFormatter formatter_;
+  TrajectoryRowFormatter formatter_;           // the writer's
+  TrajectoryRowFormatter stepping_formatter_;  // the stepping thread's, when it formats ahead
   kernel::StateDigester digester_;
   std::optional<StreamedFile> dense_, sparse_, log_;
   std::size_t dense_rows_ = 0;
   std::size_t sparse_rows_ = 0;
   std::size_t log_steps_ = 0;
 
-  // The writer thread's queue: a ring of kDepth records, [head_, head_ + count_) waiting.
-  StepRecord direct_;  // the record of a run without a writer thread
-  std::array<StepRecord, kDepth> ring_;
+  // The ring of batches: [head_, head_ + count_) wait for the writer, open_ gathers (outside that range).
+  std::array<Batch, kDepth + 1> ring_;
+  Batch* open_ = &ring_[0];
   std::size_t head_ = 0;
   std::size_t count_ = 0;
-  bool finishing_ = false;  // no more records: write the rest and stop
-  bool abandoning_ = false; // stop now
+  bool finishing_ = false;   // no more batches: write the rest and stop
+  bool abandoning_ = false;  // stop now
   std::exception_ptr error_;
   std::mutex mutex_;
   std::condition_variable changed_;
