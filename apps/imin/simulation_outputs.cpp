@@ -149,8 +149,8 @@ void SimulationOutputs::stop_writer(bool finish_the_work) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     (finish_the_work ? finishing_ : abandoning_) = true;
+    changed_.notify_all();
   }
-  changed_.notify_all();
   writer_.join();
 }
 
