@@ -157,17 +157,28 @@ double max_norm(N_Vector x) {
   });
   return m;
 }
+// The weighted sum of squares. With fixed steps ERKStep uses its root only for arkEvolve's "too much accuracy"
+// check (uround * norm > 1, a blow-up of the state), never for a result, so it is summed in four interleaved
+// partial sums, which vectorise, rather than in one chain: the state is bit for bit the same, the norm may differ
+// in its last bits.
 double wsqrsum(N_Vector x, N_Vector w) {
   const double* xd = data(x);
   const double* wd = data(w);
-  double sum = 0.0;
+  double partial[4] = {0.0, 0.0, 0.0, 0.0};
   for_blocks(x, [&](sunindextype o, sunindextype n) {
-    for (sunindextype i = o; i < o + n; ++i) {
+    sunindextype i = o;
+    for (; i + 4 <= o + n; i += 4) {
+      for (int k = 0; k < 4; ++k) {
+        const double p = xd[i + k] * wd[i + k];
+        partial[k] += p * p;
+      }
+    }
+    for (; i < o + n; ++i) {
       const double p = xd[i] * wd[i];
-      sum += p * p;
+      partial[0] += p * p;
     }
   });
-  return sum;
+  return (partial[0] + partial[1]) + (partial[2] + partial[3]);
 }
 double wrms_norm(N_Vector x, N_Vector w) {
   const double used = 3.0 * static_cast<double>(*content(x)->count);
