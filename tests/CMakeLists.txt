@@ -156,7 +156,8 @@ set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES L
 
 imin_add_gtest(app_tests LABELS cli LIBRARIES imin_app
   SOURCES apps/expert_csv_test.cpp apps/calibration_checkpoint_test.cpp apps/experiment_tables_test.cpp
-          apps/trajectory_row_formatter_test.cpp apps/streamed_file_test.cpp apps/shortest_decimal_test.cpp)
+          apps/trajectory_row_formatter_test.cpp apps/streamed_file_test.cpp apps/shortest_decimal_test.cpp
+          apps/simulation_outputs_test.cpp)
 
 imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::learner
   SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
-#include <optional>
 #include <thread>
 #include <nlohmann/json.hpp>
 
@@ -25,26 +24,6 @@
 
 namespace imin_app {
 namespace {
-
-// Hands the points the CSV files write to the outputs' current batch (points on lane links are not written, as in
-// the paper's data; without dense.csv only the sighted ones).
-class StepPoints final : public kernel::ObservationSink {
- public:
-  StepPoints(const kernel::Model& model, SimulationOutputs& outputs)
-      : model_(model), outputs_(outputs), every_point_(outputs.wants_every_point()) {}
-  void on_point(const kernel::DensePoint& point) override {
-    if (model_.is_link(point.drivable) || !(every_point_ || point.sighted)) return;
-    std::vector<kernel::DensePoint>& points = outputs_.step_points();
-    points.push_back(point);
-    points.back().features = nullptr;  // valid only during on_point
-  }
-  void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-
- private:
-  const kernel::Model& model_;
-  SimulationOutputs& outputs_;
-  bool every_point_;
-};
 
 // Writes `text` to `path` atomically, or throws the one-line reason.
 void write_output(const std::string& path, const std::string& text) {
@@ -155,7 +134,7 @@ void add_simulate_command(CLI::App& app) {
     // end removes them all, and the files appear only once the whole run has succeeded.
     const bool writer_thread = !*single_thread && std::thread::hardware_concurrency() >= 2;
     SimulationOutputs files(run.model, *out, selection, header, writer_thread);
-    StepPoints points(run.model, files);
+    OutputPoints points(run.model, files);
     // The stepping time is the kernel's (with the points' copy); the output time is what the outputs add to the
     // run: the rest of the loop (the digest, the hand-over or the writing itself, waits for the writer) and the
     // files' completion.

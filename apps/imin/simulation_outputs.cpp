@@ -26,8 +26,9 @@ OutputSelection parse_outputs(const std::string& list) {
 }
 
 SimulationOutputs::SimulationOutputs(const kernel::Model& model, const std::string& folder,
-                                     const OutputSelection& selection, const RunLog& header, bool writer_thread)
-    : formatter_(model), stepping_formatter_(model), digester_(model.spawns.size()) {
+                                     const OutputSelection& selection, const RunLog& header, bool writer_thread,
+                                     Formatting formatting)
+    : formatter_(model), stepping_formatter_(model), digester_(model.spawns.size()), formatting_(formatting) {
   if (selection.dense) dense_.emplace(folder + "/dense.csv");
   if (selection.sparse) sparse_.emplace(folder + "/sparse.csv");
   if (selection.log) log_.emplace(folder + "/run.log");
@@ -125,7 +126,7 @@ void SimulationOutputs::publish() {
   if (error_) std::rethrow_exception(error_);
   // With the writer behind (every slot but the open one full), this thread formats the batch itself rather than
   // wait, and waits only for a slot to hand it over.
-  if (count_ + 1 >= kDepth) {
+  if (count_ + 1 >= kDepth || formatting_ == Formatting::stepping_thread) {
     lock.unlock();
     batch.dense_text.used = batch.sparse_text.used = 0;
     batch.dense_rows = batch.sparse_rows = 0;

@@ -43,10 +43,15 @@ OutputSelection parse_outputs(const std::string& list);
 
 class SimulationOutputs {
  public:
+  // Who formats the rows, with a writer thread: the writer, and the stepping thread when the writer is behind (the
+  // default); or the stepping thread always (for the tests that check both hand-overs write the same bytes).
+  enum class Formatting : std::uint8_t { writer_unless_behind, stepping_thread };
+
   // Opens the temporaries of the selected files in `folder` and writes their headers (`header` for run.log);
   // with `writer_thread`, starts the thread that formats and writes.
   SimulationOutputs(const kernel::Model& model, const std::string& folder, const OutputSelection& selection,
-                    const RunLog& header, bool writer_thread);
+                    const RunLog& header, bool writer_thread,
+                    Formatting formatting = Formatting::writer_unless_behind);
   // Stops the writer thread, if any, without waiting for its work; unpublished files are removed.
   ~SimulationOutputs();
   SimulationOutputs(const SimulationOutputs&) = delete;
@@ -112,6 +117,7 @@ class SimulationOutputs {
   TrajectoryRowFormatter stepping_formatter_;  // the stepping thread's, when it formats ahead
   kernel::StateDigester digester_;
   std::optional<StreamedFile> dense_, sparse_, log_;
+  Formatting formatting_;
   std::size_t dense_rows_ = 0;
   std::size_t sparse_rows_ = 0;
   std::size_t log_steps_ = 0;
@@ -127,6 +133,26 @@ class SimulationOutputs {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::thread writer_;
+};
+
+// The sink that hands a step's points to `outputs`' current batch: points on lane links are not written, as in
+// the paper's data, and without dense.csv only the sighted ones are kept.
+class OutputPoints final : public kernel::ObservationSink {
+ public:
+  OutputPoints(const kernel::Model& model, SimulationOutputs& outputs)
+      : model_(model), outputs_(outputs), every_point_(outputs.wants_every_point()) {}
+  void on_point(const kernel::DensePoint& point) override {
+    if (model_.is_link(point.drivable) || !(every_point_ || point.sighted)) return;
+    std::vector<kernel::DensePoint>& points = outputs_.step_points();
+    points.push_back(point);
+    points.back().features = nullptr;  // valid only during on_point
+  }
+  void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
+
+ private:
+  const kernel::Model& model_;
+  SimulationOutputs& outputs_;
+  bool every_point_;
 };
 
 }  // namespace imin_app

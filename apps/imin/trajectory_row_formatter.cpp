@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <bit>
-#include <charconv>
 #include <cstring>
 
+#include "hal/fatal.hpp"
 #include "shortest_decimal.hpp"
+#include "trajectory_csv.hpp"
 
 namespace imin_app {
 namespace {
@@ -53,19 +54,11 @@ TrajectoryRowFormatter::VehicleRow& TrajectoryRowFormatter::row_of(std::uint32_t
   if (row.ordinal == ordinal) return row;
   row = VehicleRow{};
   row.ordinal = ordinal;
-  const kernel::Spawn& spawn = model_.spawns[ordinal];
-  char* end = row.id;
-  char* const last = row.id + sizeof row.id;
-  if (spawn.placed) {
-    end = put("placed_", 7, end);
-    end = std::to_chars(end, last, spawn.flow).ptr;
-  } else {
-    end = put("flow_", 5, end);
-    end = std::to_chars(end, last, spawn.flow).ptr;
-    *end++ = '_';
-    end = std::to_chars(end, last, spawn.index_in_flow).ptr;
-  }
-  row.id_length = static_cast<std::uint8_t>(end - row.id);
+  // Once per vehicle and cache entry: the id as trajectory_csv.hpp defines it.
+  const std::string id = vehicle_id(model_, ordinal);
+  IMIN_ASSERT(id.size() <= sizeof row.id, "a vehicle id longer than its cache entry");
+  std::memcpy(row.id, id.data(), id.size());
+  row.id_length = static_cast<std::uint8_t>(id.size());
   return row;
 }
 

@@ -75,10 +75,12 @@ StateDigester::StateDigester(std::size_t spawns) : checkpoints_(spawns / kChunk 
 
 StateDigest StateDigester::digest(const State& state) {
   const StateCounters& c = state.counters();
-  // Sequence elements below the floor did not change in the last step; when this state is not the one after the
-  // last digested (or the first), nothing is known.
-  std::size_t chunk = c.tick == last_tick_ + 1 && last_tick_ >= 0 ? std::min(valid_chunks_, c.lifetime_change_floor / kChunk) : 0;
+  // Sequence elements below the floor did not change in the last step; for another State, or not one step on,
+  // nothing is known.
+  const bool follows = &state == last_state_ && last_tick_ >= 0 && c.tick == last_tick_ + 1;
+  std::size_t chunk = follows ? std::min(valid_chunks_, c.lifetime_change_floor / kChunk) : 0;
   last_tick_ = c.tick;
+  last_state_ = &state;
   IMIN_ASSERT(c.next_spawn / kChunk < checkpoints_.size(), "a StateDigester made for fewer spawns");
   const bool has_first_leader = !state.first_leader().empty();
   Checkpoint at = checkpoints_[chunk];

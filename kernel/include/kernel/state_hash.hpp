@@ -36,14 +36,15 @@ StateDigest digest_state(const State& state);
 // digest_state for the states after each step of one run, with the same results at a cost that follows the
 // vehicles that changed rather than all spawned so far: it keeps the per-spawn sequences' hashers at every 64th
 // spawn and re-hashes from below the lowest spawn the last step changed (StateCounters::lifetime_change_floor).
-// A state that is not one step after the last one digested is hashed whole. Allocates only when constructed.
+// A state that is not the same State object one step after the last one digested is hashed whole. Allocates only
+// when constructed.
 class StateDigester {
  public:
   // For a run of `spawns` spawns at most (Model::spawns.size()).
   explicit StateDigester(std::size_t spawns);
 
-  // The digest of `state`, equal to digest_state(state), when `state` is the first or the one step after the last
-  // one given here, of the same run.
+  // The digest of `state`, equal to digest_state(state). Cheap when `state` is the State object last given here,
+  // stepped once since (by Simulator::step, which keeps lifetime_change_floor).
   StateDigest digest(const State& state);
 
  private:
@@ -54,6 +55,7 @@ class StateDigester {
   std::vector<Checkpoint> checkpoints_;  // [k]: after spawns [0, 64 k)
   std::size_t valid_chunks_ = 0;         // checkpoints [0, valid_chunks_] are of the last state digested
   std::int64_t last_tick_ = -1;
+  const State* last_state_ = nullptr;  // identity only, never read through
 };
 
 }  // namespace kernel

@@ -58,5 +58,26 @@ TEST(StateDigester, HashesWholeAStateThatDoesNotFollowTheLastOne) {
   }
 }
 
+TEST(StateDigester, HashesWholeAnotherStateOneStepOn) {
+  // Hangzhou with its signal plan and with the roadnet's fixed phase times: states one tick apart share a tick
+  // count and the spawn schedule, not which vehicles have entered and left.
+  const Model model = imin_test::model_of("hangzhou_4x4", DriverKind::cityflow, 900);
+  ModelOptions fixed_phases;
+  fixed_phases.use_signal_plan = false;
+  const Model other = imin_test::model_of("hangzhou_4x4", DriverKind::cityflow, 900, fixed_phases);
+  Simulator simulator(model), other_simulator(other);
+  State state(model), other_state(other);
+  StateDigester digester(std::max(model.spawns.size(), other.spawns.size()));
+  for (int k = 0; k < 600; ++k) {
+    simulator.step(state, nullptr);
+    other_simulator.step(other_state, nullptr);
+    if (k == 598) digester.digest(state);
+  }
+  // other_state is one tick after the state last digested, but another object: hashed whole.
+  ASSERT_NE(digest_state(state).fields[static_cast<std::size_t>(StateField::lifetimes)],
+            digest_state(other_state).fields[static_cast<std::size_t>(StateField::lifetimes)]);
+  EXPECT_EQ(digester.digest(other_state).total, digest_state(other_state).total);
+}
+
 }  // namespace
 }  // namespace kernel
