@@ -16,7 +16,8 @@ extern const char* const kTrajectoryHeader;
 // The id a vehicle has in files: CityFlow's `flow_<flow>_<k>`, or `placed_<p>` for vehicles placed at time 0.
 std::string vehicle_id(const kernel::Model& model, std::uint32_t ordinal);
 
-// Appends one CSV row for `point` to `out`; numbers are written in their shortest exact decimal form.
+// Appends one CSV row for `point` to `out`; numbers are written in their shortest exact decimal form. The plain
+// reference (std::to_chars per number) that TrajectoryRowFormatter, which `imin simulate` uses, is tested against.
 void append_trajectory_row(const kernel::Model& model, const kernel::DensePoint& point, std::string& out);
 
 }  // namespace imin_app
