@@ -166,7 +166,7 @@ imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::
           kernel/sim/idm_driver_test.cpp kernel/sim/state_digester_test.cpp)
 
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
-  SOURCES nn/activation_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp)
+  SOURCES nn/activation_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp nn/tanh_f32_test.cpp)
 
 # The int16 policy on a Cortex-M4 (QEMU mps2-an386) against the host, bit for bit, through the exported header
 # and through nn/ itself. The inputs are made at build time: the test policy and real observations

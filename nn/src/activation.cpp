@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tanh_lanes.hpp"
+
 namespace nn {
 namespace {
 
@@ -21,11 +23,13 @@ std::int16_t interpolate(const std::int16_t (&table)[257], std::int16_t x) {
 
 }  // namespace
 
+float tanh_f32(float x) { return tanh_lanes(x); }
+
 float activate(Activation kind, float x) {
   switch (kind) {
     case Activation::identity: return x;
     case Activation::relu: return x > 0.0f ? x : 0.0f;
-    case Activation::tanh: return std::tanh(x);
+    case Activation::tanh: return tanh_f32(x);
     case Activation::sigmoid: return 1.0f / (1.0f + std::exp(-x));
     case Activation::softplus: return std::log1p(std::exp(-std::fabs(x))) + (x > 0.0f ? x : 0.0f);
   }

@@ -1,7 +1,19 @@
 #include "nn/mlp.hpp"
 
+#include "forward_levels.hpp"
+
 namespace nn {
 namespace {
+
+// The widest layer of `mlp`, inputs and outputs both.
+std::size_t widest_layer(const MlpF32& mlp) {
+  std::size_t widest = 0;
+  for (std::uint32_t k = 0; k < mlp.layer_count; ++k) {
+    if (mlp.layers[k].inputs > widest) widest = mlp.layers[k].inputs;
+    if (mlp.layers[k].outputs > widest) widest = mlp.layers[k].outputs;
+  }
+  return widest;
+}
 
 template <class Mlp>
 std::size_t widest_hidden(const Mlp& mlp) {
@@ -55,11 +67,74 @@ void run(const Mlp& mlp, const T* input, std::uint32_t batch, T* output, T* scra
 
 }  // namespace
 
-std::size_t scratch_elements(const MlpF32& mlp, std::uint32_t batch) { return 2 * widest_hidden(mlp) * batch; }
+std::size_t scratch_elements(const MlpF32& mlp, std::uint32_t batch) {
+  const std::size_t rows = 2 * widest_hidden(mlp) * batch;
+  const std::size_t blocks = 2 * widest_layer(mlp) * detail::kWidestLanes;
+  return rows > blocks ? rows : blocks;
+}
 std::size_t scratch_elements(const MlpQ16& mlp, std::uint32_t batch) { return 2 * widest_hidden(mlp) * batch; }
 
-void forward(const MlpF32& mlp, const float* input, std::uint32_t batch, float* output, float* scratch) {
+void forward_reference(const MlpF32& mlp, const float* input, std::uint32_t batch, float* output, float* scratch) {
   run(mlp, input, batch, output, scratch);
+}
+
+bool simd_level_available(SimdLevel level) {
+  switch (level) {
+    case SimdLevel::scalar: return true;
+    case SimdLevel::sse2: return detail::kHasX86Kernels;
+    case SimdLevel::avx2: return detail::kHasX86Kernels && detail::processor_has_avx2();
+    case SimdLevel::avx512: return detail::kHasX86Kernels && detail::processor_has_avx512f();
+  }
+  return false;
+}
+
+SimdLevel best_simd_level() {
+  static const SimdLevel best = simd_level_available(SimdLevel::avx512) ? SimdLevel::avx512
+                                : simd_level_available(SimdLevel::avx2) ? SimdLevel::avx2
+                                : simd_level_available(SimdLevel::sse2) ? SimdLevel::sse2
+                                                                         : SimdLevel::scalar;
+  return best;
+}
+
+void forward_at(SimdLevel level, const MlpF32& mlp, const float* input, std::uint32_t batch, float* output,
+                float* scratch) {
+  if (batch == 0 || mlp.layer_count == 0) return;
+  if (!simd_level_available(level)) level = SimdLevel::scalar;
+  switch (level) {
+    case SimdLevel::sse2: detail::forward_sse2(mlp, input, batch, output, scratch); return;
+    case SimdLevel::avx2: detail::forward_avx2(mlp, input, batch, output, scratch); return;
+    case SimdLevel::avx512: detail::forward_avx512(mlp, input, batch, output, scratch); return;
+    case SimdLevel::scalar: break;
+  }
+  forward_reference(mlp, input, batch, output, scratch);
+}
+
+void forward(const MlpF32& mlp, const float* input, std::uint32_t batch, float* output, float* scratch) {
+  forward_at(best_simd_level(), mlp, input, batch, output, scratch);
+}
+
+std::size_t weights_by_input_elements(const MlpF32& mlp) {
+  std::size_t n = 0;
+  for (std::uint32_t k = 0; k < mlp.layer_count; ++k) {
+    n += static_cast<std::size_t>(mlp.layers[k].inputs) * mlp.layers[k].outputs;
+  }
+  return n;
+}
+
+MlpF32 with_weights_by_input(const MlpF32& mlp, float* storage, DenseF32* layers) {
+  float* next = storage;
+  for (std::uint32_t k = 0; k < mlp.layer_count; ++k) {
+    const DenseF32& from = mlp.layers[k];
+    for (std::uint32_t o = 0; o < from.outputs; ++o) {
+      for (std::uint32_t i = 0; i < from.inputs; ++i) {
+        next[static_cast<std::size_t>(i) * from.outputs + o] = from.weights[static_cast<std::size_t>(o) * from.inputs + i];
+      }
+    }
+    layers[k] = from;
+    layers[k].weights_by_input = next;
+    next += static_cast<std::size_t>(from.inputs) * from.outputs;
+  }
+  return {layers, mlp.layer_count};
 }
 
 void forward(const MlpQ16& mlp, const std::int16_t* input, std::uint32_t batch, std::int16_t* output,

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <vector>
 
@@ -125,6 +128,124 @@ TEST(MlpF32, ABatchEqualsItsRowsOneByOne) {
     EXPECT_EQ(one[1], out[2 * r + 1]);
   }
   EXPECT_EQ(nn::scratch_bytes(mlp, kBatch), 2u * 32 * kBatch * sizeof(float));
+  EXPECT_EQ(nn::scratch_elements(mlp, 1), 2u * 32 * 16);  // at least two 16-row blocks of the widest layer
+}
+
+// A network of the given widths with one activation per layer and weights, biases and inputs from `seed`; a few
+// weights are -0 and a few biases are -0 and large, so signed zeros and saturated tanh reach every path.
+FloatNet shaped_net(const std::vector<std::uint32_t>& widths, const std::vector<nn::Activation>& acts,
+                    std::uint64_t seed) {
+  FloatNet net;
+  Lcg lcg{seed};
+  for (std::size_t k = 0; k + 1 < widths.size(); ++k) {
+    std::vector<float> w(widths[k] * widths[k + 1]), b(widths[k + 1]);
+    for (float& v : w) v = static_cast<float>(2.0 * lcg.uniform() / std::sqrt(widths[k]));
+    for (float& v : b) v = static_cast<float>(0.5 * lcg.uniform());
+    w[0] = -0.0f;
+    b[0] = -0.0f;
+    if (b.size() > 1) b[1] = 30.0f;
+    net.weights.push_back(std::move(w));
+    net.biases.push_back(std::move(b));
+  }
+  for (std::size_t k = 0; k + 1 < widths.size(); ++k) {
+    net.layers.push_back({widths[k], widths[k + 1], net.weights[k].data(), net.biases[k].data(), acts[k]});
+  }
+  return net;
+}
+
+const nn::SimdLevel kLevels[] = {nn::SimdLevel::scalar, nn::SimdLevel::sse2, nn::SimdLevel::avx2,
+                                 nn::SimdLevel::avx512};
+
+// Every SIMD level, with and without weights by input, gives forward_reference's bits: on the policy shape and on
+// shapes whose widths leave tails at every block size, with every activation, at batches from 1 to 40 and 1,000.
+TEST(MlpF32, EverySimdLevelGivesTheReferenceBits) {
+  struct Shape {
+    std::vector<std::uint32_t> widths;
+    std::vector<nn::Activation> acts;
+  };
+  using A = nn::Activation;
+  const Shape shapes[] = {
+      {{11, 32, 32, 2}, {A::tanh, A::tanh, A::identity}},
+      {{11, 32, 32, 2}, {A::tanh, A::relu, A::identity}},
+      {{7, 19, 33, 5}, {A::relu, A::tanh, A::sigmoid}},
+      {{3, 17, 1}, {A::softplus, A::tanh}},
+      {{40, 1, 9}, {A::tanh, A::identity}},
+  };
+  int compared = 0;
+  for (std::size_t s = 0; s < std::size(shapes); ++s) {
+    const FloatNet net = shaped_net(shapes[s].widths, shapes[s].acts, 100 + s);
+    const nn::MlpF32 plain = net.mlp();
+    std::vector<float> by_input(nn::weights_by_input_elements(plain));
+    std::vector<nn::DenseF32> by_input_layers(plain.layer_count);
+    const nn::MlpF32 prepared = nn::with_weights_by_input(plain, by_input.data(), by_input_layers.data());
+    const std::uint32_t n_in = shapes[s].widths.front(), n_out = shapes[s].widths.back();
+    std::vector<std::uint32_t> batches;
+    for (std::uint32_t b = 1; b <= 40; ++b) batches.push_back(b);
+    batches.push_back(1000);
+    for (const std::uint32_t batch : batches) {
+      std::vector<float> in(n_in * batch);
+      Lcg lcg{batch * 31u + s};
+      for (float& v : in) v = static_cast<float>(3.0 * lcg.uniform());
+      in[0] = -0.0f;
+      std::vector<float> expected(n_out * batch), got(n_out * batch);
+      std::vector<float> scratch(nn::scratch_elements(plain, batch));
+      nn::forward_reference(plain, in.data(), batch, expected.data(), scratch.data());
+      for (const nn::SimdLevel level : kLevels) {
+        if (!nn::simd_level_available(level)) continue;
+        for (const nn::MlpF32* mlp : {&plain, &prepared}) {
+          std::fill(got.begin(), got.end(), 7.0f);
+          nn::forward_at(level, *mlp, in.data(), batch, got.data(), scratch.data());
+          for (std::size_t k = 0; k < got.size(); ++k) {
+            ASSERT_EQ(std::bit_cast<std::uint32_t>(got[k]), std::bit_cast<std::uint32_t>(expected[k]))
+                << "shape " << s << " level " << static_cast<int>(level) << (mlp == &prepared ? " by input" : "")
+                << " batch " << batch << " element " << k;
+          }
+          ++compared;
+        }
+      }
+    }
+  }
+  std::printf("compared %d runs; best level on this processor: %d\n", compared,
+              static_cast<int>(nn::best_simd_level()));
+  EXPECT_GT(compared, 0);
+}
+
+// tanh in SIMD lanes is tanh_f32 bit for bit: a 1-1 tanh network over inputs of every binade, NaN, infinities and
+// signed zeros, on every level.
+TEST(MlpF32, TanhInLanesIsTanhF32) {
+  const float one = 1.0f, zero = -0.0f;  // -0 + 1 x is x for every x, signed zeros included
+  const nn::DenseF32 layer{1, 1, &one, &zero, nn::Activation::tanh};
+  const nn::MlpF32 mlp{&layer, 1};
+  std::vector<float> in;
+  for (std::uint64_t b = 0; b < 0x100000000ull; b += 4099) in.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(b)));
+  for (const float v : {0.0f, -0.0f, std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                        std::numeric_limits<float>::quiet_NaN(), 0.75f, std::nextafter(0.75f, 0.0f), 10.0f, 9.0f}) {
+    in.push_back(v);
+  }
+  const auto batch = static_cast<std::uint32_t>(in.size());
+  std::vector<float> out(batch), scratch(nn::scratch_elements(mlp, batch));
+  for (const nn::SimdLevel level : kLevels) {
+    if (!nn::simd_level_available(level)) continue;
+    nn::forward_at(level, mlp, in.data(), batch, out.data(), scratch.data());
+    for (std::uint32_t k = 0; k < batch; ++k) {
+      const float expected = nn::tanh_f32(in[k]);
+      if (std::isnan(expected)) {
+        ASSERT_TRUE(std::isnan(out[k])) << in[k];
+      } else {
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(out[k]), std::bit_cast<std::uint32_t>(expected))
+            << "level " << static_cast<int>(level) << " at " << in[k];
+      }
+    }
+  }
+}
+
+TEST(MlpF32, TheBestLevelIsAvailableAndUsedByForward) {
+  EXPECT_TRUE(nn::simd_level_available(nn::best_simd_level()));
+  EXPECT_TRUE(nn::simd_level_available(nn::SimdLevel::scalar));
+#if defined(__x86_64__)
+  EXPECT_TRUE(nn::simd_level_available(nn::SimdLevel::sse2));
+  EXPECT_NE(nn::best_simd_level(), nn::SimdLevel::scalar);
+#endif
 }
 
 TEST(MlpQ16, MatchesAnIndependentReferenceOfTheDocumentedArithmetic) {

@@ -11,7 +11,12 @@ enum class Activation : std::uint8_t { identity = 0, relu = 1, tanh = 2, sigmoid
 // Whether `code` is one of the Activation values (for file readers).
 constexpr bool is_activation(std::uint8_t code) { return code <= 4; }
 
-// The float32 activation of `x`; softplus is log(1 + e^x), computed without overflow.
+// tanh(x) in float32, nn/'s own: within 1.04 units in the last place of the exact value over every float
+// (tests/nn/tanh_f32_test.cpp), odd, NaN for NaN, and the same bits in the scalar reference and in every SIMD
+// kernel (nn/src/tanh_lanes.hpp has the method; it replaces libm's tanhf, which has no SIMD twin).
+float tanh_f32(float x);
+
+// The float32 activation of `x`: tanh is tanh_f32; softplus is log(1 + e^x), computed without overflow.
 float activate(Activation kind, float x);
 
 // Fractional bits of every fixed-point activation: values are Q3.12 in int16 (range [-8, 8), step 1/4096).

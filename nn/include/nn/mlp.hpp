@@ -17,6 +17,9 @@ struct DenseF32 {
   const float* weights = nullptr;  // outputs x inputs, row-major
   const float* bias = nullptr;     // outputs
   Activation activation = Activation::identity;
+  // Optional: the same weights by input (inputs x outputs, W transposed), which lets forward() take single rows
+  // with outputs in SIMD lanes; with_weights_by_input() makes them. The results are the same without it.
+  const float* weights_by_input = nullptr;
 };
 
 // A float32 network: layers[k].inputs == layers[k - 1].outputs.
@@ -44,7 +47,8 @@ struct MlpQ16 {
   std::uint32_t layer_count = 0;
 };
 
-// Elements of scratch forward() needs for `batch` rows: two buffers of the widest hidden layer.
+// Elements of scratch forward() needs for `batch` rows: two buffers of the widest hidden layer per row, and at
+// least two blocks of 16 rows of the widest layer (the SIMD kernels' feature-major blocks).
 std::size_t scratch_elements(const MlpF32& mlp, std::uint32_t batch);
 std::size_t scratch_elements(const MlpQ16& mlp, std::uint32_t batch);
 
@@ -57,10 +61,37 @@ inline std::size_t scratch_bytes(const MlpQ16& mlp, std::uint32_t batch) {
 }
 
 // Evaluates `mlp` on `batch` input rows (input: batch x inputs of layer 0), writing batch x outputs of the last
-// layer to `output`; `scratch` holds scratch_elements(mlp, batch) elements.
+// layer to `output`; `scratch` holds scratch_elements(mlp, batch) elements. The float32 network runs on the best
+// SIMD level of this processor (best_simd_level()) and gives forward_reference's bits on every level.
 void forward(const MlpF32& mlp, const float* input, std::uint32_t batch, float* output, float* scratch);
 void forward(const MlpQ16& mlp, const std::int16_t* input, std::uint32_t batch, std::int16_t* output,
              std::int16_t* scratch);
+
+// The float32 reference kernel: one row at a time, one output at a time, bias first and then + w[i] * x[i] in
+// input order, then the activation (activate()). Every SIMD level reproduces it bit for bit.
+void forward_reference(const MlpF32& mlp, const float* input, std::uint32_t batch, float* output, float* scratch);
+
+// The instruction sets the float32 forward pass has kernels for, from slowest to fastest. `scalar` is the
+// reference; sse2 (4 samples per vector), avx2 (8) and avx512 (16) exist on x86-64 builds only.
+enum class SimdLevel : std::uint8_t { scalar = 0, sse2 = 1, avx2 = 2, avx512 = 3 };
+
+// Whether this build and processor can run `level` (the operating system's support for the registers included).
+bool simd_level_available(SimdLevel level);
+
+// The fastest level simd_level_available() allows; what forward() uses.
+SimdLevel best_simd_level();
+
+// forward() on a chosen level; a level that is not available runs the reference instead.
+void forward_at(SimdLevel level, const MlpF32& mlp, const float* input, std::uint32_t batch, float* output,
+                float* scratch);
+
+// Floats with_weights_by_input() needs for `mlp`: the sum of every layer's inputs x outputs.
+std::size_t weights_by_input_elements(const MlpF32& mlp);
+
+// Writes every layer's weights by input into `storage` (weights_by_input_elements(mlp) floats) and returns `mlp`
+// with those layers: copies of mlp's descriptors in `layers` (mlp.layer_count of them) pointing at `storage`.
+// Both must outlive the returned network, and stay in step with mlp's weights (make it again after a change).
+MlpF32 with_weights_by_input(const MlpF32& mlp, float* storage, DenseF32* layers);
 
 // The largest |accumulator| a fixed-point layer can reach over all int16 inputs: |bias| + sum |w| * 32768 plus
 // the rounding term; forward() is free of int32 overflow when this is below 2^31 for every output (the quantizer
