@@ -37,7 +37,8 @@ class Simulator {
 
   // The network, mode and sampling seed the policy driver uses from the next step on. Checks the network's shape
   // (kernel/policy_input.hpp); grows the inference scratch only for a network wider than any before, so a
-  // training loop that changes only the weights allocates nothing after its first call.
+  // training loop that changes only the weights allocates nothing after its first call. A float32 network's
+  // weights are also copied by input (nn::with_weights_by_input) here, so new weights need a new call.
   Expected<void> set_policy(const PolicyInput& policy);
 
   // The model being simulated.
@@ -94,6 +95,7 @@ class Simulator {
   std::vector<double> guard_gap_;
   // The policy driver's input and batch buffers.
   std::vector<float> policy_floats_;
+  std::vector<float> policy_weights_by_input_;  // a float32 network's weights by input (nn::with_weights_by_input)
   std::vector<std::int16_t> policy_fixed_;
   PolicyWorkspace policy_;
   std::vector<DensePoint> points_;

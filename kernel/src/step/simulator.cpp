@@ -61,6 +61,11 @@ Expected<void> Simulator::set_policy(const PolicyInput& policy) {
     policy_fixed_.assign(elements, 0);
   }
   policy_.input = policy;
+  if (policy.network.format == nn::NumberFormat::float32) {
+    // The weights by input let the network take a lone vehicle with its outputs in SIMD lanes (same results).
+    policy_weights_by_input_.resize(nn::weights_by_input_elements(policy.network.mlp_f32()));
+    nn::with_weights_by_input(policy.network.mlp_f32(), policy_weights_by_input_.data(), policy_.input.network.f32);
+  }
   policy_.ready = true;
   policy_.features = policy_floats_.data();
   policy_.outputs = policy_.features + static_cast<std::size_t>(n) * kFeatureCount;

@@ -163,8 +163,9 @@ TEST(PolicyDriver, EveryPointReportsTheFeaturesSeenTheActionDrawnAndTheBetaHead)
       float expected[kFeatureCount];
       observation_features(model, r.point, expected);
       ASSERT_EQ(r.features, std::vector<float>(expected, expected + kFeatureCount));
-      float output[2], scratch[64];
-      nn::forward(network.mlp_f32(), expected, 1, output, scratch);
+      float output[2];
+      std::vector<float> scratch(nn::scratch_elements(network.mlp_f32(), 1));
+      nn::forward(network.mlp_f32(), expected, 1, output, scratch.data());
       const nn::BetaParams head = nn::beta_head(output[0], output[1]);
       ASSERT_EQ(r.point.alpha, static_cast<double>(head.alpha));
       ASSERT_EQ(r.point.beta, static_cast<double>(head.beta));
