@@ -210,12 +210,9 @@ TEST(MlpF32, EverySimdLevelGivesTheReferenceBits) {
   EXPECT_GT(compared, 0);
 }
 
-// tanh in SIMD lanes is tanh_f32 bit for bit: a 1-1 tanh network over inputs of every binade, NaN, infinities and
-// signed zeros, on every level.
-TEST(MlpF32, TanhInLanesIsTanhF32) {
-  const float one = 1.0f, zero = -0.0f;  // -0 + 1 x is x for every x, signed zeros included
-  const nn::DenseF32 layer{1, 1, &one, &zero, nn::Activation::tanh};
-  const nn::MlpF32 mlp{&layer, 1};
+// Every activation in SIMD lanes is the scalar one bit for bit (tanh is tanh_f32): a 1-1 network over inputs of
+// every binade, NaN, infinities and signed zeros, on every level.
+TEST(MlpF32, ActivationsInLanesAreTheScalarOnes) {
   std::vector<float> in;
   for (std::uint64_t b = 0; b < 0x100000000ull; b += 4099) in.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(b)));
   for (const float v : {0.0f, -0.0f, std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
@@ -223,20 +220,27 @@ TEST(MlpF32, TanhInLanesIsTanhF32) {
     in.push_back(v);
   }
   const auto batch = static_cast<std::uint32_t>(in.size());
-  std::vector<float> out(batch), scratch(nn::scratch_elements(mlp, batch));
-  for (const nn::SimdLevel level : kLevels) {
-    if (!nn::simd_level_available(level)) continue;
-    nn::forward_at(level, mlp, in.data(), batch, out.data(), scratch.data());
-    for (std::uint32_t k = 0; k < batch; ++k) {
-      const float expected = nn::tanh_f32(in[k]);
-      if (std::isnan(expected)) {
-        ASSERT_TRUE(std::isnan(out[k])) << in[k];
-      } else {
-        ASSERT_EQ(std::bit_cast<std::uint32_t>(out[k]), std::bit_cast<std::uint32_t>(expected))
-            << "level " << static_cast<int>(level) << " at " << in[k];
+  const float one = 1.0f, zero = -0.0f;  // -0 + 1 x is x for every x, signed zeros included
+  for (const nn::Activation kind : {nn::Activation::identity, nn::Activation::relu, nn::Activation::tanh,
+                                    nn::Activation::sigmoid, nn::Activation::softplus}) {
+    const nn::DenseF32 layer{1, 1, &one, &zero, kind};
+    const nn::MlpF32 mlp{&layer, 1};
+    std::vector<float> out(batch), scratch(nn::scratch_elements(mlp, batch));
+    for (const nn::SimdLevel level : kLevels) {
+      if (!nn::simd_level_available(level)) continue;
+      nn::forward_at(level, mlp, in.data(), batch, out.data(), scratch.data());
+      for (std::uint32_t k = 0; k < batch; ++k) {
+        const float expected = nn::activate(kind, in[k]);
+        if (std::isnan(expected)) {
+          ASSERT_TRUE(std::isnan(out[k])) << in[k];
+        } else {
+          ASSERT_EQ(std::bit_cast<std::uint32_t>(out[k]), std::bit_cast<std::uint32_t>(expected))
+              << "activation " << static_cast<int>(kind) << " level " << static_cast<int>(level) << " at " << in[k];
+        }
       }
     }
   }
+  EXPECT_EQ(nn::tanh_f32(-0.0f), nn::activate(nn::Activation::tanh, -0.0f));
 }
 
 TEST(MlpF32, TheBestLevelIsAvailableAndUsedByForward) {
