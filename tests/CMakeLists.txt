@@ -177,8 +177,12 @@ imin_target_defaults(make_test_policy)
 set(policy_dir ${CMAKE_CURRENT_BINARY_DIR}/embedded_policy/generated)
 add_custom_command(
   OUTPUT ${policy_dir}/policy.h ${policy_dir}/policy_model.h ${policy_dir}/policy_observations.h
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${policy_dir}
+         ${policy_dir}/float/policy_f32.h ${policy_dir}/float/policy_f32_model.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${policy_dir}/float
   COMMAND make_test_policy ${policy_dir}/policy.imn ${policy_dir}/policy_observations.h
+  COMMAND imin export --model ${policy_dir}/policy.imn --format c-header --out ${policy_dir}/float/policy_f32.h
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${policy_dir}/policy.imn -DOUTPUT=${policy_dir}/float/policy_f32_model.h
+          -DNAME=imin_policy_model -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/embed_file.cmake
   COMMAND imin export --model ${policy_dir}/policy.imn --quantize int16 --format imn --out ${policy_dir}/policy_q16.imn
   COMMAND imin export --model ${policy_dir}/policy_q16.imn --format c-header --out ${policy_dir}/policy.h
   COMMAND ${CMAKE_COMMAND} -DINPUT=${policy_dir}/policy_q16.imn -DOUTPUT=${policy_dir}/policy_model.h
@@ -191,6 +195,14 @@ add_executable(policy_check_host embedded/policy/policy_check.cpp ${policy_dir}/
 target_include_directories(policy_check_host PRIVATE ${policy_dir})
 target_link_libraries(policy_check_host PRIVATE imin::nn)
 target_compile_options(policy_check_host PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
+# The float32 header against nn/ on the host, bit for bit (tests/embedded/policy/float_header_check.cpp).
+add_executable(float_header_check embedded/policy/float_header_check.cpp ${policy_dir}/float/policy_f32.h
+               ${policy_dir}/float/policy_f32_model.h ${policy_dir}/policy_observations.h)
+target_include_directories(float_header_check PRIVATE ${policy_dir}/float ${policy_dir})
+target_link_libraries(float_header_check PRIVATE imin::nn)
+imin_target_defaults(float_header_check)
+add_test(NAME nn.float_header_matches_nn COMMAND float_header_check)
+set_tests_properties(nn.float_header_matches_nn PROPERTIES LABELS nn)
 find_program(IMIN_QEMU_ARM qemu-system-arm)
 add_test(NAME embedded.policy_on_cortex_m4_matches_the_host
          COMMAND ${CMAKE_COMMAND} -DHOST_CHECK=$<TARGET_FILE:policy_check_host> -DPOLICY_DIR=${policy_dir}

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Prints the float32 polynomial coefficients of nn::tanh_f32 (nn/src/tanh_f32.hpp):
-  P, with tanh(a) ~ a + a s P(s), s = a^2, on 0 <= a <= SMALL_LIMIT (degree SMALL_DEGREE in s);
-  Q, with e^r ~ 1 + r + r^2 Q(r), on |r| <= ln(2)/2 (degree EXP_DEGREE in r).
-Each is the interpolant at Chebyshev nodes (near-minimax), converted to the monomial basis in double and rounded
-to float32. Pure Python, no dependencies. Usage: tools/gen-tanh-coefficients.py; paste its lines into the header."""
+"""Prints the float32 constants of nn::tanh_f32 (the method: nn/src/tanh_lanes.hpp):
+  P, with tanh(a) ~ a + a s P(s), s = a^2, on 0 <= a <= SMALL_LIMIT (degree SMALL_DEGREE - 1 in s);
+  Q, with e^r ~ (r + 1) + r^2 Q(r), on |r| <= ln(2)/2 (degree EXP_DEGREE - 2 in r);
+  ln 2 in two parts and 1 / ln 2.
+Each polynomial is the interpolant at Chebyshev nodes (near-minimax), converted to the monomial basis in double and
+rounded to float32. Pure Python, no dependencies.
+Usage: tools/gen-tanh-coefficients.py; its values go into nn/include/nn/tanh_f32_constants.hpp."""
 import math
 import struct
 

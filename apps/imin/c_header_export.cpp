@@ -4,6 +4,8 @@
 #include <set>
 #include <vector>
 
+#include "nn/tanh_f32_constants.hpp"
+
 namespace imin_app {
 namespace {
 
@@ -38,6 +40,14 @@ void array(std::string& out, const char* type, const std::string& name, const T*
   out += "\n};\n";
 }
 
+// `value` as a C99 hexadecimal float literal: exact, so the header's constants are nn/'s bits.
+std::string hex_literal(float value) {
+  char text[40];
+  const bool negative = value < 0.0f;
+  const auto end = std::to_chars(text, text + sizeof text, negative ? -value : value, std::chars_format::hex).ptr;
+  return std::string(negative ? "-0x" : "0x") + std::string(text, end) + "f";
+}
+
 std::string int32_literal(std::int32_t v) {
   return v == INT32_MIN ? std::string("(-2147483647 - 1)") : std::to_string(v);
 }
@@ -45,6 +55,7 @@ std::string int32_literal(std::int32_t v) {
 }  // namespace
 
 std::string c_header(const nn::Model& model, const std::string& p) {
+  namespace C = nn::tanh_f32_constants;
   const bool fixed = model.format == nn::NumberFormat::q16;
   const std::uint32_t n = model.layer_count;
   const std::uint32_t inputs = fixed ? model.q16[0].inputs : model.f32[0].inputs;
@@ -68,7 +79,7 @@ std::string c_header(const nn::Model& model, const std::string& p) {
     out += "#if defined(__ARM_FEATURE_DSP) || defined(__ARM_FEATURE_SAT)\n#include <arm_acle.h>\n#endif\n"
            "#if defined(__ARM_FEATURE_DSP)\n#include <string.h>\n#endif\n";
   }
-  if (!fixed) out += "#include <math.h>\n";
+  if (!fixed) out += "#include <math.h>\n#include <string.h>\n";
   out += "\n#define " + guard + "_INPUTS " + std::to_string(inputs) + "\n#define " + guard + "_OUTPUTS " +
          std::to_string(outputs) + "\n#define " + guard + "_OUTPUT_SCALE " + float_literal(model.output_scale) + "\n\n";
   std::set<nn::Activation> tables;
@@ -158,10 +169,44 @@ std::string c_header(const nn::Model& model, const std::string& p) {
            "  const int32_t beta = 4096 + " + p + "_interpolate(" + p + "_base_softplus, " + p + "_step_softplus, z1);\n"
            "  return (int32_t)(((int64_t)alpha << 15) / (alpha + beta));\n}\n";
   } else {
+    // nn::tanh_f32 (nn/src/tanh_lanes.hpp), operation for operation, so the header gives nn/'s bits wherever
+    // float arithmetic is IEEE single precision without contraction.
+    out += "\n/* tanh as nn/ computes it (nn::tanh_f32), operation for operation: with IEEE single precision and no\n"
+           "   fused multiply-add (-ffp-contract=off, GCC's default in ISO C modes) it gives nn/'s bits. */\n"
+           "static inline float " + p + "_tanh(float x) {\n"
+           "  uint32_t bits, magnitude_bits, magic_bits, two_k_bits;\n"
+           "  float a, s, p, small, y, shifted, k, r, q, e_r, two_k, e, large, magnitude;\n"
+           "  const float magic = " + hex_literal(C::kRoundShift) + ";\n"
+           "  memcpy(&bits, &x, 4);\n"
+           "  magnitude_bits = bits & 0x7fffffffu;\n"
+           "  memcpy(&a, &magnitude_bits, 4);\n"
+           "  s = a * a;\n"
+           "  p = " + hex_literal(C::kP[5]) + ";\n";
+    for (int j = 4; j >= 0; --j) out += "  p = p * s + " + hex_literal(C::kP[j]) + ";\n";
+    out += "  small = a + (a * s) * p;\n"
+           "  y = a + a;\n"
+           "  y = " + hex_literal(C::kClamp) + " < y ? " + hex_literal(C::kClamp) + " : y;\n"
+           "  shifted = y * " + hex_literal(C::kLog2E) + " + magic;\n"
+           "  k = shifted - magic;\n"
+           "  r = (y - k * " + hex_literal(C::kLn2Hi) + ") - k * " + hex_literal(C::kLn2Lo) + ";\n"
+           "  q = " + hex_literal(C::kQ[4]) + ";\n";
+    for (int j = 3; j >= 0; --j) out += "  q = q * r + " + hex_literal(C::kQ[j]) + ";\n";
+    out += "  e_r = (r + 1.0f) + (r * r) * q;\n"
+           "  memcpy(&two_k_bits, &shifted, 4);\n"
+           "  memcpy(&magic_bits, &magic, 4);\n"
+           "  two_k_bits = (two_k_bits - magic_bits + 127u) << 23;\n"
+           "  memcpy(&two_k, &two_k_bits, 4);\n"
+           "  e = e_r * two_k;\n"
+           "  large = 1.0f - 2.0f / (e + 1.0f);\n"
+           "  magnitude = a < " + hex_literal(C::kSmallLimit) + " ? small : large;\n"
+           "  memcpy(&magnitude_bits, &magnitude, 4);\n"
+           "  magnitude_bits |= bits & 0x80000000u;\n"
+           "  memcpy(&magnitude, &magnitude_bits, 4);\n"
+           "  return magnitude;\n}\n";
     out += "\nstatic inline float " + p + "_activate(int kind, float x) {\n"
            "  switch (kind) {\n"
            "    case 1: return x > 0.0f ? x : 0.0f;\n"
-           "    case 2: return tanhf(x);\n"
+           "    case 2: return " + p + "_tanh(x);\n"
            "    case 3: return 1.0f / (1.0f + expf(-x));\n"
            "    case 4: return log1pf(expf(-fabsf(x))) + (x > 0.0f ? x : 0.0f);\n"
            "    default: return x;\n  }\n}\n\n";

@@ -10,11 +10,13 @@
 //              rounds to 1 in float32.
 // Both branches are computed and one is selected, so a vector has no branch. NaN propagates (every comparison
 // that selects is false for NaN and picks the operand that carries it). No multiply is fused with an add
-// (the tree builds with -ffp-contract=off). Coefficients: tools/gen-tanh-coefficients.py. The error against
+// (the tree builds with -ffp-contract=off). Constants: nn/tanh_f32_constants.hpp. The error against
 // double precision over every float, held by tests/nn/tanh_f32_test.cpp, is at most 1.04 units in the last place.
 #pragma once
 
 #include <cstdint>
+
+#include "nn/tanh_f32_constants.hpp"
 
 namespace nn {
 namespace {
@@ -48,6 +50,7 @@ inline F float_of(typename LaneBits<F>::type b) {
 // tanh(x), lane by lane; see the file comment for the method and its error.
 template <class F>
 inline F tanh_lanes(F x) {
+  namespace C = tanh_f32_constants;
   using U = typename LaneBits<F>::type;
   const U bits = bits_of(x);
   const U sign = bits & 0x80000000u;
@@ -55,32 +58,25 @@ inline F tanh_lanes(F x) {
 
   // Small |x|: the odd polynomial, Horner in s.
   const F s = a * a;
-  F p = splat<F>(0x1.f4908ap-10f);
-  p = p * s + -0x1.03f99ap-7f;
-  p = p * s + 0x1.622538p-6f;
-  p = p * s + -0x1.b9d7aep-5f;
-  p = p * s + 0x1.111042p-3f;
-  p = p * s + -0x1.555554p-2f;
+  F p = splat<F>(C::kP[5]);
+  for (int j = 4; j >= 0; --j) p = p * s + C::kP[j];
   const F small = a + (a * s) * p;
 
   // Large |x|: through e^(2a). The clamp keeps NaN (20 < NaN is false).
   F y = a + a;
-  y = 20.0f < y ? splat<F>(20.0f) : y;
-  const F shifted = y * 0x1.715476p+0f + 0x1.8p23f;  // round(y / ln 2) in the low mantissa bits
-  const F k = shifted - 0x1.8p23f;
-  const F r = (y - k * 0x1.62ep-1f) - k * 0x1.0bfbe8p-15f;
-  F q = splat<F>(0x1.6d10fcp-10f);
-  q = q * r + 0x1.120b62p-7f;
-  q = q * r + 0x1.55551ap-5f;
-  q = q * r + 0x1.5554dep-3f;
-  q = q * r + 0x1p-1f;
+  y = C::kClamp < y ? splat<F>(C::kClamp) : y;
+  const F shifted = y * C::kLog2E + C::kRoundShift;  // round(y / ln 2) in the low mantissa bits
+  const F k = shifted - C::kRoundShift;
+  const F r = (y - k * C::kLn2Hi) - k * C::kLn2Lo;
+  F q = splat<F>(C::kQ[4]);
+  for (int j = 3; j >= 0; --j) q = q * r + C::kQ[j];
   const F e_r = (r + 1.0f) + (r * r) * q;
   // 2^k from k's bits (0 <= k <= 29): unsigned arithmetic, so a NaN's garbage bits are not undefined behaviour.
-  const U two_k = (bits_of(shifted) - bits_of(0x1.8p23f) + 127u) << 23;
+  const U two_k = (bits_of(shifted) - bits_of(C::kRoundShift) + 127u) << 23;
   const F e = e_r * float_of<F>(two_k);
   const F large = 1.0f - 2.0f / (e + 1.0f);
 
-  const F magnitude = a < 0.75f ? small : large;
+  const F magnitude = a < C::kSmallLimit ? small : large;
   return float_of<F>(bits_of(magnitude) | sign);
 }
 
