@@ -1,7 +1,8 @@
 // Policy inference throughput on one thread: decisions per second of the paper's 11-32-32-2 policy (tanh hidden
 // layers), float32 and int16 fixed point, one observation at a time and in batches of 1,000. Float32 runs the
 // reference kernel (one scalar sum per output) and forward() on every SIMD level this processor has, with the
-// weights by input that the kernel's policy driver prepares (PolicyPrepared) and without them.
+// weights by input that the kernel's policy driver prepares (PolicyPrepared) and without them, and a relu variant
+// that has no tanh.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -58,6 +59,16 @@ BENCHMARK(BM_PolicyFloat32Prepared)->ArgsProduct({{1, 1000}, {1, 2, 3}});
 
 void BM_PolicyFloat32(benchmark::State& bench) { run_level(bench, policy().mlp()); }
 BENCHMARK(BM_PolicyFloat32)->ArgsProduct({{1, 1000}, {1, 2, 3}});
+
+// The same shape with relu hidden layers on the best level: the multiply-adds alone, to show what the 64 tanh of a
+// decision cost (docs/NN.md).
+void BM_PolicyFloat32ReluHidden(benchmark::State& bench) {
+  static const learner::FloatMlp relu = learner::initial_mlp({11, 32, 32, 2}, nn::Activation::relu, 3, 1);
+  run_float32(bench, relu.mlp(), [](const nn::MlpF32& m, const float* in, std::uint32_t batch, float* out, float* s) {
+    nn::forward(m, in, batch, out, s);
+  });
+}
+BENCHMARK(BM_PolicyFloat32ReluHidden)->Arg(1000);
 
 void BM_PolicyInt16(benchmark::State& bench) {
   const auto batch = static_cast<std::uint32_t>(bench.range(0));
