@@ -125,7 +125,7 @@ inline void row_layer(const DenseF32& layer, const float* x, float* y) {
     const float* w = layer.weights + static_cast<std::size_t>(o) * layer.inputs;
     float sum = layer.bias[o];
     for (std::uint32_t i = 0; i < layer.inputs; ++i) sum += w[i] * x[i];
-    y[o] = layer.activation == Activation::tanh ? tanh_lanes(sum) : activate(layer.activation, sum);
+    y[o] = activate(layer.activation, sum);
   }
 }
 

@@ -243,7 +243,7 @@ TEST(MlpF32, ActivationsInLanesAreTheScalarOnes) {
   EXPECT_EQ(nn::tanh_f32(-0.0f), nn::activate(nn::Activation::tanh, -0.0f));
 }
 
-TEST(MlpF32, TheBestLevelIsAvailableAndUsedByForward) {
+TEST(MlpF32, TheBestLevelIsAvailable) {
   EXPECT_TRUE(nn::simd_level_available(nn::best_simd_level()));
   EXPECT_TRUE(nn::simd_level_available(nn::SimdLevel::scalar));
 #if defined(__x86_64__)

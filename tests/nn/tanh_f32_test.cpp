@@ -45,7 +45,7 @@ double worst_error(std::uint32_t stride, float* where, std::uint64_t* asymmetric
   return worst;
 }
 
-TEST(TanhF32, IsWithinOneAndAHundredthUlpOfDoublePrecision) {
+TEST(TanhF32, IsWithinOnePointZeroFourUlpOfDoublePrecision) {
   const char* every = std::getenv("IMIN_TANH_EVERY_FLOAT");
   const std::uint32_t stride = every != nullptr && every[0] == '1' ? 1 : 61;
   float where = 0.0f;
