@@ -7,10 +7,10 @@
 #include "kernel/model_builder.hpp"
 #include "kernel/random/samplers.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
-#include "learner/beta_policy.hpp"
-#include "learner/discriminator.hpp"
-#include "learner/gail_trainer.hpp"
-#include "learner/trpo.hpp"
+#include "learner/distributions/beta_policy.hpp"
+#include "learner/nets/discriminator.hpp"
+#include "learner/methods/gail_trainer.hpp"
+#include "learner/rl/trpo.hpp"
 
 namespace {
 

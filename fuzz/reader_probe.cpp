@@ -13,7 +13,7 @@
 #include "kernel/spec/scenario_catalog.hpp"
 #include "kernel/spec/signal_plan.hpp"
 #include "krauss_model_file.hpp"
-#include "learner/training_checkpoint.hpp"
+#include "learner/training/checkpoint.hpp"
 #include "model_io.hpp"
 #include "nn/mlp.hpp"
 #include "run_log.hpp"

@@ -1,31 +1,31 @@
 # learner: training and evaluation (may allocate). Sees everything below it; nothing below sees it.
 add_library(imin_learner STATIC
-  src/elementary_functions.cpp
-  src/special_functions.cpp
-  src/quantizer.cpp
-  src/metrics.cpp
-  src/expert_data.cpp
-  src/evaluation.cpp
-  src/float_mlp.cpp
+  src/data/expert_data.cpp
+  src/data/gap_filling.cpp
+  src/data/interpolation_set.cpp
+  src/data/interpolator_pretraining.cpp
   src/distributions/beta_distribution.cpp
+  src/distributions/beta_policy.cpp
+  src/eval/evaluation.cpp
+  src/eval/metrics.cpp
+  src/export/quantizer.cpp
+  src/math/elementary_functions.cpp
+  src/math/special_functions.cpp
+  src/methods/behavioural_cloning.cpp
+  src/methods/gail_trainer.cpp
+  src/methods/imin_gail_trainer.cpp
+  src/methods/krauss_calibration.cpp
+  src/nets/discriminator.cpp
+  src/nets/float_mlp.cpp
+  src/nets/indnet.cpp
   src/nets/trainable_mlp.cpp
   src/optim/adam.cpp
   src/optim/conjugate_gradient.cpp
-  src/distributions/beta_policy.cpp
   src/rl/advantage.cpp
   src/rl/rollout.cpp
   src/rl/trpo.cpp
-  src/rl/training_checkpoint.cpp
   src/rl/trpo_trainer.cpp
-  src/gail/discriminator.cpp
-  src/gail/gail_trainer.cpp
-  src/imitation/behavioural_cloning.cpp
-  src/calibration/calibration.cpp
-  src/interpolation/interpolation_set.cpp
-  src/interpolation/indnet.cpp
-  src/interpolation/imin_gail_trainer.cpp
-  src/interpolation/gap_filling.cpp
-  src/interpolation/interpolator_pretraining.cpp
+  src/training/checkpoint.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

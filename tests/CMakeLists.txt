@@ -41,15 +41,29 @@ imin_add_gtest(kernel_spec_tests LABELS kernel LIBRARIES imin::kernel_spec nlohm
           kernel/spec/cityflow_scenario_test.cpp kernel/spec/route_planner_test.cpp)
 
 imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel_spec
-  SOURCES learner/special_functions_test.cpp learner/elementary_functions_test.cpp learner/metrics_test.cpp learner/evaluation_test.cpp learner/quantizer_test.cpp learner/quantizer_bound_test.cpp
-          learner/distributions/beta_distribution_test.cpp learner/nets/trainable_mlp_test.cpp learner/optim/adam_test.cpp
-          learner/distributions/beta_policy_test.cpp learner/rl/advantage_test.cpp learner/rl/trpo_test.cpp
-          learner/rl/rollout_test.cpp learner/rl/trpo_trainer_test.cpp
-          learner/rl/training_checkpoint_test.cpp
-          learner/gail/discriminator_test.cpp learner/gail/gail_trainer_test.cpp learner/imitation/behavioural_cloning_test.cpp
-          learner/calibration/calibration_test.cpp
-          learner/interpolation/interpolation_set_test.cpp learner/interpolation/indnet_test.cpp
-          learner/interpolation/imin_gail_trainer_test.cpp learner/interpolation/gap_filling_test.cpp)
+  SOURCES learner/data/gap_filling_test.cpp
+          learner/data/interpolation_set_test.cpp
+          learner/distributions/beta_distribution_test.cpp
+          learner/distributions/beta_policy_test.cpp
+          learner/eval/evaluation_test.cpp
+          learner/eval/metrics_test.cpp
+          learner/export/quantizer_bound_test.cpp
+          learner/export/quantizer_test.cpp
+          learner/math/elementary_functions_test.cpp
+          learner/math/special_functions_test.cpp
+          learner/methods/behavioural_cloning_test.cpp
+          learner/methods/gail_trainer_test.cpp
+          learner/methods/imin_gail_trainer_test.cpp
+          learner/methods/krauss_calibration_test.cpp
+          learner/nets/discriminator_test.cpp
+          learner/nets/indnet_test.cpp
+          learner/nets/trainable_mlp_test.cpp
+          learner/optim/adam_test.cpp
+          learner/rl/advantage_test.cpp
+          learner/rl/rollout_test.cpp
+          learner/rl/trpo_test.cpp
+          learner/rl/trpo_trainer_test.cpp
+          learner/training/checkpoint_test.cpp)
 
 # The include rules of DESIGN.md section 2 and STYLE.md, read from the sources themselves.
 add_test(NAME layering.include_rules

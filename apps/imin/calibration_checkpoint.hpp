@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "kernel/expected.hpp"
-#include "learner/calibration.hpp"
+#include "learner/methods/krauss_calibration.hpp"
 
 namespace imin_app {
 

@@ -12,7 +12,7 @@
 #include "kernel/simulator.hpp"
 #include "trajectory_csv.hpp"
 #include "krauss_model_file.hpp"
-#include "learner/evaluation.hpp"
+#include "learner/eval/evaluation.hpp"
 #include "run_spec.hpp"
 
 namespace imin_app {

@@ -10,7 +10,7 @@
 
 #include "kernel/expected.hpp"
 #include "kernel/model.hpp"
-#include "learner/expert_data.hpp"
+#include "learner/data/expert_data.hpp"
 
 namespace imin_app {
 

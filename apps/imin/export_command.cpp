@@ -7,11 +7,11 @@
 #include "c_header_export.hpp"
 #include "hal/file.hpp"
 #include "kernel/observation_features.hpp"
-#include "learner/interpolation_set.hpp"
-#include "learner/interpolator_pretraining.hpp"
+#include "learner/data/interpolation_set.hpp"
+#include "learner/data/interpolator_pretraining.hpp"
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
-#include "learner/quantizer.hpp"
+#include "learner/export/quantizer.hpp"
 #include "model_io.hpp"
 
 namespace imin_app {

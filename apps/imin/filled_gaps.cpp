@@ -1,8 +1,8 @@
 #include "filled_gaps.hpp"
 
-#include "learner/indnet.hpp"
-#include "learner/interpolator_pretraining.hpp"
-#include "learner/trainable_mlp.hpp"
+#include "learner/nets/indnet.hpp"
+#include "learner/data/interpolator_pretraining.hpp"
+#include "learner/nets/trainable_mlp.hpp"
 
 namespace imin_app {
 

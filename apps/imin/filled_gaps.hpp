@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "kernel/expected.hpp"
-#include "learner/gap_filling.hpp"
+#include "learner/data/gap_filling.hpp"
 #include "nn/model_file.hpp"
 
 namespace imin_app {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "kernel/expected.hpp"
-#include "learner/calibration.hpp"
+#include "learner/methods/krauss_calibration.hpp"
 
 namespace imin_app {
 

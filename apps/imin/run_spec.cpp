@@ -8,7 +8,7 @@
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 #include "krauss_model_file.hpp"
-#include "learner/calibration.hpp"
+#include "learner/methods/krauss_calibration.hpp"
 
 #include <optional>
 

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "hal/file.hpp"
-#include "learner/float_mlp.hpp"
-#include "learner/training_checkpoint.hpp"
+#include "learner/nets/float_mlp.hpp"
+#include "learner/training/checkpoint.hpp"
 #include "nn/model_file.hpp"
 
 namespace {

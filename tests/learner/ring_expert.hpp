@@ -7,7 +7,7 @@
 #include "kernel/model_builder.hpp"
 #include "kernel/observation_features.hpp"
 #include "kernel/sim/sim_fixtures.hpp"
-#include "learner/expert_data.hpp"
+#include "learner/data/expert_data.hpp"
 
 namespace imin_test {
 

@@ -1,10 +1,10 @@
-#include "learner/beta_distribution.hpp"
+#include "learner/distributions/beta_distribution.hpp"
 
-#include "learner/elementary_functions.hpp"
+#include "learner/math/elementary_functions.hpp"
 
 #include <cmath>
 
-#include "learner/special_functions.hpp"
+#include "learner/math/special_functions.hpp"
 
 namespace learner {
 namespace {

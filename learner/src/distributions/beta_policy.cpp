@@ -1,6 +1,6 @@
-#include "learner/beta_policy.hpp"
+#include "learner/distributions/beta_policy.hpp"
 
-#include "learner/elementary_functions.hpp"
+#include "learner/math/elementary_functions.hpp"
 
 #include <cmath>
 

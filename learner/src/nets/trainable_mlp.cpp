@@ -1,6 +1,6 @@
-#include "learner/trainable_mlp.hpp"
+#include "learner/nets/trainable_mlp.hpp"
 
-#include "learner/elementary_functions.hpp"
+#include "learner/math/elementary_functions.hpp"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
-#include "learner/adam.hpp"
+#include "learner/optim/adam.hpp"
 
-#include "learner/elementary_functions.hpp"
+#include "learner/math/elementary_functions.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "learner/conjugate_gradient.hpp"
+#include "learner/optim/conjugate_gradient.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "learner/advantage.hpp"
+#include "learner/rl/advantage.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "learner/rollout.hpp"
+#include "learner/rl/rollout.hpp"
 
 #include <algorithm>
 #include <thread>

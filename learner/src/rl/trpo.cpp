@@ -1,14 +1,14 @@
-#include "learner/trpo.hpp"
+#include "learner/rl/trpo.hpp"
 
-#include "learner/elementary_functions.hpp"
+#include "learner/math/elementary_functions.hpp"
 
 #include <cmath>
 
 #include "hal/clock.hpp"
-#include "learner/advantage.hpp"
-#include "learner/beta_policy.hpp"
-#include "learner/conjugate_gradient.hpp"
-#include "learner/shuffle.hpp"
+#include "learner/rl/advantage.hpp"
+#include "learner/distributions/beta_policy.hpp"
+#include "learner/optim/conjugate_gradient.hpp"
+#include "learner/optim/shuffle.hpp"
 
 namespace learner {
 namespace {

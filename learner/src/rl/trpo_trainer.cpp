@@ -1,4 +1,4 @@
-#include "learner/trpo_trainer.hpp"
+#include "learner/rl/trpo_trainer.hpp"
 
 #include "hal/clock.hpp"
 #include "kernel/canonical_hash.hpp"

@@ -12,7 +12,7 @@
 #include "kernel/observation_features.hpp"
 #include "kernel/simulator.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
-#include "learner/float_mlp.hpp"
+#include "learner/nets/float_mlp.hpp"
 #include "nn/activation.hpp"
 #include "nn/model_file.hpp"
 

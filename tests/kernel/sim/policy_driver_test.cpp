@@ -10,8 +10,8 @@
 
 #include "kernel/observation_features.hpp"
 #include "kernel/state_hash.hpp"
-#include "learner/float_mlp.hpp"
-#include "learner/quantizer.hpp"
+#include "learner/nets/float_mlp.hpp"
+#include "learner/export/quantizer.hpp"
 #include "nn/beta_head.hpp"
 #include "nn/model_file.hpp"
 #include "sim_fixtures.hpp"

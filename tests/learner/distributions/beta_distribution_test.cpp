@@ -2,7 +2,7 @@
 // information against a finite-difference Hessian of the KL (1e-5), and the invariants a density must keep: it
 // integrates to 1 with the right mean and variance, KL(p || p) = 0 <= KL(p || q), entropy matches -E[log p], and
 // clamped actions at the boundaries give finite log-densities.
-#include "learner/beta_distribution.hpp"
+#include "learner/distributions/beta_distribution.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The Beta policy over a batch: the mean KL's gradient against finite differences, the analytic Fisher-vector
 // product against a finite-difference Hessian-vector product of the mean KL at the old policy (1e-5), and F
 // symmetric positive semi-definite; conjugate gradient on F + damping against a direct solve.
-#include "learner/beta_policy.hpp"
+#include "learner/distributions/beta_policy.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
 #include "learner/central_differences.hpp"
-#include "learner/conjugate_gradient.hpp"
+#include "learner/optim/conjugate_gradient.hpp"
 
 namespace {
 

@@ -2,7 +2,7 @@
 // gradients likewise, forward mode against reverse mode (u . J v = J^T u . v to 1e-10), forward mode against a
 // finite difference along a direction, the forward pass against nn/'s float32 network of the same weights, and the
 // round trip through float32 and an .imn model.
-#include "learner/trainable_mlp.hpp"
+#include "learner/nets/trainable_mlp.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Adam: the first steps against the published update written out by hand, convergence on a convex quadratic, and
 // a restore from saved state continuing exactly as an uninterrupted run.
-#include "learner/adam.hpp"
+#include "learner/optim/adam.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // GAE: lambda = 1 gives the discounted return minus the value, lambda = 0 the one-step TD error; an exit stops
 // the return while a time-limit cut bootstraps from the value after it; standardising gives mean 0, deviation 1.
-#include "learner/advantage.hpp"
+#include "learner/rl/advantage.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,14 +1,14 @@
 // Rollouts: every vehicle's points form one trajectory in time order, ending at its exit or at the time limit
 // (with the features of the state after the cut for bootstrapping); the batch is bit-identical for 1 and 2
 // threads; a worker steps without allocating after its first step.
-#include "learner/rollout.hpp"
+#include "learner/rl/rollout.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 
 #include "kernel/sim/sim_fixtures.hpp"
-#include "learner/float_mlp.hpp"
+#include "learner/nets/float_mlp.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace {

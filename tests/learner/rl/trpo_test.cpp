@@ -1,7 +1,7 @@
 // TRPO's parts: the surrogate's and the value loss's gradients against central differences (relative error below
 // 1e-6), an update that stays within the KL bound and raises the surrogate, and a line search forced to fail that
 // leaves the policy's weights bit-identical.
-#include "learner/trpo.hpp"
+#include "learner/rl/trpo.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <cstring>
 
 #include "kernel/random/samplers.hpp"
-#include "learner/beta_policy.hpp"
+#include "learner/distributions/beta_policy.hpp"
 #include "learner/central_differences.hpp"
 
 namespace {

@@ -3,7 +3,7 @@
 // policy must come within 5 % of it in a fixed budget, no accepted step may exceed the KL bound, and the run must be
 // a function of its seed only: the same weight hash for the same seed, another for another seed, the same for 1
 // and 2 threads, the same when resumed from a checkpoint, and a pinned golden hash.
-#include "learner/trpo_trainer.hpp"
+#include "learner/rl/trpo_trainer.hpp"
 
 #include <gtest/gtest.h>
 

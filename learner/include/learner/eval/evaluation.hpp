@@ -1,0 +1,48 @@
+// Evaluation (DESIGN.md section 6): the policy drives every vehicle of the scenario at once, with the expert's
+// spawns and the Beta mean, and its dense trajectories are compared with the expert's (learner/metrics.hpp).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "kernel/model.hpp"
+#include "kernel/state.hpp"
+#include "learner/data/expert_data.hpp"
+#include "learner/eval/metrics.hpp"
+#include "nn/model_file.hpp"
+
+namespace learner {
+
+// The trajectories of one run of `model` (policy driver) with `network`'s Beta mean: every vehicle's route
+// distance and speed per step, and its travel time when it left the network. `end_ms` receives the run's end.
+std::vector<VehicleTrack> policy_tracks(const kernel::Model& model, const nn::Model& network, std::int64_t* end_ms);
+
+// The same for a model whose driver needs no policy (cityflow, krauss, idm, ...).
+std::vector<VehicleTrack> driver_tracks(const kernel::Model& model, std::int64_t* end_ms);
+
+// How an expert's dense.csv recorded its vehicles, so that generated tracks can be read the same way.
+struct RecordingRule {
+  bool from_first_step = false;  // each vehicle first recorded after its first step (the paper's environment)
+};
+
+// The trajectories of one run of `model` (with `network` for the policy driver, else nullptr) as a dense.csv
+// records them: points on lanes only (lane links left out), each vehicle's travel time read from its points as
+// expert_tracks reads an expert's (first to last point, for those whose last point comes before the run's last).
+// `counters` (may be null) receives the run's final counters (kernel::check_finite_speeds takes them).
+std::vector<VehicleTrack> recorded_tracks(const kernel::Model& model, const nn::Model* network,
+                                          const RecordingRule& rule, std::int64_t* end_ms,
+                                          kernel::StateCounters* counters = nullptr);
+
+// The expert's tracks, a vehicle counted as having completed its trip when its last point comes before the last
+// second of the data (it left the network; the others were still driving when the recording stopped).
+std::vector<VehicleTrack> expert_tracks(const ExpertTrajectories& expert);
+
+// On a ring nobody leaves: each track's travel time becomes the time of its first lap of `lap_m`.
+void use_first_lap_times(std::vector<VehicleTrack>& tracks, double lap_m);
+
+// The metrics of `network` driving `model` against `expert` (their travel times as the caller set them);
+// `ring_lap_m` > 0 measures travel time as the first lap on both sides.
+TrajectoryMetrics evaluate_policy(const kernel::Model& model, const nn::Model& network,
+                                  std::vector<VehicleTrack> expert, double ring_lap_m = 0.0);
+
+}  // namespace learner

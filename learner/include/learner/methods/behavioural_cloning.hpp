@@ -1,0 +1,65 @@
+// Behavioural cloning (DESIGN.md section 5): the policy regresses the expert's action on its state, by Beta maximum
+// likelihood (the default) or by the squared error of the Beta mean, with Adam over shuffled minibatches.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "kernel/random/random_stream.hpp"
+#include "kernel/expected.hpp"
+#include "learner/optim/adam.hpp"
+#include "learner/nets/trainable_mlp.hpp"
+#include "learner/training/checkpoint.hpp"
+
+namespace learner {
+
+// Which loss behavioural cloning minimises.
+enum class BcLoss { beta_likelihood, mean_squared_error };
+
+// BC's settings.
+struct BcOptions {
+  BcLoss loss = BcLoss::beta_likelihood;
+  int epochs = 50;
+  int minibatch = 64;
+};
+
+// The loss over a batch: minus the mean Beta log-likelihood of the actions, or the mean of (Beta mean - action)^2,
+// with its gradient in the policy's parameters added to `gradient` when not null.
+double bc_loss(const TrainableMlp& policy, const Eigen::MatrixXd& observations, const std::vector<double>& actions,
+               BcLoss loss, Eigen::VectorXd* gradient, MlpCache* scratch = nullptr);
+
+// Trains `policy` on (observations, actions) and returns the loss over all of them at the end.
+double train_bc(TrainableMlp& policy, Adam& adam, const Eigen::MatrixXd& observations,
+                const std::vector<double>& actions, const BcOptions& options, kernel::random::RandomStream& shuffle);
+
+// BC one epoch at a time, with the state a checkpoint needs (the policy, its Adam state, the shuffle stream and
+// the epoch count), so that a run resumed after epoch k equals the uninterrupted one bit for bit.
+class BcTrainer {
+ public:
+  // A policy of tanh `hidden` layers (weights from RandomStream(seed, 1)) regressing `actions` on `observations`
+  // (one column per point); the shuffle stream is RandomStream(seed, 2).
+  BcTrainer(Eigen::MatrixXd observations, std::vector<double> actions, BcOptions options, std::uint64_t seed,
+            std::vector<std::uint32_t> hidden = {32, 32}, AdamOptions adam = {});
+
+  // Trains one epoch and returns the loss over all points after it.
+  double epoch();
+
+  std::uint64_t epochs_done() const { return epochs_done_; }
+  const TrainableMlp& policy() const { return policy_; }
+
+  // The state between epochs (method "bc", no value network, the policy's Adam), and resuming from it.
+  TrainingCheckpoint checkpoint() const;
+  kernel::Expected<void> restore(const TrainingCheckpoint& checkpoint);
+
+ private:
+  Eigen::MatrixXd observations_;
+  std::vector<double> actions_;
+  BcOptions options_;
+  std::uint64_t seed_;
+  TrainableMlp policy_;
+  Adam adam_;
+  kernel::random::RandomStream shuffle_;
+  std::uint64_t epochs_done_ = 0;
+};
+
+}  // namespace learner

@@ -1,0 +1,65 @@
+// GAIL (Ho and Ermon, 2016; DESIGN.md section 5) with TRPO as the generator's update: each iteration the
+// discriminator D(s, a) learns to tell the expert's points from the rollouts' (10 epochs, minibatch 32, Adam, on
+// balanced minibatches), then every generated point is rewarded -log(1 - D + 1e-8) and TRPO takes its step. The
+// checkpoint holds the discriminator beside the policy and value function, so a resumed run equals an
+// uninterrupted one bit for bit.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "learner/nets/discriminator.hpp"
+#include "learner/rl/trpo_trainer.hpp"
+
+namespace learner {
+
+// GAIL's settings beyond TRPO's.
+struct GailOptions {
+  TrainerOptions trainer;
+  int discriminator_epochs = 10;
+  int discriminator_minibatch = 32;
+  AdamOptions discriminator_adam;                 // learning rate 1e-3
+  std::vector<std::uint32_t> discriminator_hidden = {32, 32};
+};
+
+// One GAIL iteration's report.
+struct GailReport {
+  IterationReport generator;                      // mean_return is the mean GAIL return
+  DiscriminatorReport discriminator;
+};
+
+// The loop.
+class GailTrainer {
+ public:
+  // A trainer for `model` (policy driver; must outlive it) imitating `expert_inputs` (features and action per column,
+  // learner::state_action_inputs of the expert's points).
+  GailTrainer(const kernel::Model& model, GailOptions options, Eigen::MatrixXd expert_inputs);
+  GailTrainer(const GailTrainer&) = delete;
+  GailTrainer& operator=(const GailTrainer&) = delete;
+
+  // One iteration: rollouts, discriminator, rewards, TRPO.
+  GailReport iterate();
+
+  const TrpoTrainer& generator() const { return *generator_; }
+  const TrainableMlp& discriminator() const { return discriminator_; }
+
+  // The state between iterations (the discriminator is auxiliary network 0), and resuming from it.
+  TrainingCheckpoint checkpoint() const;
+  kernel::Expected<void> restore(const TrainingCheckpoint& checkpoint);
+
+  // A hash of every network's parameters and optimiser state.
+  std::uint64_t weight_hash() const;
+
+ private:
+  void reward(RolloutBatch& batch);
+
+  GailOptions options_;
+  Eigen::MatrixXd expert_;
+  TrainableMlp discriminator_;
+  Adam discriminator_adam_;
+  kernel::random::RandomStream discriminator_stream_;
+  DiscriminatorReport last_;
+  std::unique_ptr<TrpoTrainer> generator_;
+};
+
+}  // namespace learner

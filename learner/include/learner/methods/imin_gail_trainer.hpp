@@ -1,0 +1,71 @@
+// ImIn-GAIL (the paper's Algorithm 1; DESIGN.md section 5): each iteration rolls the policy out, rewards every
+// generated point -log(1 - D + 1e-8) with InDNet's discriminator module, takes the TRPO step, then interpolates the
+// sparse expert with InDNet's interpolator, downsamples the rollouts by the model's cameras into interpolation
+// examples with known answers, and trains InDNet on the joint loss. The checkpoint holds the interpolator and the
+// discriminator beside the policy and value function, so a resumed run equals an uninterrupted one bit for bit.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "learner/nets/indnet.hpp"
+#include "learner/rl/trpo_trainer.hpp"
+
+namespace learner {
+
+// ImIn-GAIL's settings beyond TRPO's.
+struct ImInGailOptions {
+  TrainerOptions trainer;
+  InDNetOptions indnet;
+};
+
+// One iteration's report.
+struct ImInGailReport {
+  IterationReport generator;      // mean_return is the mean reward-sum of the rollouts
+  InDNetReport indnet;
+  std::size_t examples = 0;       // generated interpolation examples of the iteration
+  double seconds_indnet = 0.0;    // wall seconds of the InDNet update (reporting only)
+};
+
+// The loop.
+class ImInGailTrainer {
+ public:
+  // A trainer for `model` (policy driver, with the cameras the expert was observed by; must outlive it) imitating
+  // the sparse expert `sparse` (points in vehicle, then time order).
+  ImInGailTrainer(const kernel::Model& model, ImInGailOptions options, const ExpertTrajectories& sparse);
+  ImInGailTrainer(const ImInGailTrainer&) = delete;
+  ImInGailTrainer& operator=(const ImInGailTrainer&) = delete;
+
+  // Replaces the interpolator's initial weights by `pretrained` (an interpolator of this run's shape, e.g. one
+  // pretrained for the two-step variants) before the first iteration; refuses another shape or structure.
+  kernel::Expected<void> start_from_interpolator(const TrainableMlp& pretrained);
+
+  // One iteration of Algorithm 1.
+  ImInGailReport iterate();
+
+  const TrpoTrainer& generator() const { return *generator_; }
+  const InDNet& indnet() const { return net_; }
+  // What the expert's sparse data gave: gaps to interpolate and vehicles without any.
+  const ExpertGaps& expert_gaps() const { return gaps_; }
+
+  // The state between iterations (auxiliary networks: 0 the interpolator, 1 the discriminator), and resuming.
+  TrainingCheckpoint checkpoint() const;
+  kernel::Expected<void> restore(const TrainingCheckpoint& checkpoint);
+
+  // A hash of every network's parameters and optimiser state.
+  std::uint64_t weight_hash() const;
+
+ private:
+  ImInGailOptions options_;
+  ExpertGaps gaps_;
+  Eigen::MatrixXd expert_points_;
+  InDNet net_;
+  Adam interpolator_adam_;
+  Adam discriminator_adam_;
+  kernel::random::RandomStream shuffle_;
+  RolloutBatch last_batch_;       // the rollouts the TRPO step just used, for the InDNet update
+  Eigen::MatrixXd last_points_;   // their normalised driving points (rewarded, downsampled and discriminated)
+  std::unique_ptr<TrpoTrainer> generator_;
+};
+
+}  // namespace learner

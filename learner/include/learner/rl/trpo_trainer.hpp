@@ -1,0 +1,89 @@
+// TrpoTrainer: the TRPO training loop on one scenario (DESIGN.md section 5). Each iteration runs
+// `rollouts_per_iteration` rollouts of the current policy (sampling, one seed each, on `threads` threads), lets a
+// reward function score every sample, and takes one TRPO update. The run is a pure function of the seed: the
+// networks start from (seed, stream) draws, the rollout seeds and the minibatch order come from two counter-based
+// streams whose positions a checkpoint records, so a resumed run equals an uninterrupted one bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "kernel/model.hpp"
+#include "learner/optim/adam.hpp"
+#include "learner/nets/float_mlp.hpp"
+#include "learner/rl/rollout.hpp"
+#include "learner/training/checkpoint.hpp"
+#include "learner/rl/trpo.hpp"
+
+namespace learner {
+
+// Scores every sample of a batch: fills batch.rewards (one per sample).
+using RewardFunction = std::function<void(RolloutBatch& batch)>;
+
+// The training run's settings.
+struct TrainerOptions {
+  std::uint64_t seed = 1;
+  int rollouts_per_iteration = 1;
+  int threads = 1;
+  double speed_scale_mps = 20.0;              // action x in (0, 1) times this is the next speed
+  std::vector<std::uint32_t> hidden = {32, 32};  // both networks, tanh
+  TrpoOptions trpo;
+  AdamOptions value_adam;                     // learning rate 1e-3
+};
+
+// One iteration's report.
+struct IterationReport {
+  std::uint64_t iteration = 0;                // 1 for the first
+  std::size_t samples = 0;
+  double mean_return = 0.0;                   // mean over trajectories of the sum of rewards
+  TrpoReport update;
+  // Wall seconds of the iteration's parts (reporting only; nothing depends on them).
+  double seconds_rollout = 0.0;
+  double seconds_reward = 0.0;                // the reward function (GAIL: the discriminator's training)
+  double seconds_update = 0.0;
+};
+
+// The loop.
+class TrpoTrainer {
+ public:
+  // A trainer for `model` (policy driver; must outlive the trainer) scored by `reward`.
+  TrpoTrainer(const kernel::Model& model, TrainerOptions options, RewardFunction reward);
+
+  // One iteration: rollouts, rewards, TRPO update.
+  IterationReport iterate();
+
+  // Iterations taken so far.
+  std::uint64_t iteration() const { return iteration_; }
+  const TrainableMlp& policy() const { return policy_; }
+  const TrainableMlp& value() const { return value_; }
+  const TrainerOptions& options() const { return options_; }
+
+  // The policy as a float32 network for nn/ and the kernel (its nn::Model is learner::float_model(..., scale)).
+  FloatMlp float_policy() const { return to_float_mlp(policy_); }
+
+  // The state between iterations, and resuming from it (same model, options and reward assumed); the restore
+  // refuses networks of another shape than the options give.
+  TrainingCheckpoint checkpoint() const;
+  kernel::Expected<void> restore(const TrainingCheckpoint& checkpoint);
+
+  // A hash of both networks' parameters and the Adam state (16 hex digits when printed).
+  std::uint64_t weight_hash() const;
+
+ private:
+  const kernel::Model& model_;
+  TrainerOptions options_;
+  RewardFunction reward_;
+  TrainableMlp policy_;
+  TrainableMlp value_;
+  Adam value_adam_;
+  TrpoWorkspace workspace_;
+  kernel::random::RandomStream rollout_seeds_;
+  kernel::random::RandomStream shuffle_;
+  std::uint64_t iteration_ = 0;
+};
+
+// The mean over trajectories of the summed rewards of `batch`.
+double mean_return(const RolloutBatch& batch);
+
+}  // namespace learner

@@ -1,0 +1,113 @@
+#include "learner/nets/discriminator.hpp"
+
+#include <algorithm>
+
+#include "learner/math/elementary_functions.hpp"
+#include "learner/optim/shuffle.hpp"
+
+namespace learner {
+namespace {
+
+// Mean BCE of one class (label 1 or 0) over the columns of `inputs`, and the fraction it gets right.
+void class_loss(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs, double label, double* loss,
+                double* accuracy) {
+  MlpCache cache;
+  const Eigen::MatrixXd& z = discriminator.forward(inputs, &cache);
+  double total = 0.0;
+  std::size_t right = 0;
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    total += label > 0.5 ? det::softplus(-z(0, s)) : det::softplus(z(0, s));
+    right += (label > 0.5) == (z(0, s) > 0.0) ? 1 : 0;
+  }
+  const auto n = static_cast<double>(std::max<Eigen::Index>(z.cols(), 1));
+  *loss = total / n;
+  *accuracy = static_cast<double>(right) / n;
+}
+
+}  // namespace
+
+Eigen::MatrixXd state_action_inputs(const Eigen::MatrixXd& observations, const std::vector<double>& actions) {
+  Eigen::MatrixXd inputs(observations.rows() + 1, observations.cols());
+  inputs.topRows(observations.rows()) = observations;
+  for (Eigen::Index s = 0; s < observations.cols(); ++s) inputs(observations.rows(), s) = actions[static_cast<std::size_t>(s)];
+  return inputs;
+}
+
+double discriminator_loss(const TrainableMlp& discriminator, const DiscriminatorBatch& batch, Eigen::VectorXd* gradient,
+                          MlpCache* scratch) {
+  MlpCache local;
+  MlpCache& cache = scratch != nullptr ? *scratch : local;
+  const Eigen::MatrixXd& z = discriminator.forward(batch.inputs, &cache);
+  const auto n = static_cast<double>(z.cols());
+  double total = 0.0;
+  Eigen::MatrixXd d_z(1, gradient != nullptr ? z.cols() : 0);
+  for (Eigen::Index s = 0; s < z.cols(); ++s) {
+    const double y = batch.labels[static_cast<std::size_t>(s)];
+    // -y log sigmoid(z) - (1 - y) log sigmoid(-z) = y softplus(-z) + (1 - y) softplus(z); d/dz = sigmoid(z) - y.
+    total += y * det::softplus(-z(0, s)) + (1.0 - y) * det::softplus(z(0, s));
+    if (gradient != nullptr) d_z(0, s) = (det::sigmoid(z(0, s)) - y) / n;
+  }
+  if (gradient != nullptr) discriminator.backward(cache, d_z, gradient);
+  return total / n;
+}
+
+std::vector<double> discriminator_probabilities(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs) {
+  MlpCache cache;
+  const Eigen::MatrixXd& z = discriminator.forward(inputs, &cache);
+  std::vector<double> d(static_cast<std::size_t>(z.cols()));
+  for (Eigen::Index s = 0; s < z.cols(); ++s) d[static_cast<std::size_t>(s)] = det::sigmoid(z(0, s));
+  return d;
+}
+
+std::vector<double> gail_rewards(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs) {
+  MlpCache cache;
+  const Eigen::MatrixXd& z = discriminator.forward(inputs, &cache);
+  std::vector<double> r(static_cast<std::size_t>(z.cols()));
+  // 1 - D = sigmoid(-z), computed without the cancellation of 1 - sigmoid(z).
+  for (Eigen::Index s = 0; s < z.cols(); ++s) r[static_cast<std::size_t>(s)] = -det::log(det::sigmoid(-z(0, s)) + kRewardEpsilon);
+  return r;
+}
+
+DiscriminatorReport train_discriminator(TrainableMlp& discriminator, Adam& adam, const Eigen::MatrixXd& expert,
+                                        const Eigen::MatrixXd& generated, int epochs, int minibatch,
+                                        kernel::random::RandomStream& shuffle) {
+  DiscriminatorReport report;
+  const std::size_t n_g = static_cast<std::size_t>(generated.cols());
+  const std::size_t n_e = static_cast<std::size_t>(expert.cols());
+  if (n_g == 0 || n_e == 0) return report;
+  const std::size_t size = static_cast<std::size_t>(std::max(minibatch, 1));
+  std::vector<std::size_t> g_order = identity_order(n_g), e_order = identity_order(n_e);
+  shuffle_in_place(e_order, shuffle);
+  std::size_t e_at = 0;
+  DiscriminatorBatch batch;
+  MlpCache cache;
+  Eigen::VectorXd gradient(static_cast<Eigen::Index>(discriminator.parameter_count()));
+  for (int epoch = 0; epoch < epochs; ++epoch) {
+    shuffle_in_place(g_order, shuffle);
+    for (std::size_t start = 0; start < n_g; start += size) {
+      const std::size_t m = std::min(size, n_g - start);
+      batch.inputs.resize(generated.rows(), static_cast<Eigen::Index>(2 * m));
+      batch.labels.assign(2 * m, 0.0);
+      for (std::size_t k = 0; k < m; ++k) {
+        batch.inputs.col(static_cast<Eigen::Index>(k)) = generated.col(static_cast<Eigen::Index>(g_order[start + k]));
+        if (e_at == n_e) {  // the expert cycle starts again, in a new order
+          shuffle_in_place(e_order, shuffle);
+          e_at = 0;
+        }
+        batch.inputs.col(static_cast<Eigen::Index>(m + k)) = expert.col(static_cast<Eigen::Index>(e_order[e_at++]));
+        batch.labels[m + k] = 1.0;
+      }
+      gradient.setZero();
+      discriminator_loss(discriminator, batch, &gradient, &cache);
+      adam.step(discriminator.parameters(), gradient);
+      ++report.steps;
+    }
+  }
+  double loss_e = 0.0, loss_g = 0.0;
+  class_loss(discriminator, expert, 1.0, &loss_e, &report.expert_accuracy);
+  class_loss(discriminator, generated, 0.0, &loss_g, &report.generated_accuracy);
+  report.loss = 0.5 * (loss_e + loss_g);
+  return report;
+}
+
+}  // namespace learner

@@ -1,0 +1,100 @@
+// GAIL end to end on the ring: imitating the dense IDM expert brings the policy's trajectories closer to the
+// expert's (RMSE of position against the untrained policy); the run is a function of its seed, and a run resumed
+// from a checkpoint equals the uninterrupted one.
+#include "learner/methods/gail_trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "kernel/observation_features.hpp"
+#include "kernel/sim/sim_fixtures.hpp"
+#include "learner/ring_expert.hpp"
+#include "learner/eval/evaluation.hpp"
+
+namespace {
+
+constexpr int kSeconds = 120;
+
+// The IDM expert's dense points on the ring, as expert data, and its tracks.
+struct Expert {
+  learner::ExpertTrajectories data;
+  Eigen::MatrixXd inputs;
+};
+
+const Expert& ring_expert() {
+  static const Expert expert = [] {
+    Expert e;
+    e.data = imin_test::simulate_ring_expert(kSeconds).dense;
+    e.inputs = learner::state_action_inputs(e.data.observations(), e.data.actions(20.0));
+    return e;
+  }();
+  return expert;
+}
+
+const kernel::Model& ring_policy_model() {
+  static const kernel::Model model = imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds);
+  return model;
+}
+
+learner::GailOptions options(std::uint64_t seed) {
+  learner::GailOptions o;
+  o.trainer.seed = seed;
+  o.trainer.rollouts_per_iteration = 2;
+  o.trainer.threads = 2;
+  return o;
+}
+
+double rmse_pos_km(const learner::GailTrainer& trainer) {
+  const learner::FloatMlp policy = trainer.generator().float_policy();
+  return learner::evaluate_policy(ring_policy_model(), learner::float_model(policy, 20.0f),
+                                  learner::expert_tracks(ring_expert().data), 230.0)
+      .rmse_pos_km;
+}
+
+TEST(GailTrainer, ImitatingTheDenseRingExpertHalvesThePositionError) {
+  learner::GailTrainer trainer(ring_policy_model(), options(1), ring_expert().inputs);
+  const double before = rmse_pos_km(trainer);
+  learner::GailReport last;
+  for (int k = 0; k < 30; ++k) last = trainer.iterate();
+  std::printf("iteration 30: GAIL return %.2f, D accuracy expert %.2f generated %.2f\n", last.generator.mean_return,
+              last.discriminator.expert_accuracy, last.discriminator.generated_accuracy);
+  const double after = rmse_pos_km(trainer);
+  std::printf("rmse_pos %.4f km untrained, %.4f km after 30 iterations\n", before, after);
+  EXPECT_LT(after, 0.5 * before);
+}
+
+const kernel::Model& short_ring() {
+  static const kernel::Model model = imin_test::model_of("ring", kernel::DriverKind::policy, 30);
+  return model;
+}
+
+TEST(GailTrainer, AResumedRunEqualsTheUninterruptedOneAndTheSeedDecides) {
+  learner::GailTrainer uninterrupted(short_ring(), options(3), ring_expert().inputs);
+  for (int k = 0; k < 3; ++k) uninterrupted.iterate();
+  learner::GailTrainer first(short_ring(), options(3), ring_expert().inputs);
+  first.iterate();
+  const std::vector<std::uint8_t> bytes = learner::encode_checkpoint(first.checkpoint());
+  const kernel::Expected<learner::TrainingCheckpoint> c = learner::decode_checkpoint(bytes.data(), bytes.size());
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  learner::GailOptions one_thread = options(3);
+  one_thread.trainer.threads = 1;
+  learner::GailTrainer resumed(short_ring(), one_thread, ring_expert().inputs);
+  ASSERT_TRUE(resumed.restore(c.value()).ok());
+  resumed.iterate();
+  resumed.iterate();
+  EXPECT_EQ(resumed.weight_hash(), uninterrupted.weight_hash());
+  learner::GailTrainer other(short_ring(), options(4), ring_expert().inputs);
+  for (int k = 0; k < 3; ++k) other.iterate();
+  EXPECT_NE(other.weight_hash(), uninterrupted.weight_hash());
+  // A TRPO checkpoint (no discriminator) is refused, and so is a GAIL one without its discriminator.
+  learner::TrpoTrainer plain(short_ring(), options(3).trainer, [](learner::RolloutBatch&) {});
+  const kernel::Expected<void> refused = resumed.restore(plain.checkpoint());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message, "the checkpoint is from trpo training, not gail");
+  learner::TrainingCheckpoint bare = c.value();
+  bare.auxiliary.clear();
+  EXPECT_EQ(resumed.restore(bare).error().message, "the checkpoint has 0 auxiliary networks; expected 1, the discriminator");
+}
+
+}  // namespace

@@ -1,0 +1,120 @@
+// ImIn-GAIL end to end on the ring, from the IDM expert's camera sightings (four cameras): on a small budget the
+// interpolator's error on each iteration's fresh (held-out) generated examples falls, and the policy's RMSE_pos
+// improves on the untrained policy's; the run is a function of its seed, and a resumed run equals the
+// uninterrupted one.
+#include "learner/methods/imin_gail_trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "kernel/observation_features.hpp"
+#include "kernel/sim/sim_fixtures.hpp"
+#include "learner/ring_expert.hpp"
+#include "learner/eval/evaluation.hpp"
+
+namespace {
+
+constexpr int kSeconds = 120;
+
+const imin_test::RingExpert& ring_expert() {
+  static const imin_test::RingExpert expert = imin_test::simulate_ring_expert(kSeconds);
+  return expert;
+}
+
+const kernel::Model& ring_model(int seconds) {
+  static const kernel::Model full = imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds, imin_test::ring_cameras());
+  static const kernel::Model short_one = imin_test::model_of("ring", kernel::DriverKind::policy, 30, imin_test::ring_cameras());
+  return seconds == kSeconds ? full : short_one;
+}
+
+learner::ImInGailOptions options(std::uint64_t seed) {
+  learner::ImInGailOptions o;
+  o.trainer.seed = seed;
+  o.trainer.rollouts_per_iteration = 2;
+  o.trainer.threads = 2;
+  return o;
+}
+
+double rmse_pos_km(const learner::ImInGailTrainer& trainer) {
+  const learner::FloatMlp policy = trainer.generator().float_policy();
+  return learner::evaluate_policy(ring_model(kSeconds), learner::float_model(policy, 20.0f),
+                                  learner::expert_tracks(ring_expert().dense), 230.0)
+      .rmse_pos_km;
+}
+
+TEST(ImInGailTrainer, OnTheSparseRingExpertTheInterpolatorLearnsAndThePositionErrorFalls) {
+  ASSERT_LT(ring_expert().sparse.points.size(), ring_expert().dense.points.size() / 5);
+  learner::ImInGailOptions one_rollout = options(1);
+  one_rollout.trainer.rollouts_per_iteration = 1;  // the smallest budget that shows it (ASan runs this test too)
+  learner::ImInGailTrainer trainer(ring_model(kSeconds), one_rollout, ring_expert().sparse);
+  EXPECT_GT(trainer.expert_gaps().queries.size(), 0u);
+  EXPECT_EQ(trainer.expert_gaps().vehicles, 22u);
+  const double before = rmse_pos_km(trainer);
+  std::vector<double> held_out;
+  for (int k = 0; k < 20; ++k) {
+    const learner::ImInGailReport r = trainer.iterate();
+    ASSERT_GT(r.examples, 0u);
+    held_out.push_back(r.indnet.before.rmse);
+    if (k % 5 == 4) {
+      std::printf("iteration %d: held-out interpolation rmse %.4f (speed %.3f m/s), loss %.4f (int %.4f, D %.4f), "
+                  "D acc %.2f/%.2f\n", k + 1, r.indnet.before.rmse, r.indnet.before.speed_rmse_mps, r.indnet.loss.total,
+                  r.indnet.loss.interpolation, r.indnet.loss.discrimination, r.indnet.expert_accuracy,
+                  r.indnet.generated_accuracy);
+    }
+  }
+  const double after = rmse_pos_km(trainer);
+  std::printf("rmse_pos %.4f km untrained, %.4f km after 20 iterations; held-out interpolation rmse %.4f -> %.4f\n",
+              before, after, held_out.front(), held_out.back());
+  EXPECT_LT(held_out.back(), 0.5 * held_out.front());
+  EXPECT_LT(after, before);
+}
+
+TEST(ImInGailTrainer, AResumedRunEqualsTheUninterruptedOneAndTheSeedDecides) {
+  learner::ImInGailTrainer uninterrupted(ring_model(30), options(3), ring_expert().sparse);
+  for (int k = 0; k < 3; ++k) uninterrupted.iterate();
+  learner::ImInGailTrainer first(ring_model(30), options(3), ring_expert().sparse);
+  first.iterate();
+  const std::vector<std::uint8_t> bytes = learner::encode_checkpoint(first.checkpoint());
+  const kernel::Expected<learner::TrainingCheckpoint> c = learner::decode_checkpoint(bytes.data(), bytes.size());
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  learner::ImInGailOptions one_thread = options(3);
+  one_thread.trainer.threads = 1;
+  learner::ImInGailTrainer resumed(ring_model(30), one_thread, ring_expert().sparse);
+  ASSERT_TRUE(resumed.restore(c.value()).ok());
+  resumed.iterate();
+  resumed.iterate();
+  EXPECT_EQ(resumed.weight_hash(), uninterrupted.weight_hash());
+  learner::ImInGailTrainer other(ring_model(30), options(4), ring_expert().sparse);
+  for (int k = 0; k < 3; ++k) other.iterate();
+  EXPECT_NE(other.weight_hash(), uninterrupted.weight_hash());
+  // Another method's checkpoint, or one without both InDNet modules, is refused.
+  learner::TrainingCheckpoint gail = c.value();
+  gail.method = "gail";
+  EXPECT_EQ(resumed.restore(gail).error().message, "the checkpoint is from gail training, not imin-gail");
+  learner::TrainingCheckpoint bare = c.value();
+  bare.auxiliary.pop_back();
+  EXPECT_EQ(resumed.restore(bare).error().message,
+            "the checkpoint has 1 auxiliary networks; expected 2, the interpolator and the discriminator");
+  // With the gap as an interpolator input the network is another shape.
+  learner::ImInGailOptions with_gap = options(3);
+  with_gap.indnet.gap_input = true;
+  learner::ImInGailTrainer gap(ring_model(30), with_gap, ring_expert().sparse);
+  EXPECT_EQ(gap.restore(c.value()).error().message, "the checkpoint's interpolator takes 25 inputs; this run's are 26");
+}
+
+TEST(ImInGailTrainer, AnExpertWithoutGapsTrainsOnItsObservedPoints) {
+  // Every vehicle seen once (its first sighting only): no gaps, but training goes on.
+  learner::ExpertTrajectories once;
+  for (const learner::ExpertPoint& p : ring_expert().sparse.points) {
+    if (once.points.empty() || once.points.back().ordinal != p.ordinal) once.points.push_back(p);
+  }
+  learner::ImInGailTrainer trainer(ring_model(30), options(5), once);
+  EXPECT_EQ(trainer.expert_gaps().queries.size(), 0u);
+  EXPECT_EQ(trainer.expert_gaps().vehicles_without_gaps, 22u);
+  const learner::ImInGailReport r = trainer.iterate();
+  EXPECT_GT(r.indnet.steps, 0u);
+  EXPECT_TRUE(std::isfinite(r.indnet.loss.total));
+}
+
+}  // namespace
