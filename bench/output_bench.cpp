@@ -10,8 +10,8 @@
 #include "kernel/simulator.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 #include "kernel/state_hash.hpp"
-#include "trajectory_csv.hpp"
-#include "trajectory_row_formatter.hpp"
+#include "formats/trajectory_csv.hpp"
+#include "formats/trajectory_row_formatter.hpp"
 
 namespace {
 

@@ -132,7 +132,7 @@ void BM_GailIteration(benchmark::State& bench) {
   learner::GailTrainer trainer(model, gail, expert_inputs);
   double rollout = 0.0, discriminator = 0.0, update = 0.0;
   for (auto _ : bench) {
-    const learner::GailReport r = trainer.iterate();
+    const learner::GailReport r = trainer.step();
     rollout += r.generator.seconds_rollout;
     discriminator += r.generator.seconds_reward;
     update += r.generator.seconds_update;

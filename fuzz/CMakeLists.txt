@@ -9,7 +9,7 @@ if(IMIN_BUILD_FUZZERS)
   add_custom_target(imin_fuzzers)
   set(imin_fuzz_readers
     cityflow_config cityflow_roadnet cityflow_flow signal_plan trajectory_csv model_file run_log
-    training_checkpoint krauss_model_file calibration_checkpoint model_file_body training_checkpoint_body)
+    training_checkpoint krauss_model_file train_log model_file_body training_checkpoint_body)
   foreach(name IN LISTS imin_fuzz_readers)
     add_executable(fuzz_${name} fuzz_target.cpp)
     target_compile_definitions(fuzz_${name} PRIVATE IMIN_FUZZ_READER="${name}")

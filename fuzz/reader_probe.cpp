@@ -4,19 +4,19 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "calibration_checkpoint.hpp"
-#include "expert_csv.hpp"
+#include "formats/expert_csv.hpp"
 #include "kernel/model_builder.hpp"
 #include "kernel/spec/cityflow_flow.hpp"
 #include "kernel/spec/cityflow_roadnet.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 #include "kernel/spec/signal_plan.hpp"
-#include "krauss_model_file.hpp"
+#include "formats/krauss_model_file.hpp"
 #include "learner/training/checkpoint.hpp"
-#include "model_io.hpp"
+#include "learner/training/train_log.hpp"
+#include "formats/model_io.hpp"
 #include "nn/mlp.hpp"
-#include "run_log.hpp"
+#include "formats/run_log.hpp"
 
 namespace imin_fuzz {
 namespace {
@@ -90,7 +90,7 @@ void run_model_once(const nn::Model& model) {
 const std::vector<std::string>& reader_names() {
   static const std::vector<std::string> names = {
       "cityflow_config", "cityflow_roadnet", "cityflow_flow",       "signal_plan",       "trajectory_csv",
-      "model_file",      "run_log",          "training_checkpoint", "krauss_model_file", "calibration_checkpoint",
+      "model_file",      "run_log",          "training_checkpoint", "krauss_model_file", "train_log",
       "model_file_body", "training_checkpoint_body"};
   return names;
 }
@@ -149,8 +149,17 @@ ProbeOutcome probe_reader(const std::string& reader, const std::uint8_t* data, s
   if (reader == "krauss_model_file") {
     return outcome_of(imin_app::parse_krauss_model_file(text, kInputName), kInputName);
   }
-  if (reader == "calibration_checkpoint") {
-    return outcome_of(imin_app::parse_calibration_checkpoint(text, kInputName), kInputName);
+  if (reader == "train_log") {
+    const auto parsed = learner::parse_train_log(text, kInputName);
+    ProbeOutcome outcome = outcome_of(parsed, kInputName);
+    if (parsed.ok()) {
+      const std::string again = learner::format_train_log(parsed.value());
+      const auto reparsed = learner::parse_train_log(again, kInputName);
+      if (!reparsed.ok() || learner::format_train_log(reparsed.value()) != again) {
+        outcome.violation = "an accepted train.log does not write back to a log that reads the same";
+      }
+    }
+    return outcome;
   }
   ProbeOutcome unknown;
   unknown.violation = "unknown reader '" + reader + "'";

@@ -1,6 +1,7 @@
 # learner: training and evaluation (may allocate). Sees everything below it; nothing below sees it.
 add_library(imin_learner STATIC
   src/data/expert_data.cpp
+  src/data/expert_gaps.cpp
   src/data/gap_filling.cpp
   src/data/interpolation_set.cpp
   src/data/interpolator_pretraining.cpp
@@ -8,6 +9,7 @@ add_library(imin_learner STATIC
   src/distributions/beta_policy.cpp
   src/eval/evaluation.cpp
   src/eval/metrics.cpp
+  src/export/quantization_check.cpp
   src/export/quantizer.cpp
   src/math/elementary_functions.cpp
   src/math/special_functions.cpp
@@ -15,6 +17,8 @@ add_library(imin_learner STATIC
   src/methods/gail_trainer.cpp
   src/methods/imin_gail_trainer.cpp
   src/methods/krauss_calibration.cpp
+  src/methods/method.cpp
+  src/methods/method_kinds.cpp
   src/nets/discriminator.cpp
   src/nets/float_mlp.cpp
   src/nets/indnet.cpp
@@ -26,6 +30,8 @@ add_library(imin_learner STATIC
   src/rl/trpo.cpp
   src/rl/trpo_trainer.cpp
   src/training/checkpoint.cpp
+  src/training/runner.cpp
+  src/training/train_log.cpp
 )
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -41,7 +41,8 @@ imin_add_gtest(kernel_spec_tests LABELS kernel LIBRARIES imin::kernel_spec nlohm
           kernel/spec/cityflow_scenario_test.cpp kernel/spec/route_planner_test.cpp)
 
 imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel_spec
-  SOURCES learner/data/gap_filling_test.cpp
+  SOURCES learner/data/expert_gaps_test.cpp
+          learner/data/gap_filling_test.cpp
           learner/data/interpolation_set_test.cpp
           learner/distributions/beta_distribution_test.cpp
           learner/distributions/beta_policy_test.cpp
@@ -55,6 +56,8 @@ imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel
           learner/methods/gail_trainer_test.cpp
           learner/methods/imin_gail_trainer_test.cpp
           learner/methods/krauss_calibration_test.cpp
+          learner/methods/method_kind_test.cpp
+          learner/methods/method_test.cpp
           learner/nets/discriminator_test.cpp
           learner/nets/indnet_test.cpp
           learner/nets/trainable_mlp_test.cpp
@@ -63,7 +66,9 @@ imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel
           learner/rl/rollout_test.cpp
           learner/rl/trpo_test.cpp
           learner/rl/trpo_trainer_test.cpp
-          learner/training/checkpoint_test.cpp)
+          learner/training/checkpoint_test.cpp
+          learner/training/runner_test.cpp
+          learner/training/train_log_test.cpp)
 
 # The include rules of DESIGN.md section 2 and STYLE.md, read from the sources themselves.
 add_test(NAME layering.include_rules
@@ -169,9 +174,9 @@ add_test(NAME layering.include_rules_refuse_a_violating_tree
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
 
 imin_add_gtest(app_tests LABELS cli LIBRARIES imin_app
-  SOURCES apps/expert_csv_test.cpp apps/calibration_checkpoint_test.cpp apps/experiment_tables_test.cpp
-          apps/trajectory_row_formatter_test.cpp apps/streamed_file_test.cpp apps/shortest_decimal_test.cpp
-          apps/simulation_outputs_test.cpp)
+  SOURCES apps/commands/experiment_tables_test.cpp apps/formats/expert_csv_test.cpp
+          apps/formats/shortest_decimal_test.cpp apps/formats/trajectory_row_formatter_test.cpp
+          apps/io/simulation_outputs_test.cpp apps/io/streamed_file_test.cpp)
 
 imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::learner
   SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp

@@ -1,26 +1,57 @@
-# apps/imin: the command line. May use every layer and any file format or presentation concern.
+# apps/imin: the command line. May use every layer and any file format or presentation concern. Three rooms:
+#   formats/   the files a user hands to imin or gets from it, each a reader and a writer side by side;
+#   io/        the plumbing of a command-line program: atomic writes, locks, child processes, signals, streamed
+#              outputs, errors as exceptions;
+#   commands/  one file per subcommand (options, printing, one call into learner/ or kernel/), and the options they
+#              share; command_line.cpp registers them. A command never includes command_line.hpp, io/ includes
+#              neither formats/ nor commands/, formats/ never commands/ (tests/layering checks it).
 find_package(CLI11 REQUIRED)
 
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# The files a user hands to imin and their readers and writers (the fuzz targets of fuzz/ link only these).
-add_library(imin_formats STATIC run_spec.cpp run_log.cpp trajectory_csv.cpp shortest_decimal.cpp expert_csv.cpp krauss_model_file.cpp
-                                calibration_checkpoint.cpp model_io.cpp)
+# The formats (the fuzz targets of fuzz/ link only these) and the io plumbing they write with.
+add_library(imin_formats STATIC
+  formats/c_header_export.cpp
+  formats/expert_csv.cpp
+  formats/krauss_model_file.cpp
+  formats/model_io.cpp
+  formats/program_version.cpp
+  formats/run_log.cpp
+  formats/run_spec.cpp
+  formats/shortest_decimal.cpp
+  formats/trajectory_csv.cpp
+  formats/trajectory_row_formatter.cpp
+  io/atomic_file.cpp
+  io/child_process.cpp
+  io/folder_lock.cpp
+  io/interruption.cpp
+  io/simulation_outputs.cpp
+  io/streamed_file.cpp
+)
 target_include_directories(imin_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(imin_formats PUBLIC imin::learner imin::kernel_spec imin::kernel imin::hal
                                           nlohmann_json::nlohmann_json)
 imin_target_defaults(imin_formats)
 
 # Everything but main, as a library the unit tests link too.
-add_library(imin_app STATIC commands.cpp interruption.cpp simulate_command.cpp streamed_file.cpp
-                            simulation_outputs.cpp trajectory_row_formatter.cpp eval_command.cpp train_command.cpp
-                            c_header_export.cpp export_command.cpp
-                            filled_gaps.cpp interpolate_command.cpp experiment_command.cpp
-                            experiment/child_process.cpp experiment/experiment_plan.cpp
-                            experiment/experiment_experts.cpp experiment/experiment_tables.cpp
-                            experiment/experiment_plots.cpp)
+add_library(imin_app STATIC
+  command_line.cpp
+  commands/eval_command.cpp
+  commands/experiment_command.cpp
+  commands/experiment/experiment_experts.cpp
+  commands/experiment/experiment_plan.cpp
+  commands/experiment/experiment_plots.cpp
+  commands/experiment/experiment_tables.cpp
+  commands/export_command.cpp
+  commands/interpolate_command.cpp
+  commands/method_options.cpp
+  commands/run_options.cpp
+  commands/simulate_command.cpp
+  commands/train_command.cpp
+  commands/two_step_expert.cpp
+)
 target_include_directories(imin_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(imin_app PUBLIC imin_formats imin::learner imin::kernel_spec imin::kernel imin::hal CLI11::CLI11
                                       nlohmann_json::nlohmann_json)

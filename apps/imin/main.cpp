@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "commands.hpp"
+#include "command_line.hpp"
 
 int main(int argc, char** argv) {
   try {

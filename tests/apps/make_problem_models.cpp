@@ -29,24 +29,27 @@ bool write(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   return result.ok;
 }
 
-learner::TrainingCheckpoint checkpoint(const std::string& method, std::uint32_t features = kNarrow) {
-  const std::uint32_t kNarrow = features;
-  learner::TrainingCheckpoint c;
+// A checkpoint of `method` (gail or bc) with networks for `features` inputs, made with seed 1, as the runner writes it.
+learner::Checkpoint checkpoint(const std::string& method, std::uint32_t features = kNarrow) {
+  learner::Checkpoint c;
   c.method = method;
+  c.seed = 1;
   c.iteration = 1;
-  c.policy = learner::initial_trainable_mlp({kNarrow, 32, 32, 2}, nn::Activation::tanh, 1, 1);
-  if (method == "gail") c.value = learner::initial_trainable_mlp({kNarrow, 32, 32, 1}, nn::Activation::tanh, 1, 2);
-  const learner::TrainableMlp& optimised = method == "gail" ? c.value : c.policy;
-  c.adam_first = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(optimised.parameter_count()));
-  c.adam_second = c.adam_first;
-  c.rollout_seeds = kernel::random::RandomStream(1, 0);
-  c.shuffle = kernel::random::RandomStream(1, 2);
+  const learner::TrainableMlp policy = learner::initial_trainable_mlp({features, 32, 32, 2}, nn::Activation::tanh, 1, 1);
+  c.put_network("policy", policy);
   if (method == "gail") {
-    learner::AuxiliaryNetwork d;
-    d.network = learner::initial_trainable_mlp({kNarrow + 1, 32, 32, 1}, nn::Activation::tanh, 1, 3);
-    d.adam_first = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(d.network.parameter_count()));
-    d.adam_second = d.adam_first;
-    c.auxiliary.push_back(d);
+    const learner::TrainableMlp value = learner::initial_trainable_mlp({features, 32, 32, 1}, nn::Activation::tanh, 1, 2);
+    const learner::TrainableMlp d = learner::initial_trainable_mlp({features + 1, 32, 32, 1}, nn::Activation::tanh, 1, 3);
+    c.put_network("value", value);
+    c.put_adam("value.adam", learner::Adam(value.parameter_count(), {}));
+    c.put_stream("rollout_seeds", kernel::random::RandomStream(1, 3));
+    c.put_stream("value.shuffle", kernel::random::RandomStream(1, 4));
+    c.put_network("discriminator", d);
+    c.put_adam("discriminator.adam", learner::Adam(d.parameter_count(), {}));
+    c.put_stream("discriminator.shuffle", kernel::random::RandomStream(1, 6));
+  } else {
+    c.put_adam("policy.adam", learner::Adam(policy.parameter_count(), {}));
+    c.put_stream("shuffle", kernel::random::RandomStream(1, 2));
   }
   return c;
 }
@@ -78,8 +81,10 @@ int main(int argc, char** argv) {
   nn::write_model(diverged.mlp(), 20.0f, bytes.data(), bytes.size());
   if (!write(dir + "/diverged.imn", bytes)) return 1;
   // A GAIL checkpoint whose policy weights are NaN: training from it diverges at once.
-  learner::TrainingCheckpoint nan_gail = checkpoint("gail", 11);
-  nan_gail.policy.parameters().setConstant(std::numeric_limits<double>::quiet_NaN());
+  learner::Checkpoint nan_gail = checkpoint("gail", 11);
+  learner::TrainableMlp nan_policy = nan_gail.find("policy")->network;
+  nan_policy.parameters().setConstant(std::numeric_limits<double>::quiet_NaN());
+  nan_gail.put_network("policy", nan_policy);
   if (!write(dir + "/nan_gail.ckpt", learner::encode_checkpoint(nan_gail))) return 1;
   return 0;
 }

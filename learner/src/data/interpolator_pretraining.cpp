@@ -5,6 +5,7 @@
 #include "learner/distributions/beta_distribution.hpp"
 #include "nn/activation.hpp"
 #include "nn/mlp.hpp"
+#include "learner/streams.hpp"
 
 namespace learner {
 
@@ -28,7 +29,7 @@ PretrainedInterpolator pretrain_interpolator(const kernel::Model& model, InDNetO
   out.examples = examples.size();
   Adam interpolator_adam(out.net.interpolator().parameter_count(), options.adam);
   Adam discriminator_adam(out.net.discriminator().parameter_count(), options.adam);
-  kernel::random::RandomStream shuffle(seed, 0x696e'646e'6574'0004ull);
+  kernel::random::RandomStream shuffle(seed, streams::kPretrainingShuffle);
   // An epoch passes over the examples' answers as the "generated" points, so each step sees 32 examples.
   const InDNetReport r = train_indnet(out.net, interpolator_adam, discriminator_adam, examples.targets, examples,
                                       Eigen::MatrixXd(examples.inputs.rows(), 0), Eigen::MatrixXd(kDrivingPointSize, 0),

@@ -129,4 +129,29 @@ TrajectoryMetrics evaluate_policy(const kernel::Model& model, const nn::Model& n
   return compare_trajectories(expert, generated, end_ms);
 }
 
+double lap_length_m(const kernel::Model& model) {
+  if (model.paths.empty() || !model.paths.front().loops) return 0.0;
+  const kernel::Path& path = model.paths.front();
+  const std::uint32_t last = path.first + path.count - 1;
+  return model.path_start_m[last] + model.drivables[model.path_drivables[last]].length_m;
+}
+
+kernel::Expected<ExpertComparison> compare_with_expert(const kernel::Model& model, const nn::Model* network,
+                                                       const ExpertTrajectories& dense, const RecordingRule& rule) {
+  ExpertComparison out;
+  std::int64_t end_ms = 0;
+  kernel::StateCounters counters;
+  out.generated = recorded_tracks(model, network, rule, &end_ms, &counters);
+  if (kernel::Expected<void> finite = kernel::check_finite_speeds(model, counters); !finite.ok()) return finite.error();
+  out.expert = expert_tracks(dense);
+  const double lap = lap_length_m(model);
+  out.first_lap = lap > 0.0;
+  if (out.first_lap) {
+    use_first_lap_times(out.generated, lap);
+    use_first_lap_times(out.expert, lap);
+  }
+  out.metrics = compare_trajectories(out.expert, out.generated, end_ms);
+  return out;
+}
+
 }  // namespace learner

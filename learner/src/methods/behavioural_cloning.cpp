@@ -2,9 +2,11 @@
 
 #include <algorithm>
 
+#include "kernel/canonical_hash.hpp"
 #include "learner/distributions/beta_distribution.hpp"
 #include "learner/distributions/beta_policy.hpp"
 #include "learner/optim/shuffle.hpp"
+#include "learner/streams.hpp"
 
 namespace learner {
 
@@ -74,9 +76,10 @@ BcTrainer::BcTrainer(Eigen::MatrixXd observations, std::vector<double> actions, 
       actions_(std::move(actions)),
       options_(options),
       seed_(seed),
-      policy_(initial_trainable_mlp(bc_widths(observations_.rows(), hidden), nn::Activation::tanh, seed, 1)),
+      policy_(initial_trainable_mlp(bc_widths(observations_.rows(), hidden), nn::Activation::tanh, seed, streams::kBcPolicyInit)),
       adam_(policy_.parameter_count(), adam),
-      shuffle_(seed, 2) {
+      shuffle_(seed, streams::kBcShuffle),
+      planned_(static_cast<std::uint64_t>(std::max(options.epochs, 0))) {
   options_.epochs = 1;
 }
 
@@ -86,34 +89,65 @@ double BcTrainer::epoch() {
   return loss;
 }
 
-TrainingCheckpoint BcTrainer::checkpoint() const {
-  TrainingCheckpoint c;
+IterationReport BcTrainer::iterate() {
+  const double loss = epoch();
+  return {epochs_done_, {{"loss", loss, 5}}};
+}
+
+Checkpoint BcTrainer::checkpoint() const {
+  Checkpoint c;
   c.method = "bc";
+  c.seed = seed_;
   c.iteration = epochs_done_;
-  c.policy = policy_;
-  c.adam_steps = adam_.steps();
-  c.adam_first = adam_.first_moment();
-  c.adam_second = adam_.second_moment();
-  c.rollout_seeds = kernel::random::RandomStream(seed_, 0);
-  c.shuffle = shuffle_;
+  c.put_network("policy", policy_);
+  c.put_adam("policy.adam", adam_);
+  c.put_stream("shuffle", shuffle_);
   return c;
 }
 
-kernel::Expected<void> BcTrainer::restore(const TrainingCheckpoint& c) {
-  if (c.method != "bc") return kernel::Error{"the checkpoint is from " + c.method + " training, not bc"};
-  if (const std::string why = layer_mismatch(c.policy, policy_, "policy"); !why.empty()) return kernel::Error{why};
-  if (!c.value.layers().empty() || !c.auxiliary.empty()) {
-    return kernel::Error{"the checkpoint has a value or auxiliary network; a bc checkpoint has neither"};
+kernel::Expected<void> BcTrainer::restore(const Checkpoint& c) {
+  TrainableMlp policy = policy_;
+  Adam adam = adam_;
+  kernel::random::RandomStream shuffle = shuffle_;
+  for (kernel::Expected<void> part :
+       {c.restore_network("policy", policy), c.restore_adam("policy.adam", adam), c.restore_stream("shuffle", shuffle)}) {
+    if (!part.ok()) return part;
   }
-  if (c.shuffle.seed() != seed_) {
-    return kernel::Error{"the checkpoint was made with seed " + std::to_string(c.shuffle.seed()) + "; expected " +
+  if (shuffle.seed() != seed_) {
+    return kernel::Error{"the checkpoint was made with seed " + std::to_string(shuffle.seed()) + "; expected " +
                          std::to_string(seed_)};
   }
-  policy_ = c.policy;
-  adam_.restore(c.adam_steps, c.adam_first, c.adam_second);
-  shuffle_ = c.shuffle;
+  policy_ = std::move(policy);
+  adam_ = std::move(adam);
+  shuffle_ = shuffle;
   epochs_done_ = c.iteration;
   return {};
+}
+
+TrainedResult BcTrainer::result() const {
+  TrainedResult r;
+  r.networks.push_back({"policy", policy_, speed_scale_mps_});
+  return r;
+}
+
+std::uint64_t BcTrainer::weight_hash() const {
+  kernel::CanonicalHasher hasher;
+  for (const Eigen::VectorXd* v : {&policy_.parameters(), &adam_.first_moment(), &adam_.second_moment()}) {
+    hasher.add_u64(static_cast<std::uint64_t>(v->size()));
+    for (Eigen::Index k = 0; k < v->size(); ++k) hasher.add_f64((*v)[k]);
+  }
+  hasher.add_u64(adam_.steps());
+  return hasher.digest();
+}
+
+// The row's factory (method_kinds.cpp): BC on the expert's points for the budget's epochs.
+kernel::Expected<std::unique_ptr<Method>> make_bc(const MethodSetup& setup) {
+  BcOptions options;
+  options.epochs = setup.iterations;
+  auto method = std::make_unique<BcTrainer>(setup.expert.observations(), setup.expert.actions(setup.speed_scale_mps),
+                                            options, setup.seed);
+  method->set_speed_scale(setup.speed_scale_mps);
+  return std::unique_ptr<Method>(std::move(method));
 }
 
 }  // namespace learner

@@ -2,12 +2,11 @@
 
 #include "kernel/canonical_hash.hpp"
 #include "kernel/observation_features.hpp"
+#include "learner/methods/method_kind.hpp"
+#include "learner/streams.hpp"
 
 namespace learner {
 namespace {
-
-constexpr std::uint64_t kDiscriminatorInitStream = 0x7464'6973'6372'0005ull;
-constexpr std::uint64_t kDiscriminatorStream = 0x7464'6973'6372'0006ull;
 
 std::vector<std::uint32_t> discriminator_widths(const GailOptions& options) {
   std::vector<std::uint32_t> w = {static_cast<std::uint32_t>(kernel::kFeatureCount + 1)};
@@ -22,9 +21,9 @@ GailTrainer::GailTrainer(const kernel::Model& model, GailOptions options, Eigen:
     : options_(std::move(options)),
       expert_(std::move(expert_inputs)),
       discriminator_(initial_trainable_mlp(discriminator_widths(options_), nn::Activation::tanh, options_.trainer.seed,
-                                           kDiscriminatorInitStream)),
+                                           streams::kDiscriminatorInit)),
       discriminator_adam_(discriminator_.parameter_count(), options_.discriminator_adam),
-      discriminator_stream_(options_.trainer.seed, kDiscriminatorStream),
+      discriminator_stream_(options_.trainer.seed, streams::kDiscriminatorShuffle),
       generator_(std::make_unique<TrpoTrainer>(model, options_.trainer, [this](RolloutBatch& b) { reward(b); })) {}
 
 void GailTrainer::reward(RolloutBatch& batch) {
@@ -34,31 +33,63 @@ void GailTrainer::reward(RolloutBatch& batch) {
   batch.rewards = gail_rewards(discriminator_, generated);
 }
 
-GailReport GailTrainer::iterate() {
+GailReport GailTrainer::step() {
   GailReport report;
   report.generator = generator_->iterate();
   report.discriminator = last_;
   return report;
 }
 
-TrainingCheckpoint GailTrainer::checkpoint() const {
-  TrainingCheckpoint c = generator_->checkpoint();
+std::vector<Figure> generator_figures(const TrpoIterationReport& g, double expert_accuracy, double generated_accuracy) {
+  const TrpoReport& u = g.update;
+  return {{"return", g.mean_return, 3},        {"reward", u.mean_reward, 4},
+          {"d_expert_accuracy", expert_accuracy, 2}, {"d_generated_accuracy", generated_accuracy, 2},
+          {"kl", u.kl, 4},                     {"gain", u.surrogate_gain, 4},
+          {"line_search_steps", static_cast<double>(u.line_search_steps), 0},
+          {"entropy", u.entropy, 3},           {"value_loss", u.value_loss, 4}};
+}
+
+IterationReport GailTrainer::iterate() {
+  const GailReport r = step();
+  return {r.generator.iteration,
+          generator_figures(r.generator, r.discriminator.expert_accuracy, r.discriminator.generated_accuracy)};
+}
+
+std::uint64_t GailTrainer::planned_iterations() const {
+  return static_cast<std::uint64_t>(options_.trainer.iterations);
+}
+
+Checkpoint GailTrainer::checkpoint() const {
+  Checkpoint c = generator_->checkpoint();
   c.method = "gail";
-  c.auxiliary.push_back(auxiliary_network(discriminator_, discriminator_adam_, discriminator_stream_));
+  c.put_network("discriminator", discriminator_);
+  c.put_adam("discriminator.adam", discriminator_adam_);
+  c.put_stream("discriminator.shuffle", discriminator_stream_);
   return c;
 }
 
-kernel::Expected<void> GailTrainer::restore(const TrainingCheckpoint& c) {
-  if (const std::string why = resume_mismatch(c, "gail", generator_->policy(), {{&discriminator_, "discriminator"}});
-      !why.empty()) {
-    return kernel::Error{why};
+kernel::Expected<void> GailTrainer::restore(const Checkpoint& c) {
+  TrainableMlp discriminator = discriminator_;
+  Adam adam = discriminator_adam_;
+  kernel::random::RandomStream stream = discriminator_stream_;
+  // The policy's shape first: a checkpoint made for other features says so, not that the discriminator differs.
+  TrainableMlp policy = generator_->policy();
+  for (kernel::Expected<void> part : {c.restore_network("policy", policy), c.restore_network("discriminator", discriminator),
+                                      c.restore_adam("discriminator.adam", adam),
+                                      c.restore_stream("discriminator.shuffle", stream)}) {
+    if (!part.ok()) return part;
   }
   if (kernel::Expected<void> restored = generator_->restore(c); !restored.ok()) return restored;
-  const AuxiliaryNetwork& d = c.auxiliary[0];
-  discriminator_ = d.network;
-  discriminator_adam_.restore(d.adam_steps, d.adam_first, d.adam_second);
-  discriminator_stream_ = d.stream;
+  discriminator_ = std::move(discriminator);
+  discriminator_adam_ = std::move(adam);
+  discriminator_stream_ = stream;
   return {};
+}
+
+TrainedResult GailTrainer::result() const {
+  TrainedResult r;
+  r.networks.push_back({"policy", generator_->policy(), options_.trainer.speed_scale_mps});
+  return r;
 }
 
 std::uint64_t GailTrainer::weight_hash() const {
@@ -71,6 +102,27 @@ std::uint64_t GailTrainer::weight_hash() const {
   }
   hasher.add_u64(discriminator_adam_.steps());
   return hasher.digest();
+}
+
+// The row's factory (method_kinds.cpp): the expert's points as (features, action) columns.
+TrainerOptions trainer_options(const MethodSetup& setup) {
+  TrainerOptions options;
+  options.seed = setup.seed;
+  options.iterations = setup.iterations;
+  options.threads = setup.threads;
+  options.rollouts_per_iteration = setup.settings.integer("rollouts");
+  options.speed_scale_mps = setup.speed_scale_mps;
+  return options;
+}
+
+kernel::Expected<std::unique_ptr<Method>> make_gail(const MethodSetup& setup) {
+  GailOptions options;
+  options.trainer = trainer_options(setup);
+  options.discriminator_epochs = setup.settings.integer("discriminator-epochs");
+  options.discriminator_adam.learning_rate = setup.settings.number("discriminator-lr");
+  return std::unique_ptr<Method>(std::make_unique<GailTrainer>(
+      *setup.model, options,
+      state_action_inputs(setup.expert.observations(), setup.expert.actions(setup.speed_scale_mps))));
 }
 
 }  // namespace learner

@@ -2,12 +2,13 @@
 
 #include "hal/clock.hpp"
 #include "kernel/canonical_hash.hpp"
+#include "learner/data/gap_filling.hpp"
+#include "learner/methods/gail_trainer.hpp"
 #include "learner/nets/discriminator.hpp"
+#include "learner/streams.hpp"
 
 namespace learner {
 namespace {
-
-constexpr std::uint64_t kInDNetShuffleStream = 0x696e'646e'6574'0003ull;
 
 void add_vector(kernel::CanonicalHasher& hasher, const Eigen::VectorXd& v) {
   hasher.add_u64(static_cast<std::uint64_t>(v.size()));
@@ -23,7 +24,7 @@ ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions opt
       net_(options_.indnet, options_.trainer.seed),
       interpolator_adam_(net_.interpolator().parameter_count(), options_.indnet.adam),
       discriminator_adam_(net_.discriminator().parameter_count(), options_.indnet.adam),
-      shuffle_(options_.trainer.seed, kInDNetShuffleStream),
+      shuffle_(options_.trainer.seed, streams::kInDNetShuffle),
       generator_(std::make_unique<TrpoTrainer>(model, options_.trainer, [this](RolloutBatch& b) {
         // Algorithm 1: the rewards come from the discriminator as it is; InDNet learns from these rollouts after
         // the TRPO step.
@@ -46,7 +47,7 @@ kernel::Expected<void> ImInGailTrainer::start_from_interpolator(const TrainableM
   return {};
 }
 
-ImInGailReport ImInGailTrainer::iterate() {
+ImInGailReport ImInGailTrainer::step() {
   ImInGailReport report;
   report.generator = generator_->iterate();
   const std::uint64_t start = hal::monotonic_ns();
@@ -60,30 +61,77 @@ ImInGailReport ImInGailTrainer::iterate() {
   return report;
 }
 
-TrainingCheckpoint ImInGailTrainer::checkpoint() const {
-  TrainingCheckpoint c = generator_->checkpoint();
+IterationReport ImInGailTrainer::iterate() {
+  const ImInGailReport r = step();
+  IterationReport out{r.generator.iteration,
+                      generator_figures(r.generator, r.indnet.expert_accuracy, r.indnet.generated_accuracy)};
+  out.figures.insert(out.figures.end(),
+                     {{"d_interpolated_accuracy", r.indnet.interpolated_accuracy, 2},
+                      {"d_observed_accuracy", r.indnet.observed_accuracy, 2},
+                      {"indnet_loss", r.indnet.loss.total, 4},
+                      {"indnet_interpolation_loss", r.indnet.loss.interpolation, 4},
+                      {"indnet_discrimination_loss", r.indnet.loss.discrimination, 4},
+                      {"interpolation_rmse_before", r.indnet.before.rmse, 4},
+                      {"interpolation_rmse_after", r.indnet.after.rmse, 4},
+                      {"interpolation_speed_rmse_mps", r.indnet.before.speed_rmse_mps, 3},
+                      {"examples", static_cast<double>(r.examples), 0}});
+  return out;
+}
+
+std::uint64_t ImInGailTrainer::planned_iterations() const {
+  return static_cast<std::uint64_t>(options_.trainer.iterations);
+}
+
+Checkpoint ImInGailTrainer::checkpoint() const {
+  Checkpoint c = generator_->checkpoint();
   c.method = "imin-gail";
-  c.auxiliary.push_back(auxiliary_network(net_.interpolator(), interpolator_adam_, shuffle_));
-  c.auxiliary.push_back(auxiliary_network(net_.discriminator(), discriminator_adam_, shuffle_));
+  c.put_network("interpolator", net_.interpolator());
+  c.put_adam("interpolator.adam", interpolator_adam_);
+  c.put_network("indnet.discriminator", net_.discriminator());
+  c.put_adam("indnet.discriminator.adam", discriminator_adam_);
+  c.put_stream("indnet.shuffle", shuffle_);
   return c;
 }
 
-kernel::Expected<void> ImInGailTrainer::restore(const TrainingCheckpoint& c) {
-  if (const std::string why = resume_mismatch(c, "imin-gail", generator_->policy(),
-                                              {{&net_.interpolator(), "interpolator"}, {&net_.discriminator(), "discriminator"}});
-      !why.empty()) {
-    return kernel::Error{why};
+kernel::Expected<void> ImInGailTrainer::restore(const Checkpoint& c) {
+  TrainableMlp policy = generator_->policy(), interpolator = net_.interpolator(), discriminator = net_.discriminator();
+  Adam interpolator_adam = interpolator_adam_, discriminator_adam = discriminator_adam_;
+  kernel::random::RandomStream shuffle = shuffle_;
+  for (kernel::Expected<void> part :
+       {c.restore_network("policy", policy), c.restore_network("interpolator", interpolator),
+        c.restore_network("indnet.discriminator", discriminator), c.restore_adam("interpolator.adam", interpolator_adam),
+        c.restore_adam("indnet.discriminator.adam", discriminator_adam), c.restore_stream("indnet.shuffle", shuffle)}) {
+    if (!part.ok()) return part;
   }
-  if (const std::string why = interpolator_structure_error(c.auxiliary[0].network); !why.empty()) {
+  if (const std::string why = interpolator_structure_error(interpolator); !why.empty()) {
     return kernel::Error{"the checkpoint's interpolator " + why};
   }
   if (kernel::Expected<void> restored = generator_->restore(c); !restored.ok()) return restored;
-  net_.interpolator() = c.auxiliary[0].network;
-  interpolator_adam_.restore(c.auxiliary[0].adam_steps, c.auxiliary[0].adam_first, c.auxiliary[0].adam_second);
-  net_.discriminator() = c.auxiliary[1].network;
-  discriminator_adam_.restore(c.auxiliary[1].adam_steps, c.auxiliary[1].adam_first, c.auxiliary[1].adam_second);
-  shuffle_ = c.auxiliary[0].stream;
+  net_.interpolator() = std::move(interpolator);
+  net_.discriminator() = std::move(discriminator);
+  interpolator_adam_ = std::move(interpolator_adam);
+  discriminator_adam_ = std::move(discriminator_adam);
+  shuffle_ = shuffle;
   return {};
+}
+
+TrainedResult ImInGailTrainer::result() const {
+  TrainedResult r;
+  r.networks.push_back({"policy", generator_->policy(), options_.trainer.speed_scale_mps});
+  r.networks.push_back({"interpolator", net_.interpolator(), 1.0});
+  return r;
+}
+
+std::vector<std::pair<std::string, std::string>> ImInGailTrainer::facts() const {
+  return {{"expert_gap_points", std::to_string(gaps_.queries.size())},
+          {"expert_vehicles", std::to_string(gaps_.vehicles)},
+          {"expert_vehicles_without_gaps", std::to_string(gaps_.vehicles_without_gaps)}};
+}
+
+std::vector<std::string> ImInGailTrainer::warnings() const {
+  const std::string why = vehicles_without_gaps_warning(gaps_);
+  if (why.empty()) return {};
+  return {why + " (their points still join the expert class)"};
 }
 
 std::uint64_t ImInGailTrainer::weight_hash() const {
@@ -96,6 +144,28 @@ std::uint64_t ImInGailTrainer::weight_hash() const {
     hasher.add_u64(a->steps());
   }
   return hasher.digest();
+}
+
+// The row's factory (method_kinds.cpp): InDNet's options from the row's settings, its interpolator from the given
+// start when there is one.
+kernel::Expected<std::unique_ptr<Method>> make_imin_gail(const MethodSetup& setup) {
+  const MethodSettings& s = setup.settings;
+  ImInGailOptions options;
+  options.trainer = trainer_options(setup);
+  options.indnet.lambda = s.number("lambda");
+  options.indnet.gap_input = s.flag("gap-input");
+  options.indnet.observed_expert = !s.flag("no-observed-expert");
+  options.indnet.observed_share = s.number("observed-share");
+  options.indnet.discrimination_into_interpolator = !s.flag("stop-discrimination-gradient");
+  options.indnet.epochs = s.integer("indnet-epochs");
+  options.indnet.adam.learning_rate = s.number("indnet-lr");
+  auto method = std::make_unique<ImInGailTrainer>(*setup.model, options, setup.expert);
+  if (setup.start_interpolator != nullptr) {
+    if (kernel::Expected<void> started = method->start_from_interpolator(*setup.start_interpolator); !started.ok()) {
+      return started.error();
+    }
+  }
+  return std::unique_ptr<Method>(std::move(method));
 }
 
 }  // namespace learner

@@ -7,13 +7,12 @@
 #include "learner/nets/discriminator.hpp"
 #include "learner/math/elementary_functions.hpp"
 #include "learner/optim/shuffle.hpp"
+#include "learner/streams.hpp"
 
 namespace learner {
 namespace {
 
 constexpr int K = kDrivingPointSize;
-constexpr std::uint64_t kInterpolatorInitStream = 0x696e'646e'6574'0001ull;
-constexpr std::uint64_t kDiscriminatorInitStream = 0x696e'646e'6574'0002ull;
 
 // Entry (o, i) of layer 0's weights in the flat vector (row-major outputs x inputs).
 std::size_t first_layer_weight(const TrainableMlp& mlp, std::size_t o, std::size_t i) {
@@ -45,7 +44,7 @@ InDNet::InDNet(const InDNetOptions& options, std::uint64_t seed) {
   std::vector<std::uint32_t> widths = {in, 2 * m + times};
   widths.insert(widths.end(), options.interpolator_hidden.begin(), options.interpolator_hidden.end());
   widths.push_back(K);
-  const TrainableMlp drawn = initial_trainable_mlp(widths, nn::Activation::relu, seed, kInterpolatorInitStream);
+  const TrainableMlp drawn = initial_trainable_mlp(widths, nn::Activation::relu, seed, streams::kInterpolatorInit);
   std::vector<LayerShape> shapes = drawn.layers();
   shapes.back().activation = nn::Activation::tanh;
   interpolator_ = TrainableMlp(shapes);
@@ -73,7 +72,7 @@ InDNet::InDNet(const InDNetOptions& options, std::uint64_t seed) {
   std::vector<std::uint32_t> d_widths = {static_cast<std::uint32_t>(K)};
   d_widths.insert(d_widths.end(), options.discriminator_hidden.begin(), options.discriminator_hidden.end());
   d_widths.push_back(1);
-  discriminator_ = initial_trainable_mlp(d_widths, nn::Activation::relu, seed, kDiscriminatorInitStream);
+  discriminator_ = initial_trainable_mlp(d_widths, nn::Activation::relu, seed, streams::kInDNetDiscriminatorInit);
 }
 
 Eigen::MatrixXd InDNet::interpolate(const Eigen::MatrixXd& inputs) const {

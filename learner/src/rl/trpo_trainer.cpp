@@ -3,15 +3,10 @@
 #include "hal/clock.hpp"
 #include "kernel/canonical_hash.hpp"
 #include "kernel/observation_features.hpp"
+#include "learner/streams.hpp"
 
 namespace learner {
 namespace {
-
-// Stream identifiers under the training seed.
-constexpr std::uint64_t kPolicyInitStream = 0x7470'6f6c'6963'7901ull;  // "policy", 1
-constexpr std::uint64_t kValueInitStream = 0x7476'616c'7565'0002ull;
-constexpr std::uint64_t kRolloutSeedStream = 0x7472'6f6c'6c6f'0003ull;
-constexpr std::uint64_t kShuffleStream = 0x7473'6875'6666'0004ull;
 
 std::vector<std::uint32_t> widths(const TrainerOptions& options, std::uint32_t outputs) {
   std::vector<std::uint32_t> w = {static_cast<std::uint32_t>(kernel::kFeatureCount)};
@@ -37,14 +32,14 @@ TrpoTrainer::TrpoTrainer(const kernel::Model& model, TrainerOptions options, Rew
     : model_(model),
       options_(std::move(options)),
       reward_(std::move(reward)),
-      policy_(initial_trainable_mlp(widths(options_, 2), nn::Activation::tanh, options_.seed, kPolicyInitStream)),
-      value_(initial_trainable_mlp(widths(options_, 1), nn::Activation::tanh, options_.seed, kValueInitStream)),
+      policy_(initial_trainable_mlp(widths(options_, 2), nn::Activation::tanh, options_.seed, streams::kPolicyInit)),
+      value_(initial_trainable_mlp(widths(options_, 1), nn::Activation::tanh, options_.seed, streams::kValueInit)),
       value_adam_(value_.parameter_count(), options_.value_adam),
-      rollout_seeds_(options_.seed, kRolloutSeedStream),
-      shuffle_(options_.seed, kShuffleStream) {}
+      rollout_seeds_(options_.seed, streams::kRolloutSeeds),
+      shuffle_(options_.seed, streams::kValueShuffle) {}
 
-IterationReport TrpoTrainer::iterate() {
-  IterationReport report;
+TrpoIterationReport TrpoTrainer::iterate() {
+  TrpoIterationReport report;
   const FloatMlp behaviour = to_float_mlp(policy_);
   std::vector<std::uint64_t> seeds(static_cast<std::size_t>(std::max(options_.rollouts_per_iteration, 1)));
   for (std::uint64_t& s : seeds) s = rollout_seeds_.next_u64();
@@ -68,34 +63,39 @@ IterationReport TrpoTrainer::iterate() {
   return report;
 }
 
-TrainingCheckpoint TrpoTrainer::checkpoint() const {
-  TrainingCheckpoint c;
+Checkpoint TrpoTrainer::checkpoint() const {
+  Checkpoint c;
   c.method = "trpo";
+  c.seed = options_.seed;
   c.iteration = iteration_;
-  c.policy = policy_;
-  c.value = value_;
-  c.adam_steps = value_adam_.steps();
-  c.adam_first = value_adam_.first_moment();
-  c.adam_second = value_adam_.second_moment();
-  c.rollout_seeds = rollout_seeds_;
-  c.shuffle = shuffle_;
+  c.put_network("policy", policy_);
+  c.put_network("value", value_);
+  c.put_adam("value.adam", value_adam_);
+  c.put_stream("rollout_seeds", rollout_seeds_);
+  c.put_stream("value.shuffle", shuffle_);
   return c;
 }
 
-kernel::Expected<void> TrpoTrainer::restore(const TrainingCheckpoint& c) {
-  for (const std::string& why : {layer_mismatch(c.policy, policy_, "policy"), layer_mismatch(c.value, value_, "value network")}) {
-    if (!why.empty()) return kernel::Error{why};
+kernel::Expected<void> TrpoTrainer::restore(const Checkpoint& c) {
+  // Everything is checked before anything is changed, so a refused checkpoint leaves the trainer as it was.
+  TrainableMlp policy = policy_, value = value_;
+  Adam adam = value_adam_;
+  kernel::random::RandomStream rollout_seeds = rollout_seeds_, shuffle = shuffle_;
+  for (kernel::Expected<void> step : {c.restore_network("policy", policy), c.restore_network("value", value),
+                                      c.restore_adam("value.adam", adam), c.restore_stream("rollout_seeds", rollout_seeds),
+                                      c.restore_stream("value.shuffle", shuffle)}) {
+    if (!step.ok()) return step;
   }
-  if (c.rollout_seeds.seed() != options_.seed || c.shuffle.seed() != options_.seed) {
-    return kernel::Error{"the checkpoint was made with seed " + std::to_string(c.rollout_seeds.seed()) +
-                         "; expected " + std::to_string(options_.seed)};
+  if (rollout_seeds.seed() != options_.seed || shuffle.seed() != options_.seed) {
+    return kernel::Error{"the checkpoint was made with seed " + std::to_string(rollout_seeds.seed()) + "; expected " +
+                         std::to_string(options_.seed)};
   }
   iteration_ = c.iteration;
-  policy_ = c.policy;
-  value_ = c.value;
-  value_adam_.restore(c.adam_steps, c.adam_first, c.adam_second);
-  rollout_seeds_ = c.rollout_seeds;
-  shuffle_ = c.shuffle;
+  policy_ = std::move(policy);
+  value_ = std::move(value);
+  value_adam_ = std::move(adam);
+  rollout_seeds_ = rollout_seeds;
+  shuffle_ = shuffle;
   return {};
 }
 

@@ -54,23 +54,19 @@ class Reader {
     *s = kernel::random::RandomStream(seed, id, counter);
     return true;
   }
-  bool text(std::string* s, const char* field) {
+  bool text(std::string* s, const char* field, std::uint32_t most) {
     std::uint32_t length = 0;
     if (!u32(&length, field)) return false;
-    if (length == 0 || length > 32) {
-      return fail(std::string(field) + ": " + std::to_string(length) + " characters; expected 1 to 32");
+    if (length == 0 || length > most) {
+      return fail(std::string(field) + ": " + std::to_string(length) + " characters; expected 1 to " +
+                  std::to_string(most));
     }
     s->resize(length);
     return raw(s->data(), length, field);
   }
-  // `optional`: 0 layers is accepted as an absent network.
-  bool network(TrainableMlp* mlp, const std::string& name, bool optional = false) {
+  bool network(TrainableMlp* mlp, const std::string& name) {
     std::uint32_t count = 0;
     if (!u32(&count, (name + " layer count").c_str())) return false;
-    if (count == 0 && optional) {
-      *mlp = TrainableMlp();
-      return true;
-    }
     if (count == 0 || count > nn::kMaxLayers) return fail(name + ": " + std::to_string(count) + " layers; expected 1 to " +
                                                           std::to_string(nn::kMaxLayers));
     std::vector<LayerShape> layers(count);
@@ -101,6 +97,7 @@ class Reader {
     return false;
   }
   std::size_t at() const { return at_; }
+  std::size_t left() const { return size_ - at_; }
   const std::string& error() const { return error_; }
 
  private:
@@ -117,86 +114,232 @@ class Reader {
   std::string error_;
 };
 
+const char* kind_name(PartKind kind) {
+  switch (kind) {
+    case PartKind::network: return "network";
+    case PartKind::adam: return "Adam state";
+    case PartKind::stream: return "random stream";
+    case PartKind::table: return "table";
+  }
+  return "part";
+}
+
 }  // namespace
 
-std::vector<std::uint8_t> encode_checkpoint(const TrainingCheckpoint& c) {
+std::vector<std::uint8_t> encode_checkpoint(const Checkpoint& c) {
   Writer w;
   w.u32(0x4b434d49u);  // "IMCK" read as little-endian bytes
   w.u32(kCheckpointVersion);
   w.text(c.method);
+  w.u64(c.seed);
   w.u64(c.iteration);
-  w.network(c.policy);
-  w.network(c.value);
-  w.u64(c.adam_steps);
-  for (Eigen::Index k = 0; k < c.adam_first.size(); ++k) w.f64(c.adam_first[k]);
-  for (Eigen::Index k = 0; k < c.adam_second.size(); ++k) w.f64(c.adam_second[k]);
-  w.stream(c.rollout_seeds);
-  w.stream(c.shuffle);
-  w.u32(static_cast<std::uint32_t>(c.auxiliary.size()));
-  for (const AuxiliaryNetwork& a : c.auxiliary) {
-    w.network(a.network);
-    w.u64(a.adam_steps);
-    for (Eigen::Index k = 0; k < a.adam_first.size(); ++k) w.f64(a.adam_first[k]);
-    for (Eigen::Index k = 0; k < a.adam_second.size(); ++k) w.f64(a.adam_second[k]);
-    w.stream(a.stream);
+  w.u32(static_cast<std::uint32_t>(c.parts.size()));
+  for (const CheckpointPart& p : c.parts) {
+    w.text(p.name);
+    w.u32(static_cast<std::uint32_t>(p.kind));
+    switch (p.kind) {
+      case PartKind::network: w.network(p.network); break;
+      case PartKind::adam:
+        w.u64(p.adam_steps);
+        w.u64(static_cast<std::uint64_t>(p.adam_first.size()));
+        for (Eigen::Index k = 0; k < p.adam_first.size(); ++k) w.f64(p.adam_first[k]);
+        for (Eigen::Index k = 0; k < p.adam_second.size(); ++k) w.f64(p.adam_second[k]);
+        break;
+      case PartKind::stream: w.stream(p.stream); break;
+      case PartKind::table:
+        w.u64(p.columns == 0 ? 0 : p.values.size() / p.columns);
+        w.u64(p.columns);
+        for (const double v : p.values) w.f64(v);
+        break;
+    }
   }
   w.u32(nn::crc32(w.bytes.data(), w.bytes.size()));
   return w.bytes;
 }
 
-kernel::Expected<TrainingCheckpoint> decode_checkpoint(const std::uint8_t* bytes, std::size_t size) {
+namespace {
+
+// The content of part `p` (its name and kind already read).
+bool read_part(Reader& r, CheckpointPart& p) {
+  const std::string& n = p.name;
+  switch (p.kind) {
+    case PartKind::network: return r.network(&p.network, n);
+    case PartKind::adam: {
+      std::uint64_t count = 0;
+      if (!r.u64(&p.adam_steps, (n + " steps").c_str()) || !r.u64(&count, (n + " size").c_str())) return false;
+      if (count > r.left() / 16) {
+        return r.fail(n + ": " + std::to_string(count) + " moments; the file holds at most " +
+                      std::to_string(r.left() / 16));
+      }
+      p.adam_first.resize(static_cast<Eigen::Index>(count));
+      p.adam_second.resize(static_cast<Eigen::Index>(count));
+      for (Eigen::Index k = 0; k < p.adam_first.size(); ++k) {
+        if (!r.f64(&p.adam_first[k], (n + " first moment").c_str())) return false;
+      }
+      for (Eigen::Index k = 0; k < p.adam_second.size(); ++k) {
+        if (!r.f64(&p.adam_second[k], (n + " second moment").c_str())) return false;
+      }
+      return true;
+    }
+    case PartKind::stream: return r.stream(&p.stream, n.c_str());
+    case PartKind::table: {
+      std::uint64_t rows = 0;
+      if (!r.u64(&rows, (n + " rows").c_str()) || !r.u64(&p.columns, (n + " columns").c_str())) return false;
+      if (p.columns == 0 || p.columns > 64) {
+        return r.fail(n + ": " + std::to_string(p.columns) + " columns; expected 1 to 64");
+      }
+      if (rows > r.left() / 8 / p.columns) {
+        return r.fail(n + ": " + std::to_string(rows) + " rows; the file holds at most " +
+                      std::to_string(r.left() / 8 / p.columns));
+      }
+      p.values.resize(rows * p.columns);
+      for (double& v : p.values) {
+        if (!r.f64(&v, (n + " values").c_str())) return false;
+      }
+      return true;
+    }
+  }
+  return r.fail(n + ": kind " + std::to_string(static_cast<std::uint32_t>(p.kind)) +
+                "; expected 1 (network), 2 (Adam), 3 (stream) or 4 (table)");
+}
+
+}  // namespace
+
+kernel::Expected<Checkpoint> decode_checkpoint(const std::uint8_t* bytes, std::size_t size) {
   using kernel::Error;
+  if (size > 0 && bytes[0] == '{') {
+    return Error{"a calibration checkpoint of the JSON format (before every method shared one format); expected IMCK "
+                 "version " + std::to_string(kCheckpointVersion) + ": start over with --fresh"};
+  }
   if (size < 12 || std::memcmp(bytes, "IMCK", 4) != 0) return Error{"not an imin training checkpoint (magic IMCK)"};
   std::uint32_t stored_crc = 0;
   std::memcpy(&stored_crc, bytes + size - 4, 4);
   if (nn::crc32(bytes, size - 4) != stored_crc) return Error{"CRC-32 mismatch: the checkpoint is damaged"};
   Reader r(bytes + 4, size - 8);
-  TrainingCheckpoint c;
+  Checkpoint c;
   std::uint32_t version = 0;
   if (!r.u32(&version, "version")) return Error{r.error()};
   if (version != kCheckpointVersion) {
-    return Error{"version " + std::to_string(version) + "; expected " + std::to_string(kCheckpointVersion)};
+    return Error{"version " + std::to_string(version) + (version == 3 ? " (one layout shaped for TRPO)" : "") +
+                 "; expected " + std::to_string(kCheckpointVersion) + ": start over with --fresh"};
   }
-  if (!r.text(&c.method, "method") || !r.u64(&c.iteration, "iteration") || !r.network(&c.policy, "policy") ||
-      !r.network(&c.value, "value", true) || !r.u64(&c.adam_steps, "Adam steps")) {
+  std::uint32_t count = 0;
+  if (!r.text(&c.method, "method", 32) || !r.u64(&c.seed, "seed") || !r.u64(&c.iteration, "iteration") ||
+      !r.u32(&count, "part count")) {
     return Error{r.error()};
   }
-  const TrainableMlp& optimised = c.value.layers().empty() ? c.policy : c.value;
-  const auto p = static_cast<Eigen::Index>(optimised.parameter_count());
-  c.adam_first.resize(p);
-  c.adam_second.resize(p);
-  for (Eigen::Index k = 0; k < p; ++k) {
-    if (!r.f64(&c.adam_first[k], "Adam first moment")) return Error{r.error()};
-  }
-  for (Eigen::Index k = 0; k < p; ++k) {
-    if (!r.f64(&c.adam_second[k], "Adam second moment")) return Error{r.error()};
-  }
-  if (!r.stream(&c.rollout_seeds, "rollout seed stream") || !r.stream(&c.shuffle, "shuffle stream")) {
-    return Error{r.error()};
-  }
-  std::uint32_t auxiliary = 0;
-  if (!r.u32(&auxiliary, "auxiliary network count")) return Error{r.error()};
-  if (auxiliary > 8) return Error{"auxiliary network count " + std::to_string(auxiliary) + "; expected at most 8"};
-  for (std::uint32_t k = 0; k < auxiliary; ++k) {
-    AuxiliaryNetwork a;
-    const std::string name = "auxiliary network " + std::to_string(k);
-    if (!r.network(&a.network, name) || !r.u64(&a.adam_steps, (name + " Adam steps").c_str())) return Error{r.error()};
-    const auto n = static_cast<Eigen::Index>(a.network.parameter_count());
-    a.adam_first.resize(n);
-    a.adam_second.resize(n);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (!r.f64(&a.adam_first[j], (name + " Adam first moment").c_str())) return Error{r.error()};
-    }
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (!r.f64(&a.adam_second[j], (name + " Adam second moment").c_str())) return Error{r.error()};
-    }
-    if (!r.stream(&a.stream, (name + " stream").c_str())) return Error{r.error()};
-    c.auxiliary.push_back(std::move(a));
+  if (count > 64) return Error{"part count " + std::to_string(count) + "; expected at most 64"};
+  for (std::uint32_t k = 0; k < count; ++k) {
+    CheckpointPart p;
+    std::uint32_t kind = 0;
+    const std::string at = "part " + std::to_string(k);
+    if (!r.text(&p.name, (at + " name").c_str(), 64) || !r.u32(&kind, (at + " kind").c_str())) return Error{r.error()};
+    if (c.find(p.name) != nullptr) return Error{at + ": a second part named '" + p.name + "'"};
+    p.kind = static_cast<PartKind>(kind);
+    if (!read_part(r, p)) return Error{r.error()};
+    c.parts.push_back(std::move(p));
   }
   if (r.at() != size - 8) {
     return Error{std::to_string(size - 8 - r.at()) + " bytes after the last field; expected the CRC-32"};
   }
   return c;
+}
+
+namespace {
+
+CheckpointPart& slot(std::vector<CheckpointPart>& parts, const std::string& name, PartKind kind) {
+  for (CheckpointPart& p : parts) {
+    if (p.name == name) {
+      p = CheckpointPart{};
+      p.name = name;
+      p.kind = kind;
+      return p;
+    }
+  }
+  parts.emplace_back();
+  parts.back().name = name;
+  parts.back().kind = kind;
+  return parts.back();
+}
+
+}  // namespace
+
+const CheckpointPart* Checkpoint::find(const std::string& name) const {
+  for (const CheckpointPart& p : parts) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+void Checkpoint::put_network(const std::string& name, const TrainableMlp& network) {
+  slot(parts, name, PartKind::network).network = network;
+}
+
+void Checkpoint::put_adam(const std::string& name, const Adam& adam) {
+  CheckpointPart& p = slot(parts, name, PartKind::adam);
+  p.adam_steps = adam.steps();
+  p.adam_first = adam.first_moment();
+  p.adam_second = adam.second_moment();
+}
+
+void Checkpoint::put_stream(const std::string& name, const kernel::random::RandomStream& stream) {
+  slot(parts, name, PartKind::stream).stream = stream;
+}
+
+void Checkpoint::put_table(const std::string& name, std::uint64_t columns, std::vector<double> values) {
+  CheckpointPart& p = slot(parts, name, PartKind::table);
+  p.columns = columns;
+  p.values = std::move(values);
+}
+
+namespace {
+
+kernel::Expected<const CheckpointPart*> part_of(const Checkpoint& c, const std::string& name, PartKind kind) {
+  const CheckpointPart* p = c.find(name);
+  if (p == nullptr) return kernel::Error{"the checkpoint has no " + std::string(kind_name(kind)) + " '" + name + "'"};
+  if (p->kind != kind) {
+    return kernel::Error{"the checkpoint's '" + name + "' is a " + kind_name(p->kind) + "; expected a " + kind_name(kind)};
+  }
+  return p;
+}
+
+}  // namespace
+
+kernel::Expected<void> Checkpoint::restore_network(const std::string& name, TrainableMlp& into) const {
+  kernel::Expected<const CheckpointPart*> p = part_of(*this, name, PartKind::network);
+  if (!p.ok()) return p.error();
+  if (std::string why = layer_mismatch(p.value()->network, into, name); !why.empty()) return kernel::Error{why};
+  into = p.value()->network;
+  return {};
+}
+
+kernel::Expected<void> Checkpoint::restore_adam(const std::string& name, Adam& into) const {
+  kernel::Expected<const CheckpointPart*> p = part_of(*this, name, PartKind::adam);
+  if (!p.ok()) return p.error();
+  const CheckpointPart& a = *p.value();
+  if (a.adam_first.size() != into.first_moment().size()) {
+    return kernel::Error{"the checkpoint's " + name + " has " + std::to_string(a.adam_first.size()) +
+                         " moments; this run's has " + std::to_string(into.first_moment().size())};
+  }
+  into.restore(a.adam_steps, a.adam_first, a.adam_second);
+  return {};
+}
+
+kernel::Expected<void> Checkpoint::restore_stream(const std::string& name, kernel::random::RandomStream& into) const {
+  kernel::Expected<const CheckpointPart*> p = part_of(*this, name, PartKind::stream);
+  if (!p.ok()) return p.error();
+  into = p.value()->stream;
+  return {};
+}
+
+kernel::Expected<std::vector<double>> Checkpoint::table(const std::string& name, std::uint64_t columns) const {
+  kernel::Expected<const CheckpointPart*> p = part_of(*this, name, PartKind::table);
+  if (!p.ok()) return p.error();
+  if (p.value()->columns != columns) {
+    return kernel::Error{"the checkpoint's " + name + " has " + std::to_string(p.value()->columns) +
+                         " columns; expected " + std::to_string(columns)};
+  }
+  return p.value()->values;
 }
 
 namespace {
@@ -240,37 +383,7 @@ std::string layer_mismatch(const TrainableMlp& checkpoint, const TrainableMlp& e
   return "";
 }
 
-AuxiliaryNetwork auxiliary_network(const TrainableMlp& network, const Adam& adam,
-                                   const kernel::random::RandomStream& stream) {
-  AuxiliaryNetwork a;
-  a.network = network;
-  a.adam_steps = adam.steps();
-  a.adam_first = adam.first_moment();
-  a.adam_second = adam.second_moment();
-  a.stream = stream;
-  return a;
-}
-
-std::string resume_mismatch(const TrainingCheckpoint& c, const std::string& method, const TrainableMlp& policy,
-                            const std::vector<std::pair<const TrainableMlp*, std::string>>& auxiliary) {
-  if (c.method != method) return "the checkpoint is from " + c.method + " training, not " + method;
-  // The policy first: a checkpoint made for other features says so, not that an auxiliary network differs.
-  if (std::string why = layer_mismatch(c.policy, policy, "policy"); !why.empty()) return why;
-  if (c.auxiliary.size() != auxiliary.size()) {
-    std::string names;
-    for (std::size_t k = 0; k < auxiliary.size(); ++k) names += (k == 0 ? "the " : " and the ") + auxiliary[k].second;
-    return "the checkpoint has " + std::to_string(c.auxiliary.size()) + " auxiliary networks; expected " +
-           std::to_string(auxiliary.size()) + ", " + names;
-  }
-  for (std::size_t k = 0; k < auxiliary.size(); ++k) {
-    if (std::string why = layer_mismatch(c.auxiliary[k].network, *auxiliary[k].first, auxiliary[k].second); !why.empty()) {
-      return why;
-    }
-  }
-  return "";
-}
-
-kernel::Expected<void> save_checkpoint(const std::string& path, const TrainingCheckpoint& checkpoint) {
+kernel::Expected<void> save_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
   const std::vector<std::uint8_t> bytes = encode_checkpoint(checkpoint);
   const hal::FileResult written =
       hal::write_file_atomically(path.c_str(), reinterpret_cast<const char*>(bytes.data()), bytes.size());
@@ -278,14 +391,14 @@ kernel::Expected<void> save_checkpoint(const std::string& path, const TrainingCh
   return {};
 }
 
-kernel::Expected<TrainingCheckpoint> load_checkpoint(const std::string& path) {
+kernel::Expected<Checkpoint> load_checkpoint(const std::string& path) {
   std::size_t size = 0;
   hal::FileResult result = hal::file_size(path.c_str(), &size);
   if (!result.ok) return kernel::Error{path + ": " + result.reason};
   std::vector<std::uint8_t> bytes(size);
   result = hal::read_file(path.c_str(), reinterpret_cast<char*>(bytes.data()), size);
   if (!result.ok) return kernel::Error{path + ": " + result.reason};
-  kernel::Expected<TrainingCheckpoint> decoded = decode_checkpoint(bytes.data(), bytes.size());
+  kernel::Expected<Checkpoint> decoded = decode_checkpoint(bytes.data(), bytes.size());
   if (!decoded.ok()) return decoded.error().within(path);
   return decoded;
 }

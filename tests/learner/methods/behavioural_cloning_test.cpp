@@ -1,7 +1,7 @@
 // Behavioural cloning: both losses' gradients against central differences (relative 1e-6), and BC recovers the
 // action of a known rule (the action a linear function of one feature) from its samples; BcTrainer resumed after
-// epoch k from its checkpoint equals the uninterrupted run bit for bit, and refuses a checkpoint of another method,
-// seed or input width.
+// epoch k from its checkpoint equals the uninterrupted run bit for bit, and refuses a checkpoint without its parts,
+// of another seed or input width.
 #include "learner/methods/behavioural_cloning.hpp"
 
 #include <gtest/gtest.h>
@@ -73,23 +73,23 @@ TEST(BehaviouralCloning, AResumedTrainerEqualsTheUninterruptedOne) {
   learner::BcTrainer first(d.observations, d.actions, {}, 5, {16, 16});
   first.epoch();
   first.epoch();
-  const learner::TrainingCheckpoint saved = first.checkpoint();
+  const learner::Checkpoint saved = first.checkpoint();
   EXPECT_EQ(saved.method, "bc");
   learner::BcTrainer resumed(d.observations, d.actions, {}, 5, {16, 16});
   ASSERT_TRUE(resumed.restore(saved).ok());
   EXPECT_EQ(resumed.epochs_done(), 2u);
   resumed.epoch();
   resumed.epoch();
-  EXPECT_EQ(resumed.policy().parameters(), whole.policy().parameters());
+  EXPECT_EQ(resumed.policy()->parameters(), whole.policy()->parameters());
   learner::BcTrainer other_seed(d.observations, d.actions, {}, 6, {16, 16});
   for (int k = 0; k < 4; ++k) other_seed.epoch();
-  EXPECT_NE(other_seed.policy().parameters(), whole.policy().parameters());
+  EXPECT_NE(other_seed.policy()->parameters(), whole.policy()->parameters());
 
   learner::BcTrainer seed_six(d.observations, d.actions, {}, 6, {16, 16});
   EXPECT_EQ(seed_six.restore(saved).error().message, "the checkpoint was made with seed 5; expected 6");
-  learner::TrainingCheckpoint gail = saved;
-  gail.method = "gail";
-  EXPECT_EQ(resumed.restore(gail).error().message, "the checkpoint is from gail training, not bc");
+  learner::Checkpoint without_adam = saved;
+  without_adam.parts.erase(without_adam.parts.begin() + 1);
+  EXPECT_EQ(resumed.restore(without_adam).error().message, "the checkpoint has no Adam state 'policy.adam'");
   const Data narrow{d.observations.topRows(10), d.actions};
   learner::BcTrainer ten_inputs(narrow.observations, narrow.actions, {}, 5, {16, 16});
   EXPECT_EQ(ten_inputs.restore(saved).error().message, "the checkpoint's policy takes 11 inputs; this run's are 10");

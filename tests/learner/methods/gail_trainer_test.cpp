@@ -56,7 +56,7 @@ TEST(GailTrainer, ImitatingTheDenseRingExpertHalvesThePositionError) {
   learner::GailTrainer trainer(ring_policy_model(), options(1), ring_expert().inputs);
   const double before = rmse_pos_km(trainer);
   learner::GailReport last;
-  for (int k = 0; k < 30; ++k) last = trainer.iterate();
+  for (int k = 0; k < 30; ++k) last = trainer.step();
   std::printf("iteration 30: GAIL return %.2f, D accuracy expert %.2f generated %.2f\n", last.generator.mean_return,
               last.discriminator.expert_accuracy, last.discriminator.generated_accuracy);
   const double after = rmse_pos_km(trainer);
@@ -71,30 +71,33 @@ const kernel::Model& short_ring() {
 
 TEST(GailTrainer, AResumedRunEqualsTheUninterruptedOneAndTheSeedDecides) {
   learner::GailTrainer uninterrupted(short_ring(), options(3), ring_expert().inputs);
-  for (int k = 0; k < 3; ++k) uninterrupted.iterate();
+  for (int k = 0; k < 3; ++k) uninterrupted.step();
   learner::GailTrainer first(short_ring(), options(3), ring_expert().inputs);
-  first.iterate();
+  first.step();
   const std::vector<std::uint8_t> bytes = learner::encode_checkpoint(first.checkpoint());
-  const kernel::Expected<learner::TrainingCheckpoint> c = learner::decode_checkpoint(bytes.data(), bytes.size());
+  const kernel::Expected<learner::Checkpoint> c = learner::decode_checkpoint(bytes.data(), bytes.size());
   ASSERT_TRUE(c.ok()) << c.error().message;
   learner::GailOptions one_thread = options(3);
   one_thread.trainer.threads = 1;
   learner::GailTrainer resumed(short_ring(), one_thread, ring_expert().inputs);
   ASSERT_TRUE(resumed.restore(c.value()).ok());
-  resumed.iterate();
-  resumed.iterate();
+  resumed.step();
+  resumed.step();
   EXPECT_EQ(resumed.weight_hash(), uninterrupted.weight_hash());
   learner::GailTrainer other(short_ring(), options(4), ring_expert().inputs);
-  for (int k = 0; k < 3; ++k) other.iterate();
+  for (int k = 0; k < 3; ++k) other.step();
   EXPECT_NE(other.weight_hash(), uninterrupted.weight_hash());
-  // A TRPO checkpoint (no discriminator) is refused, and so is a GAIL one without its discriminator.
+  // A TRPO checkpoint (no discriminator) is refused, naming the missing part, and leaves the trainer as it was.
   learner::TrpoTrainer plain(short_ring(), options(3).trainer, [](learner::RolloutBatch&) {});
+  const std::uint64_t before = resumed.weight_hash();
   const kernel::Expected<void> refused = resumed.restore(plain.checkpoint());
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error().message, "the checkpoint is from trpo training, not gail");
-  learner::TrainingCheckpoint bare = c.value();
-  bare.auxiliary.clear();
-  EXPECT_EQ(resumed.restore(bare).error().message, "the checkpoint has 0 auxiliary networks; expected 1, the discriminator");
+  EXPECT_EQ(refused.error().message, "the checkpoint has no network 'discriminator'");
+  EXPECT_EQ(resumed.weight_hash(), before);
+  learner::Checkpoint bare = c.value();
+  bare.put_stream("discriminator", kernel::random::RandomStream(3, 0));
+  EXPECT_EQ(resumed.restore(bare).error().message,
+            "the checkpoint's 'discriminator' is a random stream; expected a network");
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ TEST(ImInGailTrainer, OnTheSparseRingExpertTheInterpolatorLearnsAndThePositionEr
   const double before = rmse_pos_km(trainer);
   std::vector<double> held_out;
   for (int k = 0; k < 20; ++k) {
-    const learner::ImInGailReport r = trainer.iterate();
+    const learner::ImInGailReport r = trainer.step();
     ASSERT_GT(r.examples, 0u);
     held_out.push_back(r.indnet.before.rmse);
     if (k % 5 == 4) {
@@ -72,30 +72,28 @@ TEST(ImInGailTrainer, OnTheSparseRingExpertTheInterpolatorLearnsAndThePositionEr
 
 TEST(ImInGailTrainer, AResumedRunEqualsTheUninterruptedOneAndTheSeedDecides) {
   learner::ImInGailTrainer uninterrupted(ring_model(30), options(3), ring_expert().sparse);
-  for (int k = 0; k < 3; ++k) uninterrupted.iterate();
+  for (int k = 0; k < 3; ++k) uninterrupted.step();
   learner::ImInGailTrainer first(ring_model(30), options(3), ring_expert().sparse);
-  first.iterate();
+  first.step();
   const std::vector<std::uint8_t> bytes = learner::encode_checkpoint(first.checkpoint());
-  const kernel::Expected<learner::TrainingCheckpoint> c = learner::decode_checkpoint(bytes.data(), bytes.size());
+  const kernel::Expected<learner::Checkpoint> c = learner::decode_checkpoint(bytes.data(), bytes.size());
   ASSERT_TRUE(c.ok()) << c.error().message;
   learner::ImInGailOptions one_thread = options(3);
   one_thread.trainer.threads = 1;
   learner::ImInGailTrainer resumed(ring_model(30), one_thread, ring_expert().sparse);
   ASSERT_TRUE(resumed.restore(c.value()).ok());
-  resumed.iterate();
-  resumed.iterate();
+  resumed.step();
+  resumed.step();
   EXPECT_EQ(resumed.weight_hash(), uninterrupted.weight_hash());
   learner::ImInGailTrainer other(ring_model(30), options(4), ring_expert().sparse);
-  for (int k = 0; k < 3; ++k) other.iterate();
+  for (int k = 0; k < 3; ++k) other.step();
   EXPECT_NE(other.weight_hash(), uninterrupted.weight_hash());
-  // Another method's checkpoint, or one without both InDNet modules, is refused.
-  learner::TrainingCheckpoint gail = c.value();
-  gail.method = "gail";
-  EXPECT_EQ(resumed.restore(gail).error().message, "the checkpoint is from gail training, not imin-gail");
-  learner::TrainingCheckpoint bare = c.value();
-  bare.auxiliary.pop_back();
-  EXPECT_EQ(resumed.restore(bare).error().message,
-            "the checkpoint has 1 auxiliary networks; expected 2, the interpolator and the discriminator");
+  // A checkpoint without both InDNet modules (GAIL's, say) is refused, naming the missing part.
+  learner::Checkpoint bare;
+  for (const learner::CheckpointPart& p : c.value().parts) {
+    if (p.name != "indnet.discriminator") bare.parts.push_back(p);
+  }
+  EXPECT_EQ(resumed.restore(bare).error().message, "the checkpoint has no network 'indnet.discriminator'");
   // With the gap as an interpolator input the network is another shape.
   learner::ImInGailOptions with_gap = options(3);
   with_gap.indnet.gap_input = true;
@@ -112,7 +110,7 @@ TEST(ImInGailTrainer, AnExpertWithoutGapsTrainsOnItsObservedPoints) {
   learner::ImInGailTrainer trainer(ring_model(30), options(5), once);
   EXPECT_EQ(trainer.expert_gaps().queries.size(), 0u);
   EXPECT_EQ(trainer.expert_gaps().vehicles_without_gaps, 22u);
-  const learner::ImInGailReport r = trainer.iterate();
+  const learner::ImInGailReport r = trainer.step();
   EXPECT_GT(r.indnet.steps, 0u);
   EXPECT_TRUE(std::isfinite(r.indnet.loss.total));
 }

@@ -1,13 +1,14 @@
 // Krauss calibration: the sighting loss is 0 for the expert's own run and grows with a parameter's distance; random
 // and tabu search on a small budget beat the scenario's default parameters on the sparse objective against an
-// expert with hidden Krauss parameters, and are deterministic; a search resumed from its first evaluations replays
-// their losses (without simulating them again) and then equals the uninterrupted search; evaluations of another
-// search are refused.
+// expert with hidden Krauss parameters, and are deterministic; the calibration method resumed from a checkpoint of
+// its first evaluations replays their losses (without simulating them again) and then equals the uninterrupted
+// search; evaluations of another search are refused.
 #include "learner/methods/krauss_calibration.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <memory>
 #include <set>
 
 #include "kernel/sim/sim_fixtures.hpp"
@@ -78,13 +79,15 @@ TEST(Calibration, TheLossIsZeroAtTheHiddenParametersAndGrowsAwayFromThem) {
 
 TEST(Calibration, RandomAndTabuSearchBeatTheDefaultParametersDeterministically) {
   const double baseline = default_loss();
-  kernel::random::RandomStream random(1, 7);
-  const learner::CalibrationResult rs = learner::calibrate_random_search(krauss_model(), sightings(), 20, random).value();
+  const kernel::random::RandomStream random(1, 7);
+  const auto rs_search = learner::random_search(20, random);
+  const learner::CalibrationResult rs = learner::run_search(krauss_model(), sightings(), *rs_search);
   EXPECT_EQ(rs.evaluated.size(), 20u);
   EXPECT_LT(rs.best.loss, baseline);
-  kernel::random::RandomStream again(1, 7);
-  EXPECT_EQ(learner::calibrate_random_search(krauss_model(), sightings(), 20, again).value().best.loss, rs.best.loss);
-  const learner::CalibrationResult ts = learner::calibrate_tabu_search(krauss_model(), sightings(), 5).value();
+  const auto again = learner::random_search(20, random);
+  EXPECT_EQ(learner::run_search(krauss_model(), sightings(), *again).best.loss, rs.best.loss);
+  const auto ts_search = learner::tabu_search(5);
+  const learner::CalibrationResult ts = learner::run_search(krauss_model(), sightings(), *ts_search);
   EXPECT_LT(ts.best.loss, baseline);
   // The walk evaluates each grid point once: the space shrinks as the paper's code removes evaluated points.
   std::set<std::array<double, 3>> seen;
@@ -108,37 +111,51 @@ bool same(const learner::CalibrationStep& a, const learner::CalibrationStep& b) 
          a.parameters.max_decel_mps2 == b.parameters.max_decel_mps2;
 }
 
+// The calibration method of `tabu` or random search over `budget`, as the method-kind table builds it.
+std::unique_ptr<learner::KraussCalibration> calibration(bool tabu, int budget) {
+  const kernel::random::RandomStream random(4, 7);
+  return std::make_unique<learner::KraussCalibration>(
+      krauss_model(), sightings(), tabu ? "cfm-ts" : "cfm-rs",
+      [=]() { return tabu ? learner::tabu_search(budget) : learner::random_search(budget, random); },
+      tabu ? 1 + 10 * budget : budget);
+}
+
 TEST(Calibration, AResumedSearchReplaysItsKnownEvaluationsAndThenEqualsTheUninterruptedOne) {
   for (const bool tabu : {false, true}) {
-    const auto search = [&](const learner::CalibrationLog& log) {
-      kernel::random::RandomStream random(4, 7);
-      return tabu ? learner::calibrate_tabu_search(krauss_model(), sightings(), 2, log)
-                  : learner::calibrate_random_search(krauss_model(), sightings(), 8, random, log);
-    };
-    std::size_t calls = 0;
-    learner::CalibrationLog watched;
-    watched.after_each = [&](const learner::CalibrationResult& so_far) { EXPECT_EQ(so_far.evaluated.size(), ++calls); };
-    const learner::CalibrationResult whole = search(watched).value();
-    EXPECT_EQ(calls, whole.evaluated.size());
+    const std::unique_ptr<learner::KraussCalibration> whole = calibration(tabu, tabu ? 2 : 8);
+    while (!whole->finished()) whole->iterate();
+    const learner::CalibrationResult& all = whole->so_far();
     // Resumed after 5 evaluations: the same evaluations and best.
-    learner::CalibrationLog resumed;
-    resumed.known.assign(whole.evaluated.begin(), whole.evaluated.begin() + 5);
-    const learner::CalibrationResult again = search(resumed).value();
-    ASSERT_EQ(again.evaluated.size(), whole.evaluated.size());
-    for (std::size_t k = 0; k < whole.evaluated.size(); ++k) EXPECT_TRUE(same(again.evaluated[k], whole.evaluated[k])) << k;
-    EXPECT_TRUE(same(again.best, whole.best));
+    const std::unique_ptr<learner::KraussCalibration> first = calibration(tabu, tabu ? 2 : 8);
+    for (int k = 0; k < 5; ++k) first->iterate();
+    const learner::Checkpoint saved = first->checkpoint();
+    const std::unique_ptr<learner::KraussCalibration> again = calibration(tabu, tabu ? 2 : 8);
+    ASSERT_TRUE(again->restore(saved).ok());
+    EXPECT_EQ(again->iterations_done(), 5u);
+    while (!again->finished()) again->iterate();
+    ASSERT_EQ(again->so_far().evaluated.size(), all.evaluated.size());
+    for (std::size_t k = 0; k < all.evaluated.size(); ++k) EXPECT_TRUE(same(again->so_far().evaluated[k], all.evaluated[k])) << k;
+    EXPECT_TRUE(same(again->so_far().best, all.best));
+    EXPECT_EQ(again->weight_hash(), whole->weight_hash());
     // A known loss is taken, not simulated again (a marked loss comes back as it was given).
-    resumed.known[1].loss = -1.0;
-    const learner::CalibrationResult marked = search(resumed).value();
-    EXPECT_EQ(marked.evaluated[1].loss, -1.0);
-    EXPECT_EQ(marked.best.loss, -1.0);
-    // Evaluations of another search are refused.
-    resumed.known[2].parameters.max_speed_mps += 1e-9;
-    const kernel::Expected<learner::CalibrationResult> other = search(resumed);
+    learner::Checkpoint marked = saved;
+    std::vector<double> table = marked.table("evaluations", 4).value();
+    table[4 + 3] = -1.0;
+    marked.put_table("evaluations", 4, table);
+    const std::unique_ptr<learner::KraussCalibration> replayed = calibration(tabu, tabu ? 2 : 8);
+    ASSERT_TRUE(replayed->restore(marked).ok());
+    EXPECT_EQ(replayed->so_far().evaluated[1].loss, -1.0);
+    EXPECT_EQ(replayed->so_far().best.loss, -1.0);
+    // Evaluations of another search are refused, and leave the method as it was.
+    table[2 * 4] += 1e-9;
+    marked.put_table("evaluations", 4, table);
+    const std::uint64_t before = replayed->weight_hash();
+    const kernel::Expected<void> other = replayed->restore(marked);
     ASSERT_FALSE(other.ok());
     EXPECT_EQ(other.error().message,
               "evaluation 3 of the checkpoint has other parameters than this search draws: it is from another search "
               "(method, seed or expert)");
+    EXPECT_EQ(replayed->weight_hash(), before);
   }
 }
 

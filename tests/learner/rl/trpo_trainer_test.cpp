@@ -55,7 +55,7 @@ TEST(TrpoTrainer, LearnsTheTargetSpeedOfTheRingToWithinFivePercentOfTheOptimum) 
   double worst_kl = 0.0;
   int accepted = 0;
   for (int k = 0; k < 40; ++k) {
-    const learner::IterationReport r = trainer.iterate();
+    const learner::TrpoIterationReport r = trainer.iterate();
     if (r.update.accepted) {
       ++accepted;
       worst_kl = std::max(worst_kl, r.update.kl);
@@ -118,7 +118,7 @@ TEST(TrpoTrainer, AResumedRunEqualsTheUninterruptedOne) {
     first.iterate();
     ASSERT_TRUE(learner::save_checkpoint(path, first.checkpoint()).ok());
   }
-  const kernel::Expected<learner::TrainingCheckpoint> loaded = learner::load_checkpoint(path);
+  const kernel::Expected<learner::Checkpoint> loaded = learner::load_checkpoint(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   EXPECT_EQ(loaded.value().iteration, 2u);
   learner::TrpoTrainer resumed(short_ring(), small_options(7, 1), target_speed_reward);  // threads may differ

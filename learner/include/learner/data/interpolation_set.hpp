@@ -2,7 +2,8 @@
 // sightings t_s < t_i < t_e of one vehicle, the interpolator's input [p_s, p_e, (t_i - t_s) / 100 s] (and
 // (t_e - t_s) / 100 s when the gap is an input too), with p the normalised driving points of learner/driving_point.hpp.
 // The downsampler builds them from generated dense trajectories, whose answers are known (the dense points); the
-// expert's sparse trajectories give the same inputs with unknown answers, the points the interpolator fills in.
+// expert's sparse trajectories give the same inputs with unknown answers, the points the interpolator fills in
+// (learner/data/gap_filling.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -50,25 +51,12 @@ Eigen::MatrixXd generated_driving_points(const RolloutBatch& batch);
 // anchors index the batch's samples.
 InterpolationSet downsample(const RolloutBatch& batch, const Eigen::MatrixXd& points, bool gap_input);
 
-// The expert's sparse points normalised (kDrivingPointSize x points), actions x = next speed / `speed_scale_mps`.
-Eigen::MatrixXd expert_driving_points(const ExpertTrajectories& sparse, double speed_scale_mps);
+// Appends the example at `place` (anchors p_s, p_e) to `set`, with its answer `target` (kDrivingPointSize values)
+// when not null; the set grows in blocks, so call trim_examples when done.
+void add_example(InterpolationSet& set, const double* p_s, const double* p_e, const InterpolationPlace& place,
+                 bool gap_input, const double* target);
 
-// What the expert's sparse data offers the interpolator.
-struct ExpertGaps {
-  InterpolationSet queries;                  // no targets; anchors index sparse.points
-  std::int64_t interval_ms = 1000;           // the step between queries
-  std::size_t vehicles = 0;
-  std::size_t vehicles_without_gaps = 0;     // a single point, or sightings on consecutive steps only
-};
-
-// The points to interpolate in the expert's sparse trajectories: every multiple of `interval_ms` strictly inside
-// each gap between consecutive points of one vehicle.
-ExpertGaps expert_gaps(const ExpertTrajectories& sparse, double speed_scale_mps, std::int64_t interval_ms,
-                       bool gap_input);
-
-// The known answers of `queries` from a dense trajectory set of the same vehicles: the normalised dense point of
-// each query's vehicle and time (speed scale as for the anchors); a query without a dense point is dropped.
-InterpolationSet with_answers(const InterpolationSet& queries, const ExpertTrajectories& dense,
-                              double speed_scale_mps);
+// Cuts `set`'s matrices to its examples (and its targets when `with_targets`).
+void trim_examples(InterpolationSet& set, bool with_targets);
 
 }  // namespace learner

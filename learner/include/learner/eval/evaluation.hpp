@@ -1,10 +1,12 @@
-// Evaluation (DESIGN.md section 6): the policy drives every vehicle of the scenario at once, with the expert's
-// spawns and the Beta mean, and its dense trajectories are compared with the expert's (learner/metrics.hpp).
+// Evaluation (DESIGN.md section 6, the strict protocol): the model drives every vehicle of the scenario at once, with
+// the expert's spawns (a policy by its Beta mean, or a driver model), and its dense trajectories are compared with
+// the expert's (learner/eval/metrics.hpp); on a ring, where nobody leaves, travel time is the first lap's.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "kernel/expected.hpp"
 #include "kernel/model.hpp"
 #include "kernel/state.hpp"
 #include "learner/data/expert_data.hpp"
@@ -44,5 +46,23 @@ void use_first_lap_times(std::vector<VehicleTrack>& tracks, double lap_m);
 // `ring_lap_m` > 0 measures travel time as the first lap on both sides.
 TrajectoryMetrics evaluate_policy(const kernel::Model& model, const nn::Model& network,
                                   std::vector<VehicleTrack> expert, double ring_lap_m = 0.0);
+
+// The lap of a looping path (a ring), 0 for a network vehicles leave.
+double lap_length_m(const kernel::Model& model);
+
+// One evaluation against an expert: the expert's tracks and the generated ones (travel times as compared) and their
+// metrics.
+struct ExpertComparison {
+  std::vector<VehicleTrack> expert;
+  std::vector<VehicleTrack> generated;
+  TrajectoryMetrics metrics;
+  bool first_lap = false;  // travel times are the first lap's (a ring)
+};
+
+// The protocol: `model` (with `network` for the policy driver, else nullptr) driven once, its tracks read by
+// `rule` as the expert's `dense` trajectories were recorded, and compared with them; refuses a run whose speeds
+// stopped being finite (kernel::check_finite_speeds' message).
+kernel::Expected<ExpertComparison> compare_with_expert(const kernel::Model& model, const nn::Model* network,
+                                                       const ExpertTrajectories& dense, const RecordingRule& rule);
 
 }  // namespace learner

@@ -2,12 +2,13 @@
 // discriminator D(s, a) learns to tell the expert's points from the rollouts' (10 epochs, minibatch 32, Adam, on
 // balanced minibatches), then every generated point is rewarded -log(1 - D + 1e-8) and TRPO takes its step. The
 // checkpoint holds the discriminator beside the policy and value function, so a resumed run equals an
-// uninterrupted one bit for bit.
+// uninterrupted one bit for bit. A learner::Method (row "gail" of the method-kind table).
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
 
+#include "learner/methods/method.hpp"
 #include "learner/nets/discriminator.hpp"
 #include "learner/rl/trpo_trainer.hpp"
 
@@ -24,12 +25,12 @@ struct GailOptions {
 
 // One GAIL iteration's report.
 struct GailReport {
-  IterationReport generator;                      // mean_return is the mean GAIL return
+  TrpoIterationReport generator;                  // mean_return is the mean GAIL return
   DiscriminatorReport discriminator;
 };
 
 // The loop.
-class GailTrainer {
+class GailTrainer : public Method {
  public:
   // A trainer for `model` (policy driver; must outlive it) imitating `expert_inputs` (features and action per column,
   // learner::state_action_inputs of the expert's points).
@@ -37,18 +38,22 @@ class GailTrainer {
   GailTrainer(const GailTrainer&) = delete;
   GailTrainer& operator=(const GailTrainer&) = delete;
 
-  // One iteration: rollouts, discriminator, rewards, TRPO.
-  GailReport iterate();
+  // One iteration: rollouts, discriminator, rewards, TRPO; with every figure.
+  GailReport step();
 
   const TrpoTrainer& generator() const { return *generator_; }
   const TrainableMlp& discriminator() const { return discriminator_; }
 
-  // The state between iterations (the discriminator is auxiliary network 0), and resuming from it.
-  TrainingCheckpoint checkpoint() const;
-  kernel::Expected<void> restore(const TrainingCheckpoint& checkpoint);
-
-  // A hash of every network's parameters and optimiser state.
-  std::uint64_t weight_hash() const;
+  // Method: iterate() is step() as named figures; the checkpoint is TRPO's parts and "discriminator",
+  // "discriminator.adam", "discriminator.shuffle".
+  IterationReport iterate() override;
+  std::uint64_t iterations_done() const override { return generator_->iteration(); }
+  std::uint64_t planned_iterations() const override;
+  Checkpoint checkpoint() const override;
+  kernel::Expected<void> restore(const Checkpoint& checkpoint) override;
+  const TrainableMlp* policy() const override { return &generator_->policy(); }
+  TrainedResult result() const override;
+  std::uint64_t weight_hash() const override;
 
  private:
   void reward(RolloutBatch& batch);
@@ -61,5 +66,13 @@ class GailTrainer {
   DiscriminatorReport last_;
   std::unique_ptr<TrpoTrainer> generator_;
 };
+
+// The figures of a TRPO iteration whose discriminator classified `expert_accuracy` and `generated_accuracy` of
+// its classes right (GAIL's and ImIn-GAIL's progress lines and train.log records).
+std::vector<Figure> generator_figures(const TrpoIterationReport& report, double expert_accuracy,
+                                      double generated_accuracy);
+
+// The TRPO settings of a method's setup: its seed, budget, threads, speed scale and option "rollouts".
+TrainerOptions trainer_options(const MethodSetup& setup);
 
 }  // namespace learner

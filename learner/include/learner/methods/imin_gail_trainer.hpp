@@ -3,11 +3,14 @@
 // sparse expert with InDNet's interpolator, downsamples the rollouts by the model's cameras into interpolation
 // examples with known answers, and trains InDNet on the joint loss. The checkpoint holds the interpolator and the
 // discriminator beside the policy and value function, so a resumed run equals an uninterrupted one bit for bit.
+// A learner::Method (row "imin-gail" of the method-kind table).
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
 
+#include "learner/data/gap_filling.hpp"
+#include "learner/methods/method.hpp"
 #include "learner/nets/indnet.hpp"
 #include "learner/rl/trpo_trainer.hpp"
 
@@ -21,14 +24,14 @@ struct ImInGailOptions {
 
 // One iteration's report.
 struct ImInGailReport {
-  IterationReport generator;      // mean_return is the mean reward-sum of the rollouts
+  TrpoIterationReport generator;  // mean_return is the mean reward-sum of the rollouts
   InDNetReport indnet;
   std::size_t examples = 0;       // generated interpolation examples of the iteration
   double seconds_indnet = 0.0;    // wall seconds of the InDNet update (reporting only)
 };
 
 // The loop.
-class ImInGailTrainer {
+class ImInGailTrainer : public Method {
  public:
   // A trainer for `model` (policy driver, with the cameras the expert was observed by; must outlive it) imitating
   // the sparse expert `sparse` (points in vehicle, then time order).
@@ -40,20 +43,27 @@ class ImInGailTrainer {
   // pretrained for the two-step variants) before the first iteration; refuses another shape or structure.
   kernel::Expected<void> start_from_interpolator(const TrainableMlp& pretrained);
 
-  // One iteration of Algorithm 1.
-  ImInGailReport iterate();
+  // One iteration of Algorithm 1, with every figure.
+  ImInGailReport step();
 
   const TrpoTrainer& generator() const { return *generator_; }
   const InDNet& indnet() const { return net_; }
   // What the expert's sparse data gave: gaps to interpolate and vehicles without any.
   const ExpertGaps& expert_gaps() const { return gaps_; }
 
-  // The state between iterations (auxiliary networks: 0 the interpolator, 1 the discriminator), and resuming.
-  TrainingCheckpoint checkpoint() const;
-  kernel::Expected<void> restore(const TrainingCheckpoint& checkpoint);
-
-  // A hash of every network's parameters and optimiser state.
-  std::uint64_t weight_hash() const;
+  // Method: iterate() is step() as named figures; the checkpoint is TRPO's parts and "interpolator",
+  // "interpolator.adam", "indnet.discriminator", "indnet.discriminator.adam", "indnet.shuffle"; the result is the
+  // policy and the interpolator.
+  IterationReport iterate() override;
+  std::uint64_t iterations_done() const override { return generator_->iteration(); }
+  std::uint64_t planned_iterations() const override;
+  Checkpoint checkpoint() const override;
+  kernel::Expected<void> restore(const Checkpoint& checkpoint) override;
+  const TrainableMlp* policy() const override { return &generator_->policy(); }
+  TrainedResult result() const override;
+  std::uint64_t weight_hash() const override;
+  std::vector<std::pair<std::string, std::string>> facts() const override;
+  std::vector<std::string> warnings() const override;
 
  private:
   ImInGailOptions options_;

@@ -24,6 +24,7 @@ using RewardFunction = std::function<void(RolloutBatch& batch)>;
 // The training run's settings.
 struct TrainerOptions {
   std::uint64_t seed = 1;
+  int iterations = 100;                       // the budget (the trainer takes as many as it is asked; Method reads it)
   int rollouts_per_iteration = 1;
   int threads = 1;
   double speed_scale_mps = 20.0;              // action x in (0, 1) times this is the next speed
@@ -32,8 +33,8 @@ struct TrainerOptions {
   AdamOptions value_adam;                     // learning rate 1e-3
 };
 
-// One iteration's report.
-struct IterationReport {
+// One TRPO iteration's report.
+struct TrpoIterationReport {
   std::uint64_t iteration = 0;                // 1 for the first
   std::size_t samples = 0;
   double mean_return = 0.0;                   // mean over trajectories of the sum of rewards
@@ -51,7 +52,7 @@ class TrpoTrainer {
   TrpoTrainer(const kernel::Model& model, TrainerOptions options, RewardFunction reward);
 
   // One iteration: rollouts, rewards, TRPO update.
-  IterationReport iterate();
+  TrpoIterationReport iterate();
 
   // Iterations taken so far.
   std::uint64_t iteration() const { return iteration_; }
@@ -62,10 +63,12 @@ class TrpoTrainer {
   // The policy as a float32 network for nn/ and the kernel (its nn::Model is learner::float_model(..., scale)).
   FloatMlp float_policy() const { return to_float_mlp(policy_); }
 
-  // The state between iterations, and resuming from it (same model, options and reward assumed); the restore
-  // refuses networks of another shape than the options give.
-  TrainingCheckpoint checkpoint() const;
-  kernel::Expected<void> restore(const TrainingCheckpoint& checkpoint);
+  // The state between iterations as the parts "policy", "value", "value.adam", "rollout_seeds" and
+  // "value.shuffle" (method "trpo", the seed and the iteration set), and resuming from it (same model, options and
+  // reward assumed); the restore refuses a missing part, networks of another shape than the options give, and
+  // streams of another seed.
+  Checkpoint checkpoint() const;
+  kernel::Expected<void> restore(const Checkpoint& checkpoint);
 
   // A hash of both networks' parameters and the Adam state (16 hex digits when printed).
   std::uint64_t weight_hash() const;

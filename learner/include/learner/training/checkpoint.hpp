@@ -1,19 +1,24 @@
-// Training checkpoints: everything a training run (TRPO, GAIL, BC) needs to go on exactly as if it had not stopped
-// — the method, the iteration count, the networks' layers and weights, the Adam moments and step counts, and the
-// position of every random stream — in a versioned little-endian binary file with a CRC-32, written atomically.
+// Training checkpoints: the state of any training method between two iterations, as a list of named parts —
+// networks, optimiser states, random streams and tables of numbers (a calibration's evaluations) — so that a
+// resumed run equals an uninterrupted one bit for bit. One versioned little-endian binary file with a CRC-32,
+// written atomically, for every method:
 //
-//   "IMCK" magic, u32 version (3), u32 length and the bytes of the method's name ("trpo", "gail", "bc"; 1 to 32
-//   characters), u64 iteration, then policy and value networks (u32 layer count; per layer u32 inputs, u32
-//   outputs, u32 activation; then the flat parameters as f64; a value network of 0 layers is absent, as in BC),
-//   then Adam (u64 steps, f64 first and second moments, one per parameter of the value network, or of the policy
-//   when there is no value network), then two random streams (u64 seed, stream, counter each: the rollout seeds
-//   and the minibatch shuffle), then u32 count of auxiliary networks (GAIL's discriminator, ...), each a network,
-//   its Adam state and its random stream as above, then u32 CRC-32 of every byte before it.
+//   "IMCK" magic, u32 version (4), the method's name (u32 length, 1 to 32 bytes), u64 training seed, u64
+//   iterations done, u32 part count (at most 64), then per part its name (u32 length, 1 to 64 bytes), u32 kind and
+//   its content:
+//     1 network: u32 layer count (1 to nn::kMaxLayers); per layer u32 inputs, u32 outputs, u32 activation; then the
+//                flat parameters as f64;
+//     2 Adam:    u64 steps, u64 n, then n f64 first moments and n f64 second moments;
+//     3 stream:  u64 seed, u64 stream, u64 counter;
+//     4 table:   u64 rows, u64 columns (1 to 64), then rows x columns f64, row by row;
+//   then u32 CRC-32 of every byte before it.
+//
+// Version 3 (one fixed layout shaped for TRPO, before every method shared this format) and the calibrations' JSON
+// checkpoint are refused with a message that names them; their runs start over with --fresh.
 #pragma once
 
 #include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "kernel/expected.hpp"
@@ -23,57 +28,64 @@
 
 namespace learner {
 
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
-// A network trained beside the policy (GAIL's discriminator), with its optimiser and random stream.
-struct AuxiliaryNetwork {
-  TrainableMlp network;
-  std::uint64_t adam_steps = 0;
+// What a part holds.
+enum class PartKind : std::uint32_t { network = 1, adam = 2, stream = 3, table = 4 };
+
+// A named piece of a checkpoint; only the members of its kind are meaningful.
+struct CheckpointPart {
+  std::string name;
+  PartKind kind = PartKind::network;
+  TrainableMlp network;                                // network
+  std::uint64_t adam_steps = 0;                        // Adam
   Eigen::VectorXd adam_first;
   Eigen::VectorXd adam_second;
-  kernel::random::RandomStream stream{0, 0};
+  kernel::random::RandomStream stream{0, 0};           // stream
+  std::uint64_t columns = 0;                           // table: values.size() / columns rows
+  std::vector<double> values;
 };
 
 // The state of a training run between two iterations.
-struct TrainingCheckpoint {
-  std::string method = "trpo";      // which trainer wrote it; a trainer refuses another's checkpoint
-  std::uint64_t iteration = 0;
-  TrainableMlp policy;
-  TrainableMlp value;               // no layers: the method has no value function
-  // Adam of the value network, or of the policy when there is no value network.
-  std::uint64_t adam_steps = 0;
-  Eigen::VectorXd adam_first;
-  Eigen::VectorXd adam_second;
-  kernel::random::RandomStream rollout_seeds{0, 0};
-  kernel::random::RandomStream shuffle{0, 0};
-  std::vector<AuxiliaryNetwork> auxiliary;
+class Checkpoint {
+ public:
+  std::string method;              // the method kind's name; a method refuses another's checkpoint
+  std::uint64_t seed = 0;          // the training seed; a run of another seed refuses it
+  std::uint64_t iteration = 0;     // iterations (epochs, evaluations) done
+  std::vector<CheckpointPart> parts;
+
+  // Adds a part (names are unique; adding a name twice replaces the first).
+  void put_network(const std::string& name, const TrainableMlp& network);
+  void put_adam(const std::string& name, const Adam& adam);
+  void put_stream(const std::string& name, const kernel::random::RandomStream& stream);
+  void put_table(const std::string& name, std::uint64_t columns, std::vector<double> values);
+
+  // Restores `into` from the part `name`, refusing a missing part, another kind, or another shape than `into`
+  // has (a network's layers, an optimiser's parameter count): "the checkpoint's policy takes 12 inputs; ...".
+  kernel::Expected<void> restore_network(const std::string& name, TrainableMlp& into) const;
+  kernel::Expected<void> restore_adam(const std::string& name, Adam& into) const;
+  kernel::Expected<void> restore_stream(const std::string& name, kernel::random::RandomStream& into) const;
+  // The values of table `name`, refusing a missing part or another column count.
+  kernel::Expected<std::vector<double>> table(const std::string& name, std::uint64_t columns) const;
+  // The part `name`, or null.
+  const CheckpointPart* find(const std::string& name) const;
 };
 
 // The checkpoint's bytes.
-std::vector<std::uint8_t> encode_checkpoint(const TrainingCheckpoint& checkpoint);
+std::vector<std::uint8_t> encode_checkpoint(const Checkpoint& checkpoint);
 
 // A checkpoint from its bytes; refuses, naming the field, a wrong magic or version, a bad CRC, a truncated or
-// overlong file, impossible layer shapes and moments of the wrong size.
-kernel::Expected<TrainingCheckpoint> decode_checkpoint(const std::uint8_t* bytes, std::size_t size);
+// overlong file, impossible layer shapes, moments or tables of impossible sizes and repeated part names.
+kernel::Expected<Checkpoint> decode_checkpoint(const std::uint8_t* bytes, std::size_t size);
 
 // Writes the checkpoint to `path` atomically (a reader sees the old file or the new one); the error names the path.
-kernel::Expected<void> save_checkpoint(const std::string& path, const TrainingCheckpoint& checkpoint);
+kernel::Expected<void> save_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 
 // Reads and decodes the checkpoint at `path`; the error is "<path>: <reason>".
-kernel::Expected<TrainingCheckpoint> load_checkpoint(const std::string& path);
+kernel::Expected<Checkpoint> load_checkpoint(const std::string& path);
 
-// The auxiliary network record of `network` trained by `adam` with minibatch orders from `stream`.
-AuxiliaryNetwork auxiliary_network(const TrainableMlp& network, const Adam& adam,
-                                   const kernel::random::RandomStream& stream);
-
-// Why `checkpoint` cannot resume a run of `method` whose policy is `policy` and whose auxiliary networks are
-// `auxiliary` (each with its name, e.g. "discriminator"), or "" when it can: the method, the policy's layers, the
-// count of auxiliary networks, then each one's layers.
-std::string resume_mismatch(const TrainingCheckpoint& checkpoint, const std::string& method, const TrainableMlp& policy,
-                            const std::vector<std::pair<const TrainableMlp*, std::string>>& auxiliary);
-
-// Why `checkpoint` (named `what`) does not fit a network of `expected` layers, or "" when it does: the first
-// difference, input count first ("the checkpoint's policy takes 12 inputs; this run's features are 11").
+// Why a network of the checkpoint (named `what`) does not fit one of `expected` layers, or "" when it does: the
+// first difference, input count first ("the checkpoint's policy takes 12 inputs; this run's are 11").
 std::string layer_mismatch(const TrainableMlp& checkpoint, const TrainableMlp& expected, const std::string& what);
 
 }  // namespace learner

@@ -1,0 +1,355 @@
+#include "commands/experiment/experiment_tables.hpp"
+
+// GCC 12 reports string concatenations such as "| " + std::string(...) as overlapping memcpy at -O3 (a false
+// positive, GCC bug 105329); the tables below are built from many of them.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <stdexcept>
+
+namespace imin_app::experiment {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kMetrics[] = {"rmse_time_s", "rmse_pos_km", "rmse_speed_mps"};
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+json summary_of(const std::vector<double>& values) {
+  double mean = 0.0;
+  for (double v : values) mean += v;
+  mean /= static_cast<double>(values.size());
+  double sq = 0.0;
+  for (double v : values) sq += (v - mean) * (v - mean);
+  const double std = values.size() > 1 ? std::sqrt(sq / static_cast<double>(values.size() - 1)) : 0.0;
+  return {{"mean", mean}, {"std", std}, {"seeds", values}};
+}
+
+// A row's name in the tables: the method's title (the oracle's description), with its two-step variant.
+std::string label(const std::string& row) {
+  if (row == "oracle") return "oracle (the expert's own model)";
+  for (const learner::MethodKind& kind : learner::builtin_methods()) {
+    if (row == kind.name) return kind.title;
+    if (row.rfind(kind.name + "-two-step-", 0) == 0) {
+      return kind.title + " (two-step, " + row.substr(kind.name.size() + 10) + ")";
+    }
+  }
+  return row;
+}
+
+std::string dataset_label(const std::string& name) {
+  const Dataset* d = find_dataset(name);
+  return d != nullptr ? d->title : name;
+}
+
+// The paper's cell of `row` on `dataset` in `cells` (its Table 2 or Table 3), or null.
+const PaperCell* paper_cell(const std::map<std::string, PaperCell>& cells, const std::string& row) {
+  const auto found = cells.find(row);
+  return found == cells.end() ? nullptr : &found->second;
+}
+
+std::vector<std::string> rows_in_order(const json& table) {
+  std::vector<std::string> rows;
+  for (const auto& [dataset, by_row] : table.items()) {
+    for (const auto& [row, cells] : by_row.items()) {
+      if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+std::string cell(const json& table, const std::string& dataset, const std::string& row, const char* metric) {
+  if (!table.contains(dataset) || !table[dataset].contains(row)) return "";
+  return mean_std_text(table[dataset][row][metric]);
+}
+
+}  // namespace
+
+std::string mean_std_text(const json& summary) {
+  return fixed(summary.at("mean").get<double>(), 3) + " ± " + fixed(summary.at("std").get<double>(), 3);
+}
+
+std::string row_name(const Run& run) {
+  if (run.table == "sparsity") return std::to_string(run.expert.rate_percent);
+  return run.variant.empty() ? run.method : run.method + "-" + run.variant;
+}
+
+json result_json(const RunResult& r, const std::vector<std::string>& train_command,
+                 const std::vector<std::string>& eval_command) {
+  return {{"key", r.run.key()},
+          {"table", r.run.table},
+          {"dataset", r.run.expert.dataset->name},
+          {"method", r.run.method},
+          {"variant", r.run.variant},
+          {"rate_percent", r.run.expert.rate_percent},
+          {"seed", r.run.seed},
+          {"rmse_time_s", r.rmse_time_s},
+          {"rmse_pos_km", r.rmse_pos_km},
+          {"rmse_speed_mps", r.rmse_speed_mps},
+          {"train_seconds", r.train_seconds},
+          {"eval_seconds", r.eval_seconds},
+          {"train_command", train_command},
+          {"eval_command", eval_command}};
+}
+
+RunResult result_from_json(const json& j, const Run& run, const std::string& path) {
+  RunResult r;
+  r.run = run;
+  const auto get = [&](const char* field) {
+    if (!j.contains(field) || !j[field].is_number()) {
+      throw std::runtime_error(path + ": field " + field + ": expected a number");
+    }
+    return j[field].get<double>();
+  };
+  r.rmse_time_s = get("rmse_time_s");
+  r.rmse_pos_km = get("rmse_pos_km");
+  r.rmse_speed_mps = get("rmse_speed_mps");
+  r.train_seconds = get("train_seconds");
+  r.eval_seconds = get("eval_seconds");
+  return r;
+}
+
+json table_json(const std::vector<RunResult>& results, const std::string& table) {
+  // Datasets and rows keep the plan's order; nlohmann's ordered_json is not used by the other files, so the order
+  // is rebuilt by the Markdown writers from the plan's fixed dataset and row orders instead.
+  json out = json::object();
+  std::map<std::pair<std::string, std::string>, std::vector<const RunResult*>> groups;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const RunResult& r : results) {
+    if (r.run.table != table) continue;
+    const auto key = std::make_pair(r.run.expert.dataset->name, row_name(r.run));
+    if (!groups.count(key)) order.push_back(key);
+    groups[key].push_back(&r);
+  }
+  for (const auto& key : order) {
+    const auto& runs = groups[key];
+    json row = json::object();
+    double wall = 0.0;
+    for (const char* metric : kMetrics) {
+      std::vector<double> values;
+      for (const RunResult* r : runs) {
+        values.push_back(metric == kMetrics[0] ? r->rmse_time_s : metric == kMetrics[1] ? r->rmse_pos_km
+                                                                                         : r->rmse_speed_mps);
+      }
+      row[metric] = summary_of(values);
+    }
+    for (const RunResult* r : runs) wall += r->train_seconds + r->eval_seconds;
+    row["wall_seconds"] = wall;
+    row["runs"] = runs.size();
+    out[key.first][key.second] = row;
+  }
+  return out;
+}
+
+json table1_json(const std::vector<std::pair<const Dataset*, ExpertStats>>& experts) {
+  json out = json::object();
+  for (const auto& [d, s] : experts) {
+    out[d->name] = {{"vehicles", s.vehicles},
+                    {"dense_points", s.dense_points},
+                    {"sparse_points", s.sparse_points},
+                    {"sparse_vehicles", s.sparse_vehicles},
+                    {"collision_interventions", s.collision_interventions},
+                    {"dense_from", s.dense_from},
+                    {"sparse_from", s.sparse_from},
+                    {"paper", {{"vehicles", d->paper_vehicles},
+                               {"dense_points", d->paper_dense_points},
+                               {"sparse_points", d->paper_sparse_points}}}};
+  }
+  return out;
+}
+
+// JSON objects keep their keys sorted; the tables list datasets in the paper's order and rows in the plan's.
+namespace {
+
+std::vector<std::string> datasets_in_order(const json& table) {
+  std::vector<std::string> out;
+  for (const Dataset& d : datasets()) {
+    if (table.contains(d.name)) out.push_back(d.name);
+  }
+  return out;
+}
+
+std::vector<std::string> rows_in_plan_order(const json& table) {
+  std::vector<std::string> present = rows_in_order(table);
+  std::vector<std::string> order;
+  for (const std::string& m : table2_methods()) {
+    for (const std::string& suffix : {std::string(), std::string("-two-step-interpolator"),
+                                      std::string("-two-step-linear")}) {
+      if (std::find(present.begin(), present.end(), m + suffix) != present.end()) order.push_back(m + suffix);
+    }
+  }
+  std::vector<std::string> rates;  // the sparsity study's rows: its rates, in number order after the methods
+  for (const std::string& r : present) {
+    if (std::find(order.begin(), order.end(), r) == order.end()) rates.push_back(r);
+  }
+  std::sort(rates.begin(), rates.end(), [](const std::string& a, const std::string& b) {
+    return std::strtol(a.c_str(), nullptr, 10) < std::strtol(b.c_str(), nullptr, 10);
+  });
+  order.insert(order.end(), rates.begin(), rates.end());
+  return order;
+}
+
+std::string header_for(const std::vector<std::string>& names, const std::vector<std::string>& columns,
+                       const std::string& first) {
+  std::string head = "| " + first + " |", rule = "|---|";
+  for (const std::string& d : names) {
+    for (const std::string& c : columns) {
+      head += " " + dataset_label(d) + " " + c + " |";
+      rule += "---:|";
+    }
+  }
+  return head + "\n" + rule + "\n";
+}
+
+}  // namespace
+
+std::string table1_markdown(const json& table1) {
+  std::string out = "| dataset | vehicles (ours / paper) | dense points (ours / paper) | sparse points (ours / paper) |"
+                    " sparse vehicles | collision-guard interventions |\n|---|---:|---:|---:|---:|---:|\n";
+  for (const std::string& d : datasets_in_order(table1)) {
+    const json& t = table1[d];
+    out += "| " + dataset_label(d) + " | " + std::to_string(t["vehicles"].get<std::size_t>()) + " / " +
+           std::to_string(t["paper"]["vehicles"].get<std::size_t>()) + " | " +
+           std::to_string(t["dense_points"].get<std::size_t>()) + " / " +
+           std::to_string(t["paper"]["dense_points"].get<std::size_t>()) + " | " +
+           std::to_string(t["sparse_points"].get<std::size_t>()) + " / " +
+           std::to_string(t["paper"]["sparse_points"].get<std::size_t>()) + " | " +
+           std::to_string(t["sparse_vehicles"].get<std::size_t>()) + " | " +
+           std::to_string(t["collision_interventions"].get<std::size_t>()) + " |\n";
+  }
+  return out;
+}
+
+std::string table2_markdown(const json& table2) {
+  const std::vector<std::string> names = datasets_in_order(table2);
+  std::string out = header_for(names, {"time (s)", "pos (km)"}, "method");
+  for (const std::string& row : rows_in_plan_order(table2)) {
+    out += "| " + label(row) + " |";
+    for (const std::string& d : names) {
+      out += " " + cell(table2, d, row, "rmse_time_s") + " | " + cell(table2, d, row, "rmse_pos_km") + " |";
+    }
+    out += "\n";
+    bool any = false;
+    for (const std::string& d : names) any = any || paper_cell(find_dataset(d)->paper_table2, row) != nullptr;
+    if (!any) continue;
+    out += "| " + label(row) + ", paper |";
+    for (const std::string& d : names) {
+      const PaperCell* p = paper_cell(find_dataset(d)->paper_table2, row);
+      out += p != nullptr ? " " + fixed(p->time_s, 3) + " | " + fixed(p->pos_km, 3) + " |" : " | |";
+    }
+    out += "\n";
+  }
+  out += "\nRMSE of speed (m/s):\n\n" + header_for(names, {"speed (m/s)"}, "method");
+  for (const std::string& row : rows_in_plan_order(table2)) {
+    out += "| " + label(row) + " |";
+    for (const std::string& d : names) out += " " + cell(table2, d, row, "rmse_speed_mps") + " |";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string table3_markdown(const json& table3, const json& table2) {
+  // The two-step rows beside their one-step rows of Table 2 and ImIn-GAIL's.
+  json merged = table3;
+  for (const auto& [d, rows] : table3.items()) {
+    if (!table2.contains(d)) continue;
+    for (const auto& [row, cells] : table2[d].items()) {
+      if (row != "oracle" && row != "cfm-ts") merged[d][row] = cells;
+    }
+  }
+  const std::vector<std::string> names = datasets_in_order(merged);
+  std::string out = header_for(names, {"time (s)", "pos (km)"}, "method");
+  for (const std::string& row : rows_in_plan_order(merged)) {
+    out += "| " + label(row) + " |";
+    for (const std::string& d : names) {
+      out += " " + cell(merged, d, row, "rmse_time_s") + " | " + cell(merged, d, row, "rmse_pos_km") + " |";
+    }
+    out += "\n";
+    // The paper's row beside ours: its Table 2 row for a one-step method (its Table 3 leaves BC out), its Table 3
+    // row for a two-step variant.
+    const auto paper = [&](const std::string& d) {
+      const Dataset* dataset = find_dataset(d);
+      const PaperCell* one_step = row != "bc" ? paper_cell(dataset->paper_table2, row) : nullptr;
+      return one_step != nullptr ? one_step : paper_cell(dataset->paper_table3, row);
+    };
+    bool any = false;
+    for (const std::string& d : names) any = any || paper(d) != nullptr;
+    if (!any) continue;
+    out += "| " + label(row) + ", paper |";
+    for (const std::string& d : names) {
+      const PaperCell* p = paper(d);
+      out += p != nullptr ? " " + fixed(p->time_s, 3) + " | " + fixed(p->pos_km, 3) + " |" : " | |";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string sparsity_markdown(const json& sparsity) {
+  const std::vector<std::string> names = datasets_in_order(sparsity);
+  std::string out = header_for(names, {"time (s)", "pos (km)"}, "sampling rate (%)");
+  for (const std::string& row : rows_in_plan_order(sparsity)) {
+    out += "| " + row + " |";
+    for (const std::string& d : names) {
+      out += " " + cell(sparsity, d, row, "rmse_time_s") + " | " + cell(sparsity, d, row, "rmse_pos_km") + " |";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string timing_markdown(const json& table2, const json& table3, const json& sparsity) {
+  std::string out = "| table | dataset | row | runs | wall s (train + eval, summed) | s per run |\n"
+                    "|---|---|---|---:|---:|---:|\n";
+  double total = 0.0;
+  for (const auto& [name, table] : {std::pair<const char*, const json*>{"Table 2", &table2}, {"Table 3", &table3},
+                                    {"sparsity", &sparsity}}) {
+    for (const std::string& d : datasets_in_order(*table)) {
+      for (const std::string& row : rows_in_plan_order(*table)) {
+        if (!(*table)[d].contains(row)) continue;
+        const json& cells = (*table)[d][row];
+        const double wall = cells["wall_seconds"].get<double>();
+        const std::size_t runs = cells["runs"].get<std::size_t>();
+        total += wall;
+        out += std::string("| ") + name + " | " + dataset_label(d) + " | " + label(row) + " | " + std::to_string(runs) +
+               " | " + fixed(wall, 1) + " | " + fixed(wall / static_cast<double>(runs), 1) + " |\n";
+      }
+    }
+  }
+  out += "| all | | | | " + fixed(total, 1) + " | |\n";
+  return out;
+}
+
+std::string table_csv(const json& table) {
+  std::string out = "dataset,row,metric,mean,std,n,seeds\n";
+  char number[64];
+  for (const std::string& d : datasets_in_order(table)) {
+    for (const std::string& row : rows_in_plan_order(table)) {
+      if (!table[d].contains(row)) continue;
+      for (const char* metric : kMetrics) {
+        const json& s = table[d][row][metric];
+        std::string seeds;
+        for (const json& v : s["seeds"]) {
+          std::snprintf(number, sizeof number, "%.17g", v.get<double>());
+          seeds += (seeds.empty() ? "" : ";") + std::string(number);
+        }
+        std::snprintf(number, sizeof number, "%.17g,%.17g", s["mean"].get<double>(), s["std"].get<double>());
+        out += d + "," + row + "," + metric + "," + number + "," + std::to_string(s["seeds"].size()) + "," + seeds + "\n";
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace imin_app::experiment

@@ -1,0 +1,54 @@
+// The tables of `imin experiment`, from the runs' result.json files: Table 1 (the datasets), Table 2 (methods x
+// datasets), Table 3 (two-step variants), the sparsity study and the wall times, each as JSON (one schema: dataset ->
+// row -> metric -> {mean, std, seeds}), CSV and Markdown. The Markdown and CSV are made from the JSON alone, so
+// that a committed table can be checked against its committed JSON.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "commands/experiment/experiment_experts.hpp"
+#include "commands/experiment/experiment_plan.hpp"
+
+namespace imin_app::experiment {
+
+// The measured outcome of one run (its result.json).
+struct RunResult {
+  Run run;
+  double rmse_time_s = 0.0, rmse_pos_km = 0.0, rmse_speed_mps = 0.0;
+  double train_seconds = 0.0, eval_seconds = 0.0;
+};
+
+// result.json of a run, and back; from_json refuses a file whose fields are missing, naming the field.
+nlohmann::json result_json(const RunResult& result, const std::vector<std::string>& train_command,
+                           const std::vector<std::string>& eval_command);
+RunResult result_from_json(const nlohmann::json& json, const Run& run, const std::string& path);
+
+// The row name of a run in its table: the method, with its variant ("gail-two-step-linear") or rate ("20").
+std::string row_name(const Run& run);
+
+// {dataset: {row: {"rmse_time_s": {"mean", "std", "seeds": [...]}, "rmse_pos_km": ..., "rmse_speed_mps": ...,
+// "wall_seconds": sum over the row's runs}}} for the runs of `table`, datasets and rows in plan order. std is the
+// sample standard deviation (n - 1; 0 for one seed).
+nlohmann::json table_json(const std::vector<RunResult>& results, const std::string& table);
+
+// Table 1: {dataset: {"vehicles", "dense_points", "sparse_points", "sparse_vehicles", "dense_from", "sparse_from",
+// "paper": {"vehicles", "dense_points", "sparse_points"}}}.
+nlohmann::json table1_json(const std::vector<std::pair<const Dataset*, ExpertStats>>& experts);
+
+// Markdown of each table, made from its JSON only.
+std::string table1_markdown(const nlohmann::json& table1);
+std::string table2_markdown(const nlohmann::json& table2);
+std::string table3_markdown(const nlohmann::json& table3, const nlohmann::json& table2);
+std::string sparsity_markdown(const nlohmann::json& sparsity);
+std::string timing_markdown(const nlohmann::json& table2, const nlohmann::json& table3, const nlohmann::json& sparsity);
+
+// One CSV of a table's JSON: dataset,row,metric,mean,std,n,seeds (seeds separated by ';').
+std::string table_csv(const nlohmann::json& table);
+
+// "0.123 ± 0.045" as the Markdown tables print a summary.
+std::string mean_std_text(const nlohmann::json& summary);
+
+}  // namespace imin_app::experiment

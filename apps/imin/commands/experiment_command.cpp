@@ -1,0 +1,362 @@
+#include "commands/experiment_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "commands/experiment/experiment_experts.hpp"
+#include "commands/experiment/experiment_plan.hpp"
+#include "commands/experiment/experiment_plots.hpp"
+#include "commands/experiment/experiment_tables.hpp"
+#include "io/atomic_file.hpp"
+#include "io/child_process.hpp"
+#include "io/folder_lock.hpp"
+#include "io/interruption.hpp"
+#include "kernel/spec/cityflow_scenario.hpp"
+
+namespace imin_app {
+namespace {
+
+namespace fs = std::filesystem;
+namespace ex = experiment;
+using nlohmann::json;
+
+struct ExperimentOptions {
+  std::string scenarios = "ring,intersection,la_1x4,hangzhou_4x4";
+  std::string methods = "imin-gail,gail,bc,cfm-rs,cfm-ts,oracle";
+  std::string two_step_scenarios = "default";
+  std::string sparsity_scenarios = "default";
+  std::string rates = "2,20,40,60,80,100";
+  int seeds = 5;
+  int sparsity_seeds = 3;
+  int jobs = 0;
+  bool quick = false;
+  std::string out;
+  int iterations = 0, large_iterations = 0, bc_epochs = 0, cfm_draws = 0, cfm_moves = 0, interpolator_epochs = 0;
+};
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+std::string read_text(const fs::path& path) {
+  kernel::Expected<std::string> text = kernel::spec::read_text_file(path.string());
+  if (!text.ok()) throw std::runtime_error(text.error().message);
+  return std::move(text).value();
+}
+
+std::string join(const std::vector<std::string>& args) {
+  std::string out;
+  for (const std::string& a : args) out += (out.empty() ? "" : " ") + a;
+  return out;
+}
+
+// The plan from the options; a bad name or number is refused naming the option.
+ex::PlanOptions plan_options(const ExperimentOptions& o) {
+  ex::PlanOptions plan;
+  const auto datasets_of = [](const std::string& option, const std::string& text) {
+    std::vector<std::string> names = split(text);
+    for (const std::string& n : names) {
+      if (ex::find_dataset(n) == nullptr) {
+        throw std::runtime_error(option + " " + text + ": unknown dataset '" + n +
+                                 "'; expected ring, intersection, la_1x4 or hangzhou_4x4");
+      }
+    }
+    return names;
+  };
+  plan.scenarios = datasets_of("--scenarios", o.scenarios);
+  plan.methods = split(o.methods);
+  for (const std::string& m : plan.methods) {
+    const std::vector<std::string> known = ex::table2_methods();
+    if (std::find(known.begin(), known.end(), m) == known.end()) {
+      throw std::runtime_error("--methods " + o.methods + ": unknown method '" + m +
+                               "'; expected " + learner::method_names(learner::builtin_methods(), ", ") + " or oracle");
+    }
+  }
+  // Table 3 and the sparsity study are on Ring and Intersection, as in the paper (of those that are run).
+  std::vector<std::string> small;
+  for (const std::string& n : plan.scenarios) {
+    if (n == "ring" || n == "intersection") small.push_back(n);
+  }
+  plan.two_step_scenarios = o.two_step_scenarios == "default" ? small
+                            : o.two_step_scenarios == "none"  ? std::vector<std::string>{}
+                                                              : datasets_of("--two-step-scenarios", o.two_step_scenarios);
+  plan.sparsity_scenarios = o.sparsity_scenarios == "default" ? small
+                            : o.sparsity_scenarios == "none"  ? std::vector<std::string>{}
+                                                              : datasets_of("--sparsity-scenarios", o.sparsity_scenarios);
+  for (const std::string& r : split(o.rates)) {
+    int rate = 0;
+    try {
+      rate = std::stoi(r);
+    } catch (const std::exception&) {
+      rate = 0;
+    }
+    if (rate < 1 || rate > 100 || std::to_string(rate) != r) {
+      throw std::runtime_error("--rates " + o.rates + ": '" + r + "' is not a whole percentage from 1 to 100");
+    }
+    plan.sparsity_rates_percent.push_back(rate);
+  }
+  plan.seeds = o.seeds;
+  plan.sparsity_seeds = std::min(o.seeds, o.sparsity_seeds);
+  if (o.quick) {  // the README's main job: one seed, small budgets
+    plan.budget.gail_iterations = plan.budget.large_gail_iterations = 20;
+    plan.budget.bc_epochs = 20;
+    plan.budget.cfm_draws = 30;
+    plan.budget.cfm_moves = 10;
+    plan.budget.interpolator_epochs = 20;
+  }
+  if (o.iterations > 0) plan.budget.gail_iterations = plan.budget.large_gail_iterations = o.iterations;
+  if (o.large_iterations > 0) plan.budget.large_gail_iterations = o.large_iterations;
+  if (o.bc_epochs > 0) plan.budget.bc_epochs = o.bc_epochs;
+  if (o.cfm_draws > 0) plan.budget.cfm_draws = o.cfm_draws;
+  if (o.cfm_moves > 0) plan.budget.cfm_moves = o.cfm_moves;
+  if (o.interpolator_epochs > 0) plan.budget.interpolator_epochs = o.interpolator_epochs;
+  return plan;
+}
+
+// Runs one grid run in `root` (training, then evaluation) unless its result.json from the same commands is there.
+ex::RunResult run_one(const ex::Run& run, const ex::Budget& budget, const fs::path& root, const std::string& program,
+                      bool* kept) {
+  const std::string folder = "runs/" + run.key();
+  const std::string expert = run.expert.folder();
+  const std::vector<std::string> train = ex::train_arguments(run, budget, folder, expert);
+  const std::vector<std::string> eval = ex::eval_arguments(run, folder, expert);
+  const fs::path result_path = root / folder / "result.json";
+  if (fs::exists(result_path)) {
+    const json previous = json::parse(read_text(result_path), nullptr, false);
+    // Compared as JSON values: a damaged file (a field of another type) is simply not a match.
+    if (previous.is_object() && previous.contains("train_command") && previous["train_command"] == json(train) &&
+        previous.contains("eval_command") && previous["eval_command"] == json(eval)) {
+      *kept = true;
+      return ex::result_from_json(previous, run, result_path.string());
+    }
+  }
+  *kept = false;
+  // An interrupted run's folder is kept: its `imin train` continues from the checkpoint when the command is the
+  // same, and starts over otherwise (train_command.cpp); eval.json is remade.
+  fs::create_directories(root / folder);
+  ex::RunResult result;
+  result.run = run;
+  const auto child = [&](const std::vector<std::string>& args, const std::string& stdout_name,
+                         const std::string& stderr_name) {
+    // Children run in the experiment's folder, so the commands recorded are the same wherever it is.
+    // Standard output goes to a .part file renamed when the child succeeds: a killed child leaves no half-written
+    // eval.json.
+    const fs::path written = root / folder / stdout_name;
+    const fs::path part = written.string() + ".part";
+    const ChildOutcome outcome =
+        run_child(program, args, part.string(), (root / folder / stderr_name).string(), root.string());
+    if (outcome.ok) fs::rename(part, written);
+    if (!outcome.ok && interruption_signal() != 0) {
+      throw Interrupted(interruption_signal(), run.key() + " stopped");
+    }
+    if (!outcome.ok) {
+      throw std::runtime_error(run.key() + ": imin " + join(args) + ": " + outcome.how + " (see " +
+                               (root / folder / stderr_name).string() + ")");
+    }
+    return outcome.seconds;
+  };
+  if (!train.empty()) result.train_seconds = child(train, "train.stdout", "train.stderr");
+  result.eval_seconds = child(eval, "eval.json", "eval.stderr");
+  const json metrics = json::parse(read_text(root / folder / "eval.json"), nullptr, false);
+  if (metrics.is_discarded()) throw std::runtime_error((root / folder / "eval.json").string() + ": not JSON");
+  json record = metrics;
+  record["train_seconds"] = result.train_seconds;
+  record["eval_seconds"] = result.eval_seconds;
+  result = ex::result_from_json(record, run, (root / folder / "eval.json").string());
+  write_file_or_throw(result_path, ex::result_json(result, train, eval).dump(2) + "\n");
+  return result;
+}
+
+void run_experiment(const ExperimentOptions& o) {
+  const auto started = std::chrono::steady_clock::now();
+  const ex::PlanOptions plan = plan_options(o);
+  const std::vector<ex::Run> runs = ex::plan_runs(plan);
+  const std::vector<ex::ExpertSpec> experts = ex::plan_experts(runs);
+  const fs::path root = fs::absolute(o.out);
+  fs::create_directories(root);
+  const FolderLock folder_lock((root / "experiment.lock").string());
+  const std::string program = this_program();
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::printf("imin experiment: %zu runs on %zu experts, %d at a time, in %s\n", runs.size(), experts.size(), jobs,
+              root.c_str());
+  std::fflush(stdout);
+
+  std::vector<std::pair<const ex::Dataset*, ex::ExpertStats>> table1;
+  for (const ex::ExpertSpec& e : experts) {
+    const ex::ExpertStats stats = ex::prepare_expert(e, root.string(), program);
+    if (e.rate_percent == 0) table1.emplace_back(e.dataset, stats);
+  }
+
+  // The longest runs start first, so that the last ones to finish are short; results do not depend on the order.
+  std::vector<std::size_t> order(runs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return runs[a].expected_cost() > runs[b].expected_cost(); });
+  std::vector<ex::RunResult> results(runs.size());
+  std::mutex print_mutex;
+  std::size_t finished = 0, kept_count = 0;
+  const std::vector<std::string> failures = run_pool(runs.size(), jobs, [&](std::size_t k) {
+    const ex::Run& run = runs[order[k]];
+    bool kept = false;
+    results[order[k]] = run_one(run, plan.budget, root, program, &kept);
+    const ex::RunResult& r = results[order[k]];
+    const std::lock_guard<std::mutex> lock(print_mutex);
+    ++finished;
+    kept_count += kept ? 1 : 0;
+    std::printf("[%zu/%zu] %s: rmse_time %.3f s, rmse_pos %.3f km, rmse_speed %.3f m/s (%s)\n", finished, runs.size(),
+                run.key().c_str(), r.rmse_time_s, r.rmse_pos_km, r.rmse_speed_mps,
+                kept ? "kept from an earlier run" : (std::to_string(static_cast<int>(r.train_seconds + r.eval_seconds + 0.5)) + " s").c_str());
+    std::fflush(stdout);
+  });
+  if (interruption_signal() != 0) {
+    throw Interrupted(interruption_signal(), std::to_string(finished) + " of " + std::to_string(runs.size()) +
+                                                 " runs finished and kept in " + root.string() +
+                                                 "; rerun the same command to continue");
+  }
+  if (!failures.empty()) {
+    for (const std::string& f : failures) std::fprintf(stderr, "imin experiment: %s\n", f.c_str());
+    throw std::runtime_error(std::to_string(failures.size()) + " of " + std::to_string(runs.size()) +
+                             " runs failed (the others are kept); rerun the same command to redo only those");
+  }
+
+  const json t1 = ex::table1_json(table1);
+  const json t2 = ex::table_json(results, "table2");
+  const json t3 = ex::table_json(results, "table3");
+  const json sparsity = ex::table_json(results, "sparsity");
+  write_file_or_throw(root / "table1.json", t1.dump(2) + "\n");
+  write_file_or_throw(root / "table1.md", ex::table1_markdown(t1));
+  for (const auto& [name, table] : {std::pair<const char*, const json*>{"table2", &t2}, {"table3", &t3},
+                                    {"sparsity", &sparsity}}) {
+    if (table->empty()) continue;
+    write_file_or_throw(root / (std::string(name) + ".json"), table->dump(2) + "\n");
+    write_file_or_throw(root / (std::string(name) + ".csv"), ex::table_csv(*table));
+  }
+  if (!t2.empty()) write_file_or_throw(root / "table2.md", ex::table2_markdown(t2));
+  if (!t3.empty()) write_file_or_throw(root / "table3.md", ex::table3_markdown(t3, t2));
+  if (!sparsity.empty()) write_file_or_throw(root / "sparsity.md", ex::sparsity_markdown(sparsity));
+  write_file_or_throw(root / "timing.md", ex::timing_markdown(t2, t3, sparsity));
+
+  std::vector<std::string> figures;
+  std::map<std::string, std::string> tracks;
+  for (const ex::Run& run : runs) {
+    if (run.tracks && run.method != "oracle") tracks[run.method] = (root / "runs" / run.key() / "tracks.csv").string();
+  }
+  if (!tracks.empty()) {
+    ex::plot_case_study(root.string(), tracks);
+    figures.push_back((root / "case_study.png").string());
+  }
+  if (!sparsity.empty()) {
+    ex::plot_sparsity(root.string(), sparsity);
+    figures.push_back((root / "sparsity.png").string());
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  // Each invocation of the command on this folder is recorded, so a folder finished by a rerun still shows what
+  // the runs took when they were made.
+  json invocations = json::array();
+  if (fs::exists(root / "experiment.json")) {
+    const json previous = json::parse(read_text(root / "experiment.json"), nullptr, false);
+    if (previous.is_object() && previous.contains("invocations") && previous["invocations"].is_array()) {
+      invocations = previous["invocations"];
+    }
+  }
+  invocations.push_back({{"wall_seconds", wall}, {"runs_made", runs.size() - kept_count}, {"jobs", jobs}});
+  double run_seconds = 0.0;
+  for (const ex::RunResult& r : results) run_seconds += r.train_seconds + r.eval_seconds;
+  const json record = {{"runs", runs.size()},
+                       {"runs_kept_from_earlier", kept_count},
+                       {"experts", experts.size()},
+                       {"jobs", jobs},
+                       {"seeds", plan.seeds},
+                       {"sparsity_seeds", plan.sparsity_seeds},
+                       {"quick", o.quick},
+                       {"budget", {{"gail_iterations", plan.budget.gail_iterations},
+                                   {"hangzhou_gail_iterations", plan.budget.large_gail_iterations},
+                                   {"bc_epochs", plan.budget.bc_epochs},
+                                   {"cfm_rs_draws", plan.budget.cfm_draws},
+                                   {"cfm_ts_moves", plan.budget.cfm_moves},
+                                   {"interpolator_epochs", plan.budget.interpolator_epochs}}},
+                       {"run_seconds_summed", run_seconds},
+                       {"wall_seconds", wall},
+                       {"invocations", invocations}};
+  write_file_or_throw(root / "experiment.json", record.dump(2) + "\n");
+  if (!t2.empty()) {
+    std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
+                ex::table2_markdown(t2).c_str());
+  }
+  std::printf("\nwrote %s/: table1-3, sparsity and timing (.md, .csv, .json), experiment.json; %.0f s\n", root.c_str(),
+              wall);
+  for (const std::string& f : figures) std::printf("plot: %s (and .svg)\n", f.c_str());
+}
+
+}  // namespace
+
+void add_experiment_command(CLI::App& app) {
+  auto o = std::make_shared<ExperimentOptions>();
+  CLI::App* command = app.add_subcommand("experiment", "Regenerate the paper's tables and figures over scenarios and seeds");
+  command->add_option("--scenarios", o->scenarios, "Table 2's datasets (ring, intersection, la_1x4, hangzhou_4x4)")
+      ->capture_default_str();
+  command->add_option("--methods", o->methods, "Table 2's methods")->capture_default_str();
+  CLI::Option* seeds = command->add_option("--seeds", o->seeds, "Training seeds per method (1..N; --quick: 1)")
+                           ->check(CLI::Range(1, 100))
+                           ->capture_default_str();
+  command->add_option("--jobs", o->jobs, "Runs at once (default: the processor count); results do not depend on it")
+      ->check(CLI::Range(1, 256));
+  command->add_flag("--quick", o->quick, "Small budgets (20 iterations; the README's main job uses this on ring)");
+  command->add_option("--two-step-scenarios", o->two_step_scenarios,
+                      "Table 3's datasets (default: ring and intersection among --scenarios; none: skip)")
+      ->capture_default_str();
+  command->add_option("--sparsity-scenarios", o->sparsity_scenarios,
+                      "The sparsity study's datasets (default: ring and intersection among --scenarios; none: skip)")
+      ->capture_default_str();
+  command->add_option("--sparsity-seeds", o->sparsity_seeds,
+                      "Seeds of the sparsity study (at most --seeds; default 3, so that the full run fits in an hour)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  command->add_option("--rates", o->rates, "The sparsity study's sampling rates, percent")->capture_default_str();
+  command->add_option("--iterations", o->iterations, "GAIL and ImIn-GAIL iterations (default 50; --quick 20)")
+      ->check(CLI::Range(1, 100000));
+  command->add_option("--hangzhou-iterations", o->large_iterations,
+                      "The same on hangzhou_4x4 (default 25, to fit the hour; --quick 20)")
+      ->check(CLI::Range(1, 100000));
+  command->add_option("--bc-epochs", o->bc_epochs, "BC epochs (default 50; --quick 20)")->check(CLI::Range(1, 100000));
+  command->add_option("--cfm-draws", o->cfm_draws, "CFM-RS draws (default 100; --quick 30)")->check(CLI::Range(1, 100000));
+  command->add_option("--cfm-moves", o->cfm_moves, "CFM-TS moves (default 30; --quick 10)")->check(CLI::Range(1, 100000));
+  command->add_option("--interpolator-epochs", o->interpolator_epochs,
+                      "Two-step: the interpolator's pretraining epochs (default 50; --quick 20)")
+      ->check(CLI::Range(1, 100000));
+  command->add_option("--out", o->out, "The experiment's folder")->required();
+  command->callback([o, seeds] {
+    ExperimentOptions options = *o;
+    if (options.quick && seeds->count() == 0) options.seeds = 1;
+    install_interruption_handlers();
+    try {
+      run_experiment(options);
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& error) {
+      // A child stopped by the signal fails its step; what the user needs to know is that nothing was lost.
+      if (interruption_signal() != 0) {
+        throw Interrupted(interruption_signal(), "finished runs are kept in " + options.out +
+                                                     "; rerun the same command to continue");
+      }
+      throw;
+    }
+  });
+}
+
+}  // namespace imin_app

@@ -1,0 +1,35 @@
+// The method options of `imin train`: every option of every row of the method-kind table, registered once as a
+// flag of the command (learner/methods/method_kind.hpp), and the values a run gives its method: those given on the
+// command line, the row's defaults for the rest; an option of another method is refused.
+#pragma once
+
+#include <deque>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "learner/methods/method_kind.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace imin_app {
+
+// Where the parsed values land, one per option of the table.
+struct MethodOptionValues {
+  std::vector<learner::MethodOption> options;
+  std::deque<double> numbers;  // stable addresses for CLI11
+  std::deque<bool> flags;
+};
+
+// Registers every option of `table` on `command`; `values` must outlive the parse.
+void add_method_options(CLI::App& command, MethodOptionValues& values,
+                        const learner::MethodTable& table = learner::builtin_methods());
+
+// The settings of `kind` from what `command` was given; throws "--lambda: an option of imin-gail; --method gail
+// takes --rollouts, ..." for a given option that `kind` does not have.
+learner::MethodSettings method_settings(const CLI::App& command, const MethodOptionValues& values,
+                                        const learner::MethodKind& kind);
+
+}  // namespace imin_app

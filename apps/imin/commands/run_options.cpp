@@ -1,0 +1,36 @@
+#include "commands/run_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace imin_app {
+
+void add_scenario_options(CLI::App& command, RunSpec& spec, ScenarioRole role) {
+  if (role == ScenarioRole::simulated) {
+    command.add_option("--scenario", spec.scenario,
+                       "ring, ring:N, intersection, grid:RxC, hangzhou_4x4, la_1x4, hangzhou_1x1, cityflow_example, "
+                       "or a CityFlow config.json")
+        ->required();
+    command.add_option("--seed", spec.seed, "Random seed")->default_str("0");
+  } else {
+    command.add_option("--scenario", spec.scenario, "The expert's scenario")->required();
+    command.add_option("--scenario-seed", spec.seed, "The scenario's seed, as the expert was made")->default_str("0");
+  }
+  command.add_option("--cityflow-version", spec.cityflow_version,
+                     "CityFlow's rules for the cityflow driver and CityFlow scenarios: current (CityFlow 81ee0f4) "
+                     "or 2019 (the pre-release build that made the paper's LA and Hangzhou data)")
+      ->default_str("current");
+}
+
+void add_cameras_option(CLI::App& command, RunSpec& spec, const char* help) {
+  command.add_option("--cameras", spec.cameras, help);
+}
+
+void add_duration_option(CLI::App& command, RunSpec& spec, const char* help) {
+  command.add_option("--duration", spec.duration_s, help)->check(CLI::Range(0.001, 1.0e7));
+}
+
+void add_dynamics_option(CLI::App& command, RunSpec& spec) {
+  command.add_option("--dynamics", spec.dynamics, "ideal or lagged")->default_str("ideal");
+}
+
+}  // namespace imin_app

@@ -1,0 +1,212 @@
+#include "commands/train_command.hpp"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "commands/method_options.hpp"
+#include "commands/run_options.hpp"
+#include "commands/two_step_expert.hpp"
+#include "formats/expert_csv.hpp"
+#include "formats/krauss_model_file.hpp"
+#include "formats/model_io.hpp"
+#include "io/atomic_file.hpp"
+#include "io/interruption.hpp"
+#include "io/value_or_throw.hpp"
+#include "learner/nets/float_mlp.hpp"
+#include "learner/training/runner.hpp"
+
+namespace imin_app {
+namespace {
+
+struct TrainOptions {
+  std::string method;
+  RunSpec spec;
+  std::string expert;
+  std::string expert_points = "sparse";
+  std::uint64_t seed = 0;
+  int iterations = 0;  // 0: the method's default
+  int threads = 1;
+  double speed_scale_mps = 20.0;
+  TwoStepOptions two_step;
+  std::string interpolator;
+  bool resume = false;
+  bool fresh = false;
+  std::string out;
+  MethodOptionValues method_options;
+};
+
+// The run's method, checked against the other options.
+const learner::MethodKind& checked_kind(const TrainOptions& o) {
+  const learner::MethodKind* kind = learner::find_method(o.method);
+  if (kind == nullptr) throw std::runtime_error("--method " + o.method + ": expected " + learner::method_names());
+  if (o.resume && o.fresh) throw std::runtime_error("--resume and --fresh: expected one of them at most");
+  if (o.expert_points != "sparse" && o.expert_points != "dense") {
+    throw std::runtime_error("--expert-points " + o.expert_points + ": expected sparse or dense");
+  }
+  if (!o.two_step.fill.empty()) {
+    if (o.two_step.fill != "interpolator" && o.two_step.fill != "linear") {
+      throw std::runtime_error("--two-step " + o.two_step.fill + ": expected interpolator or linear");
+    }
+    if (!kind->two_step) throw std::runtime_error("--two-step: " + kind->name + " does not take a filled expert");
+    if (o.expert_points != "sparse") throw std::runtime_error("--two-step: fills a sparse expert; expected --expert-points sparse");
+  }
+  if (!o.interpolator.empty() && o.two_step.fill != "interpolator" && !kind->starts_from_interpolator) {
+    throw std::runtime_error("--interpolator: used by --two-step interpolator and by imin-gail (its starting point) only");
+  }
+  return *kind;
+}
+
+// One line per iteration: rewritten in place on a terminal, plain lines otherwise.
+void show(const std::string& line, bool last) {
+  if (isatty(2) != 0) {
+    std::fprintf(stderr, "\r%-110s%s", line.c_str(), last ? "\n" : "");
+  } else {
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+}
+
+// Writes what training produced: the policy (and an interpolator) as .imn, or the calibrated Krauss parameters.
+std::string write_result(const learner::TrainedResult& r, const std::string& out) {
+  if (r.krauss) {
+    write_file_or_throw(out, krauss_model_text({"krauss1998", {r.max_speed_mps, r.max_accel_mps2, r.max_decel_mps2}, r.loss}));
+    return out;
+  }
+  std::string written;
+  for (const learner::TrainedNetwork& n : r.networks) {
+    const std::string path = n.role == "policy" ? out : interpolator_model_path(out);
+    write_file_or_throw(path, model_file_bytes(n.network, n.output_scale));
+    written += (written.empty() ? "" : " and ") + path;
+  }
+  return written;
+}
+
+void train(const CLI::App& command, TrainOptions o) {
+  const learner::MethodKind& kind = checked_kind(o);
+  install_interruption_handlers();
+  const std::string expert_path = (std::filesystem::path(o.expert) / (o.expert_points + ".csv")).string();
+  // The policy's model: the scenario with the policy driver (the network is given per run); the model covers the
+  // expert's span (its spawns), then the rows are placed on it. Only a method that downsamples keeps the cameras.
+  RunSpec spec = o.spec;
+  spec.driver = "cityflow";
+  if (!kind.needs_cameras) spec.cameras = "none";
+  if (spec.duration_s <= 0.0) spec.duration_s = std::max(1.0, expert_last_time_s(expert_path) + 1.0);
+  const PreparedRun prepared = value_or_throw(prepare_run(spec));
+  learner::TrainLog header;
+  header.identity = {{"method", kind.name}, {"scenario", o.spec.scenario}, {"seed", std::to_string(o.seed)},
+                     {"scenario_seed", std::to_string(o.spec.seed)}, {"expert", expert_path},
+                     {"expert_hash", input_hash_hex(expert_path)}, {"duration_s", std::to_string(spec.duration_s)},
+                     {"cityflow_version", o.spec.cityflow_version}, {"cameras", prepared.cameras}};
+  learner::MethodSetup setup;
+  setup.expert = value_or_throw(read_expert_csv(expert_path, prepared.model));
+  kernel::Model model = prepared.model;
+  model.driver = kernel::DriverKind::policy;
+  if (!o.two_step.fill.empty()) {
+    RunSpec seen = spec;
+    seen.cameras = o.spec.cameras;  // a pretraining sees the expert's cameras (default: the scenario's)
+    o.two_step.seed = o.seed;
+    setup.expert = two_step_expert(o.two_step, seen, model.interval_ms, setup.expert, expert_path, &header.identity);
+  }
+  header.identity.emplace_back("expert_points", std::to_string(setup.expert.points.size()));
+  if (kind.trains == learner::Trains::krauss) {
+    RunSpec krauss = spec;
+    krauss.driver = "krauss1998";
+    model = value_or_throw(prepare_run(krauss)).model;
+  }
+  learner::TrainableMlp start;
+  if (!o.interpolator.empty() && kind.starts_from_interpolator) {
+    const LoadedModelFile file = value_or_throw(load_model_file(o.interpolator));
+    if (file.model.format != nn::NumberFormat::float32) {
+      throw std::runtime_error(o.interpolator + ": an int16 interpolator; expected the float32 model to train on");
+    }
+    start = learner::from_float_mlp(file.model.mlp_f32());
+    setup.start_interpolator = &start;
+    header.identity.emplace_back("interpolator_start", o.interpolator + " " + input_hash_hex(o.interpolator));
+  }
+  setup.model = &model;
+  setup.seed = o.seed;
+  setup.iterations = command.count("--iterations") > 0 ? o.iterations : kind.default_iterations;
+  setup.threads = o.threads;
+  setup.speed_scale_mps = o.speed_scale_mps;
+  setup.settings = method_settings(command, o.method_options, kind);
+  for (const auto& [name, value] : setup.settings.values) header.identity.emplace_back(name, std::to_string(value));
+  header.iterations = setup.iterations;
+  header.threads = o.threads;
+  const std::unique_ptr<learner::Method> method =
+      value_or_throw(kind.make(setup), o.interpolator.empty() ? "" : o.interpolator);
+  for (const std::string& warning : method->warnings()) {
+    std::fprintf(stderr, "warning: %s: %s\n", expert_path.c_str(), warning.c_str());
+  }
+  const std::string checkpoint_path = o.out + ".ckpt", log_path = o.out + ".train.log";
+  learner::RunnerHooks hooks;
+  hooks.show = show;
+  hooks.note = [](const std::string& note) { std::fprintf(stderr, "%s\n", note.c_str()); };
+  hooks.stop_requested = [] { return interruption_signal() != 0; };
+  const learner::Resume resume = o.resume ? learner::Resume::always : o.fresh ? learner::Resume::never
+                                                                               : learner::Resume::automatic;
+  const learner::TrainingOutcome outcome =
+      value_or_throw(learner::run_training(*method, kind, o.seed, header, checkpoint_path, log_path, resume, hooks));
+  if (outcome.stopped) {
+    throw Interrupted(interruption_signal(), checkpoint_path + " holds " + std::to_string(outcome.done) + " " +
+                                                 kind.unit + "s; rerun the same command to continue");
+  }
+  const learner::TrainedResult result = method->result();
+  if (!result.summary.empty()) {
+    const learner::IterationReport summary{outcome.done, result.summary};
+    show(learner::progress_line("result after " + kind.unit + "s", summary, outcome.done, 0.0, 0, 0), true);
+  }
+  std::printf("wrote %s (%s, %s)\n", write_result(result, o.out).c_str(), checkpoint_path.c_str(),
+              log_path.c_str());
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto o = std::make_shared<TrainOptions>();
+  CLI::App* command = app.add_subcommand("train", "Train a model of how the expert drives (--method: " +
+                                                      learner::method_names(learner::builtin_methods(), ", ") + ")");
+  std::string methods;
+  for (const learner::MethodKind& kind : learner::builtin_methods()) methods += "\n  " + kind.name + ": " + kind.summary;
+  command->add_option("--method", o->method, "The training method:" + methods)->required();
+  add_scenario_options(*command, o->spec, ScenarioRole::expert);
+  command->add_option("--expert", o->expert, "The expert's folder (sparse.csv, dense.csv)")->required();
+  command->add_option("--expert-points", o->expert_points, "sparse (the paper's setting) or dense")->default_str("sparse");
+  command->add_option("--seed", o->seed, "Training seed")->default_str("0");
+  command->add_option("--iterations", o->iterations,
+                      "GAIL iterations, BC epochs, CFM-RS draws or CFM-TS moves (default: the method's, 100; CFM-TS 30)")
+      ->check(CLI::Range(1, 1000000));
+  command->add_option("--threads", o->threads, "Rollout threads (results are the same for any count)")
+      ->default_str("1")->check(CLI::Range(1, 256));
+  add_method_options(*command, o->method_options);
+  command->add_option("--two-step", o->two_step.fill,
+                      "Fill the sparse expert's gaps first, by a pretrained interpolator or linearly (interpolator or "
+                      "linear; bc, gail, cfm-rs, cfm-ts)");
+  command->add_option("--interpolator", o->interpolator,
+                      "--two-step interpolator: use this trained interpolator (.imn) instead of pretraining one; "
+                      "imin-gail: start InDNet's interpolator from it");
+  command->add_option("--interpolator-epochs", o->two_step.pretraining_epochs,
+                      "--two-step interpolator: epochs of pretraining on the default-Krauss simulation")
+      ->default_str("50")->check(CLI::Range(1, 100000));
+  command->add_option("--interpolator-lr", o->two_step.pretraining_learning_rate,
+                      "--two-step interpolator: the pretraining's Adam learning rate")
+      ->default_str("0.001")->check(CLI::PositiveNumber);
+  add_cameras_option(*command, o->spec,
+                     "imin-gail: the cameras that observed the expert, for the downsampler (default: the scenario's)");
+  add_duration_option(*command, o->spec, "Seconds per rollout (default: the expert's span)");
+  command->add_flag("--resume", o->resume, "Continue from <out>.ckpt (a rerun of the same command does so by itself; this insists)");
+  command->add_flag("--fresh", o->fresh, "Start over even if <out>.ckpt was left by the same command");
+  command->add_option("--out", o->out, "The trained model (.imn; CFM-RS and CFM-TS: a Krauss parameter file)")
+      ->required();
+  command->callback([o, command] {
+    o->two_step.interpolator = o->interpolator;
+    o->two_step.speed_scale_mps = o->speed_scale_mps;
+    o->two_step.out = o->out;
+    train(*command, *o);
+  });
+}
+
+}  // namespace imin_app

@@ -1,0 +1,166 @@
+// The experiment's grid and tables: the plan's runs (keys unique, seeds and budgets as asked), the summaries of
+// table_json (mean, sample standard deviation, seeds, wall time), and the committed results: every table in
+// results/ is what its JSON makes, every "mean ± std" cell agrees with the JSON, and docs/RESULTS.md quotes the
+// committed tables exactly.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "commands/experiment/experiment_plan.hpp"
+#include "commands/experiment/experiment_tables.hpp"
+
+namespace imin_app::experiment {
+namespace {
+
+using GridRun = Run;  // testing::Test has a member named Run
+
+std::string read_source_file(const std::string& relative) {
+  std::ifstream in(std::string(IMIN_SOURCE_DIR) + "/" + relative, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+PlanOptions full_plan() {
+  PlanOptions plan;
+  plan.scenarios = {"ring", "intersection", "la_1x4", "hangzhou_4x4"};
+  plan.methods = table2_methods();
+  plan.two_step_scenarios = {"ring", "intersection"};
+  plan.sparsity_scenarios = {"ring", "intersection"};
+  plan.sparsity_rates_percent = {2, 20, 40, 60, 80, 100};
+  plan.seeds = 5;
+  plan.sparsity_seeds = 3;
+  return plan;
+}
+
+TEST(ExperimentPlan, TheFullGridHasEveryRunOnceWithItsSeedsAndExperts) {
+  const std::vector<GridRun> runs = plan_runs(full_plan());
+  // Table 2: 4 datasets x (5 methods x 5 seeds + the oracle); Table 3: 2 x 3 methods x 2 variants x 5; sparsity:
+  // 2 x 6 rates x 3 seeds.
+  EXPECT_EQ(runs.size(), 4u * 26u + 60u + 36u);
+  std::set<std::string> keys;
+  for (const GridRun& r : runs) EXPECT_TRUE(keys.insert(r.key()).second) << r.key();
+  EXPECT_TRUE(keys.count("table2-hangzhou_4x4-imin-gail-seed5"));
+  EXPECT_TRUE(keys.count("table2-la_1x4-oracle"));
+  EXPECT_TRUE(keys.count("table3-intersection-gail-two-step-linear-seed1"));
+  EXPECT_TRUE(keys.count("sparsity-ring-imin-gail-rate2-seed3"));
+  EXPECT_FALSE(keys.count("sparsity-ring-imin-gail-rate2-seed4"));
+  // Experts: the four datasets and the twelve sampled ones.
+  EXPECT_EQ(plan_experts(runs).size(), 16u);
+  // Only the seed-1 runs of the case study's dataset write tracks.
+  for (const GridRun& r : runs) {
+    EXPECT_EQ(r.tracks, r.table == "table2" && r.seed == 1 && r.expert.dataset->name == "ring") << r.key();
+  }
+}
+
+TEST(ExperimentPlan, EachRunsCommandsCarryItsDatasetMethodAndBudget) {
+  Budget budget;
+  budget.gail_iterations = 7;
+  budget.large_gail_iterations = 3;
+  GridRun run;
+  run.table = "sparsity";
+  run.expert = {find_dataset("intersection"), 20};
+  run.method = "imin-gail";
+  run.seed = 2;
+  const std::vector<std::string> train = train_arguments(run, budget, "runs/x", "experts/y");
+  const std::string joined = [&] {
+    std::string s;
+    for (const std::string& a : train) s += a + " ";
+    return s;
+  }();
+  EXPECT_NE(joined.find("--method imin-gail --scenario intersection "), std::string::npos) << joined;
+  EXPECT_NE(joined.find("--seed 2 "), std::string::npos) << joined;
+  EXPECT_NE(joined.find("--iterations 7 "), std::string::npos) << joined;
+  EXPECT_NE(joined.find("--cameras rate:0.2 "), std::string::npos) << joined;
+  run.expert = {find_dataset("hangzhou_4x4"), 0};
+  const std::vector<std::string> hz = train_arguments(run, budget, "runs/x", "experts/y");
+  EXPECT_NE(std::find(hz.begin(), hz.end(), "2019"), hz.end());
+  EXPECT_EQ(*(std::find(hz.begin(), hz.end(), "--iterations") + 1), "3");
+  EXPECT_EQ(std::find(hz.begin(), hz.end(), "--cameras"), hz.end());
+  run.method = "oracle";
+  run.expert = {find_dataset("la_1x4"), 0};
+  EXPECT_TRUE(train_arguments(run, budget, "runs/x", "experts/y").empty());
+  const std::vector<std::string> eval = eval_arguments(run, "runs/x", "experts/y");
+  EXPECT_NE(std::find(eval.begin(), eval.end(), "--expert-from-first-step"), eval.end());
+  EXPECT_EQ(*(std::find(eval.begin(), eval.end(), "--driver") + 1), "cityflow");
+}
+
+TEST(ExperimentTables, SummariesAreMeanSampleStdAndTheSeedsInOrder) {
+  std::vector<RunResult> results;
+  for (int seed = 1; seed <= 3; ++seed) {
+    RunResult r;
+    r.run.table = "table2";
+    r.run.expert = {find_dataset("ring"), 0};
+    r.run.method = "gail";
+    r.run.seed = seed;
+    r.rmse_pos_km = seed;  // 1, 2, 3: mean 2, sample std 1
+    r.rmse_time_s = 10.0;
+    r.train_seconds = 1.5;
+    r.eval_seconds = 0.5;
+    results.push_back(r);
+  }
+  const nlohmann::json t = table_json(results, "table2");
+  EXPECT_DOUBLE_EQ(t["ring"]["gail"]["rmse_pos_km"]["mean"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(t["ring"]["gail"]["rmse_pos_km"]["std"].get<double>(), 1.0);
+  EXPECT_EQ(t["ring"]["gail"]["rmse_pos_km"]["seeds"], nlohmann::json::array({1.0, 2.0, 3.0}));
+  EXPECT_DOUBLE_EQ(t["ring"]["gail"]["rmse_time_s"]["std"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(t["ring"]["gail"]["wall_seconds"].get<double>(), 6.0);
+  EXPECT_TRUE(table_json(results, "table3").empty());
+  EXPECT_NE(table2_markdown(t).find("| GAIL | 10.000 ± 0.000 | 2.000 ± 1.000 |\n| GAIL, paper | 42.061 | 0.023 |"),
+            std::string::npos)
+      << table2_markdown(t);
+}
+
+// The committed results (results/, made by one `imin experiment` run) and docs/RESULTS.md, which quotes them.
+TEST(CommittedResults, TheTablesAreTheirJsonAndResultsMdQuotesThem) {
+  const std::string docs = read_source_file("docs/RESULTS.md");
+  ASSERT_FALSE(docs.empty()) << "docs/RESULTS.md";
+  const auto json_of = [](const std::string& name) {
+    const std::string text = read_source_file("results/" + name);
+    EXPECT_FALSE(text.empty()) << "results/" << name;
+    return nlohmann::json::parse(text.empty() ? "{}" : text);
+  };
+  const nlohmann::json t1 = json_of("table1.json"), t2 = json_of("table2.json"), t3 = json_of("table3.json"),
+                       sp = json_of("sparsity.json");
+  const std::vector<std::pair<std::string, std::string>> tables = {
+      {"table1.md", table1_markdown(t1)},      {"table2.md", table2_markdown(t2)},
+      {"table3.md", table3_markdown(t3, t2)},  {"sparsity.md", sparsity_markdown(sp)},
+      {"timing.md", timing_markdown(t2, t3, sp)}};
+  for (const auto& [name, made] : tables) {
+    const std::string committed = read_source_file("results/" + name);
+    EXPECT_EQ(committed, made) << "results/" << name << " is not what its JSON makes";
+    const std::string begin = "<!-- results/" + name + " -->\n", end = "<!-- end results/" + name + " -->";
+    const std::size_t at = docs.find(begin);
+    ASSERT_NE(at, std::string::npos) << "docs/RESULTS.md does not quote results/" << name;
+    const std::size_t stop = docs.find(end, at);
+    ASSERT_NE(stop, std::string::npos) << "docs/RESULTS.md: no end marker for results/" << name;
+    EXPECT_EQ(docs.substr(at + begin.size(), stop - at - begin.size()), committed)
+        << "docs/RESULTS.md quotes another results/" << name;
+  }
+  // Independently of the writer: every measured cell of Table 2 parses and is its JSON's mean and std.
+  const std::string md = read_source_file("results/table2.md");
+  std::size_t cells = 0;
+  for (const Dataset& d : datasets()) {
+    if (!t2.contains(d.name)) continue;
+    for (const auto& [row, values] : t2[d.name].items()) {
+      for (const char* metric : {"rmse_time_s", "rmse_pos_km", "rmse_speed_mps"}) {
+        const double mean = values[metric]["mean"].get<double>(), std = values[metric]["std"].get<double>();
+        char text[80];
+        std::snprintf(text, sizeof text, "%.3f ± %.3f", mean, std);
+        EXPECT_NE(md.find(text), std::string::npos) << d.name << " " << row << " " << metric << ": " << text;
+        EXPECT_EQ(values[metric]["seeds"].size(), values["runs"].get<std::size_t>());
+        ++cells;
+      }
+    }
+  }
+  EXPECT_GE(cells, 4u * 6u * 3u);  // the full run: 4 datasets x 6 rows x 3 metrics
+  std::size_t parsed = 0;  // every "mean ± std" cell of the file (std::regex trips GCC 12's warnings under ASan)
+  for (std::size_t at = md.find(" ± "); at != std::string::npos; at = md.find(" ± ", at + 1)) ++parsed;
+  EXPECT_EQ(parsed, cells) << "cells in results/table2.md that are not in its JSON";
+}
+
+}  // namespace
+}  // namespace imin_app::experiment

@@ -1,0 +1,105 @@
+// Every method of the method-kind table through learner::Method alone (one typed test, a type per row): built by
+// its row's factory from the same MethodSetup, the same seed gives the same checkpoint bytes and result, another
+// seed other ones, and a run restored after iteration 1 from the checkpoint's bytes equals the uninterrupted one.
+#include <gtest/gtest.h>
+
+#include "learner/methods/method_kind.hpp"
+#include "learner/ring_expert.hpp"
+
+namespace {
+
+constexpr int kSeconds = 30;
+
+const imin_test::RingExpert& expert() {
+  static const imin_test::RingExpert e = imin_test::simulate_ring_expert(kSeconds);
+  return e;
+}
+
+// The models a method trains on: the ring with the policy driver and its cameras, or with the krauss1998 driver.
+const kernel::Model& model_for(const learner::MethodKind& kind) {
+  static const kernel::Model policy = imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds,
+                                                          imin_test::ring_cameras());
+  static const kernel::Model krauss = imin_test::model_of("ring", kernel::DriverKind::krauss1998, kSeconds);
+  return kind.trains == learner::Trains::krauss ? krauss : policy;
+}
+
+// The row of each type of the typed test.
+struct CfmRs { static constexpr const char* kName = "cfm-rs"; };
+struct CfmTs { static constexpr const char* kName = "cfm-ts"; };
+struct Bc { static constexpr const char* kName = "bc"; };
+struct Gail { static constexpr const char* kName = "gail"; };
+struct ImInGail { static constexpr const char* kName = "imin-gail"; };
+
+template <class Row>
+class EveryMethod : public ::testing::Test {
+ protected:
+  const learner::MethodKind& kind() const { return *learner::find_method(Row::kName); }
+
+  // The row's method for `seed`, with small budgets (one InDNet epoch, one discriminator epoch).
+  std::unique_ptr<learner::Method> make(std::uint64_t seed, int iterations = 3) const {
+    learner::MethodSetup setup;
+    setup.model = &model_for(kind());
+    setup.expert = expert().sparse;
+    setup.seed = seed;
+    setup.iterations = iterations;
+    std::vector<std::pair<std::string, double>> given;
+    if (learner::has_option(kind(), "indnet-epochs")) given.emplace_back("indnet-epochs", 1);
+    if (learner::has_option(kind(), "discriminator-epochs")) given.emplace_back("discriminator-epochs", 1);
+    setup.settings = learner::settings_for(kind(), given);
+    kernel::Expected<std::unique_ptr<learner::Method>> made = kind().make(setup);
+    EXPECT_TRUE(made.ok()) << made.error().message;
+    return std::move(made).value();
+  }
+
+  // The bytes a method's state is: its checkpoint, tagged as the runner tags it.
+  static std::vector<std::uint8_t> bytes_of(const learner::Method& method) {
+    learner::Checkpoint c = method.checkpoint();
+    c.method = Row::kName;
+    return learner::encode_checkpoint(c);
+  }
+
+  static void run(learner::Method& method) {
+    while (!method.finished()) method.iterate();
+  }
+};
+
+using Rows = ::testing::Types<CfmRs, CfmTs, Bc, Gail, ImInGail>;
+TYPED_TEST_SUITE(EveryMethod, Rows);
+
+TYPED_TEST(EveryMethod, TheSameSeedGivesTheSameBytesAndAnotherSeedOthers) {
+  const std::unique_ptr<learner::Method> a = this->make(1), b = this->make(1), c = this->make(2);
+  for (learner::Method* m : {a.get(), b.get(), c.get()}) this->run(*m);
+  EXPECT_EQ(a->iterations_done(), b->iterations_done());
+  EXPECT_GE(a->iterations_done(), 1u);
+  EXPECT_EQ(this->bytes_of(*a), this->bytes_of(*b));
+  EXPECT_EQ(a->weight_hash(), b->weight_hash());
+  EXPECT_NE(this->bytes_of(*a), this->bytes_of(*c));
+  EXPECT_NE(a->weight_hash(), c->weight_hash());
+  // The result is the state's: a policy (and an interpolator) or the calibrated parameters.
+  const learner::TrainedResult r = a->result();
+  EXPECT_EQ(r.krauss, this->kind().trains == learner::Trains::krauss);
+  EXPECT_EQ(r.networks.empty(), r.krauss);
+  EXPECT_EQ(a->policy() == nullptr, r.krauss);
+  EXPECT_TRUE(a->finite());
+}
+
+TYPED_TEST(EveryMethod, ARunRestoredAfterIterationOneEqualsTheUninterruptedOne) {
+  const std::unique_ptr<learner::Method> whole = this->make(5);
+  this->run(*whole);
+  const std::unique_ptr<learner::Method> first = this->make(5);
+  const learner::IterationReport report = first->iterate();
+  EXPECT_EQ(report.iteration, 1u);
+  EXPECT_FALSE(report.figures.empty());
+  const std::vector<std::uint8_t> saved = this->bytes_of(*first);
+  const kernel::Expected<learner::Checkpoint> decoded = learner::decode_checkpoint(saved.data(), saved.size());
+  ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+  const std::unique_ptr<learner::Method> resumed = this->make(5);
+  ASSERT_TRUE(resumed->restore(decoded.value()).ok());
+  EXPECT_EQ(resumed->iterations_done(), 1u);
+  this->run(*resumed);
+  EXPECT_EQ(resumed->iterations_done(), whole->iterations_done());
+  EXPECT_EQ(this->bytes_of(*resumed), this->bytes_of(*whole));
+  EXPECT_EQ(resumed->weight_hash(), whole->weight_hash());
+}
+
+}  // namespace
