@@ -64,6 +64,7 @@ imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel
           learner/optim/adam_test.cpp
           learner/rl/advantage_test.cpp
           learner/rl/rollout_test.cpp
+          learner/rl/trpo_properties_test.cpp
           learner/rl/trpo_test.cpp
           learner/rl/trpo_trainer_test.cpp
           learner/training/checkpoint_test.cpp

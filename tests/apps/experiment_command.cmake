@@ -134,7 +134,7 @@ foreach(name table2.csv table3.csv sparsity.csv table1.json)
 endforeach()
 
 # Bad options, one line each.
-expect_imin(1 "^imin: error: --methods gail,nope: unknown method 'nope'; expected imin-gail, gail, bc, cfm-rs, cfm-ts or oracle\n$"
+expect_imin(1 "^imin: error: --methods gail,nope: unknown method 'nope'; expected cfm-rs, cfm-ts, bc, gail, imin-gail or oracle\n$"
   experiment --methods gail,nope --out "${w}/c")
 expect_imin(1 "^imin: error: --two-step-scenarios ring,x: unknown dataset 'x'"
   experiment --two-step-scenarios ring,x --out "${w}/c")

@@ -12,15 +12,15 @@ set(w "${WORK_DIR}")
 run_imin(0 simulate --scenario ring --driver idm --idm-spread 0.1 --duration 40 --out "${w}/expert")
 set(imin_gail train --method imin-gail --scenario ring)
 set(train ${imin_gail} --expert "${w}/expert")
-expect_imin(0 "iteration 2/2  return [-0-9.]+  reward [-0-9.]+  D acc [0-9.]+/[0-9.]+  kl .*  D on interpolated [0-9.]+ observed [0-9.]+  indnet loss [0-9.]+ \\(int [0-9.]+, D [0-9.]+\\)  interpolation rmse [0-9.]+ -> [0-9.]+ \\(speed [0-9.]+ m/s, [1-9][0-9]* examples\\)"
+expect_imin(0 "iteration 2/2  return [-0-9.]+  reward [-0-9.]+  d_expert_accuracy [0-9.]+  d_generated_accuracy [0-9.]+  kl .*  d_interpolated_accuracy [0-9.]+  d_observed_accuracy [0-9.]+  indnet_loss [0-9.]+  indnet_interpolation_loss [0-9.]+  indnet_discrimination_loss [0-9.]+  interpolation_rmse_before [0-9.]+  interpolation_rmse_after [0-9.]+  interpolation_speed_rmse_mps [0-9.]+  examples [1-9][0-9]*"
   ${train} --seed 1 --iterations 2 --out "${w}/a.imn")
 if(NOT output MATCHES "wrote .*/a.imn and .*/a.interpolator.imn")
   message(FATAL_ERROR "imin-gail's outputs: ${output}")
 endif()
 file(READ "${w}/a.imn.train.log" log)
 if(NOT log MATCHES "method imin-gail\n" OR
-   NOT log MATCHES "\ncameras points:0,57.5,115,172.5\nlambda 0.5\ngap_input 0\nobserved_expert 1\nobserved_share pooled\ndiscrimination_into_interpolator 1\nindnet_epochs 10\nindnet_lr 0.0001\n" OR
-   NOT log MATCHES "\nexpert_gaps [1-9][0-9]* points to interpolate; 0 of 22 vehicles have no gap\n")
+   NOT log MATCHES "\ncameras points:0,57.5,115,172.5\nexpert_points [1-9][0-9]*\nrollouts 1\nlambda 0.5\ngap-input 0\nno-observed-expert 0\nobserved-share pooled\nstop-discrimination-gradient 0\nindnet-epochs 10\nindnet-lr 1e-04\n" OR
+   NOT log MATCHES "\nfact expert_gap_points [1-9][0-9]*\nfact expert_vehicles 22\nfact expert_vehicles_without_gaps 0\n")
   message(FATAL_ERROR "imin-gail's train.log: ${log}")
 endif()
 run_imin(0 ${train} --seed 1 --iterations 2 --out "${w}/b.imn")
@@ -35,7 +35,7 @@ if(NOT ha STREQUAL hb OR ha STREQUAL hc OR NOT ha STREQUAL hr OR NOT ia STREQUAL
   message(FATAL_ERROR "imin-gail: same seed ${ha} ${hb}, other seed ${hc}, resumed ${hr}; interpolators ${ia} ${ib} ${ic} ${ir}")
 endif()
 file(READ "${w}/r.imn.train.log" rlog)
-if(NOT rlog MATCHES "\nresumed at iteration 1\n")
+if(NOT rlog MATCHES "\nresumed 1\n")
   message(FATAL_ERROR "the resume in train.log: ${rlog}")
 endif()
 # Each ablation flag is recorded and changes the interpolator.
@@ -53,8 +53,8 @@ file(READ "${w}/__gap_input.imn.train.log" l2)
 file(READ "${w}/__no_observed_expert.imn.train.log" l3)
 file(READ "${w}/__stop_discrimination_gradient.imn.train.log" l4)
 file(READ "${w}/__observed_share_0_5.imn.train.log" l5)
-if(NOT l1 MATCHES "\nlambda 0.2\n" OR NOT l2 MATCHES "\ngap_input 1\n" OR NOT l3 MATCHES "\nobserved_expert 0\n" OR
-   NOT l4 MATCHES "\ndiscrimination_into_interpolator 0\n" OR NOT l5 MATCHES "\nobserved_share 0.500000\n")
+if(NOT l1 MATCHES "\nlambda 0.2\n" OR NOT l2 MATCHES "\ngap-input 1\n" OR NOT l3 MATCHES "\nno-observed-expert 1\n" OR
+   NOT l4 MATCHES "\nstop-discrimination-gradient 1\n" OR NOT l5 MATCHES "\nobserved-share 0.5\n")
   message(FATAL_ERROR "the ablation flags in train.log")
 endif()
 # A GAIL checkpoint is not an ImIn-GAIL one.
@@ -106,8 +106,9 @@ run_imin(0 train --method bc --two-step linear --scenario ring --expert "${w}/ex
 run_imin(0 train --method bc --two-step interpolator --interpolator-epochs 2 --scenario ring --expert "${w}/expert"
          --seed 1 --iterations 2 --out "${w}/bc_interp.imn")
 file(READ "${w}/bc_interp.imn.train.log" tlog)
-if(NOT tlog MATCHES "\ntwo_step interpolator\ninterpolator pretrained on krauss1998 \\(cameras points:0,57.5,115,172.5\\): [1-9][0-9]* examples, 2 epochs" OR
-   NOT tlog MATCHES "\nfilled_points [1-9][0-9]*\n" OR NOT EXISTS "${w}/bc_interp.interpolator.imn")
+if(NOT tlog MATCHES "\ntwo_step interpolator\npretraining_cameras points:0,57.5,115,172.5\npretraining_epochs 2\npretraining_lr 0.001\n" OR
+   NOT tlog MATCHES "\nfilled_points [1-9][0-9]*\n" OR NOT tlog MATCHES "\nfact pretraining_examples [1-9][0-9]*\n" OR
+   NOT EXISTS "${w}/bc_interp.interpolator.imn")
   message(FATAL_ERROR "the two-step interpolator's train.log: ${tlog}")
 endif()
 run_imin(0 train --method cfm-rs --two-step interpolator --interpolator "${w}/a.interpolator.imn" --scenario ring
@@ -127,7 +128,7 @@ if(NOT slog MATCHES "\ninterpolator_start .*bc_interp.interpolator.imn [0-9a-f]+
 endif()
 expect_imin(1 "a.imn: the given interpolator takes 11 inputs; this run's are 25\n$"
   ${train} --seed 1 --iterations 1 --interpolator "${w}/a.imn" --out "${w}/x.imn")
-expect_imin(1 "--two-step: imin-gail interpolates as it learns; expected bc, gail, cfm-rs or cfm-ts\n$"
+expect_imin(1 "--two-step: imin-gail does not train on a filled expert; expected one of cfm-rs, cfm-ts, bc, gail\n$"
   train --method imin-gail --two-step linear --scenario ring --expert "${w}/expert" --out "${w}/x.imn")
 expect_imin(1 "--two-step cubic: expected interpolator or linear\n$"
   train --method bc --two-step cubic --scenario ring --expert "${w}/expert" --out "${w}/x.imn")
@@ -153,7 +154,7 @@ file(WRITE "${w}/few/sparse.csv" "${few}")
 expect_imin(0 "wrote "
   ${imin_gail} --expert "${w}/few" --seed 1 --iterations 1 --out "${w}/few.imn")
 file(READ "${w}/few.imn.train.log" flog)
-if(NOT flog MATCHES "of 3 vehicles have no gap")
+if(NOT flog MATCHES "\nfact expert_vehicles 3\n")
   message(FATAL_ERROR "an expert of three vehicles in train.log: ${flog}")
 endif()
 run_imin(0 interpolate --method pchip --scenario ring --expert "${w}/once" --out "${w}/once.csv")
@@ -164,8 +165,8 @@ endif()
 run_imin(0 simulate --scenario ring --driver idm --idm-spread 0.1 --duration 40 --cameras rate:0.2 --out "${w}/rate")
 run_imin(0 ${imin_gail} --expert "${w}/rate" --cameras rate:0.2 --seed 1 --iterations 1 --out "${w}/rate.imn")
 file(READ "${w}/rate.imn.train.log" ratelog)
-if(NOT ratelog MATCHES "\ncameras rate:0.2\n" OR NOT ratelog MATCHES "\nexpert_gaps [1-9][0-9]* points" OR
-   NOT ratelog MATCHES "[1-9][0-9]* examples\\)")
+if(NOT ratelog MATCHES "\ncameras rate:0.2\n" OR NOT ratelog MATCHES "\nfact expert_gap_points [1-9][0-9]*\n" OR
+   NOT ratelog MATCHES " examples [1-9][0-9]*\n")
   message(FATAL_ERROR "imin-gail with rate:0.2 cameras: ${ratelog}")
 endif()
 message(STATUS "ok: imin-gail deterministic per seed, resume exact, ablations recorded; every interpolator scored; two-step variants train")

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "formats/shortest_decimal.hpp"
+
 namespace imin_app {
 namespace {
 
@@ -58,6 +60,14 @@ learner::MethodSettings method_settings(const CLI::App& command, const MethodOpt
     given.emplace_back(o.name, o.type == Type::flag ? (values.flags[k] ? 1.0 : 0.0) : values.numbers[k]);
   }
   return learner::settings_for(kind, given);
+}
+
+std::string setting_text(const learner::MethodOption& option, double value) {
+  if (option.type != Type::number) return std::to_string(static_cast<long long>(value));
+  if (value == option.fallback && !(option.low <= value && value <= option.high)) return option.fallback_text;
+  char text[32];
+  *write_shortest_decimal(value, text) = '\0';
+  return text;
 }
 
 }  // namespace imin_app

@@ -32,4 +32,9 @@ void add_method_options(CLI::App& command, MethodOptionValues& values,
 learner::MethodSettings method_settings(const CLI::App& command, const MethodOptionValues& values,
                                         const learner::MethodKind& kind);
 
+// The text train.log records for `value` of `option`: a whole number for an integer or a flag, the shortest
+// decimal that reads back the same for a number, the option's default text ("pooled") for a default outside its
+// range.
+std::string setting_text(const learner::MethodOption& option, double value);
+
 }  // namespace imin_app

@@ -52,7 +52,11 @@ const learner::MethodKind& checked_kind(const TrainOptions& o) {
     if (o.two_step.fill != "interpolator" && o.two_step.fill != "linear") {
       throw std::runtime_error("--two-step " + o.two_step.fill + ": expected interpolator or linear");
     }
-    if (!kind->two_step) throw std::runtime_error("--two-step: " + kind->name + " does not take a filled expert");
+    if (!kind->two_step) {
+      std::string takes;
+      for (const learner::MethodKind& k : learner::builtin_methods()) takes += k.two_step ? (takes.empty() ? "" : ", ") + k.name : "";
+      throw std::runtime_error("--two-step: " + kind->name + " does not train on a filled expert; expected one of " + takes);
+    }
     if (o.expert_points != "sparse") throw std::runtime_error("--two-step: fills a sparse expert; expected --expert-points sparse");
   }
   if (!o.interpolator.empty() && o.two_step.fill != "interpolator" && !kind->starts_from_interpolator) {
@@ -109,7 +113,7 @@ void train(const CLI::App& command, TrainOptions o) {
     RunSpec seen = spec;
     seen.cameras = o.spec.cameras;  // a pretraining sees the expert's cameras (default: the scenario's)
     o.two_step.seed = o.seed;
-    setup.expert = two_step_expert(o.two_step, seen, model.interval_ms, setup.expert, expert_path, &header.identity);
+    setup.expert = two_step_expert(o.two_step, seen, model.interval_ms, setup.expert, expert_path, &header);
   }
   header.identity.emplace_back("expert_points", std::to_string(setup.expert.points.size()));
   if (kind.trains == learner::Trains::krauss) {
@@ -133,7 +137,9 @@ void train(const CLI::App& command, TrainOptions o) {
   setup.threads = o.threads;
   setup.speed_scale_mps = o.speed_scale_mps;
   setup.settings = method_settings(command, o.method_options, kind);
-  for (const auto& [name, value] : setup.settings.values) header.identity.emplace_back(name, std::to_string(value));
+  for (const learner::MethodOption& option : kind.options) {
+    header.identity.emplace_back(option.name, setting_text(option, setup.settings.number(option.name)));
+  }
   header.iterations = setup.iterations;
   header.threads = o.threads;
   const std::unique_ptr<learner::Method> method =

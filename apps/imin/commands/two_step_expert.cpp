@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "formats/model_io.hpp"
+#include "formats/shortest_decimal.hpp"
 #include "io/atomic_file.hpp"
 #include "io/value_or_throw.hpp"
 #include "learner/data/gap_filling.hpp"
@@ -14,7 +15,7 @@ namespace {
 // InDNet's interpolator pretrained on a krauss1998 simulation of `spec`'s scenario, written beside the output and
 // read back, so that a pretrained and a given interpolator fill the gaps alike: as an .imn through nn/.
 LoadedModelFile pretrained_interpolator(const TwoStepOptions& o, const RunSpec& spec,
-                                        std::vector<std::pair<std::string, std::string>>* identity) {
+                                        learner::TrainLog* log) {
   RunSpec krauss = spec;
   krauss.driver = "krauss1998";
   const PreparedRun run = value_or_throw(prepare_run(krauss));
@@ -32,9 +33,14 @@ LoadedModelFile pretrained_interpolator(const TwoStepOptions& o, const RunSpec& 
                 run.cameras.c_str(), pre.examples, o.pretraining_epochs, o.pretraining_learning_rate, pre.before.rmse,
                 pre.after.rmse, pre.before.speed_rmse_mps, pre.after.speed_rmse_mps, path.c_str());
   std::fputs(line, stderr);
-  identity->insert(identity->end(), {{"pretraining_cameras", run.cameras},
-                                     {"pretraining_epochs", std::to_string(o.pretraining_epochs)},
-                                     {"pretraining_lr", std::to_string(o.pretraining_learning_rate)}});
+  char lr[kShortestDecimalMaxChars + 1];
+  *write_shortest_decimal(o.pretraining_learning_rate, lr) = '\0';
+  log->identity.insert(log->identity.end(), {{"pretraining_cameras", run.cameras},
+                                             {"pretraining_epochs", std::to_string(o.pretraining_epochs)},
+                                             {"pretraining_lr", lr}});
+  log->facts.insert(log->facts.end(), {{"pretraining_examples", std::to_string(pre.examples)},
+                                       {"pretraining_rmse_before", std::to_string(pre.before.rmse)},
+                                       {"pretraining_rmse_after", std::to_string(pre.after.rmse)}});
   return value_or_throw(load_model_file(path));
 }
 
@@ -47,15 +53,15 @@ std::string interpolator_model_path(const std::string& out) {
 
 learner::ExpertTrajectories two_step_expert(const TwoStepOptions& o, const RunSpec& spec, std::int64_t interval_ms,
                                             const learner::ExpertTrajectories& sparse, const std::string& expert_path,
-                                            std::vector<std::pair<std::string, std::string>>* identity) {
-  identity->emplace_back("two_step", o.fill);
+                                            learner::TrainLog* log) {
+  log->identity.emplace_back("two_step", o.fill);
   const bool indnet = o.fill == "interpolator";
   LoadedModelFile file;
   if (indnet && !o.interpolator.empty()) {
     file = value_or_throw(load_model_file(o.interpolator));
-    identity->emplace_back("interpolator", o.interpolator + " " + input_hash_hex(o.interpolator));
+    log->identity.emplace_back("interpolator", o.interpolator + " " + input_hash_hex(o.interpolator));
   } else if (indnet) {
-    file = pretrained_interpolator(o, spec, identity);
+    file = pretrained_interpolator(o, spec, log);
   }
   const learner::FilledGaps f =
       value_or_throw(learner::fill_expert_gaps(indnet ? "indnet" : "linear", sparse, interval_ms,
@@ -63,7 +69,7 @@ learner::ExpertTrajectories two_step_expert(const TwoStepOptions& o, const RunSp
   if (const std::string warning = learner::vehicles_without_gaps_warning(f.gaps); !warning.empty()) {
     std::fprintf(stderr, "warning: %s: %s\n", expert_path.c_str(), warning.c_str());
   }
-  identity->emplace_back("filled_points", std::to_string(f.gaps.queries.size()));
+  log->identity.emplace_back("filled_points", std::to_string(f.gaps.queries.size()));
   return learner::filled_expert(sparse, f.gaps, f.points, f.where, o.speed_scale_mps);
 }
 

@@ -9,6 +9,7 @@
 
 #include "formats/run_spec.hpp"
 #include "learner/data/expert_data.hpp"
+#include "learner/training/train_log.hpp"
 
 namespace imin_app {
 
@@ -24,11 +25,11 @@ struct TwoStepOptions {
 };
 
 // The filled expert of `sparse` (read from `expert_path`; steps of `interval_ms`) on `spec`'s scenario (its cameras:
-// the expert's, for a pretraining), with the fields that say what was done appended to `identity` (train.log).
+// the expert's, for a pretraining), with what was done appended to train.log's identity and facts.
 learner::ExpertTrajectories two_step_expert(const TwoStepOptions& options, const RunSpec& spec,
                                             std::int64_t interval_ms, const learner::ExpertTrajectories& sparse,
                                             const std::string& expert_path,
-                                            std::vector<std::pair<std::string, std::string>>* identity);
+                                            learner::TrainLog* log);
 
 // Where a trained model's interpolator goes: beside it, `<out without .imn>.interpolator.imn`.
 std::string interpolator_model_path(const std::string& out);

@@ -64,6 +64,7 @@ TEST(ExperimentPlan, EachRunsCommandsCarryItsDatasetMethodAndBudget) {
   run.table = "sparsity";
   run.expert = {find_dataset("intersection"), 20};
   run.method = "imin-gail";
+  run.kind = learner::find_method("imin-gail");
   run.seed = 2;
   const std::vector<std::string> train = train_arguments(run, budget, "runs/x", "experts/y");
   const std::string joined = [&] {
@@ -81,6 +82,7 @@ TEST(ExperimentPlan, EachRunsCommandsCarryItsDatasetMethodAndBudget) {
   EXPECT_EQ(*(std::find(hz.begin(), hz.end(), "--iterations") + 1), "3");
   EXPECT_EQ(std::find(hz.begin(), hz.end(), "--cameras"), hz.end());
   run.method = "oracle";
+  run.kind = nullptr;
   run.expert = {find_dataset("la_1x4"), 0};
   EXPECT_TRUE(train_arguments(run, budget, "runs/x", "experts/y").empty());
   const std::vector<std::string> eval = eval_arguments(run, "runs/x", "experts/y");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include "hal/fatal.hpp"
+
 namespace imin_app::experiment {
 namespace {
 
@@ -174,6 +176,7 @@ std::vector<ExpertSpec> plan_experts(const std::vector<Run>& runs) {
 std::vector<std::string> train_arguments(const Run& run, const Budget& budget, const std::string& run_folder,
                                          const std::string& expert_folder) {
   if (run.method == "oracle") return {};
+  IMIN_ASSERT(run.kind != nullptr && run.kind->name == run.method, "a method's run carries its row");
   const Dataset& d = *run.expert.dataset;
   std::vector<std::string> args = {"train", "--method", run.method, "--scenario", d.scenario, "--scenario-seed",
                                    std::to_string(d.scenario_seed), "--cityflow-version", d.cityflow_version,
