@@ -5,7 +5,14 @@ add_library(imin_kernel STATIC
   src/canonical_hash.cpp
   src/random/samplers.cpp
   src/model/geometry.cpp
+  src/model/camera_options.cpp
+  src/model/cameras.cpp
+  src/model/capacity.cpp
+  src/model/lanes.cpp
   src/model/model_builder.cpp
+  src/model/paths.cpp
+  src/model/signals.cpp
+  src/model/spawn_schedule.cpp
   src/state.cpp
   src/state_hash.cpp
   src/step/simulator.cpp

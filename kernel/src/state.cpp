@@ -55,10 +55,10 @@ State::State(const Model& model) : capacity_(model.max_running) {
   assign(layout_.entry, layout.take<std::int64_t>(spawns));
   assign(layout_.exit, layout.take<std::int64_t>(spawns));
   // The 2019 build's first leaders only exist in its models, so other models pay nothing for them.
-  const bool v2019 = model.cityflow_version == CityflowVersion::v2019;
-  assign(layout_.first_leader, layout.take<std::uint32_t>(v2019 ? spawns : 0));
-  assign(layout_.previous_notice_vehicle, layout.take<std::uint32_t>(v2019 ? 2 * model.crosses.size() : 0));
-  assign(layout_.previous_notice_distance, layout.take<double>(v2019 ? 2 * model.crosses.size() : 0));
+  const bool leaders = model.rules.sense.paper_leaders, notices = model.rules.sense.previous_step_notices;
+  assign(layout_.first_leader, layout.take<std::uint32_t>(leaders ? spawns : 0));
+  assign(layout_.previous_notice_vehicle, layout.take<std::uint32_t>(notices ? 2 * model.crosses.size() : 0));
+  assign(layout_.previous_notice_distance, layout.take<double>(notices ? 2 * model.crosses.size() : 0));
   assign(layout_.phase, layout.take<std::uint32_t>(model.signals.size()));
   assign(layout_.phase_left, layout.take<std::int64_t>(model.signals.size()));
   arena_.assign(layout.bytes() / sizeof(std::uint64_t), 0);

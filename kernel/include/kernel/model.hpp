@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "kernel/cityflow_rules.hpp"
 #include "kernel/driver_kind.hpp"
 #include "kernel/spec/flow_spec.hpp"
 #include "kernel/spec/network_spec.hpp"
@@ -116,6 +117,7 @@ struct Model {
   std::uint64_t seed = 0;
   DriverKind driver = DriverKind::cityflow;
   CityflowVersion cityflow_version = CityflowVersion::current;
+  CityflowRules rules;               // what that version changes, by stage (cityflow_rules.hpp)
   DynamicsMode dynamics = DynamicsMode::ideal;
   LaggedDynamics lagged;
   std::uint32_t substeps = 1;        // integrator steps per control interval

@@ -12,6 +12,48 @@
 
 namespace kernel {
 
+// The fields of a State, written once: X(accessor, element type, layout slot) for each (State::State gives each
+// slot its place in the arena). An X-macro, as MuJoCo's mjxmacro.h lists mjData's arrays, so that the mutable and
+// read-only accessors and the layout cannot disagree.
+#define IMIN_STATE_FIELDS(X)                                                                                  \
+  /* Running vehicles, dense index i in [0, counters().running): */                                           \
+  X(ordinal, std::uint32_t, ordinal)                 /* spawn ordinal */                                      \
+  X(path, std::uint32_t, path)                       /* Model::paths index */                                 \
+  X(cursor, std::uint32_t, cursor)                   /* position in the path */                               \
+  X(drivable, std::uint32_t, drivable)                                                                        \
+  X(drivable_start_m, double, drivable_start)        /* route distance where the drivable begins */           \
+  X(dynamics, double, dynamics)                      /* the integrator's vector: route, speed, accel */       \
+  X(route_m, double, route)                          /* route distance of the front bumper (in dynamics) */   \
+  X(speed_mps, double, speed)                        /* (in dynamics) */                                      \
+  X(accel_mps2, double, accel)                       /* (in dynamics) */                                      \
+  X(ahead, std::uint32_t, ahead)                     /* vehicle in front, same drivable */                    \
+  X(behind, std::uint32_t, behind)                                                                            \
+  X(blocker, std::uint32_t, blocker)                 /* the foe it yields to */                               \
+  X(link_entry_tick, std::int64_t, link_entry)                                                                \
+  X(steps_run, std::uint32_t, steps_run)             /* steps since entry */                                  \
+  X(previous_route_m, double, previous_route)        /* at the last point */                                  \
+  /* Per drivable: the front-most and the last vehicle on it (dense indices, kNone when empty). */            \
+  X(head, std::uint32_t, head)                                                                                \
+  X(tail, std::uint32_t, tail)                                                                                \
+  /* Per lane: the queue of vehicles waiting to enter it (spawn ordinals, linked by wait_next). */            \
+  X(wait_head, std::uint32_t, wait_head)                                                                      \
+  X(wait_tail, std::uint32_t, wait_tail)                                                                      \
+  /* Per spawn ordinal: */                                                                                    \
+  X(wait_next, std::uint32_t, wait_next)                                                                      \
+  X(status, VehicleStatus, status)                                                                            \
+  X(entry_ms, std::int64_t, entry)                   /* -1 until it enters */                                 \
+  X(exit_ms, std::int64_t, exit)                     /* -1 until it leaves */                                 \
+  /* The lane's last vehicle (spawn ordinal) when the spawn was created: the 2019 build's first leader, kept  \
+     for its first step; empty unless the Model's rules keep paper leaders (cityflow_rules.hpp). */           \
+  X(first_leader, std::uint32_t, first_leader)                                                                \
+  /* Per conflict point and side, the vehicle (spawn ordinal, kNone for none) and distance the previous       \
+     step's notices gave; empty unless the rules decide with them. */                                          \
+  X(previous_notice_vehicle, std::uint32_t, previous_notice_vehicle)                                          \
+  X(previous_notice_distance, double, previous_notice_distance)                                               \
+  /* Per signal: the current phase (index within the signal) and the time left in it. */                     \
+  X(phase, std::uint32_t, phase)                                                                              \
+  X(phase_left_ms, std::int64_t, phase_left)
+
 // Where a vehicle of the spawn schedule is in its life.
 enum class VehicleStatus : std::uint8_t { scheduled, waiting, running, finished };
 
@@ -53,76 +95,12 @@ class State {
   StateCounters& counters() { return *reinterpret_cast<StateCounters*>(arena_.data()); }
   const StateCounters& counters() const { return *reinterpret_cast<const StateCounters*>(arena_.data()); }
 
-  // Running vehicles, dense index i in [0, counters().running):
-  std::span<std::uint32_t> ordinal() { return field<std::uint32_t>(layout_.ordinal); }       // spawn ordinal
-  std::span<std::uint32_t> path() { return field<std::uint32_t>(layout_.path); }             // Model::paths index
-  std::span<std::uint32_t> cursor() { return field<std::uint32_t>(layout_.cursor); }         // position in the path
-  std::span<std::uint32_t> drivable() { return field<std::uint32_t>(layout_.drivable); }
-  std::span<double> drivable_start_m() { return field<double>(layout_.drivable_start); }     // route distance where it begins
-  std::span<double> route_m() { return field<double>(layout_.route); }      // route distance of the front bumper
-  std::span<double> speed_mps() { return field<double>(layout_.speed); }
-  std::span<double> accel_mps2() { return field<double>(layout_.accel); }
-  std::span<std::uint32_t> ahead() { return field<std::uint32_t>(layout_.ahead); }    // vehicle in front, same drivable
-  std::span<std::uint32_t> behind() { return field<std::uint32_t>(layout_.behind); }
-  std::span<std::uint32_t> blocker() { return field<std::uint32_t>(layout_.blocker); }  // the foe it yields to
-  std::span<std::int64_t> link_entry_tick() { return field<std::int64_t>(layout_.link_entry); }
-  std::span<std::uint32_t> steps_run() { return field<std::uint32_t>(layout_.steps_run); }    // steps since entry
-  std::span<double> previous_route_m() { return field<double>(layout_.previous_route); }  // at the last point
-  // The integrator's vector: route_m, speed_mps and accel_mps2, back to back (capacity each).
-  std::span<double> dynamics() { return field<double>(layout_.dynamics); }
-
-  // Per drivable: the front-most and the last vehicle on it (dense indices, kNone when empty).
-  std::span<std::uint32_t> head() { return field<std::uint32_t>(layout_.head); }
-  std::span<std::uint32_t> tail() { return field<std::uint32_t>(layout_.tail); }
-  // Per lane: the queue of vehicles waiting to enter it (spawn ordinals, linked by wait_next).
-  std::span<std::uint32_t> wait_head() { return field<std::uint32_t>(layout_.wait_head); }
-  std::span<std::uint32_t> wait_tail() { return field<std::uint32_t>(layout_.wait_tail); }
-  // Per spawn ordinal:
-  std::span<std::uint32_t> wait_next() { return field<std::uint32_t>(layout_.wait_next); }
-  std::span<VehicleStatus> status() { return field<VehicleStatus>(layout_.status); }
-  std::span<std::int64_t> entry_ms() { return field<std::int64_t>(layout_.entry); }   // -1 until it enters
-  std::span<std::int64_t> exit_ms() { return field<std::int64_t>(layout_.exit); }     // -1 until it leaves
-  // The lane's last vehicle (spawn ordinal) when the spawn was created: the 2019 build's first leader, kept for
-  // its first step; empty unless the Model follows CityFlow 2019.
-  std::span<std::uint32_t> first_leader() { return field<std::uint32_t>(layout_.first_leader); }
-  // Per conflict point and side, the vehicle (spawn ordinal, kNone for none) and distance the previous step's
-  // notifications gave: what a vehicle on a lane decides with in the 2019 build; empty unless it follows 2019.
-  std::span<std::uint32_t> previous_notice_vehicle() { return field<std::uint32_t>(layout_.previous_notice_vehicle); }
-  std::span<double> previous_notice_distance() { return field<double>(layout_.previous_notice_distance); }
-  // Per signal: the current phase (index within the signal) and the time left in it.
-  std::span<std::uint32_t> phase() { return field<std::uint32_t>(layout_.phase); }
-  std::span<std::int64_t> phase_left_ms() { return field<std::int64_t>(layout_.phase_left); }
-
-  // Read-only views of the same fields.
-  std::span<const std::uint32_t> ordinal() const { return field<std::uint32_t>(layout_.ordinal); }
-  std::span<const std::uint32_t> path() const { return field<std::uint32_t>(layout_.path); }
-  std::span<const std::uint32_t> cursor() const { return field<std::uint32_t>(layout_.cursor); }
-  std::span<const std::uint32_t> drivable() const { return field<std::uint32_t>(layout_.drivable); }
-  std::span<const double> drivable_start_m() const { return field<double>(layout_.drivable_start); }
-  std::span<const double> route_m() const { return field<double>(layout_.route); }
-  std::span<const double> speed_mps() const { return field<double>(layout_.speed); }
-  std::span<const double> accel_mps2() const { return field<double>(layout_.accel); }
-  std::span<const std::uint32_t> ahead() const { return field<std::uint32_t>(layout_.ahead); }
-  std::span<const std::uint32_t> behind() const { return field<std::uint32_t>(layout_.behind); }
-  std::span<const std::uint32_t> blocker() const { return field<std::uint32_t>(layout_.blocker); }
-  std::span<const std::int64_t> link_entry_tick() const { return field<std::int64_t>(layout_.link_entry); }
-  std::span<const std::uint32_t> steps_run() const { return field<std::uint32_t>(layout_.steps_run); }
-  std::span<const double> previous_route_m() const { return field<double>(layout_.previous_route); }
-  std::span<const std::uint32_t> head() const { return field<std::uint32_t>(layout_.head); }
-  std::span<const std::uint32_t> tail() const { return field<std::uint32_t>(layout_.tail); }
-  std::span<const std::uint32_t> wait_head() const { return field<std::uint32_t>(layout_.wait_head); }
-  std::span<const std::uint32_t> wait_tail() const { return field<std::uint32_t>(layout_.wait_tail); }
-  std::span<const std::uint32_t> wait_next() const { return field<std::uint32_t>(layout_.wait_next); }
-  std::span<const VehicleStatus> status() const { return field<VehicleStatus>(layout_.status); }
-  std::span<const std::int64_t> entry_ms() const { return field<std::int64_t>(layout_.entry); }
-  std::span<const std::int64_t> exit_ms() const { return field<std::int64_t>(layout_.exit); }
-  std::span<const std::uint32_t> first_leader() const { return field<std::uint32_t>(layout_.first_leader); }
-  std::span<const std::uint32_t> previous_notice_vehicle() const {
-    return field<std::uint32_t>(layout_.previous_notice_vehicle);
-  }
-  std::span<const double> previous_notice_distance() const { return field<double>(layout_.previous_notice_distance); }
-  std::span<const std::uint32_t> phase() const { return field<std::uint32_t>(layout_.phase); }
-  std::span<const std::int64_t> phase_left_ms() const { return field<std::int64_t>(layout_.phase_left); }
+  // Every field, mutable and read-only, from the one list of IMIN_STATE_FIELDS (below the class).
+#define IMIN_STATE_ACCESSORS(name, type, slot) \
+  std::span<type> name() { return field<type>(layout_.slot); } \
+  std::span<const type> name() const { return field<type>(layout_.slot); }
+  IMIN_STATE_FIELDS(IMIN_STATE_ACCESSORS)
+#undef IMIN_STATE_ACCESSORS
 
   // Position of running vehicle i on its current drivable, metres from its start.
   double position_m(std::uint32_t i) const { return route_m()[i] - drivable_start_m()[i]; }
@@ -149,9 +127,9 @@ class State {
   std::vector<std::uint64_t> arena_;
   std::uint32_t capacity_ = 0;
   struct Layout {
-    Slot ordinal, path, cursor, drivable, drivable_start, route, speed, accel, ahead, behind, blocker, link_entry;
-    Slot steps_run, previous_route, dynamics, head, tail, wait_head, wait_tail, wait_next, status, entry, exit;
-    Slot first_leader, previous_notice_vehicle, previous_notice_distance, phase, phase_left;
+#define IMIN_STATE_SLOT(name, type, slot) Slot slot;
+    IMIN_STATE_FIELDS(IMIN_STATE_SLOT)
+#undef IMIN_STATE_SLOT
   };
   Layout layout_;
 };

@@ -116,7 +116,7 @@ void decide_all(const DecideContext& context, std::span<double> next_speed) {
 }
 
 void CityflowDriver::decide(const DecideContext& context, std::span<double> next_speed) const {
-  if (context.model.cityflow_version == CityflowVersion::v2019) {
+  if (context.model.rules.decide.build_2019_formulas) {
     decide_all<CityflowVersion::v2019>(context, next_speed);
   } else {
     decide_all<CityflowVersion::current>(context, next_speed);

@@ -22,7 +22,7 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
   constexpr double kTolerance = 1e-9;
   std::uint32_t passes = 0;
   // The guard keeps to the vehicle really ahead; the 2019 rules may have driven by another (sense.cpp).
-  const bool v2019 = model_.cityflow_version == CityflowVersion::v2019;
+  const bool v2019 = model_.rules.sense.paper_leaders;
   const std::vector<std::uint32_t>& guard_leader = v2019 ? guard_leader_ : leader_;
   const std::vector<double>& guard_gap = v2019 ? guard_gap_ : gap_;
   for (bool changed = true; changed && passes <= n; ++passes) {

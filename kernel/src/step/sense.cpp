@@ -30,7 +30,7 @@ void Simulator::sense(State& state) {
       look_ahead(state, i, d);
     }
   }
-  if (model_.cityflow_version == CityflowVersion::v2019) {
+  if (model_.rules.sense.paper_leaders) {
     // The 2019 rules find vehicles by spawn ordinal (here and in the yield search below).
     for (std::uint32_t i = 0; i < n; ++i) dense_of_ordinal_[state.ordinal()[i]] = i;
     std::copy(leader_.begin(), leader_.begin() + n, guard_leader_.begin());
@@ -148,7 +148,7 @@ void Simulator::find_yield_points(State& state) {
   // The paper's environment set the speed of every vehicle on a lane from CityFlow's next speed read between two
   // steps, so those vehicles decided with the conflict-point notifications of the step before (vehicles on lane
   // links and vehicles just entered decided inside the step, with the current ones).
-  const bool stale_for_lanes = model_.cityflow_version == CityflowVersion::v2019;
+  const bool stale_for_lanes = model_.rules.sense.previous_step_notices;
   if (stale_for_lanes) {  // dense_of_ordinal_ is current: sense() filled it for the 2019 rules
     const std::span<const std::uint32_t> previous = state.previous_notice_vehicle();
     for (std::size_t slot = 0; slot < previous.size(); ++slot) {

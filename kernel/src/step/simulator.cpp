@@ -39,7 +39,7 @@ Simulator::Simulator(const Model& model)
   link_marked_.assign(model.drivables.size(), 0);
   cross_vehicle_.assign(2 * model.crosses.size(), kNone);
   cross_distance_.assign(2 * model.crosses.size(), 0.0);
-  if (model.cityflow_version == CityflowVersion::v2019) {
+  if (model.rules.sense.paper_leaders || model.rules.sense.previous_step_notices) {
     stale_vehicle_.assign(2 * model.crosses.size(), kNone);
     stale_distance_.assign(2 * model.crosses.size(), 0.0);
     dense_of_ordinal_.assign(model.spawns.size(), kNone);
@@ -159,7 +159,7 @@ void Simulator::spawn(State& state) {
   // CityFlow's rule: per lane, the first waiting vehicle enters if the lane's last vehicle has moved more than
   // its own length plus the newcomer's minimum gap from the lane start (the 2019 build: plus the newcomer's own
   // length); at most one per lane per step.
-  const bool entry_2019 = model_.cityflow_version == CityflowVersion::v2019;
+  const bool entry_2019 = model_.rules.spawns.room_of_own_length;
   for (std::uint32_t lane = 0; lane < model_.lane_count; ++lane) {
     const std::uint32_t ordinal = state.wait_head()[lane];
     if (ordinal == kNone) continue;
