@@ -17,3 +17,9 @@ add_library(imin::nn ALIAS imin_nn)
 target_include_directories(imin_nn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(imin_nn PUBLIC imin::hal)
 imin_target_defaults(imin_nn)
+
+# The C kernels the C header exporter copies into every header (c_export/), compiled as themselves: C99, every
+# warning an error, for the host and for the Cortex-M4 alike.
+add_library(imin_c_export_check OBJECT c_export/compile_check_q16.c c_export/compile_check_f32.c)
+set_target_properties(imin_c_export_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(imin_c_export_check PRIVATE -Wall -Wextra -Werror -ffp-contract=off)

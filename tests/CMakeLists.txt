@@ -175,7 +175,7 @@ add_test(NAME layering.include_rules_refuse_a_violating_tree
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
 
 imin_add_gtest(app_tests LABELS cli LIBRARIES imin_app
-  SOURCES apps/commands/experiment_tables_test.cpp apps/formats/expert_csv_test.cpp
+  SOURCES apps/commands/experiment_tables_test.cpp apps/formats/c_header_export_test.cpp apps/formats/expert_csv_test.cpp
           apps/formats/shortest_decimal_test.cpp apps/formats/trajectory_row_formatter_test.cpp
           apps/io/simulation_outputs_test.cpp apps/io/streamed_file_test.cpp)
 
@@ -186,7 +186,8 @@ imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::
           kernel/sim/idm_driver_test.cpp kernel/sim/state_digester_test.cpp)
 
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
-  SOURCES nn/activation_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp nn/tanh_f32_test.cpp)
+  SOURCES nn/activation_test.cpp nn/c_export_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp nn/tanh_f32_test.cpp)
+target_include_directories(nn_tests PRIVATE ${PROJECT_SOURCE_DIR}/nn/c_export)
 
 # The int16 policy on a Cortex-M4 (QEMU mps2-an386) against the host, bit for bit, through the exported header
 # and through nn/ itself. The inputs are made at build time: the test policy and real observations

@@ -11,8 +11,19 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp 
 
 find_package(nlohmann_json 3.10 REQUIRED)
 
+# The C kernels the C header exporter copies into every header (nn/c_export/), as string constants.
+set(c_export_dir ${PROJECT_SOURCE_DIR}/nn/c_export)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/c_export_kernels.hpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/c_export_kernels.hpp
+          "-DINPUTS=${c_export_dir}/imin_policy_q16.c;${c_export_dir}/imin_policy_f32.c"
+          "-DNAMES=kPolicyKernelQ16;kPolicyKernelF32" -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${c_export_dir}/imin_policy_q16.c ${c_export_dir}/imin_policy_f32.c ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the C header's kernels" VERBATIM)
+
 # The formats (the fuzz targets of fuzz/ link only these) and the io plumbing they write with.
 add_library(imin_formats STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/c_export_kernels.hpp
   formats/c_header_export.cpp
   formats/expert_csv.cpp
   formats/krauss_model_file.cpp

@@ -4,7 +4,7 @@
 #include <set>
 #include <vector>
 
-#include "nn/tanh_f32_constants.hpp"
+#include "c_export_kernels.hpp"
 
 namespace imin_app {
 namespace {
@@ -40,12 +40,17 @@ void array(std::string& out, const char* type, const std::string& name, const T*
   out += "\n};\n";
 }
 
-// `value` as a C99 hexadecimal float literal: exact, so the header's constants are nn/'s bits.
-std::string hex_literal(float value) {
-  char text[40];
-  const bool negative = value < 0.0f;
-  const auto end = std::to_chars(text, text + sizeof text, negative ? -value : value, std::chars_format::hex).ptr;
-  return std::string(negative ? "-0x" : "0x") + std::string(text, end) + "f";
+// The parts of a kernel file of nn/c_export/ around its infer marker, with "imin_policy" replaced by `prefix`.
+enum class Part { before_infer, after_infer };
+std::string kernel_part(const std::string& kernel, const std::string& prefix, Part part) {
+  const std::string begin = "/* imin-export: begin */\n", infer = "/* imin-export: infer */\n",
+                    end = "/* imin-export: end */\n";
+  const std::size_t b = kernel.find(begin) + begin.size(), i = kernel.find(infer), e = kernel.find(end);
+  std::string text = part == Part::before_infer ? kernel.substr(b, i - b) : kernel.substr(i + infer.size(), e - i - infer.size());
+  for (std::size_t at = text.find("imin_policy"); at != std::string::npos; at = text.find("imin_policy", at + prefix.size())) {
+    text.replace(at, 11, prefix);
+  }
+  return text;
 }
 
 std::string int32_literal(std::int32_t v) {
@@ -55,7 +60,6 @@ std::string int32_literal(std::int32_t v) {
 }  // namespace
 
 std::string c_header(const nn::Model& model, const std::string& p) {
-  namespace C = nn::tanh_f32_constants;
   const bool fixed = model.format == nn::NumberFormat::q16;
   const std::uint32_t n = model.layer_count;
   const std::uint32_t inputs = fixed ? model.q16[0].inputs : model.f32[0].inputs;
@@ -117,35 +121,8 @@ std::string c_header(const nn::Model& model, const std::string& p) {
       array(out, "int16_t", p + "_step_" + activation_name(kind), step, 256,
             [](std::int16_t v) { return std::to_string(v); });
     }
-    out += "\nstatic inline int16_t " + p + "_interpolate(const int32_t* base, const int16_t* step, int16_t x) {\n"
-           "  const int32_t offset = (int32_t)x + 32768;\n"
-           "  const int32_t k = offset >> 8;\n"
-           "  return (int16_t)((base[k] + step[k] * (offset & 0xFF)) >> 8);\n}\n\n";
-    out += "static inline void " + p + "_dense(const int16_t* w, const int32_t* b, int inputs, int outputs, int frac,\n"
-           "                                   const int32_t* base, const int16_t* step, int relu, const int16_t* x,\n"
-           "                                   int16_t* y) {\n"
-           "  for (int o = 0; o < outputs; ++o) {\n"
-           "    int32_t acc = b[o];\n"
-           "    int i = 0;\n"
-           "#if defined(__ARM_FEATURE_DSP)\n"
-           "    /* Two 16-bit products per SMLAD; integer sums without overflow, so the result is the same. */\n"
-           "    for (; i + 1 < inputs; i += 2) {\n"
-           "      int32_t wp, xp;\n"
-           "      memcpy(&wp, w + o * inputs + i, 4);\n"
-           "      memcpy(&xp, x + i, 4);\n"
-           "      acc = __smlad(wp, xp, acc);\n"
-           "    }\n"
-           "#endif\n"
-           "    for (; i < inputs; ++i) acc += (int32_t)w[o * inputs + i] * x[i];\n"
-           "    const int32_t s = acc >> frac;\n"
-           "#if defined(__ARM_FEATURE_SAT)\n"
-           "    int16_t v = (int16_t)__ssat(s, 16); /* one SSAT */\n"
-           "#else\n"
-           "    int16_t v = (int16_t)(s > 32767 ? 32767 : (s < -32768 ? -32768 : s));\n"
-           "#endif\n"
-           "    if (base) v = " + p + "_interpolate(base, step, v);\n"
-           "    else if (relu && v < 0) v = 0;\n"
-           "    y[o] = v;\n  }\n}\n\n";
+    out += '\n';
+    out += kernel_part(kPolicyKernelQ16, p, Part::before_infer);
     out += "/* Q3.12 inputs to Q3.12 outputs, bit for bit as imin's nn/ computes them. */\n";
     out += "static inline void " + p + "_infer(const int16_t* in, int16_t* out) {\n";
     out += "  int16_t a[" + std::to_string(widest) + "], b[" + std::to_string(widest) + "];\n";
@@ -163,59 +140,12 @@ std::string c_header(const nn::Model& model, const std::string& p) {
              ", " +
              (l.activation == nn::Activation::relu ? "1" : "0") + ", " + src + ", " + dst + ");\n";
     }
-    out += "}\n\n/* The Beta head's mean in Q1.15 from the two Q3.12 outputs (alpha, beta = 1 + softplus). */\n";
-    out += "static inline int32_t " + p + "_beta_mean_q15(int16_t z0, int16_t z1) {\n"
-           "  const int32_t alpha = 4096 + " + p + "_interpolate(" + p + "_base_softplus, " + p + "_step_softplus, z0);\n"
-           "  const int32_t beta = 4096 + " + p + "_interpolate(" + p + "_base_softplus, " + p + "_step_softplus, z1);\n"
-           "  return (int32_t)(((int64_t)alpha << 15) / (alpha + beta));\n}\n";
+    out += "}\n\n";
+    out += kernel_part(kPolicyKernelQ16, p, Part::after_infer);
   } else {
-    // nn::tanh_f32 (nn/src/tanh_lanes.hpp), operation for operation, so the header gives nn/'s bits wherever
-    // float arithmetic is IEEE single precision without contraction.
-    out += "\n/* tanh as nn/ computes it (nn::tanh_f32), operation for operation: with IEEE single precision and no\n"
-           "   fused multiply-add (-ffp-contract=off, GCC's default in ISO C modes) it gives nn/'s bits. */\n"
-           "static inline float " + p + "_tanh(float x) {\n"
-           "  uint32_t bits, magnitude_bits, magic_bits, two_k_bits;\n"
-           "  float a, s, p, small, y, shifted, k, r, q, e_r, two_k, e, large, magnitude;\n"
-           "  const float magic = " + hex_literal(C::kRoundShift) + ";\n"
-           "  memcpy(&bits, &x, 4);\n"
-           "  magnitude_bits = bits & 0x7fffffffu;\n"
-           "  memcpy(&a, &magnitude_bits, 4);\n"
-           "  s = a * a;\n"
-           "  p = " + hex_literal(C::kP[5]) + ";\n";
-    for (int j = 4; j >= 0; --j) out += "  p = p * s + " + hex_literal(C::kP[j]) + ";\n";
-    out += "  small = a + (a * s) * p;\n"
-           "  y = a + a;\n"
-           "  y = " + hex_literal(C::kClamp) + " < y ? " + hex_literal(C::kClamp) + " : y;\n"
-           "  shifted = y * " + hex_literal(C::kLog2E) + " + magic;\n"
-           "  k = shifted - magic;\n"
-           "  r = (y - k * " + hex_literal(C::kLn2Hi) + ") - k * " + hex_literal(C::kLn2Lo) + ";\n"
-           "  q = " + hex_literal(C::kQ[4]) + ";\n";
-    for (int j = 3; j >= 0; --j) out += "  q = q * r + " + hex_literal(C::kQ[j]) + ";\n";
-    out += "  e_r = (r + 1.0f) + (r * r) * q;\n"
-           "  memcpy(&two_k_bits, &shifted, 4);\n"
-           "  memcpy(&magic_bits, &magic, 4);\n"
-           "  two_k_bits = (two_k_bits - magic_bits + 127u) << 23;\n"
-           "  memcpy(&two_k, &two_k_bits, 4);\n"
-           "  e = e_r * two_k;\n"
-           "  large = 1.0f - 2.0f / (e + 1.0f);\n"
-           "  magnitude = a < " + hex_literal(C::kSmallLimit) + " ? small : large;\n"
-           "  memcpy(&magnitude_bits, &magnitude, 4);\n"
-           "  magnitude_bits |= bits & 0x80000000u;\n"
-           "  memcpy(&magnitude, &magnitude_bits, 4);\n"
-           "  return magnitude;\n}\n";
-    out += "\nstatic inline float " + p + "_activate(int kind, float x) {\n"
-           "  switch (kind) {\n"
-           "    case 1: return x > 0.0f ? x : 0.0f;\n"
-           "    case 2: return " + p + "_tanh(x);\n"
-           "    case 3: return 1.0f / (1.0f + expf(-x));\n"
-           "    case 4: return log1pf(expf(-fabsf(x))) + (x > 0.0f ? x : 0.0f);\n"
-           "    default: return x;\n  }\n}\n\n";
-    out += "static inline void " + p + "_dense(const float* w, const float* b, int inputs, int outputs, int kind,\n"
-           "                                   const float* x, float* y) {\n"
-           "  for (int o = 0; o < outputs; ++o) {\n"
-           "    float sum = b[o];\n"
-           "    for (int i = 0; i < inputs; ++i) sum += w[o * inputs + i] * x[i];\n"
-           "    y[o] = " + p + "_activate(kind, sum);\n  }\n}\n\n";
+    // nn::tanh_f32, operation for operation (nn/c_export/imin_policy_f32.c), and the layers.
+    out += '\n';
+    out += kernel_part(kPolicyKernelF32, p, Part::before_infer);
     out += "static inline void " + p + "_infer(const float* in, float* out) {\n";
     out += "  float a[" + std::to_string(widest) + "], b[" + std::to_string(widest) + "];\n";
     out += "  (void)a;\n  (void)b;\n";

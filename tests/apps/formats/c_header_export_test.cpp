@@ -1,0 +1,48 @@
+// The C header exporter: the headers of a fixed float32 policy and of its int16 form are golden files (byte for byte
+// what `imin export --format c-header` writes; the kernels they carry come from nn/c_export/, whose code
+// tests/nn/c_export_test.cpp checks against nn/), and another prefix renames every identifier of the kernel.
+#include "formats/c_header_export.hpp"
+
+#include <gtest/gtest.h>
+
+#include "learner/export/quantizer.hpp"
+#include "learner/nets/float_mlp.hpp"
+#include "support/golden.hpp"
+
+namespace {
+
+// The policy of the golden headers: a 11-8-2 tanh network of seed 3 (scale 20 m/s), and its quantized form.
+struct Policy {
+  learner::FloatMlp f32 = learner::initial_mlp({11, 8, 2}, nn::Activation::tanh, 3, 1);
+  learner::QuantizedMlp q16 = learner::quantize(f32.mlp()).value();
+  nn::Model model(bool fixed) const {
+    nn::Model m;
+    m.layer_count = 2;
+    m.output_scale = 20.0f;
+    m.format = fixed ? nn::NumberFormat::q16 : nn::NumberFormat::float32;
+    for (std::uint32_t k = 0; k < 2; ++k) {
+      m.f32[k] = f32.mlp().layers[k];
+      if (fixed) m.q16[k] = q16.layers[k];
+    }
+    return m;
+  }
+};
+
+TEST(CHeaderExport, TheHeadersOfAFixedPolicyAreTheGoldenOnes) {
+  const Policy p;
+  imin_test::expect_matches_golden("export/policy_f32.h", imin_app::c_header(p.model(false), "imin_policy"));
+  imin_test::expect_matches_golden("export/policy_q16.h", imin_app::c_header(p.model(true), "imin_policy"));
+}
+
+TEST(CHeaderExport, AnotherPrefixRenamesEveryIdentifierOfTheKernel) {
+  const Policy p;
+  for (const bool fixed : {false, true}) {
+    const std::string header = imin_app::c_header(p.model(fixed), "roadside");
+    EXPECT_EQ(header.find("imin_policy"), std::string::npos);
+    EXPECT_NE(header.find("static inline void roadside_dense("), std::string::npos);
+    EXPECT_NE(header.find("static inline void roadside_infer("), std::string::npos);
+    EXPECT_NE(header.find("#ifndef ROADSIDE_H"), std::string::npos);
+  }
+}
+
+}  // namespace

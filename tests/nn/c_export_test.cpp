@@ -1,0 +1,153 @@
+// The C kernels of nn/c_export/, which every exported C header carries, tested as themselves against nn/: the int16
+// kernel's table interpolation equals activate_q12 on all 65,536 inputs of each tabled activation, its dense layer
+// equals nn's forward of the same layer bit for bit (relu, tabled and identity outputs), its Beta mean equals
+// beta_mean_q15; the float32 kernel's tanh gives nn::tanh_f32's bits over a sweep of every binade, its activations
+// nn::activate's, and its dense layer nn's forward.
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "nn/activation.hpp"
+#include "nn/beta_head.hpp"
+#include "nn/mlp.hpp"
+
+namespace q16 {
+// The Beta mean's softplus table, filled from nn/'s before the tests run (Tables below).
+static std::int32_t imin_policy_base_softplus[256];
+static std::int16_t imin_policy_step_softplus[256];
+#include "imin_policy_q16.c"
+}  // namespace q16
+
+namespace f32 {
+#include "imin_policy_f32.c"
+}  // namespace f32
+
+namespace {
+
+// Uniform numbers in [0, 1) from a fixed 64-bit linear congruential sequence (nn's tests link nn/ only).
+struct Uniform {
+  std::uint64_t state;
+  double operator()() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  }
+};
+
+// The exporter's base and step tables of `kind` (apps/imin/formats/c_header_export.cpp).
+struct Tables {
+  std::int32_t base[256];
+  std::int16_t step[256];
+  explicit Tables(nn::Activation kind) {
+    const std::int16_t* t = nn::activation_table_q12(kind);
+    for (int k = 0; k < 256; ++k) {
+      base[k] = 256 * std::int32_t{t[k]} + 128;
+      step[k] = static_cast<std::int16_t>(t[k + 1] - t[k]);
+    }
+  }
+};
+
+TEST(CExportQ16, TheTableInterpolationIsActivateQ12OnEveryInput) {
+  for (const nn::Activation kind : {nn::Activation::tanh, nn::Activation::sigmoid, nn::Activation::softplus}) {
+    const Tables t(kind);
+    for (int x = -32768; x <= 32767; ++x) {
+      const auto v = static_cast<std::int16_t>(x);
+      ASSERT_EQ(q16::imin_policy_interpolate(t.base, t.step, v), nn::activate_q12(kind, v))
+          << "activation " << static_cast<int>(kind) << ", x " << x;
+    }
+  }
+}
+
+TEST(CExportQ16, TheDenseLayerIsNnsBitForBit) {
+  Uniform r{11};
+  constexpr std::uint32_t kIn = 11, kOut = 7;
+  std::vector<std::int16_t> w(kIn * kOut), x(kIn);
+  std::vector<std::int32_t> bias(kOut), rounded(kOut);
+  for (std::int16_t& v : w) v = static_cast<std::int16_t>(r() * 16000.0 - 8000.0);
+  for (std::int32_t& v : bias) v = static_cast<std::int32_t>(r() * 4e6 - 2e6);
+  const std::uint8_t frac = 13;
+  for (std::uint32_t o = 0; o < kOut; ++o) rounded[o] = bias[o] + (1 << (frac - 1));
+  for (const nn::Activation kind : {nn::Activation::identity, nn::Activation::relu, nn::Activation::tanh}) {
+    const nn::DenseQ16 layer{kIn, kOut, w.data(), bias.data(), frac, kind};
+    const nn::MlpQ16 mlp{&layer, 1};
+    const Tables t(nn::Activation::tanh);
+    for (int trial = 0; trial < 200; ++trial) {
+      for (std::int16_t& v : x) v = static_cast<std::int16_t>(r() * 65535.0 - 32768.0);
+      std::int16_t expected[kOut], got[kOut];
+      std::vector<std::int16_t> scratch(nn::scratch_elements(mlp, 1) + 1);
+      nn::forward(mlp, x.data(), 1, expected, scratch.data());
+      const bool tabled = kind == nn::Activation::tanh;
+      q16::imin_policy_dense(w.data(), rounded.data(), kIn, kOut, frac, tabled ? t.base : nullptr,
+                             tabled ? t.step : nullptr, kind == nn::Activation::relu ? 1 : 0, x.data(), got);
+      for (std::uint32_t o = 0; o < kOut; ++o) ASSERT_EQ(got[o], expected[o]) << "trial " << trial << ", output " << o;
+    }
+  }
+}
+
+TEST(CExportQ16, TheBetaMeanIsNnsBetaMeanQ15) {
+  const Tables t(nn::Activation::softplus);
+  std::memcpy(q16::imin_policy_base_softplus, t.base, sizeof t.base);
+  std::memcpy(q16::imin_policy_step_softplus, t.step, sizeof t.step);
+  for (int z0 = -32768; z0 <= 32767; z0 += 97) {
+    for (int z1 = -32768; z1 <= 32767; z1 += 89) {
+      const auto a = static_cast<std::int16_t>(z0), b = static_cast<std::int16_t>(z1);
+      ASSERT_EQ(q16::imin_policy_beta_mean_q15(a, b), nn::beta_mean_q15(a, b)) << z0 << ", " << z1;
+    }
+  }
+}
+
+TEST(CExportF32, TanhGivesNnsBitsAndTheActivationsAreNns) {
+  // Every 4093rd float of every binade and sign, and the specials.
+  std::size_t checked = 0;
+  for (std::uint64_t bits = 0; bits <= 0xffffffffull; bits += 4093) {
+    const auto u = static_cast<std::uint32_t>(bits);
+    float x = 0.0f;
+    std::memcpy(&x, &u, 4);
+    const float got = f32::imin_policy_tanh(x), expected = nn::tanh_f32(x);
+    std::uint32_t a = 0, e = 0;
+    std::memcpy(&a, &got, 4);
+    std::memcpy(&e, &expected, 4);
+    if (std::isnan(expected)) {
+      ASSERT_TRUE(std::isnan(got)) << std::hexfloat << x;
+    } else {
+      ASSERT_EQ(a, e) << std::hexfloat << x;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000000u);
+  for (const float x : {-30.0f, -3.5f, -0.7f, -1e-6f, 0.0f, 1e-6f, 0.25f, 2.0f, 17.0f}) {
+    for (const nn::Activation kind : {nn::Activation::identity, nn::Activation::relu, nn::Activation::tanh,
+                                      nn::Activation::sigmoid, nn::Activation::softplus}) {
+      EXPECT_EQ(f32::imin_policy_activate(static_cast<int>(kind), x), nn::activate(kind, x)) << static_cast<int>(kind);
+    }
+  }
+}
+
+TEST(CExportF32, TheDenseLayerIsNnsReference) {
+  Uniform r{12};
+  constexpr std::uint32_t kIn = 11, kOut = 5;
+  std::vector<float> w(kIn * kOut), b(kOut), x(kIn);
+  for (float& v : w) v = static_cast<float>(r() * 2.0 - 1.0);
+  for (float& v : b) v = static_cast<float>(r() - 0.5);
+  for (float& v : x) v = static_cast<float>(r() * 3.0 - 1.5);
+  for (const nn::Activation kind : {nn::Activation::identity, nn::Activation::tanh, nn::Activation::softplus}) {
+    nn::DenseF32 layer;
+    layer.inputs = kIn;
+    layer.outputs = kOut;
+    layer.weights = w.data();
+    layer.bias = b.data();
+    layer.activation = kind;
+    const nn::MlpF32 mlp{&layer, 1};
+    float expected[kOut], got[kOut];
+    std::vector<float> scratch(nn::scratch_elements(mlp, 1) + 1);
+    nn::forward_reference(mlp, x.data(), 1, expected, scratch.data());
+    f32::imin_policy_dense(w.data(), b.data(), kIn, kOut, static_cast<int>(kind), x.data(), got);
+    for (std::uint32_t o = 0; o < kOut; ++o) EXPECT_EQ(got[o], expected[o]) << static_cast<int>(kind) << ", " << o;
+  }
+}
+
+}  // namespace
