@@ -182,45 +182,28 @@ ex::RunResult run_one(const ex::Run& run, const ex::Budget& budget, const fs::pa
   return result;
 }
 
-void run_experiment(const ExperimentOptions& o) {
-  const auto started = std::chrono::steady_clock::now();
-  const ex::PlanOptions plan = plan_options(o);
-  const std::vector<ex::Run> runs = ex::plan_runs(plan);
-  const std::vector<ex::ExpertSpec> experts = ex::plan_experts(runs);
-  const fs::path root = fs::absolute(o.out);
-  fs::create_directories(root);
-  const FolderLock folder_lock((root / "experiment.lock").string());
-  const std::string program = this_program();
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::printf("imin experiment: %zu runs on %zu experts, %d at a time, in %s\n", runs.size(), experts.size(), jobs,
-              root.c_str());
-  std::fflush(stdout);
-
-  std::vector<std::pair<const ex::Dataset*, ex::ExpertStats>> table1;
-  for (const ex::ExpertSpec& e : experts) {
-    const ex::ExpertStats stats = ex::prepare_expert(e, root.string(), program);
-    if (e.rate_percent == 0) table1.emplace_back(e.dataset, stats);
-  }
-
-  // The longest runs start first, so that the last ones to finish are short; results do not depend on the order.
+// Every run of the grid, the longest first (so that the last ones to finish are short; results do not depend on the
+// order), `jobs` at once, each printed as it finishes; `kept` counts those kept from an earlier invocation.
+std::vector<ex::RunResult> run_grid(const std::vector<ex::Run>& runs, const ex::Budget& budget, const fs::path& root,
+                                    const std::string& program, int jobs, std::size_t* kept) {
   std::vector<std::size_t> order(runs.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return runs[a].expected_cost() > runs[b].expected_cost(); });
   std::vector<ex::RunResult> results(runs.size());
   std::mutex print_mutex;
-  std::size_t finished = 0, kept_count = 0;
+  std::size_t finished = 0;
   const std::vector<std::string> failures = run_pool(runs.size(), jobs, [&](std::size_t k) {
     const ex::Run& run = runs[order[k]];
-    bool kept = false;
-    results[order[k]] = run_one(run, plan.budget, root, program, &kept);
+    bool was_kept = false;
+    results[order[k]] = run_one(run, budget, root, program, &was_kept);
     const ex::RunResult& r = results[order[k]];
     const std::lock_guard<std::mutex> lock(print_mutex);
     ++finished;
-    kept_count += kept ? 1 : 0;
+    *kept += was_kept ? 1 : 0;
     std::printf("[%zu/%zu] %s: rmse_time %.3f s, rmse_pos %.3f km, rmse_speed %.3f m/s (%s)\n", finished, runs.size(),
                 run.key().c_str(), r.rmse_time_s, r.rmse_pos_km, r.rmse_speed_mps,
-                kept ? "kept from an earlier run" : (std::to_string(static_cast<int>(r.train_seconds + r.eval_seconds + 0.5)) + " s").c_str());
+                was_kept ? "kept from an earlier run" : (std::to_string(static_cast<int>(r.train_seconds + r.eval_seconds + 0.5)) + " s").c_str());
     std::fflush(stdout);
   });
   if (interruption_signal() != 0) {
@@ -233,24 +216,32 @@ void run_experiment(const ExperimentOptions& o) {
     throw std::runtime_error(std::to_string(failures.size()) + " of " + std::to_string(runs.size()) +
                              " runs failed (the others are kept); rerun the same command to redo only those");
   }
+  return results;
+}
 
-  const json t1 = ex::table1_json(table1);
-  const json t2 = ex::table_json(results, "table2");
-  const json t3 = ex::table_json(results, "table3");
-  const json sparsity = ex::table_json(results, "sparsity");
-  write_file_or_throw(root / "table1.json", t1.dump(2) + "\n");
-  write_file_or_throw(root / "table1.md", ex::table1_markdown(t1));
-  for (const auto& [name, table] : {std::pair<const char*, const json*>{"table2", &t2}, {"table3", &t3},
-                                    {"sparsity", &sparsity}}) {
+// The tables of the grid's results.
+struct Tables {
+  json t1, t2, t3, sparsity;
+};
+
+// Writes every table as .json, .csv and .md, and the timing table.
+void write_tables(const fs::path& root, const Tables& t) {
+  write_file_or_throw(root / "table1.json", t.t1.dump(2) + "\n");
+  write_file_or_throw(root / "table1.md", ex::table1_markdown(t.t1));
+  for (const auto& [name, table] : {std::pair<const char*, const json*>{"table2", &t.t2}, {"table3", &t.t3},
+                                    {"sparsity", &t.sparsity}}) {
     if (table->empty()) continue;
     write_file_or_throw(root / (std::string(name) + ".json"), table->dump(2) + "\n");
     write_file_or_throw(root / (std::string(name) + ".csv"), ex::table_csv(*table));
   }
-  if (!t2.empty()) write_file_or_throw(root / "table2.md", ex::table2_markdown(t2));
-  if (!t3.empty()) write_file_or_throw(root / "table3.md", ex::table3_markdown(t3, t2));
-  if (!sparsity.empty()) write_file_or_throw(root / "sparsity.md", ex::sparsity_markdown(sparsity));
-  write_file_or_throw(root / "timing.md", ex::timing_markdown(t2, t3, sparsity));
+  if (!t.t2.empty()) write_file_or_throw(root / "table2.md", ex::table2_markdown(t.t2));
+  if (!t.t3.empty()) write_file_or_throw(root / "table3.md", ex::table3_markdown(t.t3, t.t2));
+  if (!t.sparsity.empty()) write_file_or_throw(root / "sparsity.md", ex::sparsity_markdown(t.sparsity));
+  write_file_or_throw(root / "timing.md", ex::timing_markdown(t.t2, t.t3, t.sparsity));
+}
 
+// Draws the case-study figure (from the runs that wrote tracks) and the sparsity figure; returns their paths.
+std::vector<std::string> draw_figures(const fs::path& root, const std::vector<ex::Run>& runs, const json& sparsity) {
   std::vector<std::string> figures;
   std::map<std::string, std::string> tracks;
   for (const ex::Run& run : runs) {
@@ -264,9 +255,14 @@ void run_experiment(const ExperimentOptions& o) {
     ex::plot_sparsity(root.string(), sparsity);
     figures.push_back((root / "sparsity.png").string());
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  // Each invocation of the command on this folder is recorded, so a folder finished by a rerun still shows what
-  // the runs took when they were made.
+  return figures;
+}
+
+// What experiment.json records: the grid, its budgets and each invocation of the command on this folder (so that a
+// folder finished by a rerun still shows what the runs took when they were made).
+json experiment_record(const fs::path& root, const ExperimentOptions& o, const ex::PlanOptions& plan,
+                       std::size_t runs, std::size_t experts, std::size_t kept, int jobs,
+                       const std::vector<ex::RunResult>& results, double wall) {
   json invocations = json::array();
   if (fs::exists(root / "experiment.json")) {
     const json previous = json::parse(read_text(root / "experiment.json"), nullptr, false);
@@ -274,29 +270,58 @@ void run_experiment(const ExperimentOptions& o) {
       invocations = previous["invocations"];
     }
   }
-  invocations.push_back({{"wall_seconds", wall}, {"runs_made", runs.size() - kept_count}, {"jobs", jobs}});
+  invocations.push_back({{"wall_seconds", wall}, {"runs_made", runs - kept}, {"jobs", jobs}});
   double run_seconds = 0.0;
   for (const ex::RunResult& r : results) run_seconds += r.train_seconds + r.eval_seconds;
-  const json record = {{"runs", runs.size()},
-                       {"runs_kept_from_earlier", kept_count},
-                       {"experts", experts.size()},
-                       {"jobs", jobs},
-                       {"seeds", plan.seeds},
-                       {"sparsity_seeds", plan.sparsity_seeds},
-                       {"quick", o.quick},
-                       {"budget", {{"gail_iterations", plan.budget.gail_iterations},
-                                   {"hangzhou_gail_iterations", plan.budget.large_gail_iterations},
-                                   {"bc_epochs", plan.budget.bc_epochs},
-                                   {"cfm_rs_draws", plan.budget.cfm_draws},
-                                   {"cfm_ts_moves", plan.budget.cfm_moves},
-                                   {"interpolator_epochs", plan.budget.interpolator_epochs}}},
-                       {"run_seconds_summed", run_seconds},
-                       {"wall_seconds", wall},
-                       {"invocations", invocations}};
-  write_file_or_throw(root / "experiment.json", record.dump(2) + "\n");
-  if (!t2.empty()) {
+  return {{"runs", runs},
+          {"runs_kept_from_earlier", kept},
+          {"experts", experts},
+          {"jobs", jobs},
+          {"seeds", plan.seeds},
+          {"sparsity_seeds", plan.sparsity_seeds},
+          {"quick", o.quick},
+          {"budget", {{"gail_iterations", plan.budget.gail_iterations},
+                      {"hangzhou_gail_iterations", plan.budget.large_gail_iterations},
+                      {"bc_epochs", plan.budget.bc_epochs},
+                      {"cfm_rs_draws", plan.budget.cfm_draws},
+                      {"cfm_ts_moves", plan.budget.cfm_moves},
+                      {"interpolator_epochs", plan.budget.interpolator_epochs}}},
+          {"run_seconds_summed", run_seconds},
+          {"wall_seconds", wall},
+          {"invocations", invocations}};
+}
+
+void run_experiment(const ExperimentOptions& o) {
+  const auto started = std::chrono::steady_clock::now();
+  const ex::PlanOptions plan = plan_options(o);
+  const std::vector<ex::Run> runs = ex::plan_runs(plan);
+  const std::vector<ex::ExpertSpec> experts = ex::plan_experts(runs);
+  const fs::path root = fs::absolute(o.out);
+  fs::create_directories(root);
+  const FolderLock folder_lock((root / "experiment.lock").string());
+  const std::string program = this_program();
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::printf("imin experiment: %zu runs on %zu experts, %d at a time, in %s\n", runs.size(), experts.size(), jobs,
+              root.c_str());
+  std::fflush(stdout);
+  std::vector<std::pair<const ex::Dataset*, ex::ExpertStats>> table1;
+  for (const ex::ExpertSpec& e : experts) {
+    const ex::ExpertStats stats = ex::prepare_expert(e, root.string(), program);
+    if (e.rate_percent == 0) table1.emplace_back(e.dataset, stats);
+  }
+  std::size_t kept = 0;
+  const std::vector<ex::RunResult> results = run_grid(runs, plan.budget, root, program, jobs, &kept);
+  const Tables tables{ex::table1_json(table1), ex::table_json(results, "table2"), ex::table_json(results, "table3"),
+                      ex::table_json(results, "sparsity")};
+  write_tables(root, tables);
+  const std::vector<std::string> figures = draw_figures(root, runs, tables.sparsity);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  write_file_or_throw(root / "experiment.json",
+                      experiment_record(root, o, plan, runs.size(), experts.size(), kept, jobs, results, wall).dump(2) +
+                          "\n");
+  if (!tables.t2.empty()) {
     std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
-                ex::table2_markdown(t2).c_str());
+                ex::table2_markdown(tables.t2).c_str());
   }
   std::printf("\nwrote %s/: table1-3, sparsity and timing (.md, .csv, .json), experiment.json; %.0f s\n", root.c_str(),
               wall);

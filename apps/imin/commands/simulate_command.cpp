@@ -71,6 +71,89 @@ RunOutcome run_steps(const PreparedRun& run, kernel::ObservationSink* sink,
   return RunOutcome{kernel::digest_state(state), state.counters()};
 }
 
+namespace {
+
+// summary.json: what was run, what it gave (counts, travel time, the state hash) and what it took.
+nlohmann::ordered_json summary_json(const RunSpec& spec, const kernel::Model& model, const RunOutcome& outcome,
+                                    std::uint64_t wall_ns, std::uint64_t stepping_ns, std::uint64_t output_ns,
+                                    bool writer_thread) {
+  const kernel::StateCounters& c = outcome.counters;
+  nlohmann::ordered_json summary;
+  summary["scenario"] = spec.scenario;
+  summary["driver"] = spec.driver;
+  summary["cityflow_version"] = spec.cityflow_version;
+  summary["seed"] = spec.seed;
+  summary["vehicles"] = c.entered;
+  summary["vehicles_finished"] = c.finished;
+  summary["mean_travel_time_s"] = c.finished == 0 ? 0.0 : static_cast<double>(c.finished_travel_ms) / 1000.0 / c.finished;
+  summary["vehicle_steps"] = c.vehicle_steps;
+  summary["sim_seconds"] = static_cast<double>(c.tick * model.interval_ms) / 1000.0;
+  summary["wall_seconds"] = static_cast<double>(wall_ns) / 1e9;
+  summary["stepping_seconds"] = static_cast<double>(stepping_ns) / 1e9;
+  summary["output_seconds"] = static_cast<double>(output_ns) / 1e9;
+  summary["writer_thread"] = writer_thread;
+  summary["state_hash"] = hex(outcome.digest.total);
+  summary["collision_interventions"] = c.collision_interventions;
+  return summary;
+}
+
+// One `imin simulate`: the run, its files written as it goes and committed together at its end.
+void simulate(RunSpec spec, const std::string& out, const std::string& outputs, bool single_thread) {
+  const std::uint64_t wall_start = hal::monotonic_ns();
+  const OutputSelection selection = parse_outputs(outputs);
+  install_interruption_handlers();
+  // A config path is recorded absolute, so that `imin replay` finds it from any folder.
+  if (spec.scenario.size() > 5 && spec.scenario.ends_with(".json")) {
+    spec.scenario = std::filesystem::absolute(spec.scenario).lexically_normal().string();
+  }
+  if (!spec.model.empty()) spec.model = std::filesystem::absolute(spec.model).lexically_normal().string();
+  kernel::Expected<PreparedRun> prepared = prepare_run(spec);
+  if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
+  const PreparedRun& run = prepared.value();
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error) throw std::runtime_error(out + ": cannot create the output folder: " + error.message());
+  RunLog header;
+  header.spec = spec;
+  header.version = version_line();
+  header.inputs = run.input_hashes;
+  // Every file is written as the run goes into a temporary beside it; an error or an interruption before the
+  // end removes them all, and the files appear only once the whole run has succeeded.
+  const bool writer_thread = !single_thread && std::thread::hardware_concurrency() >= 2;
+  SimulationOutputs files(run.model, out, selection, header, writer_thread);
+  OutputPoints points(run.model, files);
+  // The stepping time is the kernel's (with the points' copy); the output time is what the outputs add to the
+  // run: the rest of the loop (the digest, the hand-over or the writing itself, waits for the writer) and the
+  // files' completion.
+  std::uint64_t stepping_ns = 0;
+  std::uint64_t output_ns = 0;
+  std::uint64_t mark = hal::monotonic_ns();
+  const RunOutcome outcome = run_steps(
+      run, files.wants_points() ? &points : nullptr, [&](std::int64_t step, const kernel::State& state) {
+        const std::uint64_t stepped = hal::monotonic_ns();
+        stepping_ns += stepped - mark;
+        files.end_step(static_cast<std::size_t>(step), state);
+        stop_if_interrupted("nothing was written");
+        mark = hal::monotonic_ns();
+        output_ns += mark - stepped;
+      });
+  if (kernel::Expected<void> finite = kernel::check_finite_speeds(run.model, outcome.counters); !finite.ok()) {
+    throw std::runtime_error((spec.model.empty() ? "--driver " + spec.driver : spec.model) + ": " +
+                             finite.error().message + "; nothing was written");
+  }
+  const std::uint64_t committing = hal::monotonic_ns();
+  files.commit(out);
+  output_ns += hal::monotonic_ns() - committing;
+  if (selection.summary) {
+    const nlohmann::ordered_json summary =
+        summary_json(spec, run.model, outcome, hal::monotonic_ns() - wall_start, stepping_ns, output_ns, writer_thread);
+    write_output(out + "/summary.json", summary.dump(2) + "\n");
+    std::printf("wrote %s/summary.json (state_hash %s)\n", out.c_str(), hex(outcome.digest.total).c_str());
+  }
+}
+
+}  // namespace
+
 void add_simulate_command(CLI::App& app) {
   auto spec = std::make_shared<RunSpec>();
   auto out = std::make_shared<std::string>();
@@ -101,75 +184,7 @@ void add_simulate_command(CLI::App& app) {
   command->add_flag("--single-thread", *single_thread,
                     "Format and write the outputs on the stepping thread (default: on a writer thread of their own "
                     "when the machine has two cores or more; the files are the same)");
-  command->callback([spec, out, outputs, single_thread] {
-    const std::uint64_t wall_start = hal::monotonic_ns();
-    const OutputSelection selection = parse_outputs(*outputs);
-    install_interruption_handlers();
-    // A config path is recorded absolute, so that `imin replay` finds it from any folder.
-    if (spec->scenario.size() > 5 && spec->scenario.ends_with(".json")) {
-      spec->scenario = std::filesystem::absolute(spec->scenario).lexically_normal().string();
-    }
-    if (!spec->model.empty()) spec->model = std::filesystem::absolute(spec->model).lexically_normal().string();
-    kernel::Expected<PreparedRun> prepared = prepare_run(*spec);
-    if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
-    const PreparedRun& run = prepared.value();
-    std::error_code error;
-    std::filesystem::create_directories(*out, error);
-    if (error) throw std::runtime_error(*out + ": cannot create the output folder: " + error.message());
-    RunLog header;
-    header.spec = *spec;
-    header.version = version_line();
-    header.inputs = run.input_hashes;
-    // Every file is written as the run goes into a temporary beside it; an error or an interruption before the
-    // end removes them all, and the files appear only once the whole run has succeeded.
-    const bool writer_thread = !*single_thread && std::thread::hardware_concurrency() >= 2;
-    SimulationOutputs files(run.model, *out, selection, header, writer_thread);
-    OutputPoints points(run.model, files);
-    // The stepping time is the kernel's (with the points' copy); the output time is what the outputs add to the
-    // run: the rest of the loop (the digest, the hand-over or the writing itself, waits for the writer) and the
-    // files' completion.
-    std::uint64_t stepping_ns = 0;
-    std::uint64_t output_ns = 0;
-    std::uint64_t mark = hal::monotonic_ns();
-    const RunOutcome outcome = run_steps(
-        run, files.wants_points() ? &points : nullptr, [&](std::int64_t step, const kernel::State& state) {
-          const std::uint64_t stepped = hal::monotonic_ns();
-          stepping_ns += stepped - mark;
-          files.end_step(static_cast<std::size_t>(step), state);
-          stop_if_interrupted("nothing was written");
-          mark = hal::monotonic_ns();
-          output_ns += mark - stepped;
-        });
-    if (kernel::Expected<void> finite = kernel::check_finite_speeds(run.model, outcome.counters); !finite.ok()) {
-      throw std::runtime_error((spec->model.empty() ? "--driver " + spec->driver : spec->model) + ": " +
-                               finite.error().message + "; nothing was written");
-    }
-    const std::uint64_t committing = hal::monotonic_ns();
-    files.commit(*out);
-    output_ns += hal::monotonic_ns() - committing;
-    if (selection.summary) {
-      const kernel::StateCounters& c = outcome.counters;
-      nlohmann::ordered_json summary;
-      summary["scenario"] = spec->scenario;
-      summary["driver"] = spec->driver;
-      summary["cityflow_version"] = spec->cityflow_version;
-      summary["seed"] = spec->seed;
-      summary["vehicles"] = c.entered;
-      summary["vehicles_finished"] = c.finished;
-      summary["mean_travel_time_s"] =
-          c.finished == 0 ? 0.0 : static_cast<double>(c.finished_travel_ms) / 1000.0 / c.finished;
-      summary["vehicle_steps"] = c.vehicle_steps;
-      summary["sim_seconds"] = static_cast<double>(c.tick * run.model.interval_ms) / 1000.0;
-      summary["wall_seconds"] = static_cast<double>(hal::monotonic_ns() - wall_start) / 1e9;
-      summary["stepping_seconds"] = static_cast<double>(stepping_ns) / 1e9;
-      summary["output_seconds"] = static_cast<double>(output_ns) / 1e9;
-      summary["writer_thread"] = writer_thread;
-      summary["state_hash"] = hex(outcome.digest.total);
-      summary["collision_interventions"] = c.collision_interventions;
-      write_output(*out + "/summary.json", summary.dump(2) + "\n");
-      std::printf("wrote %s/summary.json (state_hash %s)\n", out->c_str(), hex(outcome.digest.total).c_str());
-    }
-  });
+  command->callback([spec, out, outputs, single_thread] { simulate(*spec, *out, *outputs, *single_thread); });
 }
 
 void add_replay_command(CLI::App& app) {

@@ -12,7 +12,6 @@
 #include "commands/run_options.hpp"
 #include "commands/two_step_expert.hpp"
 #include "formats/expert_csv.hpp"
-#include "formats/krauss_model_file.hpp"
 #include "formats/model_io.hpp"
 #include "io/atomic_file.hpp"
 #include "io/interruption.hpp"
@@ -72,21 +71,6 @@ void show(const std::string& line, bool last) {
   } else {
     std::fprintf(stderr, "%s\n", line.c_str());
   }
-}
-
-// Writes what training produced: the policy (and an interpolator) as .imn, or the calibrated Krauss parameters.
-std::string write_result(const learner::TrainedResult& r, const std::string& out) {
-  if (r.krauss) {
-    write_file_or_throw(out, krauss_model_text({"krauss1998", {r.max_speed_mps, r.max_accel_mps2, r.max_decel_mps2}, r.loss}));
-    return out;
-  }
-  std::string written;
-  for (const learner::TrainedNetwork& n : r.networks) {
-    const std::string path = n.role == "policy" ? out : interpolator_model_path(out);
-    write_file_or_throw(path, model_file_bytes(n.network, n.output_scale));
-    written += (written.empty() ? "" : " and ") + path;
-  }
-  return written;
 }
 
 void train(const CLI::App& command, TrainOptions o) {
@@ -165,7 +149,7 @@ void train(const CLI::App& command, TrainOptions o) {
     const learner::IterationReport summary{outcome.done, result.summary};
     show(learner::progress_line("result after " + kind.unit + "s", summary, outcome.done, 0.0, 0, 0), true);
   }
-  std::printf("wrote %s (%s, %s)\n", write_result(result, o.out).c_str(), checkpoint_path.c_str(),
+  std::printf("wrote %s (%s, %s)\n", write_trained_result(result, o.out).c_str(), checkpoint_path.c_str(),
               log_path.c_str());
 }
 
@@ -188,18 +172,7 @@ void add_train_command(CLI::App& app) {
   command->add_option("--threads", o->threads, "Rollout threads (results are the same for any count)")
       ->default_str("1")->check(CLI::Range(1, 256));
   add_method_options(*command, o->method_options);
-  command->add_option("--two-step", o->two_step.fill,
-                      "Fill the sparse expert's gaps first, by a pretrained interpolator or linearly (interpolator or "
-                      "linear; bc, gail, cfm-rs, cfm-ts)");
-  command->add_option("--interpolator", o->interpolator,
-                      "--two-step interpolator: use this trained interpolator (.imn) instead of pretraining one; "
-                      "imin-gail: start InDNet's interpolator from it");
-  command->add_option("--interpolator-epochs", o->two_step.pretraining_epochs,
-                      "--two-step interpolator: epochs of pretraining on the default-Krauss simulation")
-      ->default_str("50")->check(CLI::Range(1, 100000));
-  command->add_option("--interpolator-lr", o->two_step.pretraining_learning_rate,
-                      "--two-step interpolator: the pretraining's Adam learning rate")
-      ->default_str("0.001")->check(CLI::PositiveNumber);
+  add_two_step_options(*command, o->two_step, o->interpolator);
   add_cameras_option(*command, o->spec,
                      "imin-gail: the cameras that observed the expert, for the downsampler (default: the scenario's)");
   add_duration_option(*command, o->spec, "Seconds per rollout (default: the expert's span)");

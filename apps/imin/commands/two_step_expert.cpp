@@ -1,5 +1,6 @@
 #include "commands/two_step_expert.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "formats/model_io.hpp"
@@ -46,9 +47,19 @@ LoadedModelFile pretrained_interpolator(const TwoStepOptions& o, const RunSpec& 
 
 }  // namespace
 
-std::string interpolator_model_path(const std::string& out) {
-  const std::string stem = out.size() > 4 && out.compare(out.size() - 4, 4, ".imn") == 0 ? out.substr(0, out.size() - 4) : out;
-  return stem + ".interpolator.imn";
+void add_two_step_options(CLI::App& command, TwoStepOptions& options, std::string& interpolator) {
+  command.add_option("--two-step", options.fill,
+                      "Fill the sparse expert's gaps first, by a pretrained interpolator or linearly (interpolator or "
+                      "linear; bc, gail, cfm-rs, cfm-ts)");
+  command.add_option("--interpolator", interpolator,
+                      "--two-step interpolator: use this trained interpolator (.imn) instead of pretraining one; "
+                      "imin-gail: start InDNet's interpolator from it");
+  command.add_option("--interpolator-epochs", options.pretraining_epochs,
+                      "--two-step interpolator: epochs of pretraining on the default-Krauss simulation")
+      ->default_str("50")->check(CLI::Range(1, 100000));
+  command.add_option("--interpolator-lr", options.pretraining_learning_rate,
+                      "--two-step interpolator: the pretraining's Adam learning rate")
+      ->default_str("0.001")->check(CLI::PositiveNumber);
 }
 
 learner::ExpertTrajectories two_step_expert(const TwoStepOptions& o, const RunSpec& spec, std::int64_t interval_ms,

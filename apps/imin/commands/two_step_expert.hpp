@@ -11,6 +11,10 @@
 #include "learner/data/expert_data.hpp"
 #include "learner/training/train_log.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace imin_app {
 
 // How to fill.
@@ -31,7 +35,7 @@ learner::ExpertTrajectories two_step_expert(const TwoStepOptions& options, const
                                             const std::string& expert_path,
                                             learner::TrainLog* log);
 
-// Where a trained model's interpolator goes: beside it, `<out without .imn>.interpolator.imn`.
-std::string interpolator_model_path(const std::string& out);
+// Registers --two-step, --interpolator, --interpolator-epochs and --interpolator-lr on `command` (train).
+void add_two_step_options(CLI::App& command, TwoStepOptions& options, std::string& interpolator);
 
 }  // namespace imin_app

@@ -57,6 +57,66 @@ std::string int32_literal(std::int32_t v) {
   return v == INT32_MIN ? std::string("(-2147483647 - 1)") : std::to_string(v);
 }
 
+// nn/'s 257-entry tables t of `tables`, as the interpolation uses them: base[k] = 256 t[k] + 128 (the rounding
+// half included) and step[k] = t[k + 1] - t[k], so that one multiply-accumulate and one shift interpolate; then the
+// int16 kernel (nn/c_export/imin_policy_q16.c) with the network's infer function.
+void append_q16_code(std::string& out, const nn::Model& model, const std::string& p,
+                     const std::set<nn::Activation>& tables, std::uint32_t widest) {
+  for (const nn::Activation kind : tables) {
+    const std::int16_t* table = nn::activation_table_q12(kind);
+    std::int32_t base[256];
+    std::int16_t step[256];
+    for (int k = 0; k < 256; ++k) {
+      base[k] = 256 * std::int32_t{table[k]} + 128;
+      step[k] = static_cast<std::int16_t>(table[k + 1] - table[k]);
+    }
+    array(out, "int32_t", p + "_base_" + activation_name(kind), base, 256, int32_literal);
+    array(out, "int16_t", p + "_step_" + activation_name(kind), step, 256,
+          [](std::int16_t v) { return std::to_string(v); });
+  }
+  out += '\n';
+  out += kernel_part(kPolicyKernelQ16, p, Part::before_infer);
+  out += "/* Q3.12 inputs to Q3.12 outputs, bit for bit as imin's nn/ computes them. */\n";
+  out += "static inline void " + p + "_infer(const int16_t* in, int16_t* out) {\n";
+  out += "  int16_t a[" + std::to_string(widest) + "], b[" + std::to_string(widest) + "];\n";
+  out += "  (void)a;\n  (void)b;\n";
+  const std::uint32_t n = model.layer_count;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const nn::DenseQ16& l = model.q16[k];
+    const std::string src = k == 0 ? "in" : (k % 2 == 1 ? "a" : "b");
+    const std::string dst = k + 1 == n ? "out" : (k % 2 == 0 ? "a" : "b");
+    const bool has_table = nn::activation_table_q12(l.activation) != nullptr;
+    out += "  " + p + "_dense(" + p + "_w" + std::to_string(k) + ", " + p + "_b" + std::to_string(k) + ", " +
+           std::to_string(l.inputs) + ", " + std::to_string(l.outputs) + ", " + std::to_string(l.weight_frac_bits) +
+           ", " +
+           (has_table ? p + "_base_" + activation_name(l.activation) + ", " + p + "_step_" + activation_name(l.activation)
+                      : std::string("0, 0")) +
+           ", " + (l.activation == nn::Activation::relu ? "1" : "0") + ", " + src + ", " + dst + ");\n";
+  }
+  out += "}\n\n";
+  out += kernel_part(kPolicyKernelQ16, p, Part::after_infer);
+}
+
+// The float32 kernel (nn/c_export/imin_policy_f32.c: nn::tanh_f32 operation for operation, and the layers) with
+// the network's infer function.
+void append_f32_code(std::string& out, const nn::Model& model, const std::string& p, std::uint32_t widest) {
+  out += '\n';
+  out += kernel_part(kPolicyKernelF32, p, Part::before_infer);
+  out += "static inline void " + p + "_infer(const float* in, float* out) {\n";
+  out += "  float a[" + std::to_string(widest) + "], b[" + std::to_string(widest) + "];\n";
+  out += "  (void)a;\n  (void)b;\n";
+  const std::uint32_t n = model.layer_count;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const nn::DenseF32& l = model.f32[k];
+    const std::string src = k == 0 ? "in" : (k % 2 == 1 ? "a" : "b");
+    const std::string dst = k + 1 == n ? "out" : (k % 2 == 0 ? "a" : "b");
+    out += "  " + p + "_dense(" + p + "_w" + std::to_string(k) + ", " + p + "_b" + std::to_string(k) + ", " +
+           std::to_string(l.inputs) + ", " + std::to_string(l.outputs) + ", " +
+           std::to_string(static_cast<int>(l.activation)) + ", " + src + ", " + dst + ");\n";
+  }
+  out += "}\n";
+}
+
 }  // namespace
 
 std::string c_header(const nn::Model& model, const std::string& p) {
@@ -107,57 +167,9 @@ std::string c_header(const nn::Model& model, const std::string& p) {
   }
   if (fixed) {
     tables.insert(nn::Activation::softplus);  // the Beta head
-    // nn/'s 257-entry tables t, as the interpolation uses them: base[k] = 256 t[k] + 128 (the rounding half
-    // included) and step[k] = t[k + 1] - t[k], so that one multiply-accumulate and one shift interpolate.
-    for (const nn::Activation kind : tables) {
-      const std::int16_t* table = nn::activation_table_q12(kind);
-      std::int32_t base[256];
-      std::int16_t step[256];
-      for (int k = 0; k < 256; ++k) {
-        base[k] = 256 * std::int32_t{table[k]} + 128;
-        step[k] = static_cast<std::int16_t>(table[k + 1] - table[k]);
-      }
-      array(out, "int32_t", p + "_base_" + activation_name(kind), base, 256, int32_literal);
-      array(out, "int16_t", p + "_step_" + activation_name(kind), step, 256,
-            [](std::int16_t v) { return std::to_string(v); });
-    }
-    out += '\n';
-    out += kernel_part(kPolicyKernelQ16, p, Part::before_infer);
-    out += "/* Q3.12 inputs to Q3.12 outputs, bit for bit as imin's nn/ computes them. */\n";
-    out += "static inline void " + p + "_infer(const int16_t* in, int16_t* out) {\n";
-    out += "  int16_t a[" + std::to_string(widest) + "], b[" + std::to_string(widest) + "];\n";
-    out += "  (void)a;\n  (void)b;\n";
-    for (std::uint32_t k = 0; k < n; ++k) {
-      const nn::DenseQ16& l = model.q16[k];
-      const std::string src = k == 0 ? "in" : (k % 2 == 1 ? "a" : "b");
-      const std::string dst = k + 1 == n ? "out" : (k % 2 == 0 ? "a" : "b");
-      const bool has_table = nn::activation_table_q12(l.activation) != nullptr;
-      out += "  " + p + "_dense(" + p + "_w" + std::to_string(k) + ", " + p + "_b" + std::to_string(k) + ", " +
-             std::to_string(l.inputs) + ", " + std::to_string(l.outputs) + ", " + std::to_string(l.weight_frac_bits) +
-             ", " +
-             (has_table ? p + "_base_" + activation_name(l.activation) + ", " + p + "_step_" + activation_name(l.activation)
-                        : std::string("0, 0")) +
-             ", " +
-             (l.activation == nn::Activation::relu ? "1" : "0") + ", " + src + ", " + dst + ");\n";
-    }
-    out += "}\n\n";
-    out += kernel_part(kPolicyKernelQ16, p, Part::after_infer);
+    append_q16_code(out, model, p, tables, widest);
   } else {
-    // nn::tanh_f32, operation for operation (nn/c_export/imin_policy_f32.c), and the layers.
-    out += '\n';
-    out += kernel_part(kPolicyKernelF32, p, Part::before_infer);
-    out += "static inline void " + p + "_infer(const float* in, float* out) {\n";
-    out += "  float a[" + std::to_string(widest) + "], b[" + std::to_string(widest) + "];\n";
-    out += "  (void)a;\n  (void)b;\n";
-    for (std::uint32_t k = 0; k < n; ++k) {
-      const nn::DenseF32& l = model.f32[k];
-      const std::string src = k == 0 ? "in" : (k % 2 == 1 ? "a" : "b");
-      const std::string dst = k + 1 == n ? "out" : (k % 2 == 0 ? "a" : "b");
-      out += "  " + p + "_dense(" + p + "_w" + std::to_string(k) + ", " + p + "_b" + std::to_string(k) + ", " +
-             std::to_string(l.inputs) + ", " + std::to_string(l.outputs) + ", " +
-             std::to_string(static_cast<int>(l.activation)) + ", " + src + ", " + dst + ");\n";
-    }
-    out += "}\n";
+    append_f32_code(out, model, p, widest);
   }
   out += "\n#endif /* " + guard + "_H */\n";
   return out;

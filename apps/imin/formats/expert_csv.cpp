@@ -41,6 +41,69 @@ void split(std::string_view line, std::vector<std::string_view>& cells) {
   }
 }
 
+// Moves `p` along the route of spawn `ordinal` to drivable `d` (from where it was last; a lane of the same road
+// counts: every lane of a road has the road's length, so the route distance is the same), adding a lap when a
+// looping route comes round; false when `d` is not on the route there.
+bool advance_on_route(const kernel::Model& model, std::uint32_t ordinal, std::uint32_t d, double position_m,
+                      Progress& p) {
+  const kernel::Path& route = model.paths[model.spawns[ordinal].path];
+  const auto same_place = [&](std::uint32_t on_path) {
+    if (on_path == d) return true;
+    const kernel::Drivable& a = model.drivables[on_path];
+    const kernel::Drivable& b = model.drivables[d];
+    return !model.is_link(on_path) && !model.is_link(d) && a.road == b.road;
+  };
+  std::uint32_t k = p.seen ? p.cursor : 0;
+  std::uint32_t looked = 0;
+  bool wrapped = false;
+  while (looked < route.count && !same_place(model.path_drivables[route.first + k])) {
+    ++looked;
+    if (k + 1 < route.count) {
+      ++k;
+    } else if (route.loops) {
+      k = 0;
+      wrapped = true;
+    } else {
+      looked = route.count;
+    }
+  }
+  if (looked >= route.count) return false;
+  // Around a looping path and back onto the same drivable (a ring of one lane): the position falls.
+  if (route.loops && p.seen && !wrapped && k == p.cursor && position_m < p.position_m) wrapped = true;
+  if (wrapped) {
+    const std::uint32_t last = route.first + route.count - 1;
+    p.laps_m += model.path_start_m[last] + model.drivables[model.path_drivables[last]].length_m;
+  }
+  p.cursor = k;
+  return true;
+}
+
+// The driving point of a row (its numbers by column) of spawn `ordinal` on drivable `d`, where `p` has placed it.
+learner::ExpertPoint expert_point(const kernel::Model& model, std::uint32_t ordinal, std::int64_t time_ms,
+                                  std::uint32_t d, const Progress& p, const double* number) {
+  const kernel::Path& route = model.paths[model.spawns[ordinal].path];
+  learner::ExpertPoint point;
+  point.ordinal = ordinal;
+  point.time_ms = time_ms;
+  point.drivable = d;
+  point.route_m = p.laps_m + model.path_start_m[route.first + p.cursor] + number[5];
+  point.speed_mps = number[4];
+  point.next_speed_mps = number[13];
+  kernel::DensePoint dense;
+  dense.drivable = d;
+  dense.speed_mps = number[4];
+  dense.position_m = number[5];
+  dense.max_speed_mps = number[6];
+  dense.exit_lane = number[7] != 0.0;
+  dense.distance_to_signal_m = number[8];
+  dense.green = number[9] != 0.0;
+  dense.has_leader = number[10] != 0.0;
+  dense.leader_speed_mps = number[11];
+  dense.gap_m = number[12];
+  kernel::observation_features(model, dense, point.features);
+  return point;
+}
+
 }  // namespace
 
 kernel::Expected<learner::ExpertTrajectories> parse_expert_csv(const std::string& text, const std::string& path,
@@ -103,65 +166,14 @@ kernel::Expected<learner::ExpertTrajectories> parse_expert_csv(const std::string
       return Error{where + ", column t_s: " + std::string(cells[1]) + " for " + std::string(cells[0]) +
                    "; expected a time after its previous row's " + std::to_string(static_cast<double>(p.last_ms) / 1000.0)};
     }
-    // The drivable on the vehicle's path, from where it was last (a lane of the same road counts: every lane of a
-    // road has the road's length, so the route distance is the same).
-    const kernel::Path& route = model.paths[model.spawns[vehicle->second].path];
-    const std::uint32_t d = lane->second;
-    const auto same_place = [&](std::uint32_t on_path) {
-      if (on_path == d) return true;
-      const kernel::Drivable& a = model.drivables[on_path];
-      const kernel::Drivable& b = model.drivables[d];
-      return !model.is_link(on_path) && !model.is_link(d) && a.road == b.road;
-    };
-    std::uint32_t k = p.seen ? p.cursor : 0;
-    std::uint32_t looked = 0;
-    bool wrapped = false;
-    while (looked < route.count && !same_place(model.path_drivables[route.first + k])) {
-      ++looked;
-      if (k + 1 < route.count) {
-        ++k;
-      } else if (route.loops) {
-        k = 0;
-        wrapped = true;
-      } else {
-        looked = route.count;
-      }
-    }
-    if (looked >= route.count) {
+    if (!advance_on_route(model, vehicle->second, lane->second, number[5], p)) {
       return Error{where + ", column lane_id: '" + std::string(cells[2]) + "' is not on the route of " +
                    std::string(cells[0]) + (p.seen ? " after its previous row" : "")};
     }
-    // Around a looping path and back onto the same drivable (a ring of one lane): the position falls.
-    if (route.loops && p.seen && !wrapped && k == p.cursor && number[5] < p.position_m) wrapped = true;
-    if (wrapped) {
-      const std::uint32_t last = route.first + route.count - 1;
-      p.laps_m += model.path_start_m[last] + model.drivables[model.path_drivables[last]].length_m;
-    }
     p.seen = true;
     p.last_ms = time_ms;
-    p.cursor = k;
     p.position_m = number[5];
-
-    learner::ExpertPoint point;
-    point.ordinal = vehicle->second;
-    point.time_ms = time_ms;
-    point.drivable = d;
-    point.route_m = p.laps_m + model.path_start_m[route.first + k] + number[5];
-    point.speed_mps = number[4];
-    point.next_speed_mps = number[13];
-    kernel::DensePoint dense;
-    dense.drivable = d;
-    dense.speed_mps = number[4];
-    dense.position_m = number[5];
-    dense.max_speed_mps = number[6];
-    dense.exit_lane = number[7] != 0.0;
-    dense.distance_to_signal_m = number[8];
-    dense.green = number[9] != 0.0;
-    dense.has_leader = number[10] != 0.0;
-    dense.leader_speed_mps = number[11];
-    dense.gap_m = number[12];
-    kernel::observation_features(model, dense, point.features);
-    out.points.push_back(point);
+    out.points.push_back(expert_point(model, vehicle->second, time_ms, lane->second, p, number));
   }
   if (out.points.empty()) return Error{path + ": no rows after the header; expected at least one driving point"};
   std::stable_sort(out.points.begin(), out.points.end(), [](const learner::ExpertPoint& a, const learner::ExpertPoint& b) {

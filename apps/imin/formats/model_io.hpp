@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kernel/expected.hpp"
+#include "learner/methods/method.hpp"
 #include "learner/nets/trainable_mlp.hpp"
 #include "nn/model_file.hpp"
 
@@ -27,5 +28,12 @@ kernel::Expected<LoadedModelFile> parse_model_file(std::vector<std::uint8_t> byt
 
 // The .imn bytes of `network` as float32, with next speed = action x `output_scale` (m/s; 1 for an interpolator).
 std::string model_file_bytes(const learner::TrainableMlp& network, double output_scale);
+
+// Where a trained model's interpolator goes: beside it, `<out without .imn>.interpolator.imn`.
+std::string interpolator_model_path(const std::string& out);
+
+// Writes what training produced: the policy to `out` (and an interpolator beside it) as .imn, or the calibrated
+// Krauss parameters as a Krauss parameter file; returns the paths written ("a.imn and a.interpolator.imn").
+std::string write_trained_result(const learner::TrainedResult& result, const std::string& out);
 
 }  // namespace imin_app
