@@ -106,20 +106,14 @@ Checkpoint BcTrainer::checkpoint() const {
 }
 
 kernel::Expected<void> BcTrainer::restore(const Checkpoint& c) {
-  TrainableMlp policy = policy_;
-  Adam adam = adam_;
-  kernel::random::RandomStream shuffle = shuffle_;
-  for (kernel::Expected<void> part :
-       {c.restore_network("policy", policy), c.restore_adam("policy.adam", adam), c.restore_stream("shuffle", shuffle)}) {
-    if (!part.ok()) return part;
+  const PartRestore parts =
+      PartRestore(c).network("policy", policy_).adam("policy.adam", adam_).stream("shuffle", shuffle_);
+  if (kernel::Expected<void> fits = parts.check(); !fits.ok()) return fits;
+  if (c.find("shuffle")->stream.seed() != seed_) {
+    return kernel::Error{"the checkpoint was made with seed " + std::to_string(c.find("shuffle")->stream.seed()) +
+                         "; expected " + std::to_string(seed_)};
   }
-  if (shuffle.seed() != seed_) {
-    return kernel::Error{"the checkpoint was made with seed " + std::to_string(shuffle.seed()) + "; expected " +
-                         std::to_string(seed_)};
-  }
-  policy_ = std::move(policy);
-  adam_ = std::move(adam);
-  shuffle_ = shuffle;
+  parts.assign();
   epochs_done_ = c.iteration;
   return {};
 }

@@ -23,8 +23,9 @@ GailTrainer::GailTrainer(const kernel::Model& model, GailOptions options, Eigen:
       discriminator_(initial_trainable_mlp(discriminator_widths(options_), nn::Activation::tanh, options_.trainer.seed,
                                            streams::kDiscriminatorInit)),
       discriminator_adam_(discriminator_.parameter_count(), options_.discriminator_adam),
-      discriminator_stream_(options_.trainer.seed, streams::kDiscriminatorShuffle),
-      generator_(std::make_unique<TrpoTrainer>(model, options_.trainer, [this](RolloutBatch& b) { reward(b); })) {}
+      discriminator_stream_(options_.trainer.seed, streams::kDiscriminatorShuffle) {
+  generator_ = std::make_unique<TrpoTrainer>(model, options_.trainer, [this](RolloutBatch& b) { reward(b); });
+}
 
 void GailTrainer::reward(RolloutBatch& batch) {
   const Eigen::MatrixXd generated = state_action_inputs(batch.observations, batch.actions);
@@ -55,10 +56,6 @@ IterationReport GailTrainer::iterate() {
           generator_figures(r.generator, r.discriminator.expert_accuracy, r.discriminator.generated_accuracy)};
 }
 
-std::uint64_t GailTrainer::planned_iterations() const {
-  return static_cast<std::uint64_t>(options_.trainer.iterations);
-}
-
 Checkpoint GailTrainer::checkpoint() const {
   Checkpoint c = generator_->checkpoint();
   c.method = "gail";
@@ -69,20 +66,15 @@ Checkpoint GailTrainer::checkpoint() const {
 }
 
 kernel::Expected<void> GailTrainer::restore(const Checkpoint& c) {
-  TrainableMlp discriminator = discriminator_;
-  Adam adam = discriminator_adam_;
-  kernel::random::RandomStream stream = discriminator_stream_;
   // The policy's shape first: a checkpoint made for other features says so, not that the discriminator differs.
-  TrainableMlp policy = generator_->policy();
-  for (kernel::Expected<void> part : {c.restore_network("policy", policy), c.restore_network("discriminator", discriminator),
-                                      c.restore_adam("discriminator.adam", adam),
-                                      c.restore_stream("discriminator.shuffle", stream)}) {
-    if (!part.ok()) return part;
-  }
+  const PartRestore parts = PartRestore(c)
+                                .network_shaped_like("policy", generator_->policy())
+                                .network("discriminator", discriminator_)
+                                .adam("discriminator.adam", discriminator_adam_)
+                                .stream("discriminator.shuffle", discriminator_stream_);
+  if (kernel::Expected<void> fits = parts.check(); !fits.ok()) return fits;
   if (kernel::Expected<void> restored = generator_->restore(c); !restored.ok()) return restored;
-  discriminator_ = std::move(discriminator);
-  discriminator_adam_ = std::move(adam);
-  discriminator_stream_ = stream;
+  parts.assign();
   return {};
 }
 

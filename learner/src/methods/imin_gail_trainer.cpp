@@ -24,14 +24,15 @@ ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions opt
       net_(options_.indnet, options_.trainer.seed),
       interpolator_adam_(net_.interpolator().parameter_count(), options_.indnet.adam),
       discriminator_adam_(net_.discriminator().parameter_count(), options_.indnet.adam),
-      shuffle_(options_.trainer.seed, streams::kInDNetShuffle),
-      generator_(std::make_unique<TrpoTrainer>(model, options_.trainer, [this](RolloutBatch& b) {
-        // Algorithm 1: the rewards come from the discriminator as it is; InDNet learns from these rollouts after
-        // the TRPO step.
-        last_points_ = generated_driving_points(b);
-        b.rewards = gail_rewards(net_.discriminator(), last_points_);
-        last_batch_ = b;
-      })) {}
+      shuffle_(options_.trainer.seed, streams::kInDNetShuffle) {
+  generator_ = std::make_unique<TrpoTrainer>(model, options_.trainer, [this](RolloutBatch& b) {
+    // Algorithm 1: the rewards come from the discriminator as it is; InDNet learns from these rollouts after the
+    // TRPO step.
+    last_points_ = generated_driving_points(b);
+    b.rewards = gail_rewards(net_.discriminator(), last_points_);
+    last_batch_ = b;
+  });
+}
 
 kernel::Expected<void> ImInGailTrainer::start_from_interpolator(const TrainableMlp& pretrained) {
   if (generator_->iteration() != 0) return kernel::Error{"the interpolator can be replaced before the first iteration only"};
@@ -78,10 +79,6 @@ IterationReport ImInGailTrainer::iterate() {
   return out;
 }
 
-std::uint64_t ImInGailTrainer::planned_iterations() const {
-  return static_cast<std::uint64_t>(options_.trainer.iterations);
-}
-
 Checkpoint ImInGailTrainer::checkpoint() const {
   Checkpoint c = generator_->checkpoint();
   c.method = "imin-gail";
@@ -94,24 +91,19 @@ Checkpoint ImInGailTrainer::checkpoint() const {
 }
 
 kernel::Expected<void> ImInGailTrainer::restore(const Checkpoint& c) {
-  TrainableMlp policy = generator_->policy(), interpolator = net_.interpolator(), discriminator = net_.discriminator();
-  Adam interpolator_adam = interpolator_adam_, discriminator_adam = discriminator_adam_;
-  kernel::random::RandomStream shuffle = shuffle_;
-  for (kernel::Expected<void> part :
-       {c.restore_network("policy", policy), c.restore_network("interpolator", interpolator),
-        c.restore_network("indnet.discriminator", discriminator), c.restore_adam("interpolator.adam", interpolator_adam),
-        c.restore_adam("indnet.discriminator.adam", discriminator_adam), c.restore_stream("indnet.shuffle", shuffle)}) {
-    if (!part.ok()) return part;
-  }
-  if (const std::string why = interpolator_structure_error(interpolator); !why.empty()) {
+  const PartRestore parts = PartRestore(c)
+                                .network_shaped_like("policy", generator_->policy())
+                                .network("interpolator", net_.interpolator())
+                                .network("indnet.discriminator", net_.discriminator())
+                                .adam("interpolator.adam", interpolator_adam_)
+                                .adam("indnet.discriminator.adam", discriminator_adam_)
+                                .stream("indnet.shuffle", shuffle_);
+  if (kernel::Expected<void> fits = parts.check(); !fits.ok()) return fits;
+  if (const std::string why = interpolator_structure_error(c.find("interpolator")->network); !why.empty()) {
     return kernel::Error{"the checkpoint's interpolator " + why};
   }
   if (kernel::Expected<void> restored = generator_->restore(c); !restored.ok()) return restored;
-  net_.interpolator() = std::move(interpolator);
-  net_.discriminator() = std::move(discriminator);
-  interpolator_adam_ = std::move(interpolator_adam);
-  discriminator_adam_ = std::move(discriminator_adam);
-  shuffle_ = shuffle;
+  parts.assign();
   return {};
 }
 

@@ -77,25 +77,21 @@ Checkpoint TrpoTrainer::checkpoint() const {
 }
 
 kernel::Expected<void> TrpoTrainer::restore(const Checkpoint& c) {
-  // Everything is checked before anything is changed, so a refused checkpoint leaves the trainer as it was.
-  TrainableMlp policy = policy_, value = value_;
-  Adam adam = value_adam_;
-  kernel::random::RandomStream rollout_seeds = rollout_seeds_, shuffle = shuffle_;
-  for (kernel::Expected<void> step : {c.restore_network("policy", policy), c.restore_network("value", value),
-                                      c.restore_adam("value.adam", adam), c.restore_stream("rollout_seeds", rollout_seeds),
-                                      c.restore_stream("value.shuffle", shuffle)}) {
-    if (!step.ok()) return step;
-  }
-  if (rollout_seeds.seed() != options_.seed || shuffle.seed() != options_.seed) {
-    return kernel::Error{"the checkpoint was made with seed " + std::to_string(rollout_seeds.seed()) + "; expected " +
+  const PartRestore parts = PartRestore(c)
+                                .network("policy", policy_)
+                                .network("value", value_)
+                                .adam("value.adam", value_adam_)
+                                .stream("rollout_seeds", rollout_seeds_)
+                                .stream("value.shuffle", shuffle_);
+  if (kernel::Expected<void> fits = parts.check(); !fits.ok()) return fits;
+  const CheckpointPart& seeds = *c.find("rollout_seeds");
+  const CheckpointPart& shuffle = *c.find("value.shuffle");
+  if (seeds.stream.seed() != options_.seed || shuffle.stream.seed() != options_.seed) {
+    return kernel::Error{"the checkpoint was made with seed " + std::to_string(seeds.stream.seed()) + "; expected " +
                          std::to_string(options_.seed)};
   }
+  parts.assign();
   iteration_ = c.iteration;
-  policy_ = std::move(policy);
-  value_ = std::move(value);
-  value_adam_ = std::move(adam);
-  rollout_seeds_ = rollout_seeds;
-  shuffle_ = shuffle;
   return {};
 }
 

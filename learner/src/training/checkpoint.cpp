@@ -306,29 +306,66 @@ kernel::Expected<const CheckpointPart*> part_of(const Checkpoint& c, const std::
 }  // namespace
 
 kernel::Expected<void> Checkpoint::restore_network(const std::string& name, TrainableMlp& into) const {
-  kernel::Expected<const CheckpointPart*> p = part_of(*this, name, PartKind::network);
-  if (!p.ok()) return p.error();
-  if (std::string why = layer_mismatch(p.value()->network, into, name); !why.empty()) return kernel::Error{why};
-  into = p.value()->network;
-  return {};
+  return PartRestore(*this).network(name, into).apply();
 }
 
 kernel::Expected<void> Checkpoint::restore_adam(const std::string& name, Adam& into) const {
-  kernel::Expected<const CheckpointPart*> p = part_of(*this, name, PartKind::adam);
-  if (!p.ok()) return p.error();
-  const CheckpointPart& a = *p.value();
-  if (a.adam_first.size() != into.first_moment().size()) {
-    return kernel::Error{"the checkpoint's " + name + " has " + std::to_string(a.adam_first.size()) +
-                         " moments; this run's has " + std::to_string(into.first_moment().size())};
-  }
-  into.restore(a.adam_steps, a.adam_first, a.adam_second);
-  return {};
+  return PartRestore(*this).adam(name, into).apply();
 }
 
 kernel::Expected<void> Checkpoint::restore_stream(const std::string& name, kernel::random::RandomStream& into) const {
-  kernel::Expected<const CheckpointPart*> p = part_of(*this, name, PartKind::stream);
-  if (!p.ok()) return p.error();
-  into = p.value()->stream;
+  return PartRestore(*this).stream(name, into).apply();
+}
+
+PartRestore& PartRestore::network(const std::string& name, TrainableMlp& into) {
+  items_.push_back({name, PartKind::network, &into, &into, nullptr, nullptr});
+  return *this;
+}
+
+PartRestore& PartRestore::network_shaped_like(const std::string& name, const TrainableMlp& like) {
+  items_.push_back({name, PartKind::network, nullptr, &like, nullptr, nullptr});
+  return *this;
+}
+
+PartRestore& PartRestore::adam(const std::string& name, Adam& into) {
+  items_.push_back({name, PartKind::adam, nullptr, nullptr, &into, nullptr});
+  return *this;
+}
+
+PartRestore& PartRestore::stream(const std::string& name, kernel::random::RandomStream& into) {
+  items_.push_back({name, PartKind::stream, nullptr, nullptr, nullptr, &into});
+  return *this;
+}
+
+kernel::Expected<void> PartRestore::check() const {
+  for (const Item& item : items_) {
+    kernel::Expected<const CheckpointPart*> p = part_of(checkpoint_, item.name, item.kind);
+    if (!p.ok()) return p.error();
+    if (item.like != nullptr) {
+      if (std::string why = layer_mismatch(p.value()->network, *item.like, item.name); !why.empty()) {
+        return kernel::Error{why};
+      }
+    }
+    if (item.adam != nullptr && p.value()->adam_first.size() != item.adam->first_moment().size()) {
+      return kernel::Error{"the checkpoint's " + item.name + " has " + std::to_string(p.value()->adam_first.size()) +
+                           " moments; this run's has " + std::to_string(item.adam->first_moment().size())};
+    }
+  }
+  return {};
+}
+
+void PartRestore::assign() const {
+  for (const Item& item : items_) {
+    const CheckpointPart& p = *checkpoint_.find(item.name);
+    if (item.network != nullptr) *item.network = p.network;
+    if (item.adam != nullptr) item.adam->restore(p.adam_steps, p.adam_first, p.adam_second);
+    if (item.stream != nullptr) *item.stream = p.stream;
+  }
+}
+
+kernel::Expected<void> PartRestore::apply() const {
+  if (kernel::Expected<void> fits = check(); !fits.ok()) return fits;
+  assign();
   return {};
 }
 

@@ -66,16 +66,15 @@ std::string format_train_log(const TrainLog& log) {
 
 kernel::Expected<TrainLog> parse_train_log(const std::string& text, const std::string& path) {
   TrainLog log;
-  std::istringstream lines(text);
-  std::string line;
-  std::size_t number = 0;
+  std::vector<std::string> lines;
+  for (std::istringstream in(text); lines.emplace_back(), std::getline(in, lines.back());) {
+  }
+  lines.pop_back();
+  std::size_t number = 1;  // the number of the line being read (from 1), for messages
   const auto refuse = [&](const std::string& expected) {
     return kernel::Error{path + ": line " + std::to_string(number) + ": " + expected};
   };
-  if (!std::getline(lines, line) || (++number, line != kFormatTag)) {
-    number = 1;
-    return refuse(std::string("expected the format tag `") + kFormatTag + "`");
-  }
+  if (lines.empty() || lines[0] != kFormatTag) return refuse(std::string("expected the format tag `") + kFormatTag + "`");
   bool budget = false, threads = false;
   // Reads "name value name value ..." after the first two words of `words`.
   const auto figures = [&](std::istringstream& words, std::vector<std::pair<std::string, double>>* out) {
@@ -87,8 +86,9 @@ kernel::Expected<TrainLog> parse_train_log(const std::string& text, const std::s
     }
     return true;
   };
-  while (std::getline(lines, line)) {
-    ++number;
+  for (std::size_t at = 1; at < lines.size(); ++at) {
+    number = at + 1;
+    const std::string& line = lines[at];
     const std::size_t space = line.find(' ');
     if (space == std::string::npos || space == 0) return refuse("expected `key value`");
     const std::string key = line.substr(0, space);

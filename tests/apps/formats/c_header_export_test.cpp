@@ -1,10 +1,13 @@
-// The C header exporter: the headers of a fixed float32 policy and of its int16 form are golden files (byte for byte
-// what `imin export --format c-header` writes; the kernels they carry come from nn/c_export/, whose code
+// The C header exporter: the headers of a fixed float32 policy and of its int16 form are byte for byte what they were
+// (a golden file of their sizes and canonical hashes; the kernels they carry come from nn/c_export/, whose code
 // tests/nn/c_export_test.cpp checks against nn/), and another prefix renames every identifier of the kernel.
 #include "formats/c_header_export.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
+#include "kernel/canonical_hash.hpp"
 #include "learner/export/quantizer.hpp"
 #include "learner/nets/float_mlp.hpp"
 #include "support/golden.hpp"
@@ -28,10 +31,21 @@ struct Policy {
   }
 };
 
+// "<name> <bytes> <canonical hash>" of a header.
+std::string fingerprint(const std::string& name, const std::string& header) {
+  kernel::CanonicalHasher hasher;
+  hasher.add_bytes(header.data(), header.size());
+  char hex[17];
+  kernel::format_hash_hex(hasher.digest(), hex);
+  return name + " " + std::to_string(header.size()) + " " + hex + "\n";
+}
+
 TEST(CHeaderExport, TheHeadersOfAFixedPolicyAreTheGoldenOnes) {
   const Policy p;
-  imin_test::expect_matches_golden("export/policy_f32.h", imin_app::c_header(p.model(false), "imin_policy"));
-  imin_test::expect_matches_golden("export/policy_q16.h", imin_app::c_header(p.model(true), "imin_policy"));
+  const std::string f32 = imin_app::c_header(p.model(false), "imin_policy");
+  const std::string q16 = imin_app::c_header(p.model(true), "imin_policy");
+  imin_test::expect_matches_golden("export/headers.txt", fingerprint("policy_f32.h", f32) + fingerprint("policy_q16.h", q16));
+  if (::testing::Test::HasFailure()) std::printf("the float32 header:\n%s\nthe int16 header:\n%s\n", f32.c_str(), q16.c_str());
 }
 
 TEST(CHeaderExport, AnotherPrefixRenamesEveryIdentifierOfTheKernel) {

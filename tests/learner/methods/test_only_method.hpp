@@ -38,15 +38,9 @@ class SteepestBc final : public learner::Method {
     return c;
   }
   kernel::Expected<void> restore(const learner::Checkpoint& c) override {
-    learner::TrainableMlp policy = policy_;
-    learner::Adam adam = adam_;
-    for (kernel::Expected<void> part : {c.restore_network("policy", policy), c.restore_adam("policy.adam", adam)}) {
-      if (!part.ok()) return part;
-    }
-    policy_ = std::move(policy);
-    adam_ = std::move(adam);
-    done_ = c.iteration;
-    return {};
+    const kernel::Expected<void> restored = learner::PartRestore(c).network("policy", policy_).adam("policy.adam", adam_).apply();
+    if (restored.ok()) done_ = c.iteration;
+    return restored;
   }
   const learner::TrainableMlp* policy() const override { return &policy_; }
   learner::TrainedResult result() const override {

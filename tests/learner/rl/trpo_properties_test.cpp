@@ -58,6 +58,8 @@ double mean_kl(const learner::TrainableMlp& old_policy, const learner::Trainable
 struct StepOutcome {
   learner::TrpoReport report;
   double measured_kl = 0.0;
+  learner::TrainableMlp before, after;  // the policy
+  learner::RolloutBatch batch;
 };
 
 StepOutcome one_update(std::uint64_t seed, double max_kl, double damping) {
@@ -72,6 +74,9 @@ StepOutcome one_update(std::uint64_t seed, double max_kl, double damping) {
   StepOutcome out;
   out.report = learner::trpo_update(policy, value, adam, batch, options, shuffle);
   out.measured_kl = mean_kl(before, policy, batch.observations);
+  out.before = before;
+  out.after = policy;
+  out.batch = batch;
   return out;
 }
 
@@ -107,23 +112,16 @@ TEST(TrpoProperties, TheFirstStepOfAnUpdateUsesTheFullTrustRegion) {
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     for (const double max_kl : {0.001, 0.01, 0.05}) {
       for (const double damping : {0.01, 0.1}) {
-        learner::TrainableMlp policy = policy_of(seed), value = value_of(seed);
-        const learner::TrainableMlp before = policy;
-        learner::Adam adam(value.parameter_count(), {});
-        kernel::random::RandomStream shuffle(seed, 4);
-        learner::TrpoOptions options;
-        options.max_kl = max_kl;
-        options.cg_damping = damping;
-        const learner::RolloutBatch batch = random_batch(seed, 400);
-        const learner::TrpoReport r = learner::trpo_update(policy, value, adam, batch, options, shuffle);
+        const StepOutcome o = one_update(seed, max_kl, damping);
+        const learner::TrpoReport& r = o.report;
         if (!r.accepted || r.line_search_steps != 1) continue;
         ++full_steps;
         learner::MlpCache cache;
-        before.forward(batch.observations, &cache);
-        const Eigen::VectorXd step = policy.parameters() - before.parameters();
-        const double model_kl = 0.5 * step.dot(learner::fisher_vector_product(before, cache, step, damping));
+        o.before.forward(o.batch.observations, &cache);
+        const Eigen::VectorXd step = o.after.parameters() - o.before.parameters();
+        const double model_kl = 0.5 * step.dot(learner::fisher_vector_product(o.before, cache, step, damping));
         EXPECT_NEAR(model_kl / max_kl, 1.0, 1e-6) << "seed " << seed << ", bound " << max_kl << ", damping " << damping;
-        const double undamped = 0.5 * step.dot(learner::fisher_vector_product(before, cache, step, 0.0));
+        const double undamped = 0.5 * step.dot(learner::fisher_vector_product(o.before, cache, step, 0.0));
         std::printf("seed %llu, bound %g, damping %g: the full step's model KL %.6f of the bound (%.2f undamped), its "
                     "true KL %.2f\n", static_cast<unsigned long long>(seed), max_kl, damping, model_kl / max_kl,
                     undamped / max_kl, r.kl / max_kl);

@@ -29,8 +29,23 @@ struct GailReport {
   DiscriminatorReport discriminator;
 };
 
+// What GAIL and ImIn-GAIL share: a TRPO generator whose rewards a discriminator gives (injected as its reward
+// function), and the Method verbs that only read it.
+class TrpoImitation : public Method {
+ public:
+  const TrpoTrainer& generator() const { return *generator_; }
+  std::uint64_t iterations_done() const override { return generator_->iteration(); }
+  std::uint64_t planned_iterations() const override {
+    return static_cast<std::uint64_t>(generator_->options().iterations);
+  }
+  const TrainableMlp* policy() const override { return &generator_->policy(); }
+
+ protected:
+  std::unique_ptr<TrpoTrainer> generator_;  // made by the derived constructor, with its reward
+};
+
 // The loop.
-class GailTrainer : public Method {
+class GailTrainer : public TrpoImitation {
  public:
   // A trainer for `model` (policy driver; must outlive it) imitating `expert_inputs` (features and action per column,
   // learner::state_action_inputs of the expert's points).
@@ -41,17 +56,13 @@ class GailTrainer : public Method {
   // One iteration: rollouts, discriminator, rewards, TRPO; with every figure.
   GailReport step();
 
-  const TrpoTrainer& generator() const { return *generator_; }
   const TrainableMlp& discriminator() const { return discriminator_; }
 
   // Method: iterate() is step() as named figures; the checkpoint is TRPO's parts and "discriminator",
   // "discriminator.adam", "discriminator.shuffle".
   IterationReport iterate() override;
-  std::uint64_t iterations_done() const override { return generator_->iteration(); }
-  std::uint64_t planned_iterations() const override;
   Checkpoint checkpoint() const override;
   kernel::Expected<void> restore(const Checkpoint& checkpoint) override;
-  const TrainableMlp* policy() const override { return &generator_->policy(); }
   TrainedResult result() const override;
   std::uint64_t weight_hash() const override;
 
@@ -64,7 +75,6 @@ class GailTrainer : public Method {
   Adam discriminator_adam_;
   kernel::random::RandomStream discriminator_stream_;
   DiscriminatorReport last_;
-  std::unique_ptr<TrpoTrainer> generator_;
 };
 
 // The figures of a TRPO iteration whose discriminator classified `expert_accuracy` and `generated_accuracy` of

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "learner/data/gap_filling.hpp"
+#include "learner/methods/gail_trainer.hpp"
 #include "learner/methods/method.hpp"
 #include "learner/nets/indnet.hpp"
 #include "learner/rl/trpo_trainer.hpp"
@@ -31,7 +32,7 @@ struct ImInGailReport {
 };
 
 // The loop.
-class ImInGailTrainer : public Method {
+class ImInGailTrainer : public TrpoImitation {
  public:
   // A trainer for `model` (policy driver, with the cameras the expert was observed by; must outlive it) imitating
   // the sparse expert `sparse` (points in vehicle, then time order).
@@ -46,7 +47,6 @@ class ImInGailTrainer : public Method {
   // One iteration of Algorithm 1, with every figure.
   ImInGailReport step();
 
-  const TrpoTrainer& generator() const { return *generator_; }
   const InDNet& indnet() const { return net_; }
   // What the expert's sparse data gave: gaps to interpolate and vehicles without any.
   const ExpertGaps& expert_gaps() const { return gaps_; }
@@ -55,11 +55,8 @@ class ImInGailTrainer : public Method {
   // "interpolator.adam", "indnet.discriminator", "indnet.discriminator.adam", "indnet.shuffle"; the result is the
   // policy and the interpolator.
   IterationReport iterate() override;
-  std::uint64_t iterations_done() const override { return generator_->iteration(); }
-  std::uint64_t planned_iterations() const override;
   Checkpoint checkpoint() const override;
   kernel::Expected<void> restore(const Checkpoint& checkpoint) override;
-  const TrainableMlp* policy() const override { return &generator_->policy(); }
   TrainedResult result() const override;
   std::uint64_t weight_hash() const override;
   std::vector<std::pair<std::string, std::string>> facts() const override;
@@ -75,7 +72,6 @@ class ImInGailTrainer : public Method {
   kernel::random::RandomStream shuffle_;
   RolloutBatch last_batch_;       // the rollouts the TRPO step just used, for the InDNet update
   Eigen::MatrixXd last_points_;   // their normalised driving points (rewarded, downsampled and discriminated)
-  std::unique_ptr<TrpoTrainer> generator_;
 };
 
 }  // namespace learner

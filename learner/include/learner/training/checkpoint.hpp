@@ -61,7 +61,8 @@ class Checkpoint {
   void put_table(const std::string& name, std::uint64_t columns, std::vector<double> values);
 
   // Restores `into` from the part `name`, refusing a missing part, another kind, or another shape than `into`
-  // has (a network's layers, an optimiser's parameter count): "the checkpoint's policy takes 12 inputs; ...".
+  // has (a network's layers, an optimiser's parameter count): "the checkpoint's policy takes 12 inputs; ...";
+  // `into` is unchanged when refused. (PartRestore restores several parts all or nothing.)
   kernel::Expected<void> restore_network(const std::string& name, TrainableMlp& into) const;
   kernel::Expected<void> restore_adam(const std::string& name, Adam& into) const;
   kernel::Expected<void> restore_stream(const std::string& name, kernel::random::RandomStream& into) const;
@@ -69,6 +70,39 @@ class Checkpoint {
   kernel::Expected<std::vector<double>> table(const std::string& name, std::uint64_t columns) const;
   // The part `name`, or null.
   const CheckpointPart* find(const std::string& name) const;
+};
+
+// Several parts of a checkpoint restored all or nothing: name each part and its target, then check() every one
+// (the first that is missing or of another kind or shape is the error, in the order they were named) and assign()
+// them, or apply() both. A method restores its state as
+//   return PartRestore(c).network("policy", policy_).adam("policy.adam", adam_).stream("shuffle", shuffle_).apply();
+class PartRestore {
+ public:
+  explicit PartRestore(const Checkpoint& checkpoint) : checkpoint_(checkpoint) {}
+  // A network restored into `into` (its layers must be `into`'s).
+  PartRestore& network(const std::string& name, TrainableMlp& into);
+  // A network whose layers must be `like`'s, checked only (another object restores it).
+  PartRestore& network_shaped_like(const std::string& name, const TrainableMlp& like);
+  PartRestore& adam(const std::string& name, Adam& into);
+  PartRestore& stream(const std::string& name, kernel::random::RandomStream& into);
+  // Whether every named part is there and fits its target.
+  kernel::Expected<void> check() const;
+  // Copies every named part into its target (after a successful check()).
+  void assign() const;
+  // check(), then assign() if it succeeded.
+  kernel::Expected<void> apply() const;
+
+ private:
+  struct Item {
+    std::string name;
+    PartKind kind;
+    TrainableMlp* network = nullptr;
+    const TrainableMlp* like = nullptr;
+    Adam* adam = nullptr;
+    kernel::random::RandomStream* stream = nullptr;
+  };
+  const Checkpoint& checkpoint_;
+  std::vector<Item> items_;
 };
 
 // The checkpoint's bytes.
