@@ -99,15 +99,14 @@ Checkpoint BcTrainer::checkpoint() const {
   c.method = "bc";
   c.seed = seed_;
   c.iteration = epochs_done_;
-  c.put_network("policy", policy_);
-  c.put_adam("policy.adam", adam_);
+  c.put_trained("policy", policy_, adam_);
   c.put_stream("shuffle", shuffle_);
   return c;
 }
 
 kernel::Expected<void> BcTrainer::restore(const Checkpoint& c) {
   const PartRestore parts =
-      PartRestore(c).network("policy", policy_).adam("policy.adam", adam_).stream("shuffle", shuffle_);
+      PartRestore(c).trained("policy", policy_, adam_).stream("shuffle", shuffle_);
   if (kernel::Expected<void> fits = parts.check(); !fits.ok()) return fits;
   if (c.find("shuffle")->stream.seed() != seed_) {
     return kernel::Error{"the checkpoint was made with seed " + std::to_string(c.find("shuffle")->stream.seed()) +

@@ -59,8 +59,7 @@ IterationReport GailTrainer::iterate() {
 Checkpoint GailTrainer::checkpoint() const {
   Checkpoint c = generator_->checkpoint();
   c.method = "gail";
-  c.put_network("discriminator", discriminator_);
-  c.put_adam("discriminator.adam", discriminator_adam_);
+  c.put_trained("discriminator", discriminator_, discriminator_adam_);
   c.put_stream("discriminator.shuffle", discriminator_stream_);
   return c;
 }
@@ -69,8 +68,7 @@ kernel::Expected<void> GailTrainer::restore(const Checkpoint& c) {
   // The policy's shape first: a checkpoint made for other features says so, not that the discriminator differs.
   const PartRestore parts = PartRestore(c)
                                 .network_shaped_like("policy", generator_->policy())
-                                .network("discriminator", discriminator_)
-                                .adam("discriminator.adam", discriminator_adam_)
+                                .trained("discriminator", discriminator_, discriminator_adam_)
                                 .stream("discriminator.shuffle", discriminator_stream_);
   if (kernel::Expected<void> fits = parts.check(); !fits.ok()) return fits;
   if (kernel::Expected<void> restored = generator_->restore(c); !restored.ok()) return restored;

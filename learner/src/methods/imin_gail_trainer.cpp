@@ -82,10 +82,8 @@ IterationReport ImInGailTrainer::iterate() {
 Checkpoint ImInGailTrainer::checkpoint() const {
   Checkpoint c = generator_->checkpoint();
   c.method = "imin-gail";
-  c.put_network("interpolator", net_.interpolator());
-  c.put_adam("interpolator.adam", interpolator_adam_);
-  c.put_network("indnet.discriminator", net_.discriminator());
-  c.put_adam("indnet.discriminator.adam", discriminator_adam_);
+  c.put_trained("interpolator", net_.interpolator(), interpolator_adam_);
+  c.put_trained("indnet.discriminator", net_.discriminator(), discriminator_adam_);
   c.put_stream("indnet.shuffle", shuffle_);
   return c;
 }
@@ -93,10 +91,8 @@ Checkpoint ImInGailTrainer::checkpoint() const {
 kernel::Expected<void> ImInGailTrainer::restore(const Checkpoint& c) {
   const PartRestore parts = PartRestore(c)
                                 .network_shaped_like("policy", generator_->policy())
-                                .network("interpolator", net_.interpolator())
-                                .network("indnet.discriminator", net_.discriminator())
-                                .adam("interpolator.adam", interpolator_adam_)
-                                .adam("indnet.discriminator.adam", discriminator_adam_)
+                                .trained("interpolator", net_.interpolator(), interpolator_adam_)
+                                .trained("indnet.discriminator", net_.discriminator(), discriminator_adam_)
                                 .stream("indnet.shuffle", shuffle_);
   if (kernel::Expected<void> fits = parts.check(); !fits.ok()) return fits;
   if (const std::string why = interpolator_structure_error(c.find("interpolator")->network); !why.empty()) {

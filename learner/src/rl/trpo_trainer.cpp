@@ -69,8 +69,7 @@ Checkpoint TrpoTrainer::checkpoint() const {
   c.seed = options_.seed;
   c.iteration = iteration_;
   c.put_network("policy", policy_);
-  c.put_network("value", value_);
-  c.put_adam("value.adam", value_adam_);
+  c.put_trained("value", value_, value_adam_);
   c.put_stream("rollout_seeds", rollout_seeds_);
   c.put_stream("value.shuffle", shuffle_);
   return c;
@@ -79,8 +78,7 @@ Checkpoint TrpoTrainer::checkpoint() const {
 kernel::Expected<void> TrpoTrainer::restore(const Checkpoint& c) {
   const PartRestore parts = PartRestore(c)
                                 .network("policy", policy_)
-                                .network("value", value_)
-                                .adam("value.adam", value_adam_)
+                                .trained("value", value_, value_adam_)
                                 .stream("rollout_seeds", rollout_seeds_)
                                 .stream("value.shuffle", shuffle_);
   if (kernel::Expected<void> fits = parts.check(); !fits.ok()) return fits;

@@ -282,6 +282,11 @@ void Checkpoint::put_adam(const std::string& name, const Adam& adam) {
   p.adam_second = adam.second_moment();
 }
 
+void Checkpoint::put_trained(const std::string& name, const TrainableMlp& network, const Adam& adam) {
+  put_network(name, network);
+  put_adam(name + ".adam", adam);
+}
+
 void Checkpoint::put_stream(const std::string& name, const kernel::random::RandomStream& stream) {
   slot(parts, name, PartKind::stream).stream = stream;
 }
@@ -325,6 +330,10 @@ PartRestore& PartRestore::network(const std::string& name, TrainableMlp& into) {
 PartRestore& PartRestore::network_shaped_like(const std::string& name, const TrainableMlp& like) {
   items_.push_back({name, PartKind::network, nullptr, &like, nullptr, nullptr});
   return *this;
+}
+
+PartRestore& PartRestore::trained(const std::string& name, TrainableMlp& network, Adam& adam) {
+  return this->network(name, network).adam(name + ".adam", adam);
 }
 
 PartRestore& PartRestore::adam(const std::string& name, Adam& into) {

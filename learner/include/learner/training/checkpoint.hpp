@@ -59,6 +59,8 @@ class Checkpoint {
   void put_adam(const std::string& name, const Adam& adam);
   void put_stream(const std::string& name, const kernel::random::RandomStream& stream);
   void put_table(const std::string& name, std::uint64_t columns, std::vector<double> values);
+  // A trained network and its optimiser: the parts `name` and `name`.adam.
+  void put_trained(const std::string& name, const TrainableMlp& network, const Adam& adam);
 
   // Restores `into` from the part `name`, refusing a missing part, another kind, or another shape than `into`
   // has (a network's layers, an optimiser's parameter count): "the checkpoint's policy takes 12 inputs; ...";
@@ -85,6 +87,8 @@ class PartRestore {
   PartRestore& network_shaped_like(const std::string& name, const TrainableMlp& like);
   PartRestore& adam(const std::string& name, Adam& into);
   PartRestore& stream(const std::string& name, kernel::random::RandomStream& into);
+  // A trained network and its optimiser (Checkpoint::put_trained's parts `name` and `name`.adam).
+  PartRestore& trained(const std::string& name, TrainableMlp& network, Adam& adam);
   // Whether every named part is there and fits its target.
   kernel::Expected<void> check() const;
   // Copies every named part into its target (after a successful check()).
