@@ -177,7 +177,7 @@ set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES L
 imin_add_gtest(app_tests LABELS cli LIBRARIES imin_app
   SOURCES apps/commands/experiment_tables_test.cpp apps/formats/c_header_export_test.cpp apps/formats/expert_csv_test.cpp
           apps/formats/shortest_decimal_test.cpp apps/formats/trajectory_row_formatter_test.cpp
-          apps/io/simulation_outputs_test.cpp apps/io/streamed_file_test.cpp)
+          apps/formats/simulation_outputs_test.cpp apps/io/streamed_file_test.cpp)
 
 imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::learner
   SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp

@@ -1,7 +1,7 @@
 # apps/imin: the command line. May use every layer and any file format or presentation concern. Three rooms:
 #   formats/   the files a user hands to imin or gets from it, each a reader and a writer side by side;
 #   io/        the plumbing of a command-line program: atomic writes, locks, child processes, signals, streamed
-#              outputs, errors as exceptions;
+#              files, errors as exceptions;
 #   commands/  one file per subcommand (options, printing, one call into learner/ or kernel/), and the options they
 #              share; command_line.cpp registers them. A command never includes command_line.hpp, io/ includes
 #              neither formats/ nor commands/, formats/ never commands/ (tests/layering checks it).
@@ -32,13 +32,13 @@ add_library(imin_formats STATIC
   formats/run_log.cpp
   formats/run_spec.cpp
   formats/shortest_decimal.cpp
+  formats/simulation_outputs.cpp
   formats/trajectory_csv.cpp
   formats/trajectory_row_formatter.cpp
   io/atomic_file.cpp
   io/child_process.cpp
   io/folder_lock.cpp
   io/interruption.cpp
-  io/simulation_outputs.cpp
   io/streamed_file.cpp
 )
 target_include_directories(imin_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

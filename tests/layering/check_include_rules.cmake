@@ -3,6 +3,9 @@
 #   nn/               may include hal/ only; kernel/ may include hal/ and nn/; neither reaches learner/ or apps/;
 #   kernel/ and nn/   include no I/O, clock, thread or <random> header, C++ or C (<cstdio>, <stdio.h>, <time.h>,
 #                     <pthread.h>, <unistd.h>, <sys/...>);
+#   learner/          never reaches the command line (apps/imin's rooms commands/, formats/, io/);
+#   apps/imin/        in rooms, each only below itself: io/ includes neither formats/ nor commands/, formats/ never
+#                     commands/, and no file but main.cpp includes the dispatcher command_line.hpp;
 #   everywhere        no <random>, no std::*_distribution, no std::lgamma (not thread-safe);
 #   build files       every CMakeLists.txt, *.cmake and CMakePresets.json of the tree: no flag that lets the
 #                     compiler change floating-point results (-ffast-math, -Ofast, -ffp-contract=fast or =on,
@@ -39,6 +42,12 @@ check_layer(nn "\"(kernel|learner|apps)/" "" "nn/ may include only hal/")
 check_layer(nn "${io_clock_thread}" "" "nn/ includes no I/O, clock, thread or random header")
 check_layer(kernel "${upper_layers}" "" "kernel/ may include only hal/, nn/, Eigen and SUNDIALS")
 check_layer(kernel "${io_clock_thread}" "" "kernel/ includes no I/O, clock, thread or random header")
+
+set(app_rooms "\"(commands|formats|io)/|\"command_line\\.hpp\"")
+check_layer(learner "${app_rooms}" "" "learner/ never reaches the command line")
+check_layer(apps/imin/io "\"(commands|formats)/|\"command_line\\.hpp\"" "" "apps/imin/io/ is plumbing: it includes neither formats/ nor commands/")
+check_layer(apps/imin/formats "\"commands/|\"command_line\\.hpp\"" "" "apps/imin/formats/ never includes a command")
+check_layer(apps/imin/commands "\"command_line\\.hpp\"" "" "a command never includes the dispatcher")
 
 # Project-wide determinism rules, on every source of ours.
 file(GLOB_RECURSE all_sources ${SOURCE_DIR}/hal/* ${SOURCE_DIR}/nn/* ${SOURCE_DIR}/kernel/* ${SOURCE_DIR}/learner/*

@@ -16,7 +16,7 @@
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "hal/file.hpp"
 #include "io/interruption.hpp"
-#include "io/simulation_outputs.hpp"
+#include "formats/simulation_outputs.hpp"
 #include "kernel/simulator.hpp"
 #include "formats/program_version.hpp"
 #include "formats/run_log.hpp"

@@ -1,4 +1,4 @@
-#include "io/simulation_outputs.hpp"
+#include "formats/simulation_outputs.hpp"
 
 #include <cstdio>
 #include <stdexcept>

@@ -2,7 +2,7 @@
 // thread (the default hand-over), and with the stepping thread formatting every batch ahead of the writer (the
 // path taken when the writer falls behind, forced here so that a run always takes it). A run dropped before its
 // commit leaves its folder empty.
-#include "io/simulation_outputs.hpp"
+#include "formats/simulation_outputs.hpp"
 
 #include <gtest/gtest.h>
 
