@@ -39,6 +39,7 @@ add_library(imin_formats STATIC
   io/child_process.cpp
   io/folder_lock.cpp
   io/interruption.cpp
+  io/progress_line.cpp
   io/streamed_file.cpp
 )
 target_include_directories(imin_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

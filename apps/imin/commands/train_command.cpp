@@ -1,7 +1,5 @@
 #include "commands/train_command.hpp"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +13,7 @@
 #include "formats/model_io.hpp"
 #include "io/atomic_file.hpp"
 #include "io/interruption.hpp"
+#include "io/progress_line.hpp"
 #include "io/value_or_throw.hpp"
 #include "learner/nets/float_mlp.hpp"
 #include "learner/training/runner.hpp"
@@ -64,14 +63,16 @@ const learner::MethodKind& checked_kind(const TrainOptions& o) {
   return *kind;
 }
 
-// One line per iteration: rewritten in place on a terminal, plain lines otherwise.
-void show(const std::string& line, bool last) {
-  if (isatty(2) != 0) {
-    std::fprintf(stderr, "\r%-110s%s", line.c_str(), last ? "\n" : "");
-  } else {
-    std::fprintf(stderr, "%s\n", line.c_str());
-  }
+
+// How the runner talks to the terminal: progress lines, notes on stderr, and a stop on SIGINT or SIGTERM.
+learner::RunnerHooks hooks() {
+  learner::RunnerHooks h;
+  h.show = show_progress;
+  h.note = [](const std::string& note) { std::fprintf(stderr, "%s\n", note.c_str()); };
+  h.stop_requested = [] { return interruption_signal() != 0; };
+  return h;
 }
+
 
 void train(const CLI::App& command, TrainOptions o) {
   const learner::MethodKind& kind = checked_kind(o);
@@ -132,23 +133,17 @@ void train(const CLI::App& command, TrainOptions o) {
     std::fprintf(stderr, "warning: %s: %s\n", expert_path.c_str(), warning.c_str());
   }
   const std::string checkpoint_path = o.out + ".ckpt", log_path = o.out + ".train.log";
-  learner::RunnerHooks hooks;
-  hooks.show = show;
-  hooks.note = [](const std::string& note) { std::fprintf(stderr, "%s\n", note.c_str()); };
-  hooks.stop_requested = [] { return interruption_signal() != 0; };
+  create_parent_folder(o.out);
   const learner::Resume resume = o.resume ? learner::Resume::always : o.fresh ? learner::Resume::never
                                                                                : learner::Resume::automatic;
   const learner::TrainingOutcome outcome =
-      value_or_throw(learner::run_training(*method, kind, o.seed, header, checkpoint_path, log_path, resume, hooks));
+      value_or_throw(learner::run_training(*method, kind, o.seed, header, checkpoint_path, log_path, resume, hooks()));
   if (outcome.stopped) {
     throw Interrupted(interruption_signal(), checkpoint_path + " holds " + std::to_string(outcome.done) + " " +
                                                  kind.unit + "s; rerun the same command to continue");
   }
   const learner::TrainedResult result = method->result();
-  if (!result.summary.empty()) {
-    const learner::IterationReport summary{outcome.done, result.summary};
-    show(learner::progress_line("result after " + kind.unit + "s", summary, outcome.done, 0.0, 0, 0), true);
-  }
+  if (!result.summary.empty()) show_progress("result:" + learner::figures_text(result.summary), true);
   std::printf("wrote %s (%s, %s)\n", write_trained_result(result, o.out).c_str(), checkpoint_path.c_str(),
               log_path.c_str());
 }

@@ -70,14 +70,21 @@ kernel::Expected<void> restore_from(Method& method, const MethodKind& kind, std:
 
 }  // namespace
 
+std::string figures_text(const std::vector<Figure>& figures) {
+  std::string text;
+  char value[64];
+  for (const Figure& f : figures) {
+    std::snprintf(value, sizeof value, "%.*f", f.decimals, f.value);
+    text += "  " + f.name + " " + value;
+  }
+  return text;
+}
+
 std::string progress_line(const std::string& unit, const IterationReport& report, std::uint64_t planned,
                           double elapsed_s, std::uint64_t done_here, std::uint64_t left) {
-  std::string line = unit + " " + std::to_string(report.iteration) + "/" + std::to_string(planned);
+  std::string line = unit + " " + std::to_string(report.iteration) + "/" + std::to_string(planned) +
+                     figures_text(report.figures);
   char value[64];
-  for (const Figure& f : report.figures) {
-    std::snprintf(value, sizeof value, "%.*f", f.decimals, f.value);
-    line += "  " + f.name + " " + value;
-  }
   const double eta = done_here > 0 ? elapsed_s / static_cast<double>(done_here) * static_cast<double>(left) : 0.0;
   std::snprintf(value, sizeof value, "  %.0f s, ETA %.0f s", elapsed_s, eta);
   return line + value;

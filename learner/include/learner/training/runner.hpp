@@ -48,6 +48,9 @@ kernel::Expected<TrainingOutcome> run_training(Method& method, const MethodKind&
                                                const TrainLog& header, const std::string& checkpoint_path,
                                                const std::string& log_path, Resume resume, const RunnerHooks& hooks);
 
+// Figures as a line's text: "  name value  name value" with each figure's decimals.
+std::string figures_text(const std::vector<Figure>& figures);
+
 // The progress line of an iteration: "<unit> k/N  name value ...  <elapsed> s, ETA <left> s".
 std::string progress_line(const std::string& unit, const IterationReport& report, std::uint64_t planned,
                           double elapsed_s, std::uint64_t done_here, std::uint64_t left);
