@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "learner/nets/float_mlp.hpp"
 #include "learner/export/quantizer.hpp"
+#include "learner/nets/float_mlp.hpp"
 #include "nn/mlp.hpp"
 
 namespace {

@@ -6,12 +6,12 @@
 
 #include <vector>
 
+#include "formats/trajectory_csv.hpp"
+#include "formats/trajectory_row_formatter.hpp"
 #include "kernel/model_builder.hpp"
 #include "kernel/simulator.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 #include "kernel/state_hash.hpp"
-#include "formats/trajectory_csv.hpp"
-#include "formats/trajectory_row_formatter.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include "kernel/random/samplers.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 #include "learner/distributions/beta_policy.hpp"
-#include "learner/nets/discriminator.hpp"
 #include "learner/methods/gail_trainer.hpp"
+#include "learner/nets/discriminator.hpp"
 #include "learner/rl/trpo.hpp"
 
 namespace {
@@ -31,8 +31,8 @@ learner::RolloutBatch synthetic_batch(const learner::TrainableMlp& policy) {
     batch.rewards.push_back(1.0 - batch.actions.back());
   }
   for (std::uint32_t t = 0; t < 50; ++t) {
-    batch.trajectories.push_back({0, t, t * 100u, 100u, t % 2 == 0 ? kernel::TrajectoryEnd::exit
-                                                                     : kernel::TrajectoryEnd::time_limit});
+    batch.trajectories.push_back(
+        {0, t, t * 100u, 100u, t % 2 == 0 ? kernel::TrajectoryEnd::exit : kernel::TrajectoryEnd::time_limit});
   }
   batch.bootstrap_observations = Eigen::MatrixXd::Constant(11, 50, 0.5);
   return batch;

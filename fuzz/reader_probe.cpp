@@ -5,18 +5,18 @@
 #include <string_view>
 
 #include "formats/expert_csv.hpp"
+#include "formats/krauss_model_file.hpp"
+#include "formats/model_io.hpp"
+#include "formats/run_log.hpp"
 #include "kernel/model_builder.hpp"
 #include "kernel/spec/cityflow_flow.hpp"
 #include "kernel/spec/cityflow_roadnet.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 #include "kernel/spec/signal_plan.hpp"
-#include "formats/krauss_model_file.hpp"
 #include "learner/training/checkpoint.hpp"
 #include "learner/training/train_log.hpp"
-#include "formats/model_io.hpp"
 #include "nn/mlp.hpp"
-#include "formats/run_log.hpp"
 
 namespace imin_fuzz {
 namespace {
@@ -60,8 +60,8 @@ ProbeOutcome outcome_of(const kernel::Expected<T>& read, std::string_view file) 
   outcome.message = read.error().message;
   const std::string_view m = outcome.message;
   if (m.empty() || m.find('\n') != std::string_view::npos || m.substr(0, file.size()) != file) {
-    outcome.violation = "unclear refusal (expected one line starting with '" + std::string(file) + "'): '" +
-                        outcome.message + "'";
+    outcome.violation =
+        "unclear refusal (expected one line starting with '" + std::string(file) + "'): '" + outcome.message + "'";
   }
   return outcome;
 }
@@ -88,10 +88,10 @@ void run_model_once(const nn::Model& model) {
 }  // namespace
 
 const std::vector<std::string>& reader_names() {
-  static const std::vector<std::string> names = {
-      "cityflow_config", "cityflow_roadnet", "cityflow_flow",       "signal_plan",       "trajectory_csv",
-      "model_file",      "run_log",          "training_checkpoint", "krauss_model_file", "train_log",
-      "model_file_body", "training_checkpoint_body"};
+  static const std::vector<std::string> names = {"cityflow_config", "cityflow_roadnet",    "cityflow_flow",
+                                                 "signal_plan",     "trajectory_csv",      "model_file",
+                                                 "run_log",         "training_checkpoint", "krauss_model_file",
+                                                 "train_log",       "model_file_body",     "training_checkpoint_body"};
   return names;
 }
 
@@ -107,7 +107,8 @@ ProbeOutcome probe_reader(const std::string& reader, const std::uint8_t* data, s
     return probe_reader(reader.substr(0, reader.size() - 5), fixed.data(), fixed.size());
   }
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (reader == "cityflow_roadnet") return outcome_of(kernel::spec::load_cityflow_roadnet(text, kInputName), kInputName);
+  if (reader == "cityflow_roadnet")
+    return outcome_of(kernel::spec::load_cityflow_roadnet(text, kInputName), kInputName);
   if (reader == "cityflow_flow") {
     return outcome_of(kernel::spec::load_cityflow_flow(text, kInputName, hangzhou_1x1().network), kInputName);
   }

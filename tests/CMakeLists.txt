@@ -168,6 +168,11 @@ add_test(NAME embedded.symbol_rules_refuse_a_violating_library
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_forbidden_symbols_refuse.cmake)
 set_tests_properties(embedded.symbol_rules_refuse_a_violating_library PROPERTIES LABELS "embedded;toolchain")
 
+# The files clang-format keeps (tools/formatted-files) are as it writes them.
+find_program(IMIN_CLANG_FORMAT clang-format)
+add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-format ${IMIN_CLANG_FORMAT})
+set_tests_properties(style.clang_format PROPERTIES LABELS layering)
+
 # The negative control of layering.include_rules: a tree that breaks each rule once must be refused, naming each.
 add_test(NAME layering.include_rules_refuse_a_violating_tree
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering

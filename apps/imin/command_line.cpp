@@ -7,12 +7,12 @@
 
 #include "commands/eval_command.hpp"
 #include "commands/experiment_command.hpp"
-#include "commands/interpolate_command.hpp"
-#include "io/interruption.hpp"
-#include "commands/train_command.hpp"
 #include "commands/export_command.hpp"
+#include "commands/interpolate_command.hpp"
 #include "commands/simulate_command.hpp"
+#include "commands/train_command.hpp"
 #include "formats/program_version.hpp"
+#include "io/interruption.hpp"
 
 namespace imin_app {
 namespace {

@@ -35,11 +35,14 @@ learner::Checkpoint checkpoint(const std::string& method, std::uint32_t features
   c.method = method;
   c.seed = 1;
   c.iteration = 1;
-  const learner::TrainableMlp policy = learner::initial_trainable_mlp({features, 32, 32, 2}, nn::Activation::tanh, 1, 1);
+  const learner::TrainableMlp policy =
+      learner::initial_trainable_mlp({features, 32, 32, 2}, nn::Activation::tanh, 1, 1);
   c.put_network("policy", policy);
   if (method == "gail") {
-    const learner::TrainableMlp value = learner::initial_trainable_mlp({features, 32, 32, 1}, nn::Activation::tanh, 1, 2);
-    const learner::TrainableMlp d = learner::initial_trainable_mlp({features + 1, 32, 32, 1}, nn::Activation::tanh, 1, 3);
+    const learner::TrainableMlp value =
+        learner::initial_trainable_mlp({features, 32, 32, 1}, nn::Activation::tanh, 1, 2);
+    const learner::TrainableMlp d =
+        learner::initial_trainable_mlp({features + 1, 32, 32, 1}, nn::Activation::tanh, 1, 3);
     c.put_network("value", value);
     c.put_adam("value.adam", learner::Adam(value.parameter_count(), {}));
     c.put_stream("rollout_seeds", kernel::random::RandomStream(1, 3));

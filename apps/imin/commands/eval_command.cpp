@@ -23,7 +23,7 @@ struct EvalOptions {
   std::string driver;  // instead of a model: the oracle, a driver model of the kernel re-simulated
   std::string expert;
   bool from_first_step = false;  // the expert records each vehicle first after its first step
-  std::string tracks;  // where to write the expert's, its sightings' and the generated trajectories
+  std::string tracks;            // where to write the expert's, its sightings' and the generated trajectories
   bool json = false;
 };
 
@@ -62,7 +62,8 @@ void add_eval_command(CLI::App& app) {
       command->add_option("--driver", options->driver,
                           "Instead of --model: a driver model of the kernel (the oracle: the expert's own model)");
   model->excludes(driver);
-  command->add_option("--idm-spread", options->spec.idm_spread, "--driver idm: relative spread of per-vehicle parameters");
+  command->add_option("--idm-spread", options->spec.idm_spread,
+                      "--driver idm: relative spread of per-vehicle parameters");
   command->add_option("--idm-noise", options->spec.idm_noise_mps2, "--driver idm: acceleration noise, m/s^2");
   command->add_flag("--expert-from-first-step", options->from_first_step,
                     "The expert's dense.csv records each vehicle first after its first step, as the paper's "
@@ -107,16 +108,21 @@ void add_eval_command(CLI::App& app) {
       write_file_or_throw(options->tracks, tracks_csv(c.expert, observed, c.generated, run.model));
     }
     if (options->json) {
-      const nlohmann::json out = {{"rmse_time_s", m.rmse_time_s},         {"rmse_pos_km", m.rmse_pos_km},
-                                  {"rmse_speed_mps", m.rmse_speed_mps},   {"expert_vehicles", m.expert_vehicles},
-                                  {"timed_vehicles", m.timed_vehicles},   {"missing_vehicles", m.missing_vehicles},
-                                  {"seconds", m.seconds},                 {"travel_time", c.first_lap ? "first lap" : "trip"}};
+      const nlohmann::json out = {{"rmse_time_s", m.rmse_time_s},
+                                  {"rmse_pos_km", m.rmse_pos_km},
+                                  {"rmse_speed_mps", m.rmse_speed_mps},
+                                  {"expert_vehicles", m.expert_vehicles},
+                                  {"timed_vehicles", m.timed_vehicles},
+                                  {"missing_vehicles", m.missing_vehicles},
+                                  {"seconds", m.seconds},
+                                  {"travel_time", c.first_lap ? "first lap" : "trip"}};
       std::printf("%s\n", out.dump().c_str());
     } else {
-      std::printf("rmse_time_s %.6g (%zu vehicles, %s)\nrmse_pos_km %.6g\nrmse_speed_mps %.6g\n"
-                  "expert vehicles %zu, of them never driven by the model %zu, over %zu s\n",
-                  m.rmse_time_s, m.timed_vehicles, c.first_lap ? "first lap" : "whole trip", m.rmse_pos_km,
-                  m.rmse_speed_mps, m.expert_vehicles, m.missing_vehicles, m.seconds);
+      std::printf(
+          "rmse_time_s %.6g (%zu vehicles, %s)\nrmse_pos_km %.6g\nrmse_speed_mps %.6g\n"
+          "expert vehicles %zu, of them never driven by the model %zu, over %zu s\n",
+          m.rmse_time_s, m.timed_vehicles, c.first_lap ? "first lap" : "whole trip", m.rmse_pos_km, m.rmse_speed_mps,
+          m.expert_vehicles, m.missing_vehicles, m.seconds);
     }
   });
 }

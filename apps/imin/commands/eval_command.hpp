@@ -1,6 +1,6 @@
-// `imin eval`: a policy model (or a calibrated Krauss parameter file) drives every vehicle of a scenario with the expert's spawns (the Beta mean), and its
-// trajectories are compared with the expert's dense.csv: RMSE of travel time (s; the first lap on a ring), of
-// position (km) and of speed (m/s), with the vehicle counts they cover.
+// `imin eval`: a policy model (or a calibrated Krauss parameter file) drives every vehicle of a scenario with the
+// expert's spawns (the Beta mean), and its trajectories are compared with the expert's dense.csv: RMSE of travel time
+// (s; the first lap on a ring), of position (km) and of speed (m/s), with the vehicle counts they cover.
 #pragma once
 
 namespace CLI {

@@ -83,8 +83,8 @@ ex::PlanOptions plan_options(const ExperimentOptions& o) {
   for (const std::string& m : plan.methods) {
     const std::vector<std::string> known = ex::table2_methods();
     if (std::find(known.begin(), known.end(), m) == known.end()) {
-      throw std::runtime_error("--methods " + o.methods + ": unknown method '" + m +
-                               "'; expected " + learner::method_names(learner::builtin_methods(), ", ") + " or oracle");
+      throw std::runtime_error("--methods " + o.methods + ": unknown method '" + m + "'; expected " +
+                               learner::method_names(learner::builtin_methods(), ", ") + " or oracle");
     }
   }
   // Table 3 and the sparsity study are on Ring and Intersection, as in the paper (of those that are run).
@@ -93,11 +93,13 @@ ex::PlanOptions plan_options(const ExperimentOptions& o) {
     if (n == "ring" || n == "intersection") small.push_back(n);
   }
   plan.two_step_scenarios = o.two_step_scenarios == "default" ? small
-                            : o.two_step_scenarios == "none"  ? std::vector<std::string>{}
-                                                              : datasets_of("--two-step-scenarios", o.two_step_scenarios);
+                            : o.two_step_scenarios == "none"
+                                ? std::vector<std::string>{}
+                                : datasets_of("--two-step-scenarios", o.two_step_scenarios);
   plan.sparsity_scenarios = o.sparsity_scenarios == "default" ? small
-                            : o.sparsity_scenarios == "none"  ? std::vector<std::string>{}
-                                                              : datasets_of("--sparsity-scenarios", o.sparsity_scenarios);
+                            : o.sparsity_scenarios == "none"
+                                ? std::vector<std::string>{}
+                                : datasets_of("--sparsity-scenarios", o.sparsity_scenarios);
   for (const std::string& r : split(o.rates)) {
     int rate = 0;
     try {
@@ -203,7 +205,8 @@ std::vector<ex::RunResult> run_grid(const std::vector<ex::Run>& runs, const ex::
     *kept += was_kept ? 1 : 0;
     std::printf("[%zu/%zu] %s: rmse_time %.3f s, rmse_pos %.3f km, rmse_speed %.3f m/s (%s)\n", finished, runs.size(),
                 run.key().c_str(), r.rmse_time_s, r.rmse_pos_km, r.rmse_speed_mps,
-                was_kept ? "kept from an earlier run" : (std::to_string(static_cast<int>(r.train_seconds + r.eval_seconds + 0.5)) + " s").c_str());
+                was_kept ? "kept from an earlier run"
+                         : (std::to_string(static_cast<int>(r.train_seconds + r.eval_seconds + 0.5)) + " s").c_str());
     std::fflush(stdout);
   });
   if (interruption_signal() != 0) {
@@ -228,8 +231,8 @@ struct Tables {
 void write_tables(const fs::path& root, const Tables& t) {
   write_file_or_throw(root / "table1.json", t.t1.dump(2) + "\n");
   write_file_or_throw(root / "table1.md", ex::table1_markdown(t.t1));
-  for (const auto& [name, table] : {std::pair<const char*, const json*>{"table2", &t.t2}, {"table3", &t.t3},
-                                    {"sparsity", &t.sparsity}}) {
+  for (const auto& [name, table] :
+       {std::pair<const char*, const json*>{"table2", &t.t2}, {"table3", &t.t3}, {"sparsity", &t.sparsity}}) {
     if (table->empty()) continue;
     write_file_or_throw(root / (std::string(name) + ".json"), table->dump(2) + "\n");
     write_file_or_throw(root / (std::string(name) + ".csv"), ex::table_csv(*table));
@@ -260,9 +263,9 @@ std::vector<std::string> draw_figures(const fs::path& root, const std::vector<ex
 
 // What experiment.json records: the grid, its budgets and each invocation of the command on this folder (so that a
 // folder finished by a rerun still shows what the runs took when they were made).
-json experiment_record(const fs::path& root, const ExperimentOptions& o, const ex::PlanOptions& plan,
-                       std::size_t runs, std::size_t experts, std::size_t kept, int jobs,
-                       const std::vector<ex::RunResult>& results, double wall) {
+json experiment_record(const fs::path& root, const ExperimentOptions& o, const ex::PlanOptions& plan, std::size_t runs,
+                       std::size_t experts, std::size_t kept, int jobs, const std::vector<ex::RunResult>& results,
+                       double wall) {
   json invocations = json::array();
   if (fs::exists(root / "experiment.json")) {
     const json previous = json::parse(read_text(root / "experiment.json"), nullptr, false);
@@ -280,12 +283,13 @@ json experiment_record(const fs::path& root, const ExperimentOptions& o, const e
           {"seeds", plan.seeds},
           {"sparsity_seeds", plan.sparsity_seeds},
           {"quick", o.quick},
-          {"budget", {{"gail_iterations", plan.budget.gail_iterations},
-                      {"hangzhou_gail_iterations", plan.budget.large_gail_iterations},
-                      {"bc_epochs", plan.budget.bc_epochs},
-                      {"cfm_rs_draws", plan.budget.cfm_draws},
-                      {"cfm_ts_moves", plan.budget.cfm_moves},
-                      {"interpolator_epochs", plan.budget.interpolator_epochs}}},
+          {"budget",
+           {{"gail_iterations", plan.budget.gail_iterations},
+            {"hangzhou_gail_iterations", plan.budget.large_gail_iterations},
+            {"bc_epochs", plan.budget.bc_epochs},
+            {"cfm_rs_draws", plan.budget.cfm_draws},
+            {"cfm_ts_moves", plan.budget.cfm_moves},
+            {"interpolator_epochs", plan.budget.interpolator_epochs}}},
           {"run_seconds_summed", run_seconds},
           {"wall_seconds", wall},
           {"invocations", invocations}};
@@ -316,9 +320,9 @@ void run_experiment(const ExperimentOptions& o) {
   write_tables(root, tables);
   const std::vector<std::string> figures = draw_figures(root, runs, tables.sparsity);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  write_file_or_throw(root / "experiment.json",
-                      experiment_record(root, o, plan, runs.size(), experts.size(), kept, jobs, results, wall).dump(2) +
-                          "\n");
+  write_file_or_throw(
+      root / "experiment.json",
+      experiment_record(root, o, plan, runs.size(), experts.size(), kept, jobs, results, wall).dump(2) + "\n");
   if (!tables.t2.empty()) {
     std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
                 ex::table2_markdown(tables.t2).c_str());
@@ -332,7 +336,8 @@ void run_experiment(const ExperimentOptions& o) {
 
 void add_experiment_command(CLI::App& app) {
   auto o = std::make_shared<ExperimentOptions>();
-  CLI::App* command = app.add_subcommand("experiment", "Regenerate the paper's tables and figures over scenarios and seeds");
+  CLI::App* command =
+      app.add_subcommand("experiment", "Regenerate the paper's tables and figures over scenarios and seeds");
   command->add_option("--scenarios", o->scenarios, "Table 2's datasets (ring, intersection, la_1x4, hangzhou_4x4)")
       ->capture_default_str();
   command->add_option("--methods", o->methods, "Table 2's methods")->capture_default_str();
@@ -342,27 +347,34 @@ void add_experiment_command(CLI::App& app) {
   command->add_option("--jobs", o->jobs, "Runs at once (default: the processor count); results do not depend on it")
       ->check(CLI::Range(1, 256));
   command->add_flag("--quick", o->quick, "Small budgets (20 iterations; the README's main job uses this on ring)");
-  command->add_option("--two-step-scenarios", o->two_step_scenarios,
-                      "Table 3's datasets (default: ring and intersection among --scenarios; none: skip)")
+  command
+      ->add_option("--two-step-scenarios", o->two_step_scenarios,
+                   "Table 3's datasets (default: ring and intersection among --scenarios; none: skip)")
       ->capture_default_str();
-  command->add_option("--sparsity-scenarios", o->sparsity_scenarios,
-                      "The sparsity study's datasets (default: ring and intersection among --scenarios; none: skip)")
+  command
+      ->add_option("--sparsity-scenarios", o->sparsity_scenarios,
+                   "The sparsity study's datasets (default: ring and intersection among --scenarios; none: skip)")
       ->capture_default_str();
-  command->add_option("--sparsity-seeds", o->sparsity_seeds,
-                      "Seeds of the sparsity study (at most --seeds; default 3, so that the full run fits in an hour)")
+  command
+      ->add_option("--sparsity-seeds", o->sparsity_seeds,
+                   "Seeds of the sparsity study (at most --seeds; default 3, so that the full run fits in an hour)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   command->add_option("--rates", o->rates, "The sparsity study's sampling rates, percent")->capture_default_str();
   command->add_option("--iterations", o->iterations, "GAIL and ImIn-GAIL iterations (default 50; --quick 20)")
       ->check(CLI::Range(1, 100000));
-  command->add_option("--hangzhou-iterations", o->large_iterations,
-                      "The same on hangzhou_4x4 (default 25, to fit the hour; --quick 20)")
+  command
+      ->add_option("--hangzhou-iterations", o->large_iterations,
+                   "The same on hangzhou_4x4 (default 25, to fit the hour; --quick 20)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--bc-epochs", o->bc_epochs, "BC epochs (default 50; --quick 20)")->check(CLI::Range(1, 100000));
-  command->add_option("--cfm-draws", o->cfm_draws, "CFM-RS draws (default 100; --quick 30)")->check(CLI::Range(1, 100000));
-  command->add_option("--cfm-moves", o->cfm_moves, "CFM-TS moves (default 30; --quick 10)")->check(CLI::Range(1, 100000));
-  command->add_option("--interpolator-epochs", o->interpolator_epochs,
-                      "Two-step: the interpolator's pretraining epochs (default 50; --quick 20)")
+  command->add_option("--cfm-draws", o->cfm_draws, "CFM-RS draws (default 100; --quick 30)")
+      ->check(CLI::Range(1, 100000));
+  command->add_option("--cfm-moves", o->cfm_moves, "CFM-TS moves (default 30; --quick 10)")
+      ->check(CLI::Range(1, 100000));
+  command
+      ->add_option("--interpolator-epochs", o->interpolator_epochs,
+                   "Two-step: the interpolator's pretraining epochs (default 50; --quick 20)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--out", o->out, "The experiment's folder")->required();
   command->callback([o, seeds] {
@@ -376,8 +388,8 @@ void add_experiment_command(CLI::App& app) {
     } catch (const std::exception& error) {
       // A child stopped by the signal fails its step; what the user needs to know is that nothing was lost.
       if (interruption_signal() != 0) {
-        throw Interrupted(interruption_signal(), "finished runs are kept in " + options.out +
-                                                     "; rerun the same command to continue");
+        throw Interrupted(interruption_signal(),
+                          "finished runs are kept in " + options.out + "; rerun the same command to continue");
       }
       throw;
     }

@@ -32,10 +32,12 @@ void add_export_command(CLI::App& app) {
       ->default_str("none");
   command->add_option("--format", options->format, "c-header or imn")->default_str("c-header");
   command->add_option("--prefix", options->prefix, "Prefix of every C identifier")->default_str("imin_policy");
-  command->add_option("--max-action-error", options->max_action_error,
-                      "int16: refuse when the action (0-1) differs from float32 by more than this on the feature box "
-                      "(an interpolator: its outputs, as a fraction of their range)")
-      ->default_str("0.01")->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--max-action-error", options->max_action_error,
+                   "int16: refuse when the action (0-1) differs from float32 by more than this on the feature box "
+                   "(an interpolator: its outputs, as a fraction of their range)")
+      ->default_str("0.01")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--out", options->out, "Output file")->required();
   command->callback([options] {
     if (options->quantize != "none" && options->quantize != "int16") {
@@ -65,14 +67,17 @@ void add_export_command(CLI::App& app) {
       const learner::QuantizationCheck check = learner::check_quantization(model, chosen, quantized);
       if (check.policy) {
         const learner::QuantizationReport& report = check.report;
-        std::printf("action error of int16 against float32 over %zu points of the feature box: worst %.2e, mean "
-                    "%.2e; guaranteed bound %.2e; output pre-activations up to %.2f (Q3.12 holds 8)\n",
-                    check.points, report.worst_action_error, report.mean_action_error, report.action_error_bound,
-                    report.layers.back().pre_activation_bound);
+        std::printf(
+            "action error of int16 against float32 over %zu points of the feature box: worst %.2e, mean "
+            "%.2e; guaranteed bound %.2e; output pre-activations up to %.2f (Q3.12 holds 8)\n",
+            check.points, report.worst_action_error, report.mean_action_error, report.action_error_bound,
+            report.layers.back().pre_activation_bound);
       }
       if (check.interpolator) {
-        std::printf("output error of int16 against float32 over %zu interpolator inputs: worst %.2e, mean %.2e (of the "
-                    "[-1, 1] range)\n", check.points, check.worst_output_error, check.mean_output_error);
+        std::printf(
+            "output error of int16 against float32 over %zu interpolator inputs: worst %.2e, mean %.2e (of the "
+            "[-1, 1] range)\n",
+            check.points, check.worst_output_error, check.mean_output_error);
       }
       value_or_throw(learner::accept_quantization(check, options->max_action_error, options->model));
       bytes.assign(nn::model_file_bytes(quantized.mlp()), 0);

@@ -44,7 +44,8 @@ std::string filled_csv(const kernel::Model& model, const learner::ExpertTrajecto
     bool observed;
   };
   std::vector<Row> rows;
-  for (const learner::ExpertPoint& p : sparse.points) rows.push_back({p.ordinal, p.time_ms, p.route_m, p.speed_mps, true});
+  for (const learner::ExpertPoint& p : sparse.points)
+    rows.push_back({p.ordinal, p.time_ms, p.route_m, p.speed_mps, true});
   for (std::size_t q = 0; q < f.gaps.queries.size(); ++q) {
     const learner::InterpolationPlace& w = f.gaps.queries.places[q];
     rows.push_back({w.ordinal, w.time_ms, f.where[q].route_m, f.where[q].speed_mps, false});
@@ -65,16 +66,19 @@ std::string filled_csv(const kernel::Model& model, const learner::ExpertTrajecto
 void add_interpolate_command(CLI::App& app) {
   auto options = std::make_shared<InterpolateOptions>();
   CLI::App* command = app.add_subcommand(
-      "interpolate", "Fill the gaps between an expert's sightings (linear, pchip, kalman or a trained indnet interpolator)");
+      "interpolate",
+      "Fill the gaps between an expert's sightings (linear, pchip, kalman or a trained indnet interpolator)");
   command->add_option("--method", options->method, "linear, pchip, kalman or indnet")->required();
   command->add_option("--model", options->spec.model, "indnet: the trained interpolator (.imn, float32 or int16)");
   add_scenario_options(*command, options->spec, ScenarioRole::expert);
   command->add_option("--expert", options->expert, "The expert's folder: sparse.csv (and dense.csv to score against)")
       ->required();
-  command->add_option("--kalman-q", options->noise.acceleration_density,
-                      "kalman: white-acceleration density, m^2/s^3")->default_str("3")->check(CLI::PositiveNumber);
-  command->add_option("--out", options->out,
-                      "The recovered trajectories: CSV vehicle_id,t_s,route_m,speed_mps,observed")->required();
+  command->add_option("--kalman-q", options->noise.acceleration_density, "kalman: white-acceleration density, m^2/s^3")
+      ->default_str("3")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--out", options->out, "The recovered trajectories: CSV vehicle_id,t_s,route_m,speed_mps,observed")
+      ->required();
   command->add_flag("--json", options->json, "Print one JSON object");
   command->callback([options] {
     const InterpolateOptions& o = *options;
@@ -85,18 +89,19 @@ void add_interpolate_command(CLI::App& app) {
     spec.driver = "cityflow";
     spec.cameras = "none";
     spec.model.clear();
-    spec.duration_s = std::max(1.0, std::max(expert_last_time_s(sparse_path), has_truth ? expert_last_time_s(dense_path) : 0.0) + 1.0);
+    spec.duration_s = std::max(
+        1.0, std::max(expert_last_time_s(sparse_path), has_truth ? expert_last_time_s(dense_path) : 0.0) + 1.0);
     const kernel::Model model = value_or_throw(prepare_run(spec)).model;
     const learner::ExpertTrajectories sparse = value_or_throw(read_expert_csv(sparse_path, model));
     LoadedModelFile interpolator;
     if (o.method == "indnet") {
-      if (o.spec.model.empty()) throw std::runtime_error("--method indnet: expected --model with a trained interpolator (.imn)");
+      if (o.spec.model.empty())
+        throw std::runtime_error("--method indnet: expected --model with a trained interpolator (.imn)");
       interpolator = value_or_throw(load_model_file(o.spec.model));
     }
-    const learner::FilledGaps f =
-        value_or_throw(learner::fill_expert_gaps(o.method, sparse, model.interval_ms,
-                                                 o.method == "indnet" ? &interpolator.model : nullptr, o.spec.model,
-                                                 20.0, o.noise));
+    const learner::FilledGaps f = value_or_throw(
+        learner::fill_expert_gaps(o.method, sparse, model.interval_ms,
+                                  o.method == "indnet" ? &interpolator.model : nullptr, o.spec.model, 20.0, o.noise));
     if (const std::string warning = learner::vehicles_without_gaps_warning(f.gaps); !warning.empty()) {
       std::fprintf(stderr, "warning: %s: %s\n", sparse_path.c_str(), warning.c_str());
     }
@@ -106,8 +111,10 @@ void add_interpolate_command(CLI::App& app) {
       e = learner::recovery_error(f.gaps, f.where, value_or_throw(read_expert_csv(dense_path, model)));
     }
     if (o.json) {
-      nlohmann::json out = {{"method", o.method}, {"filled_points", f.gaps.queries.size()},
-                            {"observed_points", sparse.points.size()}, {"vehicles", f.gaps.vehicles},
+      nlohmann::json out = {{"method", o.method},
+                            {"filled_points", f.gaps.queries.size()},
+                            {"observed_points", sparse.points.size()},
+                            {"vehicles", f.gaps.vehicles},
                             {"vehicles_without_gaps", f.gaps.vehicles_without_gaps}};
       if (has_truth) {
         out["scored_points"] = e.points;
@@ -116,11 +123,11 @@ void add_interpolate_command(CLI::App& app) {
       }
       std::printf("%s\n", out.dump().c_str());
     } else {
-      std::printf("wrote %s: %zu observed and %zu filled points of %zu vehicles\n", o.out.c_str(),
-                  sparse.points.size(), f.gaps.queries.size(), f.gaps.vehicles);
+      std::printf("wrote %s: %zu observed and %zu filled points of %zu vehicles\n", o.out.c_str(), sparse.points.size(),
+                  f.gaps.queries.size(), f.gaps.vehicles);
       if (has_truth) {
-        std::printf("against %s at %zu filled points: rmse position %.4f m, speed %.4f m/s\n", dense_path.c_str(), e.points,
-                    e.position_m, e.speed_mps);
+        std::printf("against %s at %zu filled points: rmse position %.4f m, speed %.4f m/s\n", dense_path.c_str(),
+                    e.points, e.position_m, e.speed_mps);
       }
     }
   });

@@ -6,18 +6,20 @@ namespace imin_app {
 
 void add_scenario_options(CLI::App& command, RunSpec& spec, ScenarioRole role) {
   if (role == ScenarioRole::simulated) {
-    command.add_option("--scenario", spec.scenario,
-                       "ring, ring:N, intersection, grid:RxC, hangzhou_4x4, la_1x4, hangzhou_1x1, cityflow_example, "
-                       "or a CityFlow config.json")
+    command
+        .add_option("--scenario", spec.scenario,
+                    "ring, ring:N, intersection, grid:RxC, hangzhou_4x4, la_1x4, hangzhou_1x1, cityflow_example, "
+                    "or a CityFlow config.json")
         ->required();
     command.add_option("--seed", spec.seed, "Random seed")->default_str("0");
   } else {
     command.add_option("--scenario", spec.scenario, "The expert's scenario")->required();
     command.add_option("--scenario-seed", spec.seed, "The scenario's seed, as the expert was made")->default_str("0");
   }
-  command.add_option("--cityflow-version", spec.cityflow_version,
-                     "CityFlow's rules for the cityflow driver and CityFlow scenarios: current (CityFlow 81ee0f4) "
-                     "or 2019 (the pre-release build that made the paper's LA and Hangzhou data)")
+  command
+      .add_option("--cityflow-version", spec.cityflow_version,
+                  "CityFlow's rules for the cityflow driver and CityFlow scenarios: current (CityFlow 81ee0f4) "
+                  "or 2019 (the pre-release build that made the paper's LA and Hangzhou data)")
       ->default_str("current");
 }
 

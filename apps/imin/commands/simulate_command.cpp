@@ -6,21 +6,21 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
-#include <thread>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "commands/run_options.hpp"
-#include "hal/clock.hpp"
-#include "hal/fatal.hpp"
-#include "kernel/canonical_hash.hpp"
-#include "kernel/spec/cityflow_scenario.hpp"
-#include "hal/file.hpp"
-#include "io/interruption.hpp"
-#include "formats/simulation_outputs.hpp"
-#include "kernel/simulator.hpp"
 #include "formats/program_version.hpp"
 #include "formats/run_log.hpp"
+#include "formats/simulation_outputs.hpp"
 #include "formats/trajectory_csv.hpp"
+#include "hal/clock.hpp"
+#include "hal/fatal.hpp"
+#include "hal/file.hpp"
+#include "io/interruption.hpp"
+#include "kernel/canonical_hash.hpp"
+#include "kernel/simulator.hpp"
+#include "kernel/spec/cityflow_scenario.hpp"
 
 namespace imin_app {
 namespace {
@@ -40,8 +40,7 @@ class Progress {
     const int percent = static_cast<int>(done * 100 / total_);
     if (percent == shown_) return;
     shown_ = percent;
-    std::fprintf(stderr, "\r[%-40.*s] %3d%%", percent * 40 / 100, "========================================",
-                 percent);
+    std::fprintf(stderr, "\r[%-40.*s] %3d%%", percent * 40 / 100, "========================================", percent);
     if (done == total_) std::fputc('\n', stderr);
   }
 
@@ -85,7 +84,8 @@ nlohmann::ordered_json summary_json(const RunSpec& spec, const kernel::Model& mo
   summary["seed"] = spec.seed;
   summary["vehicles"] = c.entered;
   summary["vehicles_finished"] = c.finished;
-  summary["mean_travel_time_s"] = c.finished == 0 ? 0.0 : static_cast<double>(c.finished_travel_ms) / 1000.0 / c.finished;
+  summary["mean_travel_time_s"] =
+      c.finished == 0 ? 0.0 : static_cast<double>(c.finished_travel_ms) / 1000.0 / c.finished;
   summary["vehicle_steps"] = c.vehicle_steps;
   summary["sim_seconds"] = static_cast<double>(c.tick * model.interval_ms) / 1000.0;
   summary["wall_seconds"] = static_cast<double>(wall_ns) / 1e9;
@@ -128,8 +128,8 @@ void simulate(RunSpec spec, const std::string& out, const std::string& outputs, 
   std::uint64_t stepping_ns = 0;
   std::uint64_t output_ns = 0;
   std::uint64_t mark = hal::monotonic_ns();
-  const RunOutcome outcome = run_steps(
-      run, files.wants_points() ? &points : nullptr, [&](std::int64_t step, const kernel::State& state) {
+  const RunOutcome outcome =
+      run_steps(run, files.wants_points() ? &points : nullptr, [&](std::int64_t step, const kernel::State& state) {
         const std::uint64_t stepped = hal::monotonic_ns();
         stepping_ns += stepped - mark;
         files.end_step(static_cast<std::size_t>(step), state);
@@ -163,7 +163,8 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--driver", spec->driver, std::string("Driver model: ") + driver_names())
       ->default_str("cityflow");
   add_duration_option(*command, *spec, "Simulated seconds (default 300 built-in, 3600 from files)");
-  add_cameras_option(*command, *spec, "none, signals, points:A,B,... (m) or rate:p (default: ring points, else signals)");
+  add_cameras_option(*command, *spec,
+                     "none, signals, points:A,B,... (m) or rate:p (default: ring points, else signals)");
   add_dynamics_option(*command, *spec);
   command->add_option("--substeps", spec->substeps, "Integrator steps per interval (0: automatic)");
   command->add_option("--idm-spread", spec->idm_spread, "Relative spread of per-vehicle IDM parameters");
@@ -171,14 +172,16 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--krauss-sigma", spec->krauss_sigma, "Krauss driver imperfection")->default_str("0.5");
   command->add_flag("!--no-signal-plan", spec->signal_plan, "Use the roadnet's fixed phase times");
   command->add_option("--max-vehicles", spec->max_vehicles, "Refuse scenarios creating more vehicles");
-  command->add_option("--model", spec->model,
-                      "The policy's .imn model (--driver policy), or a Krauss parameter file (--driver krauss1998|krauss)");
+  command->add_option(
+      "--model", spec->model,
+      "The policy's .imn model (--driver policy), or a Krauss parameter file (--driver krauss1998|krauss)");
   command->add_flag("--policy-sample", spec->policy_sample, "Sample the policy's Beta head instead of its mean");
   command->add_option("--out", *out, "Output folder")->required();
   auto outputs = std::make_shared<std::string>("dense,sparse,summary,log");
-  command->add_option("--outputs", *outputs,
-                      "The files to write, a comma-separated list of dense, sparse, summary, log (a user who needs "
-                      "counts pays for counts)")
+  command
+      ->add_option("--outputs", *outputs,
+                   "The files to write, a comma-separated list of dense, sparse, summary, log (a user who needs "
+                   "counts pays for counts)")
       ->default_str("dense,sparse,summary,log");
   auto single_thread = std::make_shared<bool>(false);
   command->add_flag("--single-thread", *single_thread,
@@ -227,16 +230,15 @@ void add_replay_command(CLI::App& app) {
                     hex(recorded.steps[k].fields[f]).c_str(), hex(now[k].fields[f]).c_str());
         throw CLI::RuntimeError(1);
       }
-      std::printf("differs: step %zu, state hash (recorded %s, now %s)\n", k + 1,
-                  hex(recorded.steps[k].total).c_str(), hex(now[k].total).c_str());
+      std::printf("differs: step %zu, state hash (recorded %s, now %s)\n", k + 1, hex(recorded.steps[k].total).c_str(),
+                  hex(now[k].total).c_str());
       throw CLI::RuntimeError(1);
     }
     if (now.size() != recorded.steps.size()) {
       std::printf("differs: the log records %zu steps, the run has %zu\n", recorded.steps.size(), now.size());
       throw CLI::RuntimeError(1);
     }
-    std::printf("identical: %zu steps, state_hash %s\n", now.size(),
-                now.empty() ? "-" : hex(now.back().total).c_str());
+    std::printf("identical: %zu steps, state_hash %s\n", now.size(), now.empty() ? "-" : hex(now.back().total).c_str());
   });
 }
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "formats/run_spec.hpp"
 #include "kernel/observation.hpp"
 #include "kernel/state_hash.hpp"
-#include "formats/run_spec.hpp"
 
 namespace CLI {
 class App;

@@ -52,17 +52,20 @@ const learner::MethodKind& checked_kind(const TrainOptions& o) {
     }
     if (!kind->two_step) {
       std::string takes;
-      for (const learner::MethodKind& k : learner::builtin_methods()) takes += k.two_step ? (takes.empty() ? "" : ", ") + k.name : "";
-      throw std::runtime_error("--two-step: " + kind->name + " does not train on a filled expert; expected one of " + takes);
+      for (const learner::MethodKind& k : learner::builtin_methods())
+        takes += k.two_step ? (takes.empty() ? "" : ", ") + k.name : "";
+      throw std::runtime_error("--two-step: " + kind->name + " does not train on a filled expert; expected one of " +
+                               takes);
     }
-    if (o.expert_points != "sparse") throw std::runtime_error("--two-step: fills a sparse expert; expected --expert-points sparse");
+    if (o.expert_points != "sparse")
+      throw std::runtime_error("--two-step: fills a sparse expert; expected --expert-points sparse");
   }
   if (!o.interpolator.empty() && o.two_step.fill != "interpolator" && !kind->starts_from_interpolator) {
-    throw std::runtime_error("--interpolator: used by --two-step interpolator and by imin-gail (its starting point) only");
+    throw std::runtime_error(
+        "--interpolator: used by --two-step interpolator and by imin-gail (its starting point) only");
   }
   return *kind;
 }
-
 
 // How the runner talks to the terminal: progress lines, notes on stderr, and a stop on SIGINT or SIGTERM.
 learner::RunnerHooks hooks() {
@@ -72,7 +75,6 @@ learner::RunnerHooks hooks() {
   h.stop_requested = [] { return interruption_signal() != 0; };
   return h;
 }
-
 
 void train(const CLI::App& command, TrainOptions o) {
   const learner::MethodKind& kind = checked_kind(o);
@@ -86,10 +88,15 @@ void train(const CLI::App& command, TrainOptions o) {
   if (spec.duration_s <= 0.0) spec.duration_s = std::max(1.0, expert_last_time_s(expert_path) + 1.0);
   const PreparedRun prepared = value_or_throw(prepare_run(spec));
   learner::TrainLog header;
-  header.identity = {{"method", kind.name}, {"scenario", o.spec.scenario}, {"seed", std::to_string(o.seed)},
-                     {"scenario_seed", std::to_string(o.spec.seed)}, {"expert", expert_path},
-                     {"expert_hash", input_hash_hex(expert_path)}, {"duration_s", std::to_string(spec.duration_s)},
-                     {"cityflow_version", o.spec.cityflow_version}, {"cameras", prepared.cameras}};
+  header.identity = {{"method", kind.name},
+                     {"scenario", o.spec.scenario},
+                     {"seed", std::to_string(o.seed)},
+                     {"scenario_seed", std::to_string(o.spec.seed)},
+                     {"expert", expert_path},
+                     {"expert_hash", input_hash_hex(expert_path)},
+                     {"duration_s", std::to_string(spec.duration_s)},
+                     {"cityflow_version", o.spec.cityflow_version},
+                     {"cameras", prepared.cameras}};
   learner::MethodSetup setup;
   setup.expert = value_or_throw(read_expert_csv(expert_path, prepared.model));
   kernel::Model model = prepared.model;
@@ -134,8 +141,9 @@ void train(const CLI::App& command, TrainOptions o) {
   }
   const std::string checkpoint_path = o.out + ".ckpt", log_path = o.out + ".train.log";
   create_parent_folder(o.out);
-  const learner::Resume resume = o.resume ? learner::Resume::always : o.fresh ? learner::Resume::never
-                                                                               : learner::Resume::automatic;
+  const learner::Resume resume = o.resume  ? learner::Resume::always
+                                 : o.fresh ? learner::Resume::never
+                                           : learner::Resume::automatic;
   const learner::TrainingOutcome outcome =
       value_or_throw(learner::run_training(*method, kind, o.seed, header, checkpoint_path, log_path, resume, hooks()));
   if (outcome.stopped) {
@@ -155,23 +163,28 @@ void add_train_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("train", "Train a model of how the expert drives (--method: " +
                                                       learner::method_names(learner::builtin_methods(), ", ") + ")");
   std::string methods;
-  for (const learner::MethodKind& kind : learner::builtin_methods()) methods += "\n  " + kind.name + ": " + kind.summary;
+  for (const learner::MethodKind& kind : learner::builtin_methods())
+    methods += "\n  " + kind.name + ": " + kind.summary;
   command->add_option("--method", o->method, "The training method:" + methods)->required();
   add_scenario_options(*command, o->spec, ScenarioRole::expert);
   command->add_option("--expert", o->expert, "The expert's folder (sparse.csv, dense.csv)")->required();
-  command->add_option("--expert-points", o->expert_points, "sparse (the paper's setting) or dense")->default_str("sparse");
+  command->add_option("--expert-points", o->expert_points, "sparse (the paper's setting) or dense")
+      ->default_str("sparse");
   command->add_option("--seed", o->seed, "Training seed")->default_str("0");
-  command->add_option("--iterations", o->iterations,
-                      "GAIL iterations, BC epochs, CFM-RS draws or CFM-TS moves (default: the method's, 100; CFM-TS 30)")
+  command
+      ->add_option("--iterations", o->iterations,
+                   "GAIL iterations, BC epochs, CFM-RS draws or CFM-TS moves (default: the method's, 100; CFM-TS 30)")
       ->check(CLI::Range(1, 1000000));
   command->add_option("--threads", o->threads, "Rollout threads (results are the same for any count)")
-      ->default_str("1")->check(CLI::Range(1, 256));
+      ->default_str("1")
+      ->check(CLI::Range(1, 256));
   add_method_options(*command, o->method_options);
   add_two_step_options(*command, o->two_step, o->interpolator);
   add_cameras_option(*command, o->spec,
                      "imin-gail: the cameras that observed the expert, for the downsampler (default: the scenario's)");
   add_duration_option(*command, o->spec, "Seconds per rollout (default: the expert's span)");
-  command->add_flag("--resume", o->resume, "Continue from <out>.ckpt (a rerun of the same command does so by itself; this insists)");
+  command->add_flag("--resume", o->resume,
+                    "Continue from <out>.ckpt (a rerun of the same command does so by itself; this insists)");
   command->add_flag("--fresh", o->fresh, "Start over even if <out>.ckpt was left by the same command");
   command->add_option("--out", o->out, "The trained model (.imn; CFM-RS and CFM-TS: a Krauss parameter file)")
       ->required();

@@ -15,8 +15,7 @@ namespace {
 
 // InDNet's interpolator pretrained on a krauss1998 simulation of `spec`'s scenario, written beside the output and
 // read back, so that a pretrained and a given interpolator fill the gaps alike: as an .imn through nn/.
-LoadedModelFile pretrained_interpolator(const TwoStepOptions& o, const RunSpec& spec,
-                                        learner::TrainLog* log) {
+LoadedModelFile pretrained_interpolator(const TwoStepOptions& o, const RunSpec& spec, learner::TrainLog* log) {
   RunSpec krauss = spec;
   krauss.driver = "krauss1998";
   const PreparedRun run = value_or_throw(prepare_run(krauss));
@@ -49,17 +48,21 @@ LoadedModelFile pretrained_interpolator(const TwoStepOptions& o, const RunSpec& 
 
 void add_two_step_options(CLI::App& command, TwoStepOptions& options, std::string& interpolator) {
   command.add_option("--two-step", options.fill,
-                      "Fill the sparse expert's gaps first, by a pretrained interpolator or linearly (interpolator or "
-                      "linear; bc, gail, cfm-rs, cfm-ts)");
+                     "Fill the sparse expert's gaps first, by a pretrained interpolator or linearly (interpolator or "
+                     "linear; bc, gail, cfm-rs, cfm-ts)");
   command.add_option("--interpolator", interpolator,
-                      "--two-step interpolator: use this trained interpolator (.imn) instead of pretraining one; "
-                      "imin-gail: start InDNet's interpolator from it");
-  command.add_option("--interpolator-epochs", options.pretraining_epochs,
-                      "--two-step interpolator: epochs of pretraining on the default-Krauss simulation")
-      ->default_str("50")->check(CLI::Range(1, 100000));
-  command.add_option("--interpolator-lr", options.pretraining_learning_rate,
-                      "--two-step interpolator: the pretraining's Adam learning rate")
-      ->default_str("0.001")->check(CLI::PositiveNumber);
+                     "--two-step interpolator: use this trained interpolator (.imn) instead of pretraining one; "
+                     "imin-gail: start InDNet's interpolator from it");
+  command
+      .add_option("--interpolator-epochs", options.pretraining_epochs,
+                  "--two-step interpolator: epochs of pretraining on the default-Krauss simulation")
+      ->default_str("50")
+      ->check(CLI::Range(1, 100000));
+  command
+      .add_option("--interpolator-lr", options.pretraining_learning_rate,
+                  "--two-step interpolator: the pretraining's Adam learning rate")
+      ->default_str("0.001")
+      ->check(CLI::PositiveNumber);
 }
 
 learner::ExpertTrajectories two_step_expert(const TwoStepOptions& o, const RunSpec& spec, std::int64_t interval_ms,

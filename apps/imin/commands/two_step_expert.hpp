@@ -19,21 +19,20 @@ namespace imin_app {
 
 // How to fill.
 struct TwoStepOptions {
-  std::string fill;                  // interpolator or linear
-  std::string interpolator;          // a trained interpolator (.imn) to use; empty: pretrain one
+  std::string fill;          // interpolator or linear
+  std::string interpolator;  // a trained interpolator (.imn) to use; empty: pretrain one
   int pretraining_epochs = 50;
   double pretraining_learning_rate = 1e-3;
-  std::uint64_t seed = 0;            // the pretraining's networks
+  std::uint64_t seed = 0;  // the pretraining's networks
   double speed_scale_mps = 20.0;
-  std::string out;                   // the trained model's path; a pretrained interpolator goes beside it
+  std::string out;  // the trained model's path; a pretrained interpolator goes beside it
 };
 
 // The filled expert of `sparse` (read from `expert_path`; steps of `interval_ms`) on `spec`'s scenario (its cameras:
 // the expert's, for a pretraining), with what was done appended to train.log's identity and facts.
 learner::ExpertTrajectories two_step_expert(const TwoStepOptions& options, const RunSpec& spec,
                                             std::int64_t interval_ms, const learner::ExpertTrajectories& sparse,
-                                            const std::string& expert_path,
-                                            learner::TrainLog* log);
+                                            const std::string& expert_path, learner::TrainLog* log);
 
 // Registers --two-step, --interpolator, --interpolator-epochs and --interpolator-lr on `command` (train).
 void add_two_step_options(CLI::App& command, TwoStepOptions& options, std::string& interpolator);

@@ -7,17 +7,27 @@
 #include <unordered_map>
 #include <vector>
 
+#include "formats/trajectory_csv.hpp"
 #include "kernel/observation_features.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
-#include "formats/trajectory_csv.hpp"
 
 namespace imin_app {
 namespace {
 
-constexpr const char* kColumns[] = {"vehicle_id",       "t_s",          "lane_id",          "interval_s",
-                                    "speed_mps",        "pos_in_lane_m", "lane_max_speed_mps", "if_exit_lane",
-                                    "dist_to_signal_m", "phase",        "if_leader",        "leader_speed_mps",
-                                    "dist_to_leader_m", "action_next_speed_mps"};
+constexpr const char* kColumns[] = {"vehicle_id",
+                                    "t_s",
+                                    "lane_id",
+                                    "interval_s",
+                                    "speed_mps",
+                                    "pos_in_lane_m",
+                                    "lane_max_speed_mps",
+                                    "if_exit_lane",
+                                    "dist_to_signal_m",
+                                    "phase",
+                                    "if_leader",
+                                    "leader_speed_mps",
+                                    "dist_to_leader_m",
+                                    "action_next_speed_mps"};
 constexpr std::size_t kColumnCount = sizeof kColumns / sizeof kColumns[0];
 
 // Where a vehicle is along its path while its rows are read.
@@ -130,7 +140,8 @@ kernel::Expected<learner::ExpertTrajectories> parse_expert_csv(const std::string
     const std::string where = path + ": row " + std::to_string(row);
     if (row == 1) {
       if (line != kTrajectoryHeader) {
-        return Error{where + ": header '" + std::string(line.substr(0, 80)) + "'; expected '" + kTrajectoryHeader + "'"};
+        return Error{where + ": header '" + std::string(line.substr(0, 80)) + "'; expected '" + kTrajectoryHeader +
+                     "'"};
       }
       continue;
     }
@@ -144,7 +155,8 @@ kernel::Expected<learner::ExpertTrajectories> parse_expert_csv(const std::string
       if (c == 2) continue;  // lane_id
       const std::string_view cell = cells[c];
       const auto parsed = std::from_chars(cell.data(), cell.data() + cell.size(), number[c]);
-      if (cell.empty() || parsed.ec != std::errc() || parsed.ptr != cell.data() + cell.size() || !std::isfinite(number[c])) {
+      if (cell.empty() || parsed.ec != std::errc() || parsed.ptr != cell.data() + cell.size() ||
+          !std::isfinite(number[c])) {
         return Error{where + ", column " + kColumns[c] + ": '" + std::string(cell) + "'; expected a finite number"};
       }
     }
@@ -164,7 +176,8 @@ kernel::Expected<learner::ExpertTrajectories> parse_expert_csv(const std::string
     Progress& p = progress[vehicle->second];
     if (p.seen && time_ms <= p.last_ms) {
       return Error{where + ", column t_s: " + std::string(cells[1]) + " for " + std::string(cells[0]) +
-                   "; expected a time after its previous row's " + std::to_string(static_cast<double>(p.last_ms) / 1000.0)};
+                   "; expected a time after its previous row's " +
+                   std::to_string(static_cast<double>(p.last_ms) / 1000.0)};
     }
     if (!advance_on_route(model, vehicle->second, lane->second, number[5], p)) {
       return Error{where + ", column lane_id: '" + std::string(cells[2]) + "' is not on the route of " +
@@ -176,9 +189,10 @@ kernel::Expected<learner::ExpertTrajectories> parse_expert_csv(const std::string
     out.points.push_back(expert_point(model, vehicle->second, time_ms, lane->second, p, number));
   }
   if (out.points.empty()) return Error{path + ": no rows after the header; expected at least one driving point"};
-  std::stable_sort(out.points.begin(), out.points.end(), [](const learner::ExpertPoint& a, const learner::ExpertPoint& b) {
-    return a.ordinal != b.ordinal ? a.ordinal < b.ordinal : a.time_ms < b.time_ms;
-  });
+  std::stable_sort(out.points.begin(), out.points.end(),
+                   [](const learner::ExpertPoint& a, const learner::ExpertPoint& b) {
+                     return a.ordinal != b.ordinal ? a.ordinal < b.ordinal : a.time_ms < b.time_ms;
+                   });
   return out;
 }
 

@@ -40,7 +40,8 @@ kernel::Expected<KraussModelFile> parse_krauss_model_file(const std::string& tex
   for (const auto& [key, target] : {std::pair<const char*, double*>{"max_speed_mps", &file.parameters.max_speed_mps},
                                     {"max_accel_mps2", &file.parameters.max_accel_mps2},
                                     {"max_decel_mps2", &file.parameters.max_decel_mps2}}) {
-    if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>()) || j[key].get<double>() <= 0.0) {
+    if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>()) ||
+        j[key].get<double>() <= 0.0) {
       return kernel::Error{path + ": " + key + ": expected a positive number"};
     }
     *target = j[key].get<double>();

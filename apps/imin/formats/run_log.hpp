@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "formats/run_spec.hpp"
 #include "kernel/expected.hpp"
 #include "kernel/state_hash.hpp"
-#include "formats/run_spec.hpp"
 
 namespace imin_app {
 

@@ -3,11 +3,11 @@
 #include <charconv>
 #include <cmath>
 
+#include "formats/krauss_model_file.hpp"
 #include "kernel/canonical_hash.hpp"
 #include "kernel/scenarios/builtin_scenarios.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
-#include "formats/krauss_model_file.hpp"
 #include "learner/methods/krauss_calibration.hpp"
 
 #include <optional>
@@ -15,16 +15,22 @@
 namespace imin_app {
 namespace {
 
-using kernel::Expected;
 using kernel::Error;
+using kernel::Expected;
 
 bool parse_driver(const std::string& name, kernel::DriverKind* kind) {
-  if (name == "cityflow") *kind = kernel::DriverKind::cityflow;
-  else if (name == "krauss") *kind = kernel::DriverKind::krauss;
-  else if (name == "krauss1998") *kind = kernel::DriverKind::krauss1998;
-  else if (name == "idm") *kind = kernel::DriverKind::idm;
-  else if (name == "policy") *kind = kernel::DriverKind::policy;
-  else return false;
+  if (name == "cityflow")
+    *kind = kernel::DriverKind::cityflow;
+  else if (name == "krauss")
+    *kind = kernel::DriverKind::krauss;
+  else if (name == "krauss1998")
+    *kind = kernel::DriverKind::krauss1998;
+  else if (name == "idm")
+    *kind = kernel::DriverKind::idm;
+  else if (name == "policy")
+    *kind = kernel::DriverKind::policy;
+  else
+    return false;
   return true;
 }
 
@@ -89,15 +95,15 @@ Expected<PreparedRun> prepare_run(const RunSpec& spec) {
     options.cityflow_version = kernel::CityflowVersion::v2019;
   } else {
     return Error{"--cityflow-version " + spec.cityflow_version +
-                     ": expected current (CityFlow 81ee0f4) or 2019 (the build that made the paper's data)"};
+                 ": expected current (CityFlow 81ee0f4) or 2019 (the build that made the paper's data)"};
   }
   const bool builtin = kernel::is_builtin_scenario(spec.scenario);
   if (spec.duration_s < 0.0) return Error{"duration_s: expected a positive number of seconds"};
   run.duration_s = spec.duration_s > 0.0 ? spec.duration_s : (builtin ? 300.0 : 3600.0);
   if (!(run.duration_s <= 1e7)) return Error{"--duration: expected a positive number of seconds up to 1e7"};
   options.duration_ms = std::llround(run.duration_s * 1000.0);
-  run.cameras = !spec.cameras.empty() ? spec.cameras
-                : (spec.scenario == "ring" ? "points:0,57.5,115,172.5" : "signals");
+  run.cameras =
+      !spec.cameras.empty() ? spec.cameras : (spec.scenario == "ring" ? "points:0,57.5,115,172.5" : "signals");
   Expected<kernel::CameraOptions> cameras = kernel::parse_camera_options(run.cameras);
   if (!cameras.ok()) return cameras.error();
   options.cameras = cameras.value();
@@ -166,27 +172,40 @@ std::vector<std::pair<std::string, std::string>> run_spec_fields(const RunSpec& 
 }
 
 bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string& value) {
-  if (key == "scenario") spec.scenario = value;
-  else if (key == "driver") spec.driver = value;
-  else if (key == "seed") return parse_unsigned(value, &spec.seed);
-  else if (key == "duration_s") return parse_double(value, &spec.duration_s);
-  else if (key == "cameras") spec.cameras = value == "default" ? "" : value;
-  else if (key == "dynamics") spec.dynamics = value;
-  else if (key == "cityflow_version") spec.cityflow_version = value;
-  else if (key == "substeps") return parse_unsigned(value, &spec.substeps);
-  else if (key == "idm_spread") return parse_double(value, &spec.idm_spread);
-  else if (key == "idm_noise_mps2") return parse_double(value, &spec.idm_noise_mps2);
-  else if (key == "krauss_sigma") return parse_double(value, &spec.krauss_sigma);
+  if (key == "scenario")
+    spec.scenario = value;
+  else if (key == "driver")
+    spec.driver = value;
+  else if (key == "seed")
+    return parse_unsigned(value, &spec.seed);
+  else if (key == "duration_s")
+    return parse_double(value, &spec.duration_s);
+  else if (key == "cameras")
+    spec.cameras = value == "default" ? "" : value;
+  else if (key == "dynamics")
+    spec.dynamics = value;
+  else if (key == "cityflow_version")
+    spec.cityflow_version = value;
+  else if (key == "substeps")
+    return parse_unsigned(value, &spec.substeps);
+  else if (key == "idm_spread")
+    return parse_double(value, &spec.idm_spread);
+  else if (key == "idm_noise_mps2")
+    return parse_double(value, &spec.idm_noise_mps2);
+  else if (key == "krauss_sigma")
+    return parse_double(value, &spec.krauss_sigma);
   else if (key == "signal_plan") {
     if (value != "yes" && value != "no") return false;
     spec.signal_plan = value == "yes";
-  } else if (key == "max_vehicles") return parse_unsigned(value, &spec.max_vehicles);
-  else if (key == "model") spec.model = value == "none" ? "" : value;
+  } else if (key == "max_vehicles")
+    return parse_unsigned(value, &spec.max_vehicles);
+  else if (key == "model")
+    spec.model = value == "none" ? "" : value;
   else if (key == "policy_sample") {
     if (value != "yes" && value != "no") return false;
     spec.policy_sample = value == "yes";
-  }
-  else return false;
+  } else
+    return false;
   return true;
 }
 

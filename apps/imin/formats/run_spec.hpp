@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "formats/model_io.hpp"
+#include "kernel/expected.hpp"
 #include "kernel/model.hpp"
 #include "kernel/model_builder.hpp"
-#include "kernel/spec/scenario_spec.hpp"
-#include "kernel/expected.hpp"
 #include "kernel/policy_input.hpp"
-#include "formats/model_io.hpp"
+#include "kernel/spec/scenario_spec.hpp"
 
 namespace imin_app {
 
@@ -20,8 +20,8 @@ struct RunSpec {
   std::string scenario;
   std::string driver = "cityflow";
   std::uint64_t seed = 0;
-  double duration_s = 0.0;         // 0: the scenario's default (300 s built-in, 3600 s from files)
-  std::string cameras;             // empty: the scenario's default (ring: its four points; else signals)
+  double duration_s = 0.0;  // 0: the scenario's default (300 s built-in, 3600 s from files)
+  std::string cameras;      // empty: the scenario's default (ring: its four points; else signals)
   std::string dynamics = "ideal";
   std::string cityflow_version = "current";  // current (CityFlow 81ee0f4) or 2019 (the build of the paper's data)
   std::uint32_t substeps = 0;
@@ -30,8 +30,8 @@ struct RunSpec {
   double krauss_sigma = 0.5;
   bool signal_plan = true;
   std::uint32_t max_vehicles = 1u << 22;
-  std::string model;            // policy driver: the .imn file
-  bool policy_sample = false;   // policy driver: sample the Beta head instead of taking its mean
+  std::string model;           // policy driver: the .imn file
+  bool policy_sample = false;  // policy driver: sample the Beta head instead of taking its mean
 };
 
 // A run ready to step: the loaded scenario, its compiled Model, and the hashes of the files it read.
@@ -39,7 +39,7 @@ struct PreparedRun {
   kernel::spec::ScenarioSpec scenario;
   kernel::Model model;
   std::vector<std::pair<std::string, std::uint64_t>> input_hashes;  // (path, canonical hash of its bytes)
-  std::string cameras;   // the camera preset actually used
+  std::string cameras;                                              // the camera preset actually used
   double duration_s = 0.0;
   LoadedModelFile policy_file;  // policy driver: the network, read and checked
   kernel::PolicyInput policy;   // policy driver: what the simulator is given (points into policy_file)

@@ -170,7 +170,7 @@ char* write_shortest_decimal(double value, char* out) {
   std::uint64_t v = static_cast<std::uint64_t>(mid >> shift);
   const u128 rest = mid & mask;
   const u128 half = u128{1} << (shift - 1);
-  int removed = -1;           // the last digit removed, -1 before any
+  int removed = -1;                // the last digit removed, -1 before any
   bool zeros_beneath = rest == 0;  // everything beneath that digit is zero
   int t = 0;
   while (last / 10 > below / 10) {

@@ -15,11 +15,17 @@ OutputSelection parse_outputs(const std::string& list) {
   while (start <= list.size()) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
     const std::string name = list.substr(start, comma - start);
-    if (name == "dense") selection.dense = true;
-    else if (name == "sparse") selection.sparse = true;
-    else if (name == "summary") selection.summary = true;
-    else if (name == "log") selection.log = true;
-    else throw std::runtime_error("--outputs: `" + name + "` is not an output; expected a list of dense, sparse, summary, log");
+    if (name == "dense")
+      selection.dense = true;
+    else if (name == "sparse")
+      selection.sparse = true;
+    else if (name == "summary")
+      selection.summary = true;
+    else if (name == "log")
+      selection.log = true;
+    else
+      throw std::runtime_error("--outputs: `" + name +
+                               "` is not an output; expected a list of dense, sparse, summary, log");
     start = comma + 1;
   }
   return selection;

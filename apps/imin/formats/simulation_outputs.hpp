@@ -20,13 +20,13 @@
 #include <thread>
 #include <vector>
 
+#include "formats/run_log.hpp"
+#include "formats/trajectory_row_formatter.hpp"
+#include "io/streamed_file.hpp"
 #include "kernel/model.hpp"
 #include "kernel/observation.hpp"
 #include "kernel/state.hpp"
 #include "kernel/state_hash.hpp"
-#include "formats/run_log.hpp"
-#include "io/streamed_file.hpp"
-#include "formats/trajectory_row_formatter.hpp"
 
 namespace imin_app {
 
@@ -50,8 +50,7 @@ class SimulationOutputs {
   // Opens the temporaries of the selected files in `folder` and writes their headers (`header` for run.log);
   // with `writer_thread`, starts the thread that formats and writes.
   SimulationOutputs(const kernel::Model& model, const std::string& folder, const OutputSelection& selection,
-                    const RunLog& header, bool writer_thread,
-                    Formatting formatting = Formatting::writer_unless_behind);
+                    const RunLog& header, bool writer_thread, Formatting formatting = Formatting::writer_unless_behind);
   // Stops the writer thread, if any, without waiting for its work; unpublished files are removed.
   ~SimulationOutputs();
   SimulationOutputs(const SimulationOutputs&) = delete;
@@ -106,8 +105,8 @@ class SimulationOutputs {
 
   // Formats `points`' rows with `formatter` into `dense` and `sparse` (either may be null), counting them.
   template <class Out>
-  static void format_rows(TrajectoryRowFormatter& formatter, const std::vector<kernel::DensePoint>& points,
-                          Out* dense, Out* sparse, std::size_t& dense_rows, std::size_t& sparse_rows);
+  static void format_rows(TrajectoryRowFormatter& formatter, const std::vector<kernel::DensePoint>& points, Out* dense,
+                          Out* sparse, std::size_t& dense_rows, std::size_t& sparse_rows);
   void write(Batch& batch);  // writes one batch (on one thread at a time) and empties it
   void publish();            // hands the open batch to the writer (or writes it) and opens the next
   void run_writer();

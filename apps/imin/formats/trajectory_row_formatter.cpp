@@ -4,9 +4,9 @@
 #include <bit>
 #include <cstring>
 
-#include "hal/fatal.hpp"
 #include "formats/shortest_decimal.hpp"
 #include "formats/trajectory_csv.hpp"
+#include "hal/fatal.hpp"
 
 namespace imin_app {
 namespace {

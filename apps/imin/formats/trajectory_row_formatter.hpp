@@ -2,8 +2,8 @@
 // for byte what append_trajectory_row writes, but fast enough to keep up with the kernel. Most numbers of a row
 // repeat the vehicle's previous row (a queued vehicle keeps its position, a cruising one its speed, and a row's
 // speed is the previous row's action), so each vehicle keeps the text of its last numbers and a number's shortest
-// exact decimal (std::to_chars's text, by write_shortest_decimal) is computed only when its bits change. The caches have a fixed size: memory does
-// not grow with the run.
+// exact decimal (std::to_chars's text, by write_shortest_decimal) is computed only when its bits change. The caches
+// have a fixed size: memory does not grow with the run.
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,5 @@
-// Writing a whole output file atomically from the command line, into a folder made when missing (a reader sees the old file or the new one, never a
-// part): hal's atomic write, with the failure thrown as one line naming the path.
+// Writing a whole output file atomically from the command line, into a folder made when missing (a reader sees the old
+// file or the new one, never a part): hal's atomic write, with the failure thrown as one line naming the path.
 #pragma once
 
 #include <string>

@@ -35,9 +35,10 @@ ChildOutcome run_child(const std::string& program, const std::vector<std::string
   argv.push_back(nullptr);
   // The child's files are opened here, so that a failure is reported as what it is.
   const int out = open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  const int err = out < 0                        ? -1
-                  : stderr_path == stdout_path ? fcntl(out, F_DUPFD_CLOEXEC, 0)  // one file, one offset
-                                               : open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int err = out < 0 ? -1
+                  : stderr_path == stdout_path
+                      ? fcntl(out, F_DUPFD_CLOEXEC, 0)  // one file, one offset
+                      : open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (out < 0 || err < 0) {
     outcome.how = "cannot open " + (out < 0 ? stdout_path : stderr_path) + ": " + std::strerror(errno);
     if (out >= 0) close(out);

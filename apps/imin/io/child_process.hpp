@@ -14,9 +14,9 @@ std::string this_program();
 
 // How a child process ended.
 struct ChildOutcome {
-  bool ok = false;          // exited with status 0
-  std::string how;          // "exit status 1", "killed by signal 9", "cannot start: ..."
-  double seconds = 0.0;     // wall time, s
+  bool ok = false;       // exited with status 0
+  std::string how;       // "exit status 1", "killed by signal 9", "cannot start: ..."
+  double seconds = 0.0;  // wall time, s
 };
 
 // Runs `program` (a path, or a name looked up in PATH) with `args`, its standard output written to `stdout_path`

@@ -22,10 +22,10 @@ enum class DrivableKind : std::uint8_t { lane, lane_link };
 
 // A stretch a vehicle can be on: a lane, or a lane link joining two lanes inside an intersection.
 struct Drivable {
-  std::string id;              // CityFlow's: `<road>_<lane>` or `<start lane>_TO_<end lane>`
+  std::string id;  // CityFlow's: `<road>_<lane>` or `<start lane>_TO_<end lane>`
   DrivableKind kind = DrivableKind::lane;
   double length_m = 0.0;
-  double max_speed_mps = 0.0;  // lane speed limit; lane links have none (CityFlow: 10000)
+  double max_speed_mps = 0.0;        // lane speed limit; lane links have none (CityFlow: 10000)
   std::uint32_t road = kNone;        // lanes: the road; links: kNone
   std::uint32_t lane_index = 0;      // lanes: index within the road (0 innermost)
   std::uint32_t first_out_link = 0;  // lanes: range of Model::out_links, the links leaving this lane
@@ -53,7 +53,7 @@ struct Signal {
   std::uint32_t first_phase = 0;
   std::uint32_t phase_count = 0;
   std::uint32_t road_link_count = 0;
-  std::uint32_t first_green = 0;   // offset of phase 0's row in Model::phase_green
+  std::uint32_t first_green = 0;      // offset of phase 0's row in Model::phase_green
   std::uint32_t plan_column = kNone;  // column of the signal plan that drives it, kNone for fixed time
 };
 
@@ -72,21 +72,21 @@ struct Path {
 
 // A vehicle type: CityFlow's nine vehicle fields (SI units) plus the two CityFlow fixes for every vehicle.
 struct VehicleType : spec::VehicleTypeSpec {
-  double turn_speed_mps = 8.3333;   // speed cap before a turning lane link
-  double yield_distance_m = 5.0;    // how far before a conflict point a yielding vehicle stops
+  double turn_speed_mps = 8.3333;  // speed cap before a turning lane link
+  double yield_distance_m = 5.0;   // how far before a conflict point a yielding vehicle stops
 };
 
 // One vehicle the scenario creates: when, which flow (or placement), the lane path it drives, its parameters.
 struct Spawn {
   std::int64_t time_ms = 0;
-  std::uint32_t flow = 0;          // index into the flows (or placements, when placed)
-  std::uint32_t index_in_flow = 0; // k of CityFlow's id `flow_<flow>_<k>`
-  std::uint32_t path = 0;          // index into Model::paths (the first lane is chosen at build time)
-  std::uint32_t type = 0;          // index into Model::vehicle_types
-  std::uint32_t driver_params = 0; // index into Model::driver_params
-  std::int32_t priority = 0;       // CityFlow's random priority, the last tie-break at conflict points
-  bool placed = false;             // a vehicle standing on the network at time 0 (the ring), not a flow vehicle
-  double placed_position_m = 0.0;  // placed only: route distance on its path
+  std::uint32_t flow = 0;           // index into the flows (or placements, when placed)
+  std::uint32_t index_in_flow = 0;  // k of CityFlow's id `flow_<flow>_<k>`
+  std::uint32_t path = 0;           // index into Model::paths (the first lane is chosen at build time)
+  std::uint32_t type = 0;           // index into Model::vehicle_types
+  std::uint32_t driver_params = 0;  // index into Model::driver_params
+  std::int32_t priority = 0;        // CityFlow's random priority, the last tie-break at conflict points
+  bool placed = false;              // a vehicle standing on the network at time 0 (the ring), not a flow vehicle
+  double placed_position_m = 0.0;   // placed only: route distance on its path
   double placed_speed_mps = 0.0;
 };
 
@@ -105,7 +105,7 @@ enum class DynamicsMode : std::uint8_t {
 
 // Parameters of the lagged dynamics.
 struct LaggedDynamics {
-  double actuator_lag_s = 0.5;        // time constant of the acceleration response
+  double actuator_lag_s = 0.5;           // time constant of the acceleration response
   double rolling_resistance_mps2 = 0.1;  // c_rr * g
   double air_drag_per_m = 3.0e-4;        // 0.5 rho c_d A / m, in 1/m
 };
@@ -113,26 +113,26 @@ struct LaggedDynamics {
 // The immutable simulation description.
 struct Model {
   std::int64_t interval_ms = 1000;
-  std::int64_t duration_ms = 0;      // the run length the spawn schedule was built for
+  std::int64_t duration_ms = 0;  // the run length the spawn schedule was built for
   std::uint64_t seed = 0;
   DriverKind driver = DriverKind::cityflow;
   CityflowVersion cityflow_version = CityflowVersion::current;
-  CityflowRules rules;               // what that version changes, by stage (cityflow_rules.hpp)
+  CityflowRules rules;  // what that version changes, by stage (cityflow_rules.hpp)
   DynamicsMode dynamics = DynamicsMode::ideal;
   LaggedDynamics lagged;
-  std::uint32_t substeps = 1;        // integrator steps per control interval
+  std::uint32_t substeps = 1;  // integrator steps per control interval
   bool external_signal_control = false;
 
   std::vector<std::string> road_ids;
-  std::vector<Drivable> drivables;   // lanes first (road by road), then lane links
-  std::uint32_t lane_count = 0;      // drivables[0, lane_count) are lanes
-  std::vector<std::uint32_t> out_links;   // per lane: the links leaving it (drivable indices)
+  std::vector<Drivable> drivables;       // lanes first (road by road), then lane links
+  std::uint32_t lane_count = 0;          // drivables[0, lane_count) are lanes
+  std::vector<std::uint32_t> out_links;  // per lane: the links leaving it (drivable indices)
   std::vector<Cross> crosses;
   std::vector<std::uint32_t> link_crosses;  // per link: indices into crosses, by distance along the link
   std::vector<Signal> signals;
   std::vector<Phase> phases;
-  std::vector<std::uint8_t> phase_green;    // 1 where a phase lets a road link go
-  std::vector<std::string> signal_ids;      // the intersection id of each signal
+  std::vector<std::uint8_t> phase_green;                         // 1 where a phase lets a road link go
+  std::vector<std::string> signal_ids;                           // the intersection id of each signal
   std::vector<std::vector<std::uint32_t>> plan_phase_by_second;  // signal plan rows, columns = plan_column
 
   std::vector<Path> paths;
@@ -141,7 +141,7 @@ struct Model {
 
   std::vector<VehicleType> vehicle_types;
   std::vector<DriverParams> driver_params;
-  std::vector<Spawn> spawns;                 // sorted by time, then flow order: ordinal = index here
+  std::vector<Spawn> spawns;  // sorted by time, then flow order: ordinal = index here
 
   std::vector<CameraZone> camera_zones;
   std::vector<std::uint32_t> drivable_first_zone;  // per drivable + 1 sentinel: range into camera_zones
@@ -150,7 +150,7 @@ struct Model {
   std::vector<std::uint32_t> replay_first;  // replay driver: per spawn + sentinel, into replay_speeds
   std::vector<double> replay_speeds;        // recorded next speeds, m/s, one per running step of each vehicle
 
-  std::uint32_t max_running = 0;   // capacity: vehicles that can be on the network at once
+  std::uint32_t max_running = 0;  // capacity: vehicles that can be on the network at once
 
   // The vehicle type of spawn `ordinal`.
   const VehicleType& type_of(std::uint32_t ordinal) const { return vehicle_types[spawns[ordinal].type]; }

@@ -15,43 +15,43 @@ namespace kernel {
 // The fields of a State, written once: X(accessor, element type, layout slot) for each (State::State gives each
 // slot its place in the arena). An X-macro, as MuJoCo's mjxmacro.h lists mjData's arrays, so that the mutable and
 // read-only accessors and the layout cannot disagree.
-#define IMIN_STATE_FIELDS(X)                                                                                  \
-  /* Running vehicles, dense index i in [0, counters().running): */                                           \
-  X(ordinal, std::uint32_t, ordinal)                 /* spawn ordinal */                                      \
-  X(path, std::uint32_t, path)                       /* Model::paths index */                                 \
-  X(cursor, std::uint32_t, cursor)                   /* position in the path */                               \
-  X(drivable, std::uint32_t, drivable)                                                                        \
-  X(drivable_start_m, double, drivable_start)        /* route distance where the drivable begins */           \
-  X(dynamics, double, dynamics)                      /* the integrator's vector: route, speed, accel */       \
-  X(route_m, double, route)                          /* route distance of the front bumper (in dynamics) */   \
-  X(speed_mps, double, speed)                        /* (in dynamics) */                                      \
-  X(accel_mps2, double, accel)                       /* (in dynamics) */                                      \
-  X(ahead, std::uint32_t, ahead)                     /* vehicle in front, same drivable */                    \
-  X(behind, std::uint32_t, behind)                                                                            \
-  X(blocker, std::uint32_t, blocker)                 /* the foe it yields to */                               \
-  X(link_entry_tick, std::int64_t, link_entry)                                                                \
-  X(steps_run, std::uint32_t, steps_run)             /* steps since entry */                                  \
-  X(previous_route_m, double, previous_route)        /* at the last point */                                  \
-  /* Per drivable: the front-most and the last vehicle on it (dense indices, kNone when empty). */            \
-  X(head, std::uint32_t, head)                                                                                \
-  X(tail, std::uint32_t, tail)                                                                                \
-  /* Per lane: the queue of vehicles waiting to enter it (spawn ordinals, linked by wait_next). */            \
-  X(wait_head, std::uint32_t, wait_head)                                                                      \
-  X(wait_tail, std::uint32_t, wait_tail)                                                                      \
-  /* Per spawn ordinal: */                                                                                    \
-  X(wait_next, std::uint32_t, wait_next)                                                                      \
-  X(status, VehicleStatus, status)                                                                            \
-  X(entry_ms, std::int64_t, entry)                   /* -1 until it enters */                                 \
-  X(exit_ms, std::int64_t, exit)                     /* -1 until it leaves */                                 \
-  /* The lane's last vehicle (spawn ordinal) when the spawn was created: the 2019 build's first leader, kept  \
-     for its first step; empty unless the Model's rules keep paper leaders (cityflow_rules.hpp). */           \
-  X(first_leader, std::uint32_t, first_leader)                                                                \
-  /* Per conflict point and side, the vehicle (spawn ordinal, kNone for none) and distance the previous       \
-     step's notices gave; empty unless the rules decide with them. */                                          \
-  X(previous_notice_vehicle, std::uint32_t, previous_notice_vehicle)                                          \
-  X(previous_notice_distance, double, previous_notice_distance)                                               \
+#define IMIN_STATE_FIELDS(X)                                                                                 \
+  /* Running vehicles, dense index i in [0, counters().running): */                                          \
+  X(ordinal, std::uint32_t, ordinal) /* spawn ordinal */                                                     \
+  X(path, std::uint32_t, path)       /* Model::paths index */                                                \
+  X(cursor, std::uint32_t, cursor)   /* position in the path */                                              \
+  X(drivable, std::uint32_t, drivable)                                                                       \
+  X(drivable_start_m, double, drivable_start) /* route distance where the drivable begins */                 \
+  X(dynamics, double, dynamics)               /* the integrator's vector: route, speed, accel */             \
+  X(route_m, double, route)                   /* route distance of the front bumper (in dynamics) */         \
+  X(speed_mps, double, speed)                 /* (in dynamics) */                                            \
+  X(accel_mps2, double, accel)                /* (in dynamics) */                                            \
+  X(ahead, std::uint32_t, ahead)              /* vehicle in front, same drivable */                          \
+  X(behind, std::uint32_t, behind)                                                                           \
+  X(blocker, std::uint32_t, blocker) /* the foe it yields to */                                              \
+  X(link_entry_tick, std::int64_t, link_entry)                                                               \
+  X(steps_run, std::uint32_t, steps_run)      /* steps since entry */                                        \
+  X(previous_route_m, double, previous_route) /* at the last point */                                        \
+  /* Per drivable: the front-most and the last vehicle on it (dense indices, kNone when empty). */           \
+  X(head, std::uint32_t, head)                                                                               \
+  X(tail, std::uint32_t, tail)                                                                               \
+  /* Per lane: the queue of vehicles waiting to enter it (spawn ordinals, linked by wait_next). */           \
+  X(wait_head, std::uint32_t, wait_head)                                                                     \
+  X(wait_tail, std::uint32_t, wait_tail)                                                                     \
+  /* Per spawn ordinal: */                                                                                   \
+  X(wait_next, std::uint32_t, wait_next)                                                                     \
+  X(status, VehicleStatus, status)                                                                           \
+  X(entry_ms, std::int64_t, entry) /* -1 until it enters */                                                  \
+  X(exit_ms, std::int64_t, exit)   /* -1 until it leaves */                                                  \
+  /* The lane's last vehicle (spawn ordinal) when the spawn was created: the 2019 build's first leader, kept \
+     for its first step; empty unless the Model's rules keep paper leaders (cityflow_rules.hpp). */          \
+  X(first_leader, std::uint32_t, first_leader)                                                               \
+  /* Per conflict point and side, the vehicle (spawn ordinal, kNone for none) and distance the previous      \
+     step's notices gave; empty unless the rules decide with them. */                                        \
+  X(previous_notice_vehicle, std::uint32_t, previous_notice_vehicle)                                         \
+  X(previous_notice_distance, double, previous_notice_distance)                                              \
   /* Per signal: the current phase (index within the signal) and the time left in it. */                     \
-  X(phase, std::uint32_t, phase)                                                                              \
+  X(phase, std::uint32_t, phase)                                                                             \
   X(phase_left_ms, std::int64_t, phase_left)
 
 // Where a vehicle of the spawn schedule is in its life.
@@ -59,15 +59,15 @@ enum class VehicleStatus : std::uint8_t { scheduled, waiting, running, finished 
 
 // Aggregate counters of a run.
 struct StateCounters {
-  std::int64_t tick = 0;                   // steps taken
-  std::uint32_t next_spawn = 0;            // ordinal of the first spawn not yet due
-  std::uint32_t running = 0;               // dense vehicles [0, running)
+  std::int64_t tick = 0;         // steps taken
+  std::uint32_t next_spawn = 0;  // ordinal of the first spawn not yet due
+  std::uint32_t running = 0;     // dense vehicles [0, running)
   std::uint32_t waiting = 0;
-  std::uint32_t entered = 0;               // vehicles that ever started to run
+  std::uint32_t entered = 0;  // vehicles that ever started to run
   std::uint32_t finished = 0;
-  std::uint64_t vehicle_steps = 0;         // sum over steps of the running count after the step
+  std::uint64_t vehicle_steps = 0;  // sum over steps of the running count after the step
   std::uint64_t collision_interventions = 0;
-  std::int64_t finished_travel_ms = 0;     // sum of (exit - entry) over finished vehicles
+  std::int64_t finished_travel_ms = 0;  // sum of (exit - entry) over finished vehicles
   // A driver's next speed that was NaN or infinite (a diverged policy network): set to 0 m/s so that the state
   // stays finite, and counted, with the first one's step and vehicle, for the caller to refuse the run
   // (Simulator::check_finite_speeds). Not part of the state hash (always 0 in a usable run).
@@ -96,7 +96,7 @@ class State {
   const StateCounters& counters() const { return *reinterpret_cast<const StateCounters*>(arena_.data()); }
 
   // Every field, mutable and read-only, from the one list of IMIN_STATE_FIELDS (below the class).
-#define IMIN_STATE_ACCESSORS(name, type, slot) \
+#define IMIN_STATE_ACCESSORS(name, type, slot)                 \
   std::span<type> name() { return field<type>(layout_.slot); } \
   std::span<const type> name() const { return field<type>(layout_.slot); }
   IMIN_STATE_FIELDS(IMIN_STATE_ACCESSORS)

@@ -23,8 +23,8 @@ struct Vehicle {
 // build gives up (-100, brake to rest) as soon as c > 0 and has no second bound (reference/paper-cityflow-notes.md,
 // rule 6); 81ee0f4 gives up only when the quadratic has no root and caps the speed by v2.
 template <CityflowVersion V>
-double no_collision_speed(double leader_speed, double leader_decel, double speed, double decel, double gap,
-                          double dt, double target_gap) {
+double no_collision_speed(double leader_speed, double leader_decel, double speed, double decel, double gap, double dt,
+                          double target_gap) {
   const double c = speed * dt / 2.0 + target_gap - 0.5 * leader_speed * leader_speed / leader_decel - gap;
   const double a = 0.5 / decel;
   const double b = 0.5 * dt;
@@ -80,8 +80,8 @@ void decide_all(const DecideContext& context, std::span<double> next_speed) {
       const double gap = sensed.gap_m[i];
       double follow = no_collision_speed<V>(vl, lt.max_decel_mps2, me.speed, type.max_decel_mps2, gap, dt, 0.0);
       const double assume_decel = me.speed > vl ? me.speed - vl : 0.0;
-      follow = std::min(follow, no_collision_speed<V>(vl, lt.usual_decel_mps2, me.speed, type.usual_decel_mps2, gap,
-                                                      dt, type.min_gap_m));
+      follow = std::min(follow, no_collision_speed<V>(vl, lt.usual_decel_mps2, me.speed, type.usual_decel_mps2, gap, dt,
+                                                      type.min_gap_m));
       // The headway term; the 2019 build assumes the leader slows by half the speed difference, 81ee0f4 speeds up.
       const double assumed_leader = V == CityflowVersion::v2019 ? vl - assume_decel / 2.0 : vl + assume_decel / 2.0;
       follow = std::min(follow, (gap + assumed_leader * dt - me.speed * dt / 2.0) / (type.headway_s + dt / 2.0));

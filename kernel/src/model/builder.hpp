@@ -47,8 +47,8 @@ class Builder {
     std::uint32_t flow;
     std::uint32_t k;
     std::int32_t priority = 0;
-    std::uint32_t lane_draw = 0;    // current: the draw that picks the first lane among those that lead on
-    std::uint32_t first_lane = 0;   // 2019: the first lane's index on the first road
+    std::uint32_t lane_draw = 0;   // current: the draw that picks the first lane among those that lead on
+    std::uint32_t first_lane = 0;  // 2019: the first lane's index on the first road
   };
   std::optional<Error> flow_vehicles(std::vector<Pending>* pending) const;
   void draw_shuffled_first_lanes(std::vector<Pending>& pending) const;
@@ -58,26 +58,22 @@ class Builder {
   void assign_driver_params();
   std::optional<Error> build_cameras();
   std::optional<Error> check_capacity();
-  std::optional<std::uint32_t> plan_path(const std::vector<std::uint32_t>& roads, std::uint32_t first_lane,
-                                         bool loops);
+  std::optional<std::uint32_t> plan_path(const std::vector<std::uint32_t>& roads, std::uint32_t first_lane, bool loops);
   std::uint32_t vehicle_type(const spec::VehicleTypeSpec& spec);
   DriverParams driver_params(const VehicleType& type, std::uint32_t ordinal) const;
-  std::uint32_t lane_drivable(std::uint32_t road, std::uint32_t lane) const {
-    return road_first_lane_[road] + lane;
-  }
+  std::uint32_t lane_drivable(std::uint32_t road, std::uint32_t lane) const { return road_first_lane_[road] + lane; }
 
   const spec::ScenarioSpec& scenario_;
   const spec::NetworkSpec& network_;
   const ModelOptions& options_;
   Model model_;
   std::vector<std::uint32_t> road_first_lane_;
-  std::vector<Polyline> drivable_points_;       // trimmed centre lines of lanes, then link curves
+  std::vector<Polyline> drivable_points_;        // trimmed centre lines of lanes, then link curves
   std::vector<Polyline> untrimmed_lane_points_;  // CityFlow draws link curves from these
   std::vector<std::vector<std::uint32_t>> intersection_links_;
   std::vector<std::vector<std::uint32_t>> lane_out_links_;
   std::map<std::pair<std::vector<std::uint32_t>, std::pair<std::uint32_t, bool>>, std::uint32_t> path_cache_;
   std::string bad_link_;  // the first lane link without length, reported after build_links
 };
-
 
 }  // namespace kernel::model_build

@@ -25,8 +25,7 @@ std::optional<Error> Builder::build_cameras() {
       }
     }
   }
-  model_.camera_keep_probability =
-      cameras.kind == CameraOptions::Kind::rate ? cameras.keep_probability : 0.0;
+  model_.camera_keep_probability = cameras.kind == CameraOptions::Kind::rate ? cameras.keep_probability : 0.0;
   model_.drivable_first_zone.clear();
   for (std::uint32_t d = 0; d < model_.drivables.size(); ++d) {
     model_.drivable_first_zone.push_back(static_cast<std::uint32_t>(model_.camera_zones.size()));

@@ -20,9 +20,9 @@ std::optional<Error> Builder::check_capacity() {
     if (count[lane] == 0 || needed[lane] <= model_.drivables[lane].length_m) continue;
     const double per_vehicle = needed[lane] / count[lane];
     return Error{"scenario " + scenario_.name + ": " + std::to_string(count[lane]) + " vehicles on lane " +
-                     model_.drivables[lane].id + " need " + fmt(needed[lane]) + " m; expected at most " +
-                     std::to_string(static_cast<long>(model_.drivables[lane].length_m / per_vehicle)) +
-                     " vehicles, the capacity of its " + fmt(model_.drivables[lane].length_m) + " m"};
+                 model_.drivables[lane].id + " need " + fmt(needed[lane]) + " m; expected at most " +
+                 std::to_string(static_cast<long>(model_.drivables[lane].length_m / per_vehicle)) +
+                 " vehicles, the capacity of its " + fmt(model_.drivables[lane].length_m) + " m"};
   }
   // Running vehicles never overlap, so each drivable holds at most length / shortest vehicle + 1 of them.
   double shortest = 0.0;
@@ -33,8 +33,7 @@ std::optional<Error> Builder::check_capacity() {
   for (const Drivable& d : model_.drivables) {
     network_capacity += static_cast<std::uint64_t>(d.length_m / std::max(shortest, 0.1)) + 1;
   }
-  model_.max_running = static_cast<std::uint32_t>(
-      std::min<std::uint64_t>(network_capacity, model_.spawns.size()));
+  model_.max_running = static_cast<std::uint32_t>(std::min<std::uint64_t>(network_capacity, model_.spawns.size()));
   return std::nullopt;
 }
 

@@ -21,9 +21,9 @@ std::optional<Error> Builder::build_lanes() {
     const std::vector<Polyline> untrimmed = model::lane_centre_lines(road.points, widths, 0.0, 0.0);
     const double road_length = model::polyline_length_m(road.points);
     if (road_length - trim_start - trim_end <= 0.0) {
-      return Error{roadnet_name(scenario_) + ": roads[" + std::to_string(r) + "] (" + road.id +
-                       "): lane length " + fmt(road_length - trim_start - trim_end) + " m after the widths of " +
-                       start.id + " and " + end.id + "; expected a positive length"};
+      return Error{roadnet_name(scenario_) + ": roads[" + std::to_string(r) + "] (" + road.id + "): lane length " +
+                   fmt(road_length - trim_start - trim_end) + " m after the widths of " + start.id + " and " + end.id +
+                   "; expected a positive length"};
     }
     const std::vector<Polyline> trimmed = model::lane_centre_lines(road.points, widths, trim_start, trim_end);
     for (std::uint32_t k = 0; k < road.lanes.size(); ++k) {

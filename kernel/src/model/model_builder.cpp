@@ -42,9 +42,9 @@ Expected<Model> Builder::build() {
                           : static_cast<std::uint32_t>(std::max<std::int64_t>(1, model_.interval_ms / 100));
   }
   if (model_.interval_ms <= 0 || options_.duration_ms < 0) {
-    return Error{"scenario " + scenario_.name + ": interval " + std::to_string(model_.interval_ms) +
-                     " ms, duration " + std::to_string(options_.duration_ms) +
-                     " ms; expected a positive interval and a non-negative duration"};
+    return Error{"scenario " + scenario_.name + ": interval " + std::to_string(model_.interval_ms) + " ms, duration " +
+                 std::to_string(options_.duration_ms) +
+                 " ms; expected a positive interval and a non-negative duration"};
   }
   // The lagged actuator a' = (u - a) / lag is stiff for long substeps: classic RK4 grows without bound past
   // h = 2.785 lag (where |R(-h / lag)| = 1), which SUNDIALS ends as "too much accuracy requested". Refused with a
@@ -53,7 +53,8 @@ Expected<Model> Builder::build() {
     const double substep_s = static_cast<double>(model_.interval_ms) / 1000.0 / model_.substeps;
     const double most_s = kStableLagMultiple * model_.lagged.actuator_lag_s;
     if (substep_s > most_s) {
-      const auto fewest = static_cast<std::uint32_t>(std::ceil(static_cast<double>(model_.interval_ms) / 1000.0 / most_s));
+      const auto fewest =
+          static_cast<std::uint32_t>(std::ceil(static_cast<double>(model_.interval_ms) / 1000.0 / most_s));
       return Error{"--substeps " + std::to_string(model_.substeps) + ": substeps of " + fmt(substep_s) +
                    " s are beyond what RK4 integrates stably for the lagged dynamics (at most " +
                    fmt(kStableLagMultiple) + " x the actuator lag of " + fmt(model_.lagged.actuator_lag_s) + " s = " +
@@ -72,8 +73,8 @@ Expected<Model> Builder::build() {
   if (options_.driver == DriverKind::replay) {
     if (options_.replay_first.size() != model_.spawns.size() + 1) {
       return Error{"scenario " + scenario_.name + ": the replay records " +
-                       std::to_string(options_.replay_first.empty() ? 0 : options_.replay_first.size() - 1) +
-                       " vehicles; expected " + std::to_string(model_.spawns.size())};
+                   std::to_string(options_.replay_first.empty() ? 0 : options_.replay_first.size() - 1) +
+                   " vehicles; expected " + std::to_string(model_.spawns.size())};
     }
     model_.replay_first = options_.replay_first;
     model_.replay_speeds = options_.replay_speeds;

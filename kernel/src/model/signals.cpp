@@ -33,17 +33,16 @@ std::optional<Error> Builder::build_signals() {
       const std::uint32_t s = signal_of[plan.intersections[column]];
       if (s == kNone) {
         return Error{scenario_.signal_plan_path + ": column " + std::to_string(column + 1) + " (" +
-                         network_.intersections[plan.intersections[column]].id +
-                         "): this intersection has no traffic light; expected a signalised intersection"};
+                     network_.intersections[plan.intersections[column]].id +
+                     "): this intersection has no traffic light; expected a signalised intersection"};
       }
       model_.signals[s].plan_column = column;
       for (std::size_t row = 0; row < plan.phase_by_second.size(); ++row) {
         if (plan.phase_by_second[row][column] >= model_.signals[s].phase_count) {
           return Error{scenario_.signal_plan_path + ": row " + std::to_string(row + 2) + ", column " +
-                           std::to_string(column + 1) + ": phase " +
-                           std::to_string(plan.phase_by_second[row][column]) + " of " +
-                           model_.signal_ids[s] + "; expected a phase index below " +
-                           std::to_string(model_.signals[s].phase_count)};
+                       std::to_string(column + 1) + ": phase " + std::to_string(plan.phase_by_second[row][column]) +
+                       " of " + model_.signal_ids[s] + "; expected a phase index below " +
+                       std::to_string(model_.signals[s].phase_count)};
         }
       }
     }

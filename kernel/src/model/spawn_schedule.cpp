@@ -13,7 +13,7 @@ namespace kernel::model_build {
 namespace {
 
 // Random streams the build phase draws from (the run phase uses others, see state.hpp).
-constexpr std::uint64_t kDriverSpreadStream = 0x53505244;   // "SPRD": per-vehicle IDM parameters
+constexpr std::uint64_t kDriverSpreadStream = 0x53505244;  // "SPRD": per-vehicle IDM parameters
 
 // GCC 5's uniform integer distribution over [0, k] from mt19937 draws (libstdc++'s downscaling: the draw range
 // 2^32 - 1 is cut into k + 1 equal buckets, a draw past the last whole bucket is thrown away).
@@ -88,8 +88,8 @@ std::optional<Error> Builder::flow_vehicles(std::vector<Pending>* out) const {
         pending.push_back(Pending{now, f, made++});
         if (pending.size() > options_.max_vehicles) {
           return Error{flow_file + ": the flows create more than " + std::to_string(options_.max_vehicles) +
-                           " vehicles in " + fmt(static_cast<double>(model_.duration_ms) / 1000.0) +
-                           " s; expected at most the vehicle capacity (--max-vehicles)"};
+                       " vehicles in " + fmt(static_cast<double>(model_.duration_ms) / 1000.0) +
+                       " s; expected at most the vehicle capacity (--max-vehicles)"};
         }
       }
       since_last += dt;
@@ -141,7 +141,8 @@ void Builder::draw_lanes_by_step(std::vector<Pending>& pending) const {
     by_first_road.clear();
     for (std::size_t k = first; k < end; ++k) by_first_road.push_back(k);
     std::stable_sort(by_first_road.begin(), by_first_road.end(), [&](std::size_t x, std::size_t y) {
-      return scenario_.flows[pending[x].flow].route_roads.front() < scenario_.flows[pending[y].flow].route_roads.front();
+      return scenario_.flows[pending[x].flow].route_roads.front() <
+             scenario_.flows[pending[y].flow].route_roads.front();
     });
     for (const std::size_t k : by_first_road) pending[k].lane_draw = cityflow_random();
     first = end;
@@ -156,7 +157,7 @@ std::optional<Error> Builder::add_placed_spawns() {
     const auto path = plan_path(placed.route_roads, lane, placed.route_loops);
     if (!path) {
       return Error{"scenario " + scenario_.name + ": placed vehicle " + std::to_string(p) +
-                       ": its route has no lane path; expected connected lanes"};
+                   ": its route has no lane path; expected connected lanes"};
     }
     Spawn spawn;
     spawn.time_ms = 0;
@@ -186,7 +187,7 @@ std::optional<Error> Builder::add_flow_spawns(const std::vector<Pending>& pendin
     }
     if (flow_paths[f].empty()) {
       return Error{flow_file + ": [" + std::to_string(f) + "].route: no sequence of lanes and lane links " +
-                       "follows this route; expected lane links between each pair of consecutive roads"};
+                   "follows this route; expected lane links between each pair of consecutive roads"};
     }
   }
   for (const Pending& p : pending) {
@@ -199,8 +200,8 @@ std::optional<Error> Builder::add_flow_spawns(const std::vector<Pending>& pendin
       const auto path = plan_path(roads, lane_drivable(roads.front(), p.first_lane), false);
       if (!path) {
         return Error{flow_file + ": [" + std::to_string(p.flow) + "].route: no sequence of lanes and lane links " +
-                         "follows this route from lane " + std::to_string(p.first_lane) + "; expected lane links " +
-                         "between each pair of consecutive roads"};
+                     "follows this route from lane " + std::to_string(p.first_lane) + "; expected lane links " +
+                     "between each pair of consecutive roads"};
       }
       spawn.path = *path;
     } else {
@@ -215,8 +216,8 @@ std::optional<Error> Builder::add_flow_spawns(const std::vector<Pending>& pendin
   }
   if (model_.spawns.size() > options_.max_vehicles) {
     return Error{"scenario " + scenario_.name + ": " + std::to_string(model_.spawns.size()) +
-                     " vehicles; expected at most the vehicle capacity " + std::to_string(options_.max_vehicles) +
-                     " (--max-vehicles)"};
+                 " vehicles; expected at most the vehicle capacity " + std::to_string(options_.max_vehicles) +
+                 " (--max-vehicles)"};
   }
   return std::nullopt;
 }

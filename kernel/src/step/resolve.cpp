@@ -84,8 +84,7 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
       state.drivable()[i] = d;
       state.cursor()[i] = cursor;
       state.drivable_start_m()[i] = start;
-      state.link_entry_tick()[i] =
-          model_.is_link(d) ? counters.tick : std::numeric_limits<std::int64_t>::max();
+      state.link_entry_tick()[i] = model_.is_link(d) ? counters.tick : std::numeric_limits<std::int64_t>::max();
       moved_.emplace_back(route[i] - start, i);
     }
   }

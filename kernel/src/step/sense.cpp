@@ -49,8 +49,8 @@ void Simulator::sense(State& state) {
     near_junction_[i] = model_.is_link(state.drivable()[i]) ? 1 : 0;
     if (next == kNone || !model_.is_link(next)) continue;
     const VehicleType& type = model_.type_of(state.ordinal()[i]);
-    const double approach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
-                            type.max_speed_mps * dt * 2.0;
+    const double approach =
+        type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 + type.max_speed_mps * dt * 2.0;
     near_junction_[i] = to_end <= approach ? 1 : 0;
     const bool green = link_is_green(model_, phase, next);
     green_[i] = green ? 1 : 0;
@@ -59,7 +59,8 @@ void Simulator::sense(State& state) {
     bool can_enter = true;
     const std::uint32_t last = state.tail()[model_.drivables[next].end_lane];
     if (last != kNone) {
-      can_enter = state.position_m(last) > vehicle_length_m(model_, state, last) + vehicle_length_m(model_, state, i) || state.speed_mps()[last] >= 2.0;
+      can_enter = state.position_m(last) > vehicle_length_m(model_, state, last) + vehicle_length_m(model_, state, i) ||
+                  state.speed_mps()[last] >= 2.0;
     }
     if (!green || !can_enter) {
       stop_distance_[i] = to_end;
@@ -78,8 +79,8 @@ void Simulator::look_ahead(const State& state, std::uint32_t i, std::uint32_t d)
   // the nearest last vehicle of every link leaving the same lane, since links overlap.
   leader_[i] = kNone;
   const VehicleType& type = model_.type_of(state.ordinal()[i]);
-  const double reach = type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 +
-                       type.max_speed_mps * dt * 2.0;
+  const double reach =
+      type.max_speed_mps * type.max_speed_mps / type.usual_decel_mps2 / 2.0 + type.max_speed_mps * dt * 2.0;
   double distance = model_.drivables[d].length_m - state.position_m(i);
   for (std::uint32_t k = 1;; ++k) {
     const std::uint32_t next = drivable_after(model_, path, cursor, k);
@@ -164,8 +165,7 @@ void Simulator::find_yield_points(State& state) {
     const std::uint32_t d = state.drivable()[i];
     const bool on_link = model_.is_link(d);
     const std::uint32_t link = on_link ? d : next_drivable_[i];
-    const double to_link_start =
-        on_link ? state.position_m(i) : -(model_.drivables[d].length_m - state.position_m(i));
+    const double to_link_start = on_link ? state.position_m(i) : -(model_.drivables[d].length_m - state.position_m(i));
     double distance = 0.0;
     std::uint32_t foe = kNone;
     const bool decided_between_steps = stale_for_lanes && !on_link && state.steps_run()[i] > 0;

@@ -5,9 +5,9 @@
 #include <limits>
 
 #include "dynamics/integrator.hpp"
+#include "hal/fatal.hpp"
 #include "kernel/observation_features.hpp"
 #include "nn/mlp.hpp"
-#include "hal/fatal.hpp"
 #include "step/lane_lists.hpp"
 #include "step/path_walk.hpp"
 
@@ -93,8 +93,7 @@ void Simulator::step(State& state, ObservationSink* sink) {
 namespace {
 
 // Makes spawn `ordinal` a running vehicle at route distance `route_m` and speed `speed_mps`; returns its index.
-std::uint32_t start_running(const Model& model, State& state, std::uint32_t ordinal, double route_m,
-                            double speed_mps) {
+std::uint32_t start_running(const Model& model, State& state, std::uint32_t ordinal, double route_m, double speed_mps) {
   StateCounters& counters = state.counters();
   IMIN_ASSERT(counters.running < state.capacity(), "running vehicles exceed the capacity");
   const std::uint32_t i = counters.running++;
@@ -125,8 +124,8 @@ void Simulator::spawn(State& state) {
   StateCounters& counters = state.counters();
   const std::int64_t now = counters.tick * model_.interval_ms;
   if (!model_.plan_phase_by_second.empty()) {
-    const std::size_t row = std::min<std::size_t>(static_cast<std::size_t>(now / 1000),
-                                                  model_.plan_phase_by_second.size() - 1);
+    const std::size_t row =
+        std::min<std::size_t>(static_cast<std::size_t>(now / 1000), model_.plan_phase_by_second.size() - 1);
     for (std::uint32_t s = 0; s < model_.signals.size(); ++s) {
       const std::uint32_t column = model_.signals[s].plan_column;
       if (column != kNone) state.phase()[s] = model_.plan_phase_by_second[row][column];

@@ -11,10 +11,10 @@ namespace learner::streams {
 
 // TRPO (rl/trpo_trainer.cpp), under the training seed: the networks' initial weights, the rollouts' seeds and the
 // value function's minibatch order.
-inline constexpr std::uint64_t kPolicyInit = 0x7470'6f6c'6963'7901ull;   // "tpolicy", 1
-inline constexpr std::uint64_t kValueInit = 0x7476'616c'7565'0002ull;    // "tvalue", 2
-inline constexpr std::uint64_t kRolloutSeeds = 0x7472'6f6c'6c6f'0003ull; // "trollo", 3
-inline constexpr std::uint64_t kValueShuffle = 0x7473'6875'6666'0004ull; // "tshuff", 4
+inline constexpr std::uint64_t kPolicyInit = 0x7470'6f6c'6963'7901ull;    // "tpolicy", 1
+inline constexpr std::uint64_t kValueInit = 0x7476'616c'7565'0002ull;     // "tvalue", 2
+inline constexpr std::uint64_t kRolloutSeeds = 0x7472'6f6c'6c6f'0003ull;  // "trollo", 3
+inline constexpr std::uint64_t kValueShuffle = 0x7473'6875'6666'0004ull;  // "tshuff", 4
 
 // GAIL's discriminator (methods/gail_trainer.cpp): its initial weights and its minibatch order.
 inline constexpr std::uint64_t kDiscriminatorInit = 0x7464'6973'6372'0005ull;     // "tdiscr", 5
@@ -22,10 +22,10 @@ inline constexpr std::uint64_t kDiscriminatorShuffle = 0x7464'6973'6372'0006ull;
 
 // InDNet (nets/indnet.cpp, methods/imin_gail_trainer.cpp, data/interpolator_pretraining.cpp): the interpolator's
 // and the discriminator module's initial weights, ImIn-GAIL's minibatch order and the pretraining's.
-inline constexpr std::uint64_t kInterpolatorInit = 0x696e'646e'6574'0001ull;       // "indnet", 1
+inline constexpr std::uint64_t kInterpolatorInit = 0x696e'646e'6574'0001ull;         // "indnet", 1
 inline constexpr std::uint64_t kInDNetDiscriminatorInit = 0x696e'646e'6574'0002ull;  // "indnet", 2
-inline constexpr std::uint64_t kInDNetShuffle = 0x696e'646e'6574'0003ull;          // "indnet", 3
-inline constexpr std::uint64_t kPretrainingShuffle = 0x696e'646e'6574'0004ull;     // "indnet", 4
+inline constexpr std::uint64_t kInDNetShuffle = 0x696e'646e'6574'0003ull;            // "indnet", 3
+inline constexpr std::uint64_t kPretrainingShuffle = 0x696e'646e'6574'0004ull;       // "indnet", 4
 
 // Behavioural cloning (methods/behavioural_cloning.cpp): the policy's initial weights and the minibatch order.
 inline constexpr std::uint64_t kBcPolicyInit = 1;

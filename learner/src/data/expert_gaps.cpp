@@ -40,7 +40,7 @@ ExpertGaps expert_gaps(const ExpertTrajectories& sparse, double speed_scale_mps,
       for (std::int64_t t = p[a].time_ms + interval_ms; t < p[b].time_ms; t += interval_ms) {
         const InterpolationPlace place{p[a].ordinal, t, p[a].time_ms, p[b].time_ms, a, b};
         add_example(gaps.queries, points.col(static_cast<Eigen::Index>(a)).data(),
-               points.col(static_cast<Eigen::Index>(b)).data(), place, gap_input, nullptr);
+                    points.col(static_cast<Eigen::Index>(b)).data(), place, gap_input, nullptr);
       }
     }
     if (gaps.queries.size() == before) ++gaps.vehicles_without_gaps;
@@ -69,7 +69,8 @@ InterpolationSet with_answers(const InterpolationSet& queries, const ExpertTraje
     const auto [q, point] = answered[k];
     const auto c = static_cast<Eigen::Index>(k);
     set.inputs.col(c) = queries.inputs.col(static_cast<Eigen::Index>(q));
-    normalise_driving_point(point->features, clamp_action(point->next_speed_mps / speed_scale_mps), set.targets.col(c).data());
+    normalise_driving_point(point->features, clamp_action(point->next_speed_mps / speed_scale_mps),
+                            set.targets.col(c).data());
     set.places.push_back(queries.places[q]);
   }
   return set;
@@ -87,27 +88,28 @@ kernel::Expected<FilledGaps> fill_expert_gaps(const std::string& method, const E
                                               const KalmanNoise& noise) {
   FilledGaps out;
   if (method == "indnet") {
-    if (interpolator == nullptr) return kernel::Error{"--method indnet: expected --model with a trained interpolator (.imn)"};
+    if (interpolator == nullptr)
+      return kernel::Error{"--method indnet: expected --model with a trained interpolator (.imn)"};
     // The structure check reads the float weights; an int16 model's are checked by their zeros alike.
     if (interpolator->format == nn::NumberFormat::float32) {
       const TrainableMlp widened = from_float_mlp(interpolator->mlp_f32());
       if (const std::string why = interpolator_structure_error(widened); !why.empty()) {
-        return kernel::Error{model_path + ": the network " + why + "; expected an interpolator (imin train --method imin-gail writes one)"};
+        return kernel::Error{model_path + ": the network " + why +
+                             "; expected an interpolator (imin train --method imin-gail writes one)"};
       }
     }
-    const std::uint32_t inputs = interpolator->format == nn::NumberFormat::float32 ? interpolator->f32[0].inputs
-                                                                                    : interpolator->q16[0].inputs;
+    const std::uint32_t inputs =
+        interpolator->format == nn::NumberFormat::float32 ? interpolator->f32[0].inputs : interpolator->q16[0].inputs;
     const std::uint32_t last = interpolator->layer_count - 1;
     const std::uint32_t outputs = interpolator->format == nn::NumberFormat::float32 ? interpolator->f32[last].outputs
-                                                                                     : interpolator->q16[last].outputs;
+                                                                                    : interpolator->q16[last].outputs;
     const bool gap_input = inputs == static_cast<std::uint32_t>(interpolator_input_size(true));
     if ((!gap_input && inputs != static_cast<std::uint32_t>(interpolator_input_size(false))) ||
         outputs != static_cast<std::uint32_t>(kDrivingPointSize)) {
       return kernel::Error{model_path + ": the network maps " + std::to_string(inputs) + " inputs to " +
                            std::to_string(outputs) + " outputs; an interpolator maps " +
                            std::to_string(interpolator_input_size(false)) + " or " +
-                           std::to_string(interpolator_input_size(true)) + " to " +
-                           std::to_string(kDrivingPointSize)};
+                           std::to_string(interpolator_input_size(true)) + " to " + std::to_string(kDrivingPointSize)};
     }
     out.gaps = expert_gaps(sparse, speed_scale_mps, interval_ms, gap_input);
     out.points = run_interpolator(*interpolator, out.gaps.queries.inputs);

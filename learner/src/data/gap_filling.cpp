@@ -124,8 +124,9 @@ std::vector<RecoveredPoint> kalman_smooth(const std::vector<ExpertPoint>& p, std
 
 }  // namespace
 
-kernel::Expected<std::vector<RecoveredPoint>> fill_positions(const std::string& method, const ExpertTrajectories& sparse,
-                                                             const ExpertGaps& gaps, const KalmanNoise& noise) {
+kernel::Expected<std::vector<RecoveredPoint>> fill_positions(const std::string& method,
+                                                             const ExpertTrajectories& sparse, const ExpertGaps& gaps,
+                                                             const KalmanNoise& noise) {
   if (method != "linear" && method != "pchip" && method != "kalman") {
     return kernel::Error{"--method " + method + ": expected linear, pchip, kalman or indnet"};
   }
@@ -155,10 +156,11 @@ kernel::Expected<std::vector<RecoveredPoint>> fill_positions(const std::string& 
     if (method == "pchip") {
       const double m0 = slopes[w.start - first] * h, m1 = slopes[w.end - first] * h;
       const double s2 = s * s, s3 = s2 * s;
-      const double r = (2 * s3 - 3 * s2 + 1) * a.route_m + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * b.route_m +
-                       (s3 - s2) * m1;
+      const double r =
+          (2 * s3 - 3 * s2 + 1) * a.route_m + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * b.route_m + (s3 - s2) * m1;
       const double dr = ((6 * s2 - 6 * s) * a.route_m + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * b.route_m +
-                         (3 * s2 - 2 * s) * m1) / h;
+                         (3 * s2 - 2 * s) * m1) /
+                        h;
       out[q] = {r, dr};
     } else {
       out[q] = smoothed[static_cast<std::size_t>((w.time_ms - p[first].time_ms) / gaps.interval_ms)];
@@ -167,14 +169,15 @@ kernel::Expected<std::vector<RecoveredPoint>> fill_positions(const std::string& 
   return out;
 }
 
-Eigen::MatrixXd linear_driving_points(const ExpertTrajectories& sparse, const ExpertGaps& gaps, double speed_scale_mps) {
+Eigen::MatrixXd linear_driving_points(const ExpertTrajectories& sparse, const ExpertGaps& gaps,
+                                      double speed_scale_mps) {
   const Eigen::MatrixXd anchors = expert_driving_points(sparse, speed_scale_mps);
   Eigen::MatrixXd out(K, static_cast<Eigen::Index>(gaps.queries.size()));
   for (std::size_t q = 0; q < gaps.queries.size(); ++q) {
     const InterpolationPlace& w = gaps.queries.places[q];
     const double s = static_cast<double>(w.time_ms - w.start_ms) / static_cast<double>(w.end_ms - w.start_ms);
-    out.col(static_cast<Eigen::Index>(q)) = (1.0 - s) * anchors.col(static_cast<Eigen::Index>(w.start)) +
-                                            s * anchors.col(static_cast<Eigen::Index>(w.end));
+    out.col(static_cast<Eigen::Index>(q)) =
+        (1.0 - s) * anchors.col(static_cast<Eigen::Index>(w.start)) + s * anchors.col(static_cast<Eigen::Index>(w.end));
   }
   return out;
 }
@@ -204,8 +207,9 @@ std::vector<RecoveredPoint> positions_of_points(const ExpertTrajectories& sparse
     }
     const double total = s + 0.5 * (v + b.speed_mps) * seconds(b.time_ms - t);
     for (std::size_t k = q; k < end; ++k) {
-      const double fraction = total > 1e-9 ? travelled[k - q] / total
-                                           : seconds(gaps.queries.places[k].time_ms - a.time_ms) / seconds(b.time_ms - a.time_ms);
+      const double fraction =
+          total > 1e-9 ? travelled[k - q] / total
+                       : seconds(gaps.queries.places[k].time_ms - a.time_ms) / seconds(b.time_ms - a.time_ms);
       out[k].route_m = a.route_m + (b.route_m - a.route_m) * fraction;
     }
     q = end;
@@ -213,8 +217,9 @@ std::vector<RecoveredPoint> positions_of_points(const ExpertTrajectories& sparse
   return out;
 }
 
-ExpertTrajectories filled_expert(const ExpertTrajectories& sparse, const ExpertGaps& gaps, const Eigen::MatrixXd& points,
-                                 const std::vector<RecoveredPoint>& where, double speed_scale_mps) {
+ExpertTrajectories filled_expert(const ExpertTrajectories& sparse, const ExpertGaps& gaps,
+                                 const Eigen::MatrixXd& points, const std::vector<RecoveredPoint>& where,
+                                 double speed_scale_mps) {
   ExpertTrajectories out;
   out.points = sparse.points;
   for (std::size_t q = 0; q < gaps.queries.size(); ++q) {

@@ -13,7 +13,7 @@ constexpr int K = kDrivingPointSize;
 }  // namespace
 
 void add_example(InterpolationSet& set, const double* p_s, const double* p_e, const InterpolationPlace& place,
-            bool gap_input, const double* target) {
+                 bool gap_input, const double* target) {
   const auto n = static_cast<Eigen::Index>(set.size());
   if (n == set.inputs.cols()) {
     const Eigen::Index grown = std::max<Eigen::Index>(64, 2 * n);
@@ -61,8 +61,9 @@ InterpolationSet downsample(const RolloutBatch& batch, const Eigen::MatrixXd& po
         const std::size_t a = t.first + last_seen;
         for (std::size_t i = a + 1; i < s; ++i) {
           const InterpolationPlace place{t.ordinal, batch.time_ms[i], batch.time_ms[a], batch.time_ms[s], a, s};
-          add_example(set, points.col(static_cast<Eigen::Index>(a)).data(), points.col(static_cast<Eigen::Index>(s)).data(),
-                 place, gap_input, points.col(static_cast<Eigen::Index>(i)).data());
+          add_example(set, points.col(static_cast<Eigen::Index>(a)).data(),
+                      points.col(static_cast<Eigen::Index>(s)).data(), place, gap_input,
+                      points.col(static_cast<Eigen::Index>(i)).data());
         }
       }
       last_seen = k;

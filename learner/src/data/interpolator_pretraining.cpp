@@ -3,9 +3,9 @@
 #include <vector>
 
 #include "learner/distributions/beta_distribution.hpp"
+#include "learner/streams.hpp"
 #include "nn/activation.hpp"
 #include "nn/mlp.hpp"
-#include "learner/streams.hpp"
 
 namespace learner {
 
@@ -31,9 +31,9 @@ PretrainedInterpolator pretrain_interpolator(const kernel::Model& model, InDNetO
   Adam discriminator_adam(out.net.discriminator().parameter_count(), options.adam);
   kernel::random::RandomStream shuffle(seed, streams::kPretrainingShuffle);
   // An epoch passes over the examples' answers as the "generated" points, so each step sees 32 examples.
-  const InDNetReport r = train_indnet(out.net, interpolator_adam, discriminator_adam, examples.targets, examples,
-                                      Eigen::MatrixXd(examples.inputs.rows(), 0), Eigen::MatrixXd(kDrivingPointSize, 0),
-                                      options, shuffle);
+  const InDNetReport r =
+      train_indnet(out.net, interpolator_adam, discriminator_adam, examples.targets, examples,
+                   Eigen::MatrixXd(examples.inputs.rows(), 0), Eigen::MatrixXd(kDrivingPointSize, 0), options, shuffle);
   out.before = r.before;
   out.after = r.after;
   out.steps = r.steps;
@@ -48,7 +48,8 @@ Eigen::MatrixXd run_interpolator(const nn::Model& network, const Eigen::MatrixXd
   const bool fixed = network.format == nn::NumberFormat::q16;
   // nn takes one row per sample: the column-major inputs are exactly that.
   if (fixed) {
-    std::vector<std::int16_t> in(static_cast<std::size_t>(rows) * n), y(static_cast<std::size_t>(kDrivingPointSize) * n);
+    std::vector<std::int16_t> in(static_cast<std::size_t>(rows) * n),
+        y(static_cast<std::size_t>(kDrivingPointSize) * n);
     std::vector<std::int16_t> scratch(nn::scratch_elements(network.mlp_q16(), n));
     for (std::size_t k = 0; k < in.size(); ++k) in[k] = nn::to_q12(static_cast<float>(inputs.data()[k]));
     nn::forward(network.mlp_q16(), in.data(), n, y.data(), scratch.data());

@@ -14,8 +14,12 @@ namespace {
 class TrackSink final : public kernel::ObservationSink {
  public:
   TrackSink(const kernel::Model& model, const RecordingRule* recorded)
-      : model_(model), recorded_(recorded), tracks_(model.spawns.size()), exit_ms_(model.spawns.size(), -1),
-        entry_ms_(model.spawns.size(), -1), seen_(model.spawns.size(), 0) {}
+      : model_(model),
+        recorded_(recorded),
+        tracks_(model.spawns.size()),
+        exit_ms_(model.spawns.size(), -1),
+        entry_ms_(model.spawns.size(), -1),
+        seen_(model.spawns.size(), 0) {}
   void on_point(const kernel::DensePoint& p) override {
     if (recorded_ != nullptr) {
       if (model_.is_link(p.drivable)) return;
@@ -110,7 +114,8 @@ std::vector<VehicleTrack> expert_tracks(const ExpertTrajectories& expert) {
   }
   std::vector<std::int64_t> vehicle_last(completed.size(), -1);
   for (const ExpertPoint& p : expert.points) vehicle_last[p.ordinal] = std::max(vehicle_last[p.ordinal], p.time_ms);
-  for (std::size_t k = 0; k < completed.size(); ++k) completed[k] = vehicle_last[k] >= 0 && vehicle_last[k] < last_ms ? 1 : 0;
+  for (std::size_t k = 0; k < completed.size(); ++k)
+    completed[k] = vehicle_last[k] >= 0 && vehicle_last[k] < last_ms ? 1 : 0;
   return expert.tracks(completed);
 }
 
@@ -118,8 +123,8 @@ void use_first_lap_times(std::vector<VehicleTrack>& tracks, double lap_m) {
   for (VehicleTrack& t : tracks) set_first_lap_time(t, lap_m);
 }
 
-TrajectoryMetrics evaluate_policy(const kernel::Model& model, const nn::Model& network, std::vector<VehicleTrack> expert,
-                                  double ring_lap_m) {
+TrajectoryMetrics evaluate_policy(const kernel::Model& model, const nn::Model& network,
+                                  std::vector<VehicleTrack> expert, double ring_lap_m) {
   std::int64_t end_ms = 0;
   std::vector<VehicleTrack> generated = policy_tracks(model, network, &end_ms);
   if (ring_lap_m > 0.0) {

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 
-
 namespace learner {
 namespace {
 
@@ -14,8 +13,8 @@ TrajectorySample generated_at(const VehicleTrack* track, std::int64_t time_ms, s
   const std::vector<TrajectorySample>& s = track->samples;
   while (*cursor < s.size() && s[*cursor].time_ms < time_ms) ++*cursor;
   if (*cursor < s.size() && s[*cursor].time_ms == time_ms) return s[*cursor];
-  if (*cursor == 0) return {time_ms, 0.0, 0.0};                 // not entered yet
-  return {time_ms, s[*cursor - 1].route_m, 0.0};                // gone (or a gap): where it was last seen
+  if (*cursor == 0) return {time_ms, 0.0, 0.0};   // not entered yet
+  return {time_ms, s[*cursor - 1].route_m, 0.0};  // gone (or a gap): where it was last seen
 }
 
 }  // namespace

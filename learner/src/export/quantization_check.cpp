@@ -73,7 +73,8 @@ QuantizationCheck check_quantization(const nn::Model& original, const nn::Model&
   return check;
 }
 
-kernel::Expected<void> accept_quantization(const QuantizationCheck& check, double max_error, const std::string& model_path) {
+kernel::Expected<void> accept_quantization(const QuantizationCheck& check, double max_error,
+                                           const std::string& model_path) {
   char why[400];
   if (check.policy && !(check.report.worst_action_error <= max_error)) {
     std::snprintf(why, sizeof why,

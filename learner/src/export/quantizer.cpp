@@ -14,11 +14,16 @@ constexpr double kQ12Max = 32767.0 / 4096.0;
 
 double exact_activation(nn::Activation kind, double x) {
   switch (kind) {
-    case nn::Activation::identity: return x;
-    case nn::Activation::relu: return x > 0.0 ? x : 0.0;
-    case nn::Activation::tanh: return std::tanh(x);
-    case nn::Activation::sigmoid: return 1.0 / (1.0 + std::exp(-x));
-    case nn::Activation::softplus: return std::log1p(std::exp(-std::fabs(x))) + (x > 0.0 ? x : 0.0);
+    case nn::Activation::identity:
+      return x;
+    case nn::Activation::relu:
+      return x > 0.0 ? x : 0.0;
+    case nn::Activation::tanh:
+      return std::tanh(x);
+    case nn::Activation::sigmoid:
+      return 1.0 / (1.0 + std::exp(-x));
+    case nn::Activation::softplus:
+      return std::log1p(std::exp(-std::fabs(x))) + (x > 0.0 ? x : 0.0);
   }
   return x;
 }
@@ -29,11 +34,14 @@ double lipschitz(nn::Activation kind) { return kind == nn::Activation::sigmoid ?
 double saturation_error(nn::Activation kind, double excess) {
   if (excess <= 0.0) return 0.0;
   switch (kind) {
-    case nn::Activation::tanh: return 1.0 - std::tanh(kQ12Max);
-    case nn::Activation::sigmoid: return 1.0 / (1.0 + std::exp(kQ12Max));
+    case nn::Activation::tanh:
+      return 1.0 - std::tanh(kQ12Max);
+    case nn::Activation::sigmoid:
+      return 1.0 / (1.0 + std::exp(kQ12Max));
     case nn::Activation::identity:
     case nn::Activation::relu:
-    case nn::Activation::softplus: return excess + 1e-3;
+    case nn::Activation::softplus:
+      return excess + 1e-3;
   }
   return excess;
 }
@@ -60,7 +68,8 @@ kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp) {
     const nn::DenseF32& layer = mlp.layers[k];
     const std::size_t count = static_cast<std::size_t>(layer.inputs) * layer.outputs;
     double max_abs = 0.0;
-    for (std::size_t i = 0; i < count; ++i) max_abs = std::max(max_abs, std::fabs(static_cast<double>(layer.weights[i])));
+    for (std::size_t i = 0; i < count; ++i)
+      max_abs = std::max(max_abs, std::fabs(static_cast<double>(layer.weights[i])));
     for (int frac = 15; frac >= 0; --frac) {
       const double scale = std::ldexp(1.0, frac);
       if (max_abs * scale > 32767.0) continue;
@@ -75,8 +84,9 @@ kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp) {
         fits = fits && std::fabs(b) < 2147483647.0;
         q.biases[k][o] = fits ? static_cast<std::int32_t>(b) : 0;
       }
-      const nn::DenseQ16 candidate{layer.inputs, layer.outputs, q.weights[k].data(), q.biases[k].data(),
-                                   static_cast<std::uint8_t>(frac), layer.activation};
+      const nn::DenseQ16 candidate{
+          layer.inputs,    layer.outputs, q.weights[k].data(), q.biases[k].data(), static_cast<std::uint8_t>(frac),
+          layer.activation};
       if (fits && nn::worst_case_accumulator(candidate) < (std::int64_t{1} << 31)) {
         q.layers.push_back(candidate);
         break;

@@ -26,7 +26,8 @@ double bc_loss(const TrainableMlp& policy, const Eigen::MatrixXd& observations, 
                              [&](std::size_t s, const BetaParams& p, BetaGradient* g) {
                                const double sum = p.alpha + p.beta;
                                const double e = p.alpha / sum - actions[s];
-                               if (g != nullptr) *g = {2.0 * e * p.beta / (sum * sum), -2.0 * e * p.alpha / (sum * sum)};
+                               if (g != nullptr)
+                                 *g = {2.0 * e * p.beta / (sum * sum), -2.0 * e * p.alpha / (sum * sum)};
                                return e * e;
                              });
 }
@@ -70,13 +71,14 @@ std::vector<std::uint32_t> bc_widths(Eigen::Index inputs, const std::vector<std:
 
 }  // namespace
 
-BcTrainer::BcTrainer(Eigen::MatrixXd observations, std::vector<double> actions, BcOptions options,
-                     std::uint64_t seed, std::vector<std::uint32_t> hidden, AdamOptions adam)
+BcTrainer::BcTrainer(Eigen::MatrixXd observations, std::vector<double> actions, BcOptions options, std::uint64_t seed,
+                     std::vector<std::uint32_t> hidden, AdamOptions adam)
     : observations_(std::move(observations)),
       actions_(std::move(actions)),
       options_(options),
       seed_(seed),
-      policy_(initial_trainable_mlp(bc_widths(observations_.rows(), hidden), nn::Activation::tanh, seed, streams::kBcPolicyInit)),
+      policy_(initial_trainable_mlp(bc_widths(observations_.rows(), hidden), nn::Activation::tanh, seed,
+                                    streams::kBcPolicyInit)),
       adam_(policy_.parameter_count(), adam),
       shuffle_(seed, streams::kBcShuffle),
       planned_(static_cast<std::uint64_t>(std::max(options.epochs, 0))) {
@@ -105,8 +107,7 @@ Checkpoint BcTrainer::checkpoint() const {
 }
 
 kernel::Expected<void> BcTrainer::restore(const Checkpoint& c) {
-  const PartRestore parts =
-      PartRestore(c).trained("policy", policy_, adam_).stream("shuffle", shuffle_);
+  const PartRestore parts = PartRestore(c).trained("policy", policy_, adam_).stream("shuffle", shuffle_);
   if (kernel::Expected<void> fits = parts.check(); !fits.ok()) return fits;
   if (c.find("shuffle")->stream.seed() != seed_) {
     return kernel::Error{"the checkpoint was made with seed " + std::to_string(c.find("shuffle")->stream.seed()) +

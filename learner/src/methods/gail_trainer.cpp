@@ -43,11 +43,15 @@ GailReport GailTrainer::step() {
 
 std::vector<Figure> generator_figures(const TrpoIterationReport& g, double expert_accuracy, double generated_accuracy) {
   const TrpoReport& u = g.update;
-  return {{"return", g.mean_return, 3},        {"reward", u.mean_reward, 4},
-          {"d_expert_accuracy", expert_accuracy, 2}, {"d_generated_accuracy", generated_accuracy, 2},
-          {"kl", u.kl, 4},                     {"gain", u.surrogate_gain, 4},
+  return {{"return", g.mean_return, 3},
+          {"reward", u.mean_reward, 4},
+          {"d_expert_accuracy", expert_accuracy, 2},
+          {"d_generated_accuracy", generated_accuracy, 2},
+          {"kl", u.kl, 4},
+          {"gain", u.surrogate_gain, 4},
           {"line_search_steps", static_cast<double>(u.line_search_steps), 0},
-          {"entropy", u.entropy, 3},           {"value_loss", u.value_loss, 4}};
+          {"entropy", u.entropy, 3},
+          {"value_loss", u.value_loss, 4}};
 }
 
 IterationReport GailTrainer::iterate() {
@@ -85,8 +89,8 @@ TrainedResult GailTrainer::result() const {
 std::uint64_t GailTrainer::weight_hash() const {
   kernel::CanonicalHasher hasher;
   hasher.add_u64(generator_->weight_hash());
-  for (const Eigen::VectorXd* v : {&discriminator_.parameters(), &discriminator_adam_.first_moment(),
-                                   &discriminator_adam_.second_moment()}) {
+  for (const Eigen::VectorXd* v :
+       {&discriminator_.parameters(), &discriminator_adam_.first_moment(), &discriminator_adam_.second_moment()}) {
     hasher.add_u64(static_cast<std::uint64_t>(v->size()));
     for (Eigen::Index k = 0; k < v->size(); ++k) hasher.add_f64((*v)[k]);
   }

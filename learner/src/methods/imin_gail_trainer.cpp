@@ -19,7 +19,8 @@ void add_vector(kernel::CanonicalHasher& hasher, const Eigen::VectorXd& v) {
 
 ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions options, const ExpertTrajectories& sparse)
     : options_(std::move(options)),
-      gaps_(learner::expert_gaps(sparse, options_.trainer.speed_scale_mps, model.interval_ms, options_.indnet.gap_input)),
+      gaps_(
+          learner::expert_gaps(sparse, options_.trainer.speed_scale_mps, model.interval_ms, options_.indnet.gap_input)),
       expert_points_(expert_driving_points(sparse, options_.trainer.speed_scale_mps)),
       net_(options_.indnet, options_.trainer.seed),
       interpolator_adam_(net_.interpolator().parameter_count(), options_.indnet.adam),
@@ -35,7 +36,8 @@ ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions opt
 }
 
 kernel::Expected<void> ImInGailTrainer::start_from_interpolator(const TrainableMlp& pretrained) {
-  if (generator_->iteration() != 0) return kernel::Error{"the interpolator can be replaced before the first iteration only"};
+  if (generator_->iteration() != 0)
+    return kernel::Error{"the interpolator can be replaced before the first iteration only"};
   if (std::string why = layer_mismatch(pretrained, net_.interpolator(), "interpolator"); !why.empty()) {
     const std::string checkpoint = "the checkpoint's ";
     if (why.rfind(checkpoint, 0) == 0) why = "the given " + why.substr(checkpoint.size());
@@ -66,16 +68,15 @@ IterationReport ImInGailTrainer::iterate() {
   const ImInGailReport r = step();
   IterationReport out{r.generator.iteration,
                       generator_figures(r.generator, r.indnet.expert_accuracy, r.indnet.generated_accuracy)};
-  out.figures.insert(out.figures.end(),
-                     {{"d_interpolated_accuracy", r.indnet.interpolated_accuracy, 2},
-                      {"d_observed_accuracy", r.indnet.observed_accuracy, 2},
-                      {"indnet_loss", r.indnet.loss.total, 4},
-                      {"indnet_interpolation_loss", r.indnet.loss.interpolation, 4},
-                      {"indnet_discrimination_loss", r.indnet.loss.discrimination, 4},
-                      {"interpolation_rmse_before", r.indnet.before.rmse, 4},
-                      {"interpolation_rmse_after", r.indnet.after.rmse, 4},
-                      {"interpolation_speed_rmse_mps", r.indnet.before.speed_rmse_mps, 3},
-                      {"examples", static_cast<double>(r.examples), 0}});
+  out.figures.insert(out.figures.end(), {{"d_interpolated_accuracy", r.indnet.interpolated_accuracy, 2},
+                                         {"d_observed_accuracy", r.indnet.observed_accuracy, 2},
+                                         {"indnet_loss", r.indnet.loss.total, 4},
+                                         {"indnet_interpolation_loss", r.indnet.loss.interpolation, 4},
+                                         {"indnet_discrimination_loss", r.indnet.loss.discrimination, 4},
+                                         {"interpolation_rmse_before", r.indnet.before.rmse, 4},
+                                         {"interpolation_rmse_after", r.indnet.after.rmse, 4},
+                                         {"interpolation_speed_rmse_mps", r.indnet.before.speed_rmse_mps, 3},
+                                         {"examples", static_cast<double>(r.examples), 0}});
   return out;
 }
 

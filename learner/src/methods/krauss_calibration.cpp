@@ -6,8 +6,8 @@
 #include <map>
 #include <set>
 
-#include "kernel/random/samplers.hpp"
 #include "kernel/canonical_hash.hpp"
+#include "kernel/random/samplers.hpp"
 #include "learner/eval/evaluation.hpp"
 #include "learner/streams.hpp"
 
@@ -160,7 +160,8 @@ class TabuSearch final : public KraussSearch {
       done_ = true;
       return;
     }
-    std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     if (candidates.size() > 10) candidates.resize(10);
     queue_.clear();
     for (const auto& [d, g] : candidates) queue_.push_back(g);
@@ -208,8 +209,9 @@ CalibrationResult run_search(const kernel::Model& model, const std::vector<Vehic
   return result;
 }
 
-KraussCalibration::KraussCalibration(const kernel::Model& model, std::vector<VehicleTrack> sightings, std::string method,
-                                     std::function<std::unique_ptr<KraussSearch>()> make_search, std::uint64_t planned)
+KraussCalibration::KraussCalibration(const kernel::Model& model, std::vector<VehicleTrack> sightings,
+                                     std::string method, std::function<std::unique_ptr<KraussSearch>()> make_search,
+                                     std::uint64_t planned)
     : model_(model),
       sightings_(std::move(sightings)),
       method_(std::move(method)),
@@ -246,7 +248,8 @@ Checkpoint KraussCalibration::checkpoint() const {
   c.iteration = iterations_done();
   std::vector<double> table;
   for (const CalibrationStep& s : result_.evaluated) {
-    table.insert(table.end(), {s.parameters.max_speed_mps, s.parameters.max_accel_mps2, s.parameters.max_decel_mps2, s.loss});
+    table.insert(table.end(),
+                 {s.parameters.max_speed_mps, s.parameters.max_accel_mps2, s.parameters.max_decel_mps2, s.loss});
   }
   c.put_table("evaluations", 4, std::move(table));
   return c;
@@ -257,8 +260,8 @@ kernel::Expected<void> KraussCalibration::restore(const Checkpoint& c) {
   if (!table.ok()) return table.error();
   const std::vector<double>& v = table.value();
   if (c.iteration != v.size() / 4) {
-    return kernel::Error{"the checkpoint has " + std::to_string(v.size() / 4) + " evaluations; its iteration count is " +
-                         std::to_string(c.iteration)};
+    return kernel::Error{"the checkpoint has " + std::to_string(v.size() / 4) +
+                         " evaluations; its iteration count is " + std::to_string(c.iteration)};
   }
   // The evaluations are replayed through a new search: their losses are taken, not simulated again, and each must
   // be what the search asks for at its position, bit for bit. Nothing changes unless all of them fit.
@@ -268,8 +271,8 @@ kernel::Expected<void> KraussCalibration::restore(const Checkpoint& c) {
     const KraussParameters known = {v[4 * k], v[4 * k + 1], v[4 * k + 2]};
     KraussParameters p;
     if (!search->next(&p)) {
-      return kernel::Error{"the checkpoint has " + std::to_string(v.size() / 4) + " evaluations; this search makes only " +
-                           std::to_string(k)};
+      return kernel::Error{"the checkpoint has " + std::to_string(v.size() / 4) +
+                           " evaluations; this search makes only " + std::to_string(k)};
     }
     if (p.max_speed_mps != known.max_speed_mps || p.max_accel_mps2 != known.max_accel_mps2 ||
         p.max_decel_mps2 != known.max_decel_mps2) {
@@ -292,8 +295,10 @@ TrainedResult KraussCalibration::result() const {
   r.max_accel_mps2 = result_.best.parameters.max_accel_mps2;
   r.max_decel_mps2 = result_.best.parameters.max_decel_mps2;
   r.loss = result_.best.loss;
-  r.summary = {{"best_max_speed_mps", r.max_speed_mps, 3}, {"best_max_accel_mps2", r.max_accel_mps2, 3},
-               {"best_max_decel_mps2", r.max_decel_mps2, 3}, {"best_loss", r.loss, 4},
+  r.summary = {{"best_max_speed_mps", r.max_speed_mps, 3},
+               {"best_max_accel_mps2", r.max_accel_mps2, 3},
+               {"best_max_decel_mps2", r.max_decel_mps2, 3},
+               {"best_loss", r.loss, 4},
                {"evaluations", static_cast<double>(result_.evaluated.size()), 0}};
   return r;
 }
@@ -302,7 +307,8 @@ std::uint64_t KraussCalibration::weight_hash() const {
   kernel::CanonicalHasher hasher;
   hasher.add_u64(result_.evaluated.size());
   for (const CalibrationStep& s : result_.evaluated) {
-    for (const double x : {s.parameters.max_speed_mps, s.parameters.max_accel_mps2, s.parameters.max_decel_mps2, s.loss}) {
+    for (const double x :
+         {s.parameters.max_speed_mps, s.parameters.max_accel_mps2, s.parameters.max_decel_mps2, s.loss}) {
       hasher.add_f64(x);
     }
   }

@@ -29,7 +29,8 @@ void class_loss(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs
 Eigen::MatrixXd state_action_inputs(const Eigen::MatrixXd& observations, const std::vector<double>& actions) {
   Eigen::MatrixXd inputs(observations.rows() + 1, observations.cols());
   inputs.topRows(observations.rows()) = observations;
-  for (Eigen::Index s = 0; s < observations.cols(); ++s) inputs(observations.rows(), s) = actions[static_cast<std::size_t>(s)];
+  for (Eigen::Index s = 0; s < observations.cols(); ++s)
+    inputs(observations.rows(), s) = actions[static_cast<std::size_t>(s)];
   return inputs;
 }
 
@@ -64,7 +65,8 @@ std::vector<double> gail_rewards(const TrainableMlp& discriminator, const Eigen:
   const Eigen::MatrixXd& z = discriminator.forward(inputs, &cache);
   std::vector<double> r(static_cast<std::size_t>(z.cols()));
   // 1 - D = sigmoid(-z), computed without the cancellation of 1 - sigmoid(z).
-  for (Eigen::Index s = 0; s < z.cols(); ++s) r[static_cast<std::size_t>(s)] = -det::log(det::sigmoid(-z(0, s)) + kRewardEpsilon);
+  for (Eigen::Index s = 0; s < z.cols(); ++s)
+    r[static_cast<std::size_t>(s)] = -det::log(det::sigmoid(-z(0, s)) + kRewardEpsilon);
   return r;
 }
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "learner/nets/discriminator.hpp"
 #include "learner/math/elementary_functions.hpp"
+#include "learner/nets/discriminator.hpp"
 #include "learner/optim/shuffle.hpp"
 #include "learner/streams.hpp"
 
@@ -145,7 +145,7 @@ InDNetLoss indnet_loss(const InDNet& net, const InDNetBatch& batch, const InDNet
     if (s < n_e) {  // label 1: softplus(-z), d/dz = sigmoid(z) - 1
       expert_total += det::softplus(-z(0, s));
       d_z(0, s) = (1.0 - lambda) * 0.5 * (det::sigmoid(z(0, s)) - 1.0) / static_cast<double>(n_e);
-    } else {        // label 0: softplus(z), d/dz = sigmoid(z)
+    } else {  // label 0: softplus(z), d/dz = sigmoid(z)
       generated_total += det::softplus(z(0, s));
       d_z(0, s) = (1.0 - lambda) * 0.5 * det::sigmoid(z(0, s)) / static_cast<double>(n_g);
     }
@@ -233,7 +233,8 @@ InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discrimina
       const std::size_t m_t = std::min(m, n_t), m_e = std::min(m, n_e);
       batch.generated.resize(K, static_cast<Eigen::Index>(m));
       for (std::size_t k = 0; k < m; ++k) {
-        batch.generated.col(static_cast<Eigen::Index>(k)) = generated.col(static_cast<Eigen::Index>(g_order[start + k]));
+        batch.generated.col(static_cast<Eigen::Index>(k)) =
+            generated.col(static_cast<Eigen::Index>(g_order[start + k]));
       }
       batch.examples.resize(examples.inputs.rows(), static_cast<Eigen::Index>(m_t));
       batch.answers.resize(K, static_cast<Eigen::Index>(m_t));
@@ -246,7 +247,10 @@ InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discrimina
       observed.clear();
       if (split) {  // a fixed share from each part's own cycle
         const std::size_t m_o =
-            n_q == 0 ? m : (n_o == 0 ? 0 : static_cast<std::size_t>(std::llround(options.observed_share * static_cast<double>(m))));
+            n_q == 0
+                ? m
+                : (n_o == 0 ? 0
+                            : static_cast<std::size_t>(std::llround(options.observed_share * static_cast<double>(m))));
         for (std::size_t k = 0; k < m_o; ++k) observed.push_back(next(o_order, o_at));
         for (std::size_t k = m_o; k < m && n_q > 0; ++k) gaps.push_back(next(q_order, q_at));
       } else {
@@ -261,7 +265,8 @@ InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discrimina
       }
       batch.expert_points.resize(K, static_cast<Eigen::Index>(observed.size()));
       for (std::size_t k = 0; k < observed.size(); ++k) {
-        batch.expert_points.col(static_cast<Eigen::Index>(k)) = expert_points.col(static_cast<Eigen::Index>(observed[k]));
+        batch.expert_points.col(static_cast<Eigen::Index>(k)) =
+            expert_points.col(static_cast<Eigen::Index>(observed[k]));
       }
       g_int.setZero();
       g_disc.setZero();

@@ -12,11 +12,16 @@ namespace {
 
 double activate(nn::Activation kind, double x) {
   switch (kind) {
-    case nn::Activation::identity: return x;
-    case nn::Activation::relu: return x > 0.0 ? x : 0.0;
-    case nn::Activation::tanh: return det::tanh(x);
-    case nn::Activation::sigmoid: return det::sigmoid(x);
-    case nn::Activation::softplus: return det::softplus(x);
+    case nn::Activation::identity:
+      return x;
+    case nn::Activation::relu:
+      return x > 0.0 ? x : 0.0;
+    case nn::Activation::tanh:
+      return det::tanh(x);
+    case nn::Activation::sigmoid:
+      return det::sigmoid(x);
+    case nn::Activation::softplus:
+      return det::softplus(x);
   }
   return x;
 }
@@ -24,8 +29,10 @@ double activate(nn::Activation kind, double x) {
 // d activate / d x at pre-activation x (ReLU: 0 at x = 0, as the subgradient of choice).
 double slope_at(nn::Activation kind, double x) {
   switch (kind) {
-    case nn::Activation::identity: return 1.0;
-    case nn::Activation::relu: return x > 0.0 ? 1.0 : 0.0;
+    case nn::Activation::identity:
+      return 1.0;
+    case nn::Activation::relu:
+      return x > 0.0 ? 1.0 : 0.0;
     case nn::Activation::tanh: {
       const double t = det::tanh(x);
       return 1.0 - t * t;
@@ -170,8 +177,8 @@ const Eigen::MatrixXd& TrainableMlp::jvp(const MlpCache& cache, const Eigen::Vec
   return cache.tangents.back();
 }
 
-TrainableMlp initial_trainable_mlp(const std::vector<std::uint32_t>& widths, nn::Activation hidden,
-                                   std::uint64_t seed, std::uint64_t stream) {
+TrainableMlp initial_trainable_mlp(const std::vector<std::uint32_t>& widths, nn::Activation hidden, std::uint64_t seed,
+                                   std::uint64_t stream) {
   std::vector<LayerShape> layers;
   for (std::size_t k = 0; k + 1 < widths.size(); ++k) {
     layers.push_back({widths[k], widths[k + 1], k + 2 == widths.size() ? nn::Activation::identity : hidden});
@@ -182,7 +189,8 @@ TrainableMlp initial_trainable_mlp(const std::vector<std::uint32_t>& widths, nn:
     const double sd = 1.0 / std::sqrt(static_cast<double>(layers[k].inputs));
     // Row-major (output o, input i) is flat index offset + o * inputs + i.
     for (std::size_t j = 0; j < static_cast<std::size_t>(layers[k].outputs) * layers[k].inputs; ++j) {
-      mlp.parameters()[static_cast<Eigen::Index>(mlp.weight_offset(k) + j)] = sd * kernel::random::standard_normal(random);
+      mlp.parameters()[static_cast<Eigen::Index>(mlp.weight_offset(k) + j)] =
+          sd * kernel::random::standard_normal(random);
     }
   }
   return mlp;
@@ -196,13 +204,14 @@ FloatMlp to_float_mlp(const TrainableMlp& mlp) {
   for (std::size_t k = 0; k < layers.size(); ++k) {
     const std::size_t n = static_cast<std::size_t>(layers[k].outputs) * layers[k].inputs;
     for (std::size_t j = 0; j < n; ++j) {
-      out.weights[k].push_back(static_cast<float>(mlp.parameters()[static_cast<Eigen::Index>(mlp.weight_offset(k) + j)]));
+      out.weights[k].push_back(
+          static_cast<float>(mlp.parameters()[static_cast<Eigen::Index>(mlp.weight_offset(k) + j)]));
     }
     for (std::uint32_t o = 0; o < layers[k].outputs; ++o) out.biases[k].push_back(static_cast<float>(mlp.biases(k)[o]));
   }
   for (std::size_t k = 0; k < layers.size(); ++k) {
-    out.layers.push_back({layers[k].inputs, layers[k].outputs, out.weights[k].data(), out.biases[k].data(),
-                          layers[k].activation});
+    out.layers.push_back(
+        {layers[k].inputs, layers[k].outputs, out.weights[k].data(), out.biases[k].data(), layers[k].activation});
   }
   return out;
 }
@@ -216,7 +225,8 @@ TrainableMlp from_float_mlp(const nn::MlpF32& mlp) {
   for (std::uint32_t k = 0; k < mlp.layer_count; ++k) {
     const nn::DenseF32& l = mlp.layers[k];
     const std::size_t n = static_cast<std::size_t>(l.outputs) * l.inputs;
-    for (std::size_t j = 0; j < n; ++j) out.parameters()[static_cast<Eigen::Index>(out.weight_offset(k) + j)] = l.weights[j];
+    for (std::size_t j = 0; j < n; ++j)
+      out.parameters()[static_cast<Eigen::Index>(out.weight_offset(k) + j)] = l.weights[j];
     for (std::uint32_t o = 0; o < l.outputs; ++o) {
       out.parameters()[static_cast<Eigen::Index>(out.weight_offset(k) + n + o)] = l.bias[o];
     }

@@ -111,8 +111,8 @@ RolloutBatch RolloutWorker::finish(std::uint32_t rollout) const {
     IMIN_ASSERT(last.end != kernel::TrajectoryEnd::none, "every trajectory of a whole run ends");
     batch.trajectories.push_back({rollout, ordinal, first[ordinal], count, last.end});
   }
-  batch.bootstrap_observations = Eigen::MatrixXd::Zero(kernel::kFeatureCount,
-                                                       static_cast<Eigen::Index>(batch.trajectories.size()));
+  batch.bootstrap_observations =
+      Eigen::MatrixXd::Zero(kernel::kFeatureCount, static_cast<Eigen::Index>(batch.trajectories.size()));
   for (std::size_t t = 0; t < batch.trajectories.size(); ++t) {
     const Trajectory& trajectory = batch.trajectories[t];
     if (trajectory.end != kernel::TrajectoryEnd::time_limit) continue;
@@ -176,8 +176,8 @@ RolloutBatch concatenate(std::vector<RolloutBatch> parts) {
 RolloutBatch collect_rollouts(const kernel::Model& model, const nn::Model& network,
                               const std::vector<std::uint64_t>& seeds, int threads) {
   std::vector<RolloutBatch> parts(seeds.size());
-  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)),
-                                                                             seeds.size()));
+  const std::size_t workers =
+      std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), seeds.size()));
   // Worker w runs rollouts w, w + workers, ...; each result lands in its own slot, so the order of the batch is
   // the order of the seeds whatever the threads do.
   const auto work = [&](std::size_t w) {

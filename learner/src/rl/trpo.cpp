@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "hal/clock.hpp"
-#include "learner/rl/advantage.hpp"
 #include "learner/distributions/beta_policy.hpp"
 #include "learner/optim/conjugate_gradient.hpp"
 #include "learner/optim/shuffle.hpp"
+#include "learner/rl/advantage.hpp"
 
 namespace learner {
 namespace {
@@ -31,7 +31,8 @@ void advantages_of(const TrainableMlp& value, const RolloutBatch& batch, const T
     rewards.assign(batch.rewards.begin() + static_cast<std::ptrdiff_t>(trajectory.first),
                    batch.rewards.begin() + static_cast<std::ptrdiff_t>(trajectory.first + trajectory.count));
     v.resize(trajectory.count);
-    for (std::size_t k = 0; k < trajectory.count; ++k) v[k] = values(0, static_cast<Eigen::Index>(trajectory.first + k));
+    for (std::size_t k = 0; k < trajectory.count; ++k)
+      v[k] = values(0, static_cast<Eigen::Index>(trajectory.first + k));
     const Advantages a = generalized_advantages(rewards, v, trajectory.end, bootstrap(0, static_cast<Eigen::Index>(t)),
                                                 options.gamma, options.lambda);
     for (std::size_t k = 0; k < trajectory.count; ++k) {
@@ -142,7 +143,8 @@ TrpoReport trpo_update(TrainableMlp& policy, TrainableMlp& value, Adam& value_ad
       const double surrogate = surrogate_of_forward(policy, trial, batch.actions, old_log_prob, advantages, nullptr);
       const double kl = mean_beta_kl_of_outputs(trial.output, old);
       report.line_search_steps = k + 1;
-      if (surrogate - surrogate_before > options.min_surrogate_gain && kl <= options.max_kl && std::isfinite(surrogate)) {
+      if (surrogate - surrogate_before > options.min_surrogate_gain && kl <= options.max_kl &&
+          std::isfinite(surrogate)) {
         report.accepted = true;
         report.kl = kl;
         report.surrogate_gain = surrogate - surrogate_before;

@@ -95,8 +95,8 @@ kernel::Expected<void> TrpoTrainer::restore(const Checkpoint& c) {
 
 std::uint64_t TrpoTrainer::weight_hash() const {
   kernel::CanonicalHasher hasher;
-  for (const Eigen::VectorXd* v : {&policy_.parameters(), &value_.parameters(), &value_adam_.first_moment(),
-                                   &value_adam_.second_moment()}) {
+  for (const Eigen::VectorXd* v :
+       {&policy_.parameters(), &value_.parameters(), &value_adam_.first_moment(), &value_adam_.second_moment()}) {
     hasher.add_u64(static_cast<std::uint64_t>(v->size()));
     for (Eigen::Index k = 0; k < v->size(); ++k) hasher.add_f64((*v)[k]);
   }

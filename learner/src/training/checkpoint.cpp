@@ -67,13 +67,14 @@ class Reader {
   bool network(TrainableMlp* mlp, const std::string& name) {
     std::uint32_t count = 0;
     if (!u32(&count, (name + " layer count").c_str())) return false;
-    if (count == 0 || count > nn::kMaxLayers) return fail(name + ": " + std::to_string(count) + " layers; expected 1 to " +
-                                                          std::to_string(nn::kMaxLayers));
+    if (count == 0 || count > nn::kMaxLayers)
+      return fail(name + ": " + std::to_string(count) + " layers; expected 1 to " + std::to_string(nn::kMaxLayers));
     std::vector<LayerShape> layers(count);
     for (std::uint32_t k = 0; k < count; ++k) {
       std::uint32_t activation = 0;
       const std::string at = name + " layer " + std::to_string(k);
-      if (!u32(&layers[k].inputs, at.c_str()) || !u32(&layers[k].outputs, at.c_str()) || !u32(&activation, at.c_str())) {
+      if (!u32(&layers[k].inputs, at.c_str()) || !u32(&layers[k].outputs, at.c_str()) ||
+          !u32(&activation, at.c_str())) {
         return false;
       }
       if (layers[k].inputs == 0 || layers[k].inputs > nn::kMaxWidth || layers[k].outputs == 0 ||
@@ -102,8 +103,9 @@ class Reader {
 
  private:
   bool raw(void* p, std::size_t n, const char* field) {
-    if (size_ - at_ < n) return fail(std::string("truncated at ") + field + " (byte " + std::to_string(at_) + " of " +
-                                     std::to_string(size_) + ")");
+    if (size_ - at_ < n)
+      return fail(std::string("truncated at ") + field + " (byte " + std::to_string(at_) + " of " +
+                  std::to_string(size_) + ")");
     std::memcpy(p, bytes_ + at_, n);
     at_ += n;
     return true;
@@ -116,10 +118,14 @@ class Reader {
 
 const char* kind_name(PartKind kind) {
   switch (kind) {
-    case PartKind::network: return "network";
-    case PartKind::adam: return "Adam state";
-    case PartKind::stream: return "random stream";
-    case PartKind::table: return "table";
+    case PartKind::network:
+      return "network";
+    case PartKind::adam:
+      return "Adam state";
+    case PartKind::stream:
+      return "random stream";
+    case PartKind::table:
+      return "table";
   }
   return "part";
 }
@@ -138,14 +144,18 @@ std::vector<std::uint8_t> encode_checkpoint(const Checkpoint& c) {
     w.text(p.name);
     w.u32(static_cast<std::uint32_t>(p.kind));
     switch (p.kind) {
-      case PartKind::network: w.network(p.network); break;
+      case PartKind::network:
+        w.network(p.network);
+        break;
       case PartKind::adam:
         w.u64(p.adam_steps);
         w.u64(static_cast<std::uint64_t>(p.adam_first.size()));
         for (Eigen::Index k = 0; k < p.adam_first.size(); ++k) w.f64(p.adam_first[k]);
         for (Eigen::Index k = 0; k < p.adam_second.size(); ++k) w.f64(p.adam_second[k]);
         break;
-      case PartKind::stream: w.stream(p.stream); break;
+      case PartKind::stream:
+        w.stream(p.stream);
+        break;
       case PartKind::table:
         w.u64(p.columns == 0 ? 0 : p.values.size() / p.columns);
         w.u64(p.columns);
@@ -163,7 +173,8 @@ namespace {
 bool read_part(Reader& r, CheckpointPart& p) {
   const std::string& n = p.name;
   switch (p.kind) {
-    case PartKind::network: return r.network(&p.network, n);
+    case PartKind::network:
+      return r.network(&p.network, n);
     case PartKind::adam: {
       std::uint64_t count = 0;
       if (!r.u64(&p.adam_steps, (n + " steps").c_str()) || !r.u64(&count, (n + " size").c_str())) return false;
@@ -181,7 +192,8 @@ bool read_part(Reader& r, CheckpointPart& p) {
       }
       return true;
     }
-    case PartKind::stream: return r.stream(&p.stream, n.c_str());
+    case PartKind::stream:
+      return r.stream(&p.stream, n.c_str());
     case PartKind::table: {
       std::uint64_t rows = 0;
       if (!r.u64(&rows, (n + " rows").c_str()) || !r.u64(&p.columns, (n + " columns").c_str())) return false;
@@ -208,8 +220,10 @@ bool read_part(Reader& r, CheckpointPart& p) {
 kernel::Expected<Checkpoint> decode_checkpoint(const std::uint8_t* bytes, std::size_t size) {
   using kernel::Error;
   if (size > 0 && bytes[0] == '{') {
-    return Error{"a calibration checkpoint of the JSON format (before every method shared one format); expected IMCK "
-                 "version " + std::to_string(kCheckpointVersion) + ": start over with --fresh"};
+    return Error{
+        "a calibration checkpoint of the JSON format (before every method shared one format); expected IMCK "
+        "version " +
+        std::to_string(kCheckpointVersion) + ": start over with --fresh"};
   }
   if (size < 12 || std::memcmp(bytes, "IMCK", 4) != 0) return Error{"not an imin training checkpoint (magic IMCK)"};
   std::uint32_t stored_crc = 0;
@@ -303,7 +317,8 @@ kernel::Expected<const CheckpointPart*> part_of(const Checkpoint& c, const std::
   const CheckpointPart* p = c.find(name);
   if (p == nullptr) return kernel::Error{"the checkpoint has no " + std::string(kind_name(kind)) + " '" + name + "'"};
   if (p->kind != kind) {
-    return kernel::Error{"the checkpoint's '" + name + "' is a " + kind_name(p->kind) + "; expected a " + kind_name(kind)};
+    return kernel::Error{"the checkpoint's '" + name + "' is a " + kind_name(p->kind) + "; expected a " +
+                         kind_name(kind)};
   }
   return p;
 }
@@ -392,11 +407,16 @@ namespace {
 
 const char* activation_name(nn::Activation a) {
   switch (a) {
-    case nn::Activation::identity: return "identity";
-    case nn::Activation::relu: return "relu";
-    case nn::Activation::tanh: return "tanh";
-    case nn::Activation::sigmoid: return "sigmoid";
-    case nn::Activation::softplus: return "softplus";
+    case nn::Activation::identity:
+      return "identity";
+    case nn::Activation::relu:
+      return "relu";
+    case nn::Activation::tanh:
+      return "tanh";
+    case nn::Activation::sigmoid:
+      return "sigmoid";
+    case nn::Activation::softplus:
+      return "softplus";
   }
   return "unknown";
 }
@@ -421,9 +441,9 @@ std::string layer_mismatch(const TrainableMlp& checkpoint, const TrainableMlp& e
   }
   for (std::size_t k = 0; k < a.size(); ++k) {
     if (a[k].outputs != b[k].outputs || a[k].activation != b[k].activation) {
-      return "the checkpoint's " + what + " layer " + std::to_string(k) + " has " + std::to_string(a[k].outputs) +
-             " " + activation_name(a[k].activation) + " outputs; this run's has " + std::to_string(b[k].outputs) +
-             " " + activation_name(b[k].activation);
+      return "the checkpoint's " + what + " layer " + std::to_string(k) + " has " + std::to_string(a[k].outputs) + " " +
+             activation_name(a[k].activation) + " outputs; this run's has " + std::to_string(b[k].outputs) + " " +
+             activation_name(b[k].activation);
     }
   }
   return "";

@@ -62,8 +62,9 @@ kernel::Expected<void> restore_from(Method& method, const MethodKind& kind, std:
   }
   if (kernel::Expected<void> restored = method.restore(c); !restored.ok()) return restored.error().within(path);
   if (!method.finite()) {
-    return kernel::Error{path + ": the policy's weights are not all finite; expected a checkpoint of a training that "
-                                "had not diverged (--fresh starts over)"};
+    return kernel::Error{path +
+                         ": the policy's weights are not all finite; expected a checkpoint of a training that "
+                         "had not diverged (--fresh starts over)"};
   }
   return {};
 }
@@ -82,8 +83,8 @@ std::string figures_text(const std::vector<Figure>& figures) {
 
 std::string progress_line(const std::string& unit, const IterationReport& report, std::uint64_t planned,
                           double elapsed_s, std::uint64_t done_here, std::uint64_t left) {
-  std::string line = unit + " " + std::to_string(report.iteration) + "/" + std::to_string(planned) +
-                     figures_text(report.figures);
+  std::string line =
+      unit + " " + std::to_string(report.iteration) + "/" + std::to_string(planned) + figures_text(report.figures);
   char value[64];
   const double eta = done_here > 0 ? elapsed_s / static_cast<double>(done_here) * static_cast<double>(left) : 0.0;
   std::snprintf(value, sizeof value, "  %.0f s, ETA %.0f s", elapsed_s, eta);

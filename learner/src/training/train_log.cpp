@@ -59,7 +59,8 @@ std::string format_train_log(const TrainLog& log) {
       figures_line(out, log.unit + " " + std::to_string(log.records[k].iteration), log.records[k].figures);
     }
   }
-  for (; resumed < log.resumed_after.size(); ++resumed) out += "resumed " + std::to_string(log.resumed_after[resumed]) + "\n";
+  for (; resumed < log.resumed_after.size(); ++resumed)
+    out += "resumed " + std::to_string(log.resumed_after[resumed]) + "\n";
   if (!log.result.empty()) figures_line(out, "result", log.result);
   return out;
 }
@@ -74,7 +75,8 @@ kernel::Expected<TrainLog> parse_train_log(const std::string& text, const std::s
   const auto refuse = [&](const std::string& expected) {
     return kernel::Error{path + ": line " + std::to_string(number) + ": " + expected};
   };
-  if (lines.empty() || lines[0] != kFormatTag) return refuse(std::string("expected the format tag `") + kFormatTag + "`");
+  if (lines.empty() || lines[0] != kFormatTag)
+    return refuse(std::string("expected the format tag `") + kFormatTag + "`");
   bool budget = false, threads = false;
   // Reads "name value name value ..." after the first two words of `words`.
   const auto figures = [&](std::istringstream& words, std::vector<std::pair<std::string, double>>* out) {
@@ -117,7 +119,8 @@ kernel::Expected<TrainLog> parse_train_log(const std::string& text, const std::s
         return refuse("expected `<unit> <iteration> <name> <number> ...`");
       }
       if (record.iteration != (log.records.empty() ? 1 : log.records.back().iteration + 1)) {
-        return refuse("expected " + key + " " + std::to_string(log.records.empty() ? 1 : log.records.back().iteration + 1));
+        return refuse("expected " + key + " " +
+                      std::to_string(log.records.empty() ? 1 : log.records.back().iteration + 1));
       }
       if (!log.records.empty() && key != log.unit) return refuse("expected `" + log.unit + " ...`, the records' unit");
       log.unit = key;

@@ -127,10 +127,11 @@ TEST(CommittedResults, TheTablesAreTheirJsonAndResultsMdQuotesThem) {
   };
   const nlohmann::json t1 = json_of("table1.json"), t2 = json_of("table2.json"), t3 = json_of("table3.json"),
                        sp = json_of("sparsity.json");
-  const std::vector<std::pair<std::string, std::string>> tables = {
-      {"table1.md", table1_markdown(t1)},      {"table2.md", table2_markdown(t2)},
-      {"table3.md", table3_markdown(t3, t2)},  {"sparsity.md", sparsity_markdown(sp)},
-      {"timing.md", timing_markdown(t2, t3, sp)}};
+  const std::vector<std::pair<std::string, std::string>> tables = {{"table1.md", table1_markdown(t1)},
+                                                                   {"table2.md", table2_markdown(t2)},
+                                                                   {"table3.md", table3_markdown(t3, t2)},
+                                                                   {"sparsity.md", sparsity_markdown(sp)},
+                                                                   {"timing.md", timing_markdown(t2, t3, sp)}};
   for (const auto& [name, made] : tables) {
     const std::string committed = read_source_file("results/" + name);
     EXPECT_EQ(committed, made) << "results/" << name << " is not what its JSON makes";

@@ -44,8 +44,10 @@ TEST(CHeaderExport, TheHeadersOfAFixedPolicyAreTheGoldenOnes) {
   const Policy p;
   const std::string f32 = imin_app::c_header(p.model(false), "imin_policy");
   const std::string q16 = imin_app::c_header(p.model(true), "imin_policy");
-  imin_test::expect_matches_golden("export/headers.txt", fingerprint("policy_f32.h", f32) + fingerprint("policy_q16.h", q16));
-  if (::testing::Test::HasFailure()) std::printf("the float32 header:\n%s\nthe int16 header:\n%s\n", f32.c_str(), q16.c_str());
+  imin_test::expect_matches_golden("export/headers.txt",
+                                   fingerprint("policy_f32.h", f32) + fingerprint("policy_q16.h", q16));
+  if (::testing::Test::HasFailure())
+    std::printf("the float32 header:\n%s\nthe int16 header:\n%s\n", f32.c_str(), q16.c_str());
 }
 
 TEST(CHeaderExport, AnotherPrefixRenamesEveryIdentifierOfTheKernel) {

@@ -7,10 +7,10 @@
 
 #include <map>
 
+#include "formats/trajectory_csv.hpp"
 #include "kernel/observation_features.hpp"
 #include "kernel/sim/sim_fixtures.hpp"
 #include "support/test_files.hpp"
-#include "formats/trajectory_csv.hpp"
 
 namespace {
 
@@ -32,7 +32,8 @@ void expect_round_trip(const char* scenario, kernel::DriverKind driver, int seco
   kernel::State state(model);
   Writer writer(model);
   for (int k = 0; k < seconds; ++k) simulator.step(state, &writer);
-  const kernel::Expected<learner::ExpertTrajectories> read = imin_app::parse_expert_csv(writer.text, "dense.csv", model);
+  const kernel::Expected<learner::ExpertTrajectories> read =
+      imin_app::parse_expert_csv(writer.text, "dense.csv", model);
   ASSERT_TRUE(read.ok()) << read.error().message;
   ASSERT_EQ(read.value().points.size(), writer.points.size());
   std::map<std::pair<std::uint32_t, std::int64_t>, const kernel::DensePoint*> written;
@@ -105,12 +106,13 @@ TEST(ExpertCsv, EveryRefusalNamesTheFileRowAndColumn) {
   const std::string lane = model.drivables[first_lane].id;
   ASSERT_EQ(refusal(row(vehicle, "1", lane) + row(vehicle, "2", lane)), "accepted");
 
-  EXPECT_EQ(imin_app::parse_expert_csv("vehicle,t\n", "x.csv", model).error().message.rfind(
-                "x.csv: row 1: header 'vehicle,t'; expected 'vehicle_id,t_s,", 0),
+  EXPECT_EQ(imin_app::parse_expert_csv("vehicle,t\n", "x.csv", model)
+                .error()
+                .message.rfind("x.csv: row 1: header 'vehicle,t'; expected 'vehicle_id,t_s,", 0),
             0u);
   EXPECT_EQ(refusal(""), "x.csv: no rows after the header; expected at least one driving point");
-  EXPECT_EQ(imin_app::parse_expert_csv("", "x.csv", model).error().message.rfind("x.csv: empty; expected the header", 0),
-            0u);
+  EXPECT_EQ(
+      imin_app::parse_expert_csv("", "x.csv", model).error().message.rfind("x.csv: empty; expected the header", 0), 0u);
   EXPECT_EQ(refusal(vehicle + ",1," + lane + ",1\n"), "x.csv: row 2: 4 cells; expected 14");
   EXPECT_EQ(refusal(row(vehicle, "abc", lane)), "x.csv: row 2, column t_s: 'abc'; expected a finite number");
   EXPECT_EQ(refusal(row(vehicle, "inf", lane)), "x.csv: row 2, column t_s: 'inf'; expected a finite number");

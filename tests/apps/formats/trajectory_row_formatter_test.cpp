@@ -12,8 +12,8 @@
 #include <limits>
 #include <random>
 
-#include "kernel/sim/sim_fixtures.hpp"
 #include "formats/trajectory_csv.hpp"
+#include "kernel/sim/sim_fixtures.hpp"
 
 namespace {
 
@@ -22,7 +22,8 @@ struct Compare final : kernel::ObservationSink {
   imin_app::TrajectoryRowFormatter formatter;
   std::vector<char> buffer;
   std::size_t rows = 0;
-  Compare(const kernel::Model& m, std::size_t entries) : model(m), formatter(m, entries), buffer(formatter.max_row_bytes()) {}
+  Compare(const kernel::Model& m, std::size_t entries)
+      : model(m), formatter(m, entries), buffer(formatter.max_row_bytes()) {}
   void on_point(const kernel::DensePoint& p) override {
     std::string reference;
     imin_app::append_trajectory_row(model, p, reference);
@@ -60,17 +61,32 @@ TEST(TrajectoryRowFormatter, WritesRingAndIntersectionRowsAsTheReferenceDoes) {
 
 TEST(TrajectoryRowFormatter, CachedNumbersAreToCharsForAnyBits) {
   std::mt19937_64 random(7);
-  const double specials[] = {0.0, -0.0, 1.0, -1.0, 1e22, 1e-7, 123456789012345678.0, 0.1, 1.0 / 3.0, 20, 1000,
-                             std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(),
-                             std::numeric_limits<double>::min(), std::numeric_limits<double>::denorm_min(),
-                             -std::numeric_limits<double>::denorm_min(), 1.9999999999999998, 100000.0};
+  const double specials[] = {0.0,
+                             -0.0,
+                             1.0,
+                             -1.0,
+                             1e22,
+                             1e-7,
+                             123456789012345678.0,
+                             0.1,
+                             1.0 / 3.0,
+                             20,
+                             1000,
+                             std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::lowest(),
+                             std::numeric_limits<double>::min(),
+                             std::numeric_limits<double>::denorm_min(),
+                             -std::numeric_limits<double>::denorm_min(),
+                             1.9999999999999998,
+                             100000.0};
   imin_app::CachedNumber cache;
   const auto expect_as_to_chars = [&](double value) {
     char reference[64];
     char* reference_end = std::to_chars(reference, reference + sizeof reference, value).ptr;
     char text[64];
     char* end = imin_app::write_cached_number(value, cache, text);
-    ASSERT_EQ(std::string(text, end), std::string(reference, reference_end)) << "bits " << std::bit_cast<std::uint64_t>(value);
+    ASSERT_EQ(std::string(text, end), std::string(reference, reference_end))
+        << "bits " << std::bit_cast<std::uint64_t>(value);
   };
   for (const double value : specials) {
     expect_as_to_chars(value);

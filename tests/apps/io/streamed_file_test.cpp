@@ -41,7 +41,8 @@ TEST(StreamedFile, HoldsEveryByteAppendedAcrossBufferFullsAfterCommit) {
     file.commit();
   }
   EXPECT_EQ(read_all(path), expected);
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()), std::filesystem::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()), std::filesystem::directory_iterator()),
+            1);
 }
 
 TEST(StreamedFile, LeavesNothingWhenDroppedWithoutCommit) {

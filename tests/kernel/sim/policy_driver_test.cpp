@@ -10,8 +10,8 @@
 
 #include "kernel/observation_features.hpp"
 #include "kernel/state_hash.hpp"
-#include "learner/nets/float_mlp.hpp"
 #include "learner/export/quantizer.hpp"
+#include "learner/nets/float_mlp.hpp"
 #include "nn/beta_head.hpp"
 #include "nn/model_file.hpp"
 #include "sim_fixtures.hpp"
@@ -96,8 +96,9 @@ TEST(PolicyDriver, SetPolicyRefusesANetworkOfTheWrongShape) {
   Simulator simulator(model);
   const Expected<void> refused = simulator.set_policy({learner::float_model(wrong, 20.0f), false, 0});
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error().message,
-            "policy model: 5 inputs and 2 outputs; expected 11 observation features in and the 2 Beta-head outputs out");
+  EXPECT_EQ(
+      refused.error().message,
+      "policy model: 5 inputs and 2 outputs; expected 11 observation features in and the 2 Beta-head outputs out");
 }
 
 TEST(PolicyDriverDeathTest, SteppingWithoutAPolicyStopsWithAMessage) {

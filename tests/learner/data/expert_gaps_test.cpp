@@ -21,9 +21,9 @@ learner::ExpertPoint point(std::uint32_t ordinal, std::int64_t t_ms, double spee
 
 TEST(ExpertGaps, EveryStepInsideAGapIsAQueryAndVehiclesWithoutGapsAreCounted) {
   learner::ExpertTrajectories sparse;
-  sparse.points = {point(0, 0, 10), point(0, 4000, 10),     // three queries: 1, 2, 3 s
-                   point(1, 2000, 5),                        // a single point
-                   point(2, 5000, 6), point(2, 6000, 6)};    // consecutive steps only
+  sparse.points = {point(0, 0, 10), point(0, 4000, 10),    // three queries: 1, 2, 3 s
+                   point(1, 2000, 5),                      // a single point
+                   point(2, 5000, 6), point(2, 6000, 6)};  // consecutive steps only
   const learner::ExpertGaps gaps = learner::expert_gaps(sparse, 20.0, 1000, false);
   EXPECT_EQ(gaps.vehicles, 3u);
   EXPECT_EQ(gaps.vehicles_without_gaps, 2u);

@@ -58,7 +58,8 @@ TEST(GapFilling, UnderAccelerationPchipAndKalmanBeatLinear) {
   const learner::ExpertGaps gaps = learner::expert_gaps(a.sparse, 20.0, 1000, false);
   double linear = 0.0;
   for (const char* method : {"linear", "pchip", "kalman"}) {
-    const learner::RecoveryError e = learner::recovery_error(gaps, learner::fill_positions(method, a.sparse, gaps).value(), a.dense);
+    const learner::RecoveryError e =
+        learner::recovery_error(gaps, learner::fill_positions(method, a.sparse, gaps).value(), a.dense);
     std::printf("%s: position %.3f m, speed %.3f m/s\n", method, e.position_m, e.speed_mps);
     if (std::string(method) == "linear") {
       linear = e.position_m;
@@ -99,7 +100,8 @@ TEST(GapFilling, PositionsOfInterpolatedPointsArriveAtTheNextSighting) {
   const Accelerating a;
   const learner::ExpertGaps gaps = learner::expert_gaps(a.sparse, 20.0, 1000, false);
   // The true speeds as interpolated points: the trapezoid of a linear speed is exact.
-  Eigen::MatrixXd points = Eigen::MatrixXd::Zero(learner::kDrivingPointSize, static_cast<Eigen::Index>(gaps.queries.size()));
+  Eigen::MatrixXd points =
+      Eigen::MatrixXd::Zero(learner::kDrivingPointSize, static_cast<Eigen::Index>(gaps.queries.size()));
   for (std::size_t q = 0; q < gaps.queries.size(); ++q) {
     const double t = static_cast<double>(gaps.queries.places[q].time_ms) / 1000.0;
     points(1, static_cast<Eigen::Index>(q)) = learner::normalise_entry(1, (2.0 + 0.5 * t) / 20.0);
@@ -117,7 +119,8 @@ TEST(GapFilling, PositionsOfInterpolatedPointsArriveAtTheNextSighting) {
   // The filled expert holds the observed and the filled points in time order, with the points' actions.
   const learner::ExpertTrajectories filled = learner::filled_expert(a.sparse, gaps, points, r, 20.0);
   ASSERT_EQ(filled.points.size(), 31u);
-  for (std::size_t k = 0; k < filled.points.size(); ++k) EXPECT_EQ(filled.points[k].time_ms, static_cast<std::int64_t>(k) * 1000);
+  for (std::size_t k = 0; k < filled.points.size(); ++k)
+    EXPECT_EQ(filled.points[k].time_ms, static_cast<std::int64_t>(k) * 1000);
   EXPECT_DOUBLE_EQ(filled.points[5].next_speed_mps, 20.0 * learner::denormalise_entry(11, 0.0));
 }
 

@@ -45,7 +45,8 @@ TEST(Downsampler, EveryPointBetweenTwoSightingsIsAnExampleWithItsDensePointAsThe
     EXPECT_DOUBLE_EQ(set.inputs(K + 1, c), 2.0 * 0.05 * static_cast<double>(ends[e]) / 1.5 - 1.0);
     EXPECT_DOUBLE_EQ(set.targets(1, c), 2.0 * 0.05 * static_cast<double>(times[e] / 1000) / 1.5 - 1.0);
     EXPECT_DOUBLE_EQ(set.targets(K - 1, c), 0.0);  // the action 0.5
-    EXPECT_DOUBLE_EQ(set.inputs(2 * K, c), static_cast<double>(times[e] - static_cast<std::int64_t>(starts[e]) * 1000) / 1e5);
+    EXPECT_DOUBLE_EQ(set.inputs(2 * K, c),
+                     static_cast<double>(times[e] - static_cast<std::int64_t>(starts[e]) * 1000) / 1e5);
   }
   // With the gap as an input: one more row, (t_e - t_s) / 100 s.
   const learner::InterpolationSet with_gap = downsample_of(b, true);

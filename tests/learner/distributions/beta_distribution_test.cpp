@@ -31,9 +31,19 @@ TEST(BetaDistribution, LogProbGradientMatchesFiniteDifferences) {
   for (const BetaParams p : kCases) {
     for (const double x : {1e-9, 0.01, 0.3, 0.5, 0.77, 0.999, 1.0}) {
       const learner::BetaGradient g = learner::beta_log_prob_gradient(p, x);
-      expect_relative(g.alpha, derivative([&](double a) { return learner::beta_log_prob({a, p.beta}, x); }, p.alpha),
+      expect_relative(g.alpha,
+                      derivative(
+                          [&](double a) {
+                            return learner::beta_log_prob({a, p.beta}, x);
+                          },
+                          p.alpha),
                       1e-6, "d log p / d alpha", p);
-      expect_relative(g.beta, derivative([&](double b) { return learner::beta_log_prob({p.alpha, b}, x); }, p.beta),
+      expect_relative(g.beta,
+                      derivative(
+                          [&](double b) {
+                            return learner::beta_log_prob({p.alpha, b}, x);
+                          },
+                          p.beta),
                       1e-6, "d log p / d beta", p);
     }
   }
@@ -42,16 +52,36 @@ TEST(BetaDistribution, LogProbGradientMatchesFiniteDifferences) {
 TEST(BetaDistribution, EntropyAndKlGradientsMatchFiniteDifferences) {
   for (const BetaParams p : kCases) {
     const learner::BetaGradient h = learner::beta_entropy_gradient(p);
-    expect_relative(h.alpha, derivative([&](double a) { return learner::beta_entropy({a, p.beta}); }, p.alpha), 1e-6,
-                    "dH / d alpha", p);
-    expect_relative(h.beta, derivative([&](double b) { return learner::beta_entropy({p.alpha, b}); }, p.beta), 1e-6,
-                    "dH / d beta", p);
+    expect_relative(h.alpha,
+                    derivative(
+                        [&](double a) {
+                          return learner::beta_entropy({a, p.beta});
+                        },
+                        p.alpha),
+                    1e-6, "dH / d alpha", p);
+    expect_relative(h.beta,
+                    derivative(
+                        [&](double b) {
+                          return learner::beta_entropy({p.alpha, b});
+                        },
+                        p.beta),
+                    1e-6, "dH / d beta", p);
     for (const BetaParams q : kCases) {
       const learner::BetaGradient k = learner::beta_kl_gradient_new(p, q);
-      expect_relative(k.alpha, derivative([&](double a) { return learner::beta_kl(p, {a, q.beta}); }, q.alpha), 1e-6,
-                      "dKL / d alpha_new", q);
-      expect_relative(k.beta, derivative([&](double b) { return learner::beta_kl(p, {q.alpha, b}); }, q.beta), 1e-6,
-                      "dKL / d beta_new", q);
+      expect_relative(k.alpha,
+                      derivative(
+                          [&](double a) {
+                            return learner::beta_kl(p, {a, q.beta});
+                          },
+                          q.alpha),
+                      1e-6, "dKL / d alpha_new", q);
+      expect_relative(k.beta,
+                      derivative(
+                          [&](double b) {
+                            return learner::beta_kl(p, {q.alpha, b});
+                          },
+                          q.beta),
+                      1e-6, "dKL / d beta_new", q);
     }
   }
 }
@@ -64,12 +94,13 @@ TEST(BetaDistribution, LogitGradientsFollowTheSoftplusHead) {
       EXPECT_GT(p.alpha, 1.0);
       EXPECT_GT(p.beta, 1.0);
       const learner::BetaGradient g = learner::logit_gradient(za, zb, learner::beta_log_prob_gradient(p, x));
-      expect_relative(g.alpha,
-                      derivative([&](double z) { return learner::beta_log_prob(learner::beta_from_logits(z, zb), x); }, za),
-                      1e-6, "d log p / d z_alpha", p);
-      expect_relative(g.beta,
-                      derivative([&](double z) { return learner::beta_log_prob(learner::beta_from_logits(za, z), x); }, zb),
-                      1e-6, "d log p / d z_beta", p);
+      expect_relative(
+          g.alpha,
+          derivative([&](double z) { return learner::beta_log_prob(learner::beta_from_logits(z, zb), x); }, za), 1e-6,
+          "d log p / d z_alpha", p);
+      expect_relative(
+          g.beta, derivative([&](double z) { return learner::beta_log_prob(learner::beta_from_logits(za, z), x); }, zb),
+          1e-6, "d log p / d z_beta", p);
     }
   }
 }
@@ -82,8 +113,8 @@ TEST(BetaDistribution, FisherIsTheHessianOfTheKlAtTheOldPolicy) {
     const auto hessian = [&](double ha, double hb) {
       const double aa = (kl(p.alpha + ha, p.beta) - 2.0 * kl(p.alpha, p.beta) + kl(p.alpha - ha, p.beta)) / (ha * ha);
       const double bb = (kl(p.alpha, p.beta + hb) - 2.0 * kl(p.alpha, p.beta) + kl(p.alpha, p.beta - hb)) / (hb * hb);
-      const double ab = (kl(p.alpha + ha, p.beta + hb) - kl(p.alpha + ha, p.beta - hb) -
-                         kl(p.alpha - ha, p.beta + hb) + kl(p.alpha - ha, p.beta - hb)) /
+      const double ab = (kl(p.alpha + ha, p.beta + hb) - kl(p.alpha + ha, p.beta - hb) - kl(p.alpha - ha, p.beta + hb) +
+                         kl(p.alpha - ha, p.beta - hb)) /
                         (4.0 * ha * hb);
       return learner::BetaFisher{aa, ab, bb};
     };
@@ -101,7 +132,8 @@ TEST(BetaDistribution, FisherIsTheHessianOfTheKlAtTheOldPolicy) {
 }
 
 TEST(BetaDistribution, DensityIntegratesToOneWithItsMeanAndVariance) {
-  for (const BetaParams p : {BetaParams{1.2, 3.5}, BetaParams{2.0, 2.0}, BetaParams{7.5, 3.0}, BetaParams{30.0, 45.0}}) {
+  for (const BetaParams p :
+       {BetaParams{1.2, 3.5}, BetaParams{2.0, 2.0}, BetaParams{7.5, 3.0}, BetaParams{30.0, 45.0}}) {
     // Midpoint rule on a fine grid; the densities here are bounded, so 200,000 cells give 1e-7.
     constexpr int kCells = 200'000;
     double mass = 0.0, mean = 0.0, second = 0.0, neg_log = 0.0;

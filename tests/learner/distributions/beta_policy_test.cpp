@@ -41,9 +41,9 @@ TEST(BetaPolicy, MeanKlGradientMatchesFiniteDifferences) {
   s.policy.parameters() += random_matrix(static_cast<Eigen::Index>(s.policy.parameter_count()), 1, 3, 0.05);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.policy.parameter_count()));
   learner::mean_beta_kl(s.policy, s.observations, s.old, &gradient);
-  EXPECT_LT(imin_test::worst_against_central_differences(s.policy.parameters(), gradient, [&] {
-              return learner::mean_beta_kl(s.policy, s.observations, s.old, nullptr);
-            }),
+  EXPECT_LT(imin_test::worst_against_central_differences(
+                s.policy.parameters(), gradient,
+                [&] { return learner::mean_beta_kl(s.policy, s.observations, s.old, nullptr); }),
             1e-6);
 }
 
@@ -56,15 +56,15 @@ TEST(BetaPolicy, MeanLogProbAndEntropyGradientsInTheWeightsMatchCentralDifferenc
   const Eigen::Index n = static_cast<Eigen::Index>(s.policy.parameter_count());
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
   learner::mean_beta_log_prob(s.policy, s.observations, actions, &gradient);
-  EXPECT_LT(imin_test::worst_against_central_differences(s.policy.parameters(), gradient, [&] {
-              return learner::mean_beta_log_prob(s.policy, s.observations, actions, nullptr);
-            }),
+  EXPECT_LT(imin_test::worst_against_central_differences(
+                s.policy.parameters(), gradient,
+                [&] { return learner::mean_beta_log_prob(s.policy, s.observations, actions, nullptr); }),
             1e-6);
   gradient.setZero();
   learner::mean_beta_entropy(s.policy, s.observations, &gradient);
-  EXPECT_LT(imin_test::worst_against_central_differences(s.policy.parameters(), gradient, [&] {
-              return learner::mean_beta_entropy(s.policy, s.observations, nullptr);
-            }),
+  EXPECT_LT(imin_test::worst_against_central_differences(
+                s.policy.parameters(), gradient,
+                [&] { return learner::mean_beta_entropy(s.policy, s.observations, nullptr); }),
             1e-6);
 }
 
@@ -110,8 +110,8 @@ TEST(BetaPolicy, ConjugateGradientOnTheDampedFisherMatchesADirectSolve) {
   const learner::ConjugateGradientResult cg = learner::conjugate_gradient(
       [&](const Eigen::VectorXd& v) { return learner::fisher_vector_product(policy, cache, v, damping); }, g,
       static_cast<int>(n) + 5, 1e-12);
-  EXPECT_LT((cg.x - direct).norm(), 1e-8 * direct.norm()) << cg.iterations << " iterations, residual "
-                                                          << cg.residual_norm;
+  EXPECT_LT((cg.x - direct).norm(), 1e-8 * direct.norm())
+      << cg.iterations << " iterations, residual " << cg.residual_norm;
   // With TRPO's 10 iterations the residual already falls well below |g|.
   const learner::ConjugateGradientResult ten = learner::conjugate_gradient(
       [&](const Eigen::VectorXd& v) { return learner::fisher_vector_product(policy, cache, v, damping); }, g, 10);

@@ -20,7 +20,8 @@ TEST(Evaluation, APolicyAgainstItsOwnTrajectoriesHasNoError) {
   const kernel::Model model = imin_test::model_of("intersection", kernel::DriverKind::policy, 200);
   const learner::FloatMlp policy = policy_with_bias(1.0f);
   std::int64_t end = 0;
-  const std::vector<learner::VehicleTrack> own = learner::policy_tracks(model, learner::float_model(policy, 20.0f), &end);
+  const std::vector<learner::VehicleTrack> own =
+      learner::policy_tracks(model, learner::float_model(policy, 20.0f), &end);
   EXPECT_EQ(end, 200000);
   const learner::TrajectoryMetrics m = learner::evaluate_policy(model, learner::float_model(policy, 20.0f), own);
   EXPECT_EQ(m.rmse_pos_km, 0.0);
@@ -36,7 +37,8 @@ TEST(Evaluation, TheErrorGrowsWithTheDifferenceBetweenPolicies) {
   const std::vector<learner::VehicleTrack> expert =
       learner::policy_tracks(model, learner::float_model(reference, 20.0f), nullptr);
   const learner::FloatMlp near = policy_with_bias(0.8f), far = policy_with_bias(0.0f);
-  const learner::TrajectoryMetrics a = learner::evaluate_policy(model, learner::float_model(near, 20.0f), expert, 230.0);
+  const learner::TrajectoryMetrics a =
+      learner::evaluate_policy(model, learner::float_model(near, 20.0f), expert, 230.0);
   const learner::TrajectoryMetrics b = learner::evaluate_policy(model, learner::float_model(far, 20.0f), expert, 230.0);
   EXPECT_GT(a.rmse_pos_km, 0.0);
   EXPECT_GT(b.rmse_pos_km, a.rmse_pos_km);

@@ -12,8 +12,8 @@
 
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
-#include "learner/nets/float_mlp.hpp"
 #include "learner/export/quantizer.hpp"
+#include "learner/nets/float_mlp.hpp"
 #include "nn/beta_head.hpp"
 
 namespace {
@@ -22,7 +22,10 @@ namespace {
 class ActionError {
  public:
   ActionError(const nn::MlpF32& mlp, const learner::QuantizedMlp& fixed)
-      : f_(mlp), q_(fixed.mlp()), scratch_(nn::scratch_elements(f_, 1)), scratch_q_(nn::scratch_elements(q_, 1)),
+      : f_(mlp),
+        q_(fixed.mlp()),
+        scratch_(nn::scratch_elements(f_, 1)),
+        scratch_q_(nn::scratch_elements(q_, 1)),
         in_q_(mlp.layers[0].inputs) {}
   double operator()(const std::vector<float>& x) {
     float out[2];
@@ -116,8 +119,9 @@ Attack attack(const learner::FloatMlp& net, const std::vector<float>& lo, const 
 }
 
 void report(const char* name, const Attack& a) {
-  std::printf("%s: bound %.3e; worst action error found: corners %.3e, samples %.3e, search %.3e (%.1f%% of the bound)\n",
-              name, a.bound, a.worst_corner, a.worst_sample, a.worst_search, 100.0 * a.worst() / a.bound);
+  std::printf(
+      "%s: bound %.3e; worst action error found: corners %.3e, samples %.3e, search %.3e (%.1f%% of the bound)\n", name,
+      a.bound, a.worst_corner, a.worst_sample, a.worst_search, 100.0 * a.worst() / a.bound);
 }
 
 // A policy-shaped network with biases and a Beta head offset, as the policy tests use.

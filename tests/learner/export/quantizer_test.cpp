@@ -39,8 +39,7 @@ class FeatureRecorder final : public kernel::ObservationSink {
 std::vector<float> recorded_observations(std::size_t count) {
   kernel::ModelOptions options;
   options.duration_ms = 600'000;
-  const kernel::Model model =
-      kernel::build_model(kernel::spec::load_scenario("intersection").value(), options).value();
+  const kernel::Model model = kernel::build_model(kernel::spec::load_scenario("intersection").value(), options).value();
   kernel::Simulator simulator(model);
   kernel::State state(model);
   FeatureRecorder recorder(model, count);
@@ -53,7 +52,8 @@ TEST(Quantizer, TheFixedPointActionStaysWithinTheReportedBoundOnRecordedObservat
   const std::vector<float> observations = recorded_observations(10'000);
   learner::FloatMlp policy = learner::initial_mlp({11, 32, 32, 2}, nn::Activation::tanh, 5, 1);
   for (std::size_t k = 0; k < policy.biases.size(); ++k) {
-    for (std::size_t o = 0; o < policy.biases[k].size(); ++o) policy.biases[k][o] = 0.05f * static_cast<float>(o % 7) - 0.15f;
+    for (std::size_t o = 0; o < policy.biases[k].size(); ++o)
+      policy.biases[k][o] = 0.05f * static_cast<float>(o % 7) - 0.15f;
   }
   const learner::QuantizedMlp fixed = learner::quantize(policy.mlp()).value();
   ASSERT_EQ(fixed.layers.size(), 3u);
@@ -66,8 +66,7 @@ TEST(Quantizer, TheFixedPointActionStaysWithinTheReportedBoundOnRecordedObservat
     EXPECT_LT(layer.worst_accumulator, std::int64_t{1} << 31);
   }
   std::printf("outputs: worst %.2e, mean %.2e; action: worst %.2e, mean %.2e, bound %.2e\n", report.worst_output_error,
-              report.mean_output_error, report.worst_action_error, report.mean_action_error,
-              report.action_error_bound);
+              report.mean_output_error, report.worst_action_error, report.mean_action_error, report.action_error_bound);
   // Every observation, one by one, against the bound.
   const nn::MlpF32 f = policy.mlp();
   const nn::MlpQ16 q = fixed.mlp();

@@ -82,8 +82,8 @@ TEST(SpecialFunctions, RecurrencesHoldAtTenThousandRandomPoints) {
     // Log-uniform on [1e-3, 1e6].
     const double x = std::pow(10.0, -3.0 + 9.0 * kernel::random::uniform01(stream));
     // Each side may carry the contract's relative error of its largest term.
-    const double lg_scale = std::fabs(learner::log_gamma(x + 1.0)) + std::fabs(learner::log_gamma(x)) +
-                            std::fabs(std::log(x));
+    const double lg_scale =
+        std::fabs(learner::log_gamma(x + 1.0)) + std::fabs(learner::log_gamma(x)) + std::fabs(std::log(x));
     EXPECT_NEAR(learner::log_gamma(x + 1.0), learner::log_gamma(x) + std::log(x),
                 kRelativeTolerance * lg_scale + kAbsoluteToleranceNearZero)
         << "log Gamma(x + 1) = log Gamma(x) + log x at x = " << x;

@@ -9,9 +9,9 @@
 #include <cmath>
 
 #include "kernel/random/samplers.hpp"
+#include "learner/central_differences.hpp"
 #include "learner/distributions/beta_distribution.hpp"
 #include "learner/distributions/beta_policy.hpp"
-#include "learner/central_differences.hpp"
 
 namespace {
 
@@ -27,7 +27,8 @@ Data rule_data(Eigen::Index n) {
   d.observations.resize(11, n);
   for (Eigen::Index s = 0; s < n; ++s) {
     for (Eigen::Index f = 0; f < 11; ++f) d.observations(f, s) = kernel::random::uniform01(random);
-    d.actions.push_back(learner::clamp_action(0.2 + 0.6 * d.observations(1, s) + 0.02 * kernel::random::standard_normal(random)));
+    d.actions.push_back(
+        learner::clamp_action(0.2 + 0.6 * d.observations(1, s) + 0.02 * kernel::random::standard_normal(random)));
   }
   return d;
 }
@@ -38,8 +39,9 @@ TEST(BehaviouralCloning, BothLossGradientsMatchCentralDifferences) {
     learner::TrainableMlp policy = learner::initial_trainable_mlp({11, 16, 16, 2}, nn::Activation::tanh, 2, 1);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy.parameter_count()));
     learner::bc_loss(policy, d.observations, d.actions, loss, &gradient);
-    const double worst = imin_test::worst_against_central_differences(
-        policy.parameters(), gradient, [&] { return learner::bc_loss(policy, d.observations, d.actions, loss, nullptr); });
+    const double worst = imin_test::worst_against_central_differences(policy.parameters(), gradient, [&] {
+      return learner::bc_loss(policy, d.observations, d.actions, loss, nullptr);
+    });
     EXPECT_LT(worst, 1e-6) << "loss " << static_cast<int>(loss);
   }
 }

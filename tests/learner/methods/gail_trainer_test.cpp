@@ -9,8 +9,8 @@
 
 #include "kernel/observation_features.hpp"
 #include "kernel/sim/sim_fixtures.hpp"
-#include "learner/ring_expert.hpp"
 #include "learner/eval/evaluation.hpp"
+#include "learner/ring_expert.hpp"
 
 namespace {
 

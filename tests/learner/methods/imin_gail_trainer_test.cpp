@@ -10,8 +10,8 @@
 
 #include "kernel/observation_features.hpp"
 #include "kernel/sim/sim_fixtures.hpp"
-#include "learner/ring_expert.hpp"
 #include "learner/eval/evaluation.hpp"
+#include "learner/ring_expert.hpp"
 
 namespace {
 
@@ -23,8 +23,10 @@ const imin_test::RingExpert& ring_expert() {
 }
 
 const kernel::Model& ring_model(int seconds) {
-  static const kernel::Model full = imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds, imin_test::ring_cameras());
-  static const kernel::Model short_one = imin_test::model_of("ring", kernel::DriverKind::policy, 30, imin_test::ring_cameras());
+  static const kernel::Model full =
+      imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds, imin_test::ring_cameras());
+  static const kernel::Model short_one =
+      imin_test::model_of("ring", kernel::DriverKind::policy, 30, imin_test::ring_cameras());
   return seconds == kSeconds ? full : short_one;
 }
 
@@ -57,10 +59,11 @@ TEST(ImInGailTrainer, OnTheSparseRingExpertTheInterpolatorLearnsAndThePositionEr
     ASSERT_GT(r.examples, 0u);
     held_out.push_back(r.indnet.before.rmse);
     if (k % 5 == 4) {
-      std::printf("iteration %d: held-out interpolation rmse %.4f (speed %.3f m/s), loss %.4f (int %.4f, D %.4f), "
-                  "D acc %.2f/%.2f\n", k + 1, r.indnet.before.rmse, r.indnet.before.speed_rmse_mps, r.indnet.loss.total,
-                  r.indnet.loss.interpolation, r.indnet.loss.discrimination, r.indnet.expert_accuracy,
-                  r.indnet.generated_accuracy);
+      std::printf(
+          "iteration %d: held-out interpolation rmse %.4f (speed %.3f m/s), loss %.4f (int %.4f, D %.4f), "
+          "D acc %.2f/%.2f\n",
+          k + 1, r.indnet.before.rmse, r.indnet.before.speed_rmse_mps, r.indnet.loss.total, r.indnet.loss.interpolation,
+          r.indnet.loss.discrimination, r.indnet.expert_accuracy, r.indnet.generated_accuracy);
     }
   }
   const double after = rmse_pos_km(trainer);

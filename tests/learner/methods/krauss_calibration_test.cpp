@@ -97,12 +97,13 @@ TEST(Calibration, RandomAndTabuSearchBeatTheDefaultParametersDeterministically) 
     EXPECT_TRUE(seen.insert(p).second) << "evaluated twice: " << p[0] << ", " << p[1] << ", " << p[2];
   }
   EXPECT_EQ(ts.evaluated.size(), 1u + 10u * 5u) << "the start, then 10 neighbours per move";
-  std::printf("default loss %.3f; random search %.3f at (%.2f m/s, %.2f, %.2f m/s2); tabu %.3f at (%.2f, %.2f, %.2f)"
-              " after %zu evaluations; hidden (%.2f, %.2f, %.2f)\n",
-              baseline, rs.best.loss, rs.best.parameters.max_speed_mps, rs.best.parameters.max_accel_mps2,
-              rs.best.parameters.max_decel_mps2, ts.best.loss, ts.best.parameters.max_speed_mps,
-              ts.best.parameters.max_accel_mps2, ts.best.parameters.max_decel_mps2, ts.evaluated.size(),
-              kHidden.max_speed_mps, kHidden.max_accel_mps2, kHidden.max_decel_mps2);
+  std::printf(
+      "default loss %.3f; random search %.3f at (%.2f m/s, %.2f, %.2f m/s2); tabu %.3f at (%.2f, %.2f, %.2f)"
+      " after %zu evaluations; hidden (%.2f, %.2f, %.2f)\n",
+      baseline, rs.best.loss, rs.best.parameters.max_speed_mps, rs.best.parameters.max_accel_mps2,
+      rs.best.parameters.max_decel_mps2, ts.best.loss, ts.best.parameters.max_speed_mps,
+      ts.best.parameters.max_accel_mps2, ts.best.parameters.max_decel_mps2, ts.evaluated.size(), kHidden.max_speed_mps,
+      kHidden.max_accel_mps2, kHidden.max_decel_mps2);
 }
 
 bool same(const learner::CalibrationStep& a, const learner::CalibrationStep& b) {
@@ -134,7 +135,8 @@ TEST(Calibration, AResumedSearchReplaysItsKnownEvaluationsAndThenEqualsTheUninte
     EXPECT_EQ(again->iterations_done(), 5u);
     while (!again->finished()) again->iterate();
     ASSERT_EQ(again->so_far().evaluated.size(), all.evaluated.size());
-    for (std::size_t k = 0; k < all.evaluated.size(); ++k) EXPECT_TRUE(same(again->so_far().evaluated[k], all.evaluated[k])) << k;
+    for (std::size_t k = 0; k < all.evaluated.size(); ++k)
+      EXPECT_TRUE(same(again->so_far().evaluated[k], all.evaluated[k])) << k;
     EXPECT_TRUE(same(again->so_far().best, all.best));
     EXPECT_EQ(again->weight_hash(), whole->weight_hash());
     // A known loss is taken, not simulated again (a marked loss comes back as it was given).

@@ -17,18 +17,28 @@ const imin_test::RingExpert& expert() {
 
 // The models a method trains on: the ring with the policy driver and its cameras, or with the krauss1998 driver.
 const kernel::Model& model_for(const learner::MethodKind& kind) {
-  static const kernel::Model policy = imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds,
-                                                          imin_test::ring_cameras());
+  static const kernel::Model policy =
+      imin_test::model_of("ring", kernel::DriverKind::policy, kSeconds, imin_test::ring_cameras());
   static const kernel::Model krauss = imin_test::model_of("ring", kernel::DriverKind::krauss1998, kSeconds);
   return kind.trains == learner::Trains::krauss ? krauss : policy;
 }
 
 // The row of each type of the typed test.
-struct CfmRs { static constexpr const char* kName = "cfm-rs"; };
-struct CfmTs { static constexpr const char* kName = "cfm-ts"; };
-struct Bc { static constexpr const char* kName = "bc"; };
-struct Gail { static constexpr const char* kName = "gail"; };
-struct ImInGail { static constexpr const char* kName = "imin-gail"; };
+struct CfmRs {
+  static constexpr const char* kName = "cfm-rs";
+};
+struct CfmTs {
+  static constexpr const char* kName = "cfm-ts";
+};
+struct Bc {
+  static constexpr const char* kName = "bc";
+};
+struct Gail {
+  static constexpr const char* kName = "gail";
+};
+struct ImInGail {
+  static constexpr const char* kName = "imin-gail";
+};
 
 template <class Row>
 class EveryMethod : public ::testing::Test {

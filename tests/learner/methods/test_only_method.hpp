@@ -38,7 +38,8 @@ class SteepestBc final : public learner::Method {
     return c;
   }
   kernel::Expected<void> restore(const learner::Checkpoint& c) override {
-    const kernel::Expected<void> restored = learner::PartRestore(c).network("policy", policy_).adam("policy.adam", adam_).apply();
+    const kernel::Expected<void> restored =
+        learner::PartRestore(c).network("policy", policy_).adam("policy.adam", adam_).apply();
     if (restored.ok()) done_ = c.iteration;
     return restored;
   }
@@ -69,8 +70,17 @@ class SteepestBc final : public learner::Method {
 
 // The row.
 inline learner::MethodKind steepest_bc_kind() {
-  return {"steepest-bc", "Steepest BC", "one full-batch Adam step of behavioural cloning per iteration", "iteration",
-          learner::Trains::policy, false, true, false, 10, learner::ExperimentBudget::bc_epochs, 1e-4,
+  return {"steepest-bc",
+          "Steepest BC",
+          "one full-batch Adam step of behavioural cloning per iteration",
+          "iteration",
+          learner::Trains::policy,
+          false,
+          true,
+          false,
+          10,
+          learner::ExperimentBudget::bc_epochs,
+          1e-4,
           {{"step", "steepest-bc: Adam's learning rate", learner::MethodOption::Type::number, 1e-2, 1e-6, 1.0, "0.01"}},
           [](const learner::MethodSetup& setup) -> kernel::Expected<std::unique_ptr<learner::Method>> {
             return std::unique_ptr<learner::Method>(std::make_unique<SteepestBc>(setup));

@@ -16,7 +16,8 @@ Eigen::MatrixXd samples(Eigen::Index cols, double shift, std::uint64_t stream) {
   kernel::random::RandomStream random(21, stream);
   Eigen::MatrixXd m(12, cols);
   for (Eigen::Index c = 0; c < cols; ++c) {
-    for (Eigen::Index r = 0; r < 12; ++r) m(r, c) = 0.3 * kernel::random::standard_normal(random) + (r == 11 ? shift : 0.0);
+    for (Eigen::Index r = 0; r < 12; ++r)
+      m(r, c) = 0.3 * kernel::random::standard_normal(random) + (r == 11 ? shift : 0.0);
   }
   return m;
 }
@@ -54,7 +55,8 @@ TEST(Discriminator, TrainingSeparatesDistinguishableSamplesDeterministically) {
   learner::train_discriminator(again, adam_again, expert, generated, 10, 32, shuffle_again);
   EXPECT_EQ(again.parameters(), d.parameters());
   // The generator's reward is higher where the discriminator believes "expert".
-  const std::vector<double> r_expert = learner::gail_rewards(d, expert), r_generated = learner::gail_rewards(d, generated);
+  const std::vector<double> r_expert = learner::gail_rewards(d, expert),
+                            r_generated = learner::gail_rewards(d, generated);
   double mean_e = 0.0, mean_g = 0.0;
   for (const double r : r_expert) mean_e += r / static_cast<double>(r_expert.size());
   for (const double r : r_generated) mean_g += r / static_cast<double>(r_generated.size());

@@ -9,8 +9,8 @@
 
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
-#include "learner/nets/float_mlp.hpp"
 #include "learner/central_differences.hpp"
+#include "learner/nets/float_mlp.hpp"
 
 namespace {
 
@@ -55,8 +55,9 @@ void check_gradients(double lambda, bool gap_input) {
   learner::indnet_loss(net, batch, options, &g_int, &g_disc);
   const auto loss = [&] { return learner::indnet_loss(net, batch, options, nullptr, nullptr).total; };
   const double worst_int = imin_test::worst_against_central_differences(net.interpolator().parameters(), g_int, loss,
-                                                                       &net.interpolator_mask());
-  const double worst_disc = imin_test::worst_against_central_differences(net.discriminator().parameters(), g_disc, loss);
+                                                                        &net.interpolator_mask());
+  const double worst_disc =
+      imin_test::worst_against_central_differences(net.discriminator().parameters(), g_disc, loss);
   EXPECT_LT(worst_int, 1e-6) << "lambda " << lambda;
   EXPECT_LT(worst_disc, 1e-6) << "lambda " << lambda;
   // The fixed entries get exactly no gradient.
@@ -70,8 +71,8 @@ void check_gradients(double lambda, bool gap_input) {
 TEST(InDNet, TheJointLossGradientMatchesCentralDifferencesInEveryTrainedParameter) {
   check_gradients(0.5, false);
   check_gradients(0.5, true);
-  check_gradients(0.0, false);   // L_D alone
-  check_gradients(1.0, false);   // L_INT alone
+  check_gradients(0.0, false);  // L_D alone
+  check_gradients(1.0, false);  // L_INT alone
 }
 
 TEST(InDNet, TheDiscriminationLossAloneTrainsTheInterpolatorUnlessItsGradientIsStopped) {
@@ -120,7 +121,8 @@ TEST(InDNet, TheFirstLayerHoldsTwoSeparateEmbeddingsAndPassesTheTimeThrough) {
             "has a first layer whose weight (0, 12) breaks the embeddings' block structure");
   learner::TrainableMlp biased = mlp;  // the first time unit's bias, right after layer 0's weights
   biased.parameters()[static_cast<Eigen::Index>(mlp.layers()[0].inputs * mlp.layers()[0].outputs + 20)] = 0.1;
-  EXPECT_EQ(learner::interpolator_structure_error(biased), "has a first layer whose time unit 20 has a bias; it passes a time through");
+  EXPECT_EQ(learner::interpolator_structure_error(biased),
+            "has a first layer whose time unit 20 has a bias; it passes a time through");
 }
 
 TEST(InDNet, TrainingLowersTheInterpolationErrorAndKeepsTheStructure) {
@@ -183,7 +185,8 @@ TEST(InDNet, AnExpertClassOfObservedPointsAloneLeavesTheInterpolatorToL_Int) {
     options.observed_share = share;
     options.epochs = 2;
     learner::InDNet net(options, 4);
-    learner::Adam a(net.interpolator().parameter_count(), options.adam), b(net.discriminator().parameter_count(), options.adam);
+    learner::Adam a(net.interpolator().parameter_count(), options.adam),
+        b(net.discriminator().parameter_count(), options.adam);
     kernel::random::RandomStream shuffle(4, 4);
     learner::train_indnet(net, a, b, generated, examples, gaps, observed, options, shuffle);
     return net;

@@ -34,7 +34,8 @@ TrainableMlp network(nn::Activation kind, std::uint64_t seed) {
   TrainableMlp mlp = learner::initial_trainable_mlp({5, 7, 6, 3}, kind, seed, 1);
   const Eigen::MatrixXd noise = random_matrix(static_cast<Eigen::Index>(mlp.parameter_count()), 1, seed + 7);
   for (std::size_t k = 0; k < mlp.layers().size(); ++k) {
-    const std::size_t start = mlp.weight_offset(k) + static_cast<std::size_t>(mlp.layers()[k].outputs) * mlp.layers()[k].inputs;
+    const std::size_t start =
+        mlp.weight_offset(k) + static_cast<std::size_t>(mlp.layers()[k].outputs) * mlp.layers()[k].inputs;
     for (std::uint32_t o = 0; o < mlp.layers()[k].outputs; ++o) {
       mlp.parameters()[static_cast<Eigen::Index>(start + o)] = 0.3 * noise(static_cast<Eigen::Index>(start + o), 0);
     }

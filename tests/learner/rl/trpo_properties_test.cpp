@@ -32,7 +32,8 @@ learner::RolloutBatch random_batch(std::uint64_t seed, std::size_t n) {
     b.trajectories.push_back({0, static_cast<std::uint32_t>(first / 10), first, std::min<std::size_t>(10, n - first),
                               kernel::TrajectoryEnd::time_limit});
   }
-  b.bootstrap_observations = Eigen::MatrixXd::Constant(kernel::kFeatureCount, static_cast<Eigen::Index>(b.trajectories.size()), 0.5);
+  b.bootstrap_observations =
+      Eigen::MatrixXd::Constant(kernel::kFeatureCount, static_cast<Eigen::Index>(b.trajectories.size()), 0.5);
   return b;
 }
 
@@ -122,9 +123,11 @@ TEST(TrpoProperties, TheFirstStepOfAnUpdateUsesTheFullTrustRegion) {
         const double model_kl = 0.5 * step.dot(learner::fisher_vector_product(o.before, cache, step, damping));
         EXPECT_NEAR(model_kl / max_kl, 1.0, 1e-6) << "seed " << seed << ", bound " << max_kl << ", damping " << damping;
         const double undamped = 0.5 * step.dot(learner::fisher_vector_product(o.before, cache, step, 0.0));
-        std::printf("seed %llu, bound %g, damping %g: the full step's model KL %.6f of the bound (%.2f undamped), its "
-                    "true KL %.2f\n", static_cast<unsigned long long>(seed), max_kl, damping, model_kl / max_kl,
-                    undamped / max_kl, r.kl / max_kl);
+        std::printf(
+            "seed %llu, bound %g, damping %g: the full step's model KL %.6f of the bound (%.2f undamped), its "
+            "true KL %.2f\n",
+            static_cast<unsigned long long>(seed), max_kl, damping, model_kl / max_kl, undamped / max_kl,
+            r.kl / max_kl);
       }
     }
   }
@@ -151,7 +154,8 @@ TEST(TrpoProperties, ATimeLimitedTrajectorysLastValueTargetIsRewardPlusGammaTime
   const learner::TrpoReport report = learner::trpo_update(policy, fitted, adam, b, options, shuffle);
   const Eigen::MatrixXd v = value.forward(b.observations, &cache);
   double loss = 0.0;
-  for (std::size_t s = 0; s < b.samples(); ++s) loss += (v(0, static_cast<Eigen::Index>(s)) - targets[s]) * (v(0, static_cast<Eigen::Index>(s)) - targets[s]);
+  for (std::size_t s = 0; s < b.samples(); ++s)
+    loss += (v(0, static_cast<Eigen::Index>(s)) - targets[s]) * (v(0, static_cast<Eigen::Index>(s)) - targets[s]);
   EXPECT_DOUBLE_EQ(report.value_loss_before, loss / static_cast<double>(b.samples()));
 }
 

@@ -9,8 +9,8 @@
 #include <cstring>
 
 #include "kernel/random/samplers.hpp"
-#include "learner/distributions/beta_policy.hpp"
 #include "learner/central_differences.hpp"
+#include "learner/distributions/beta_policy.hpp"
 
 namespace {
 
@@ -38,7 +38,8 @@ learner::RolloutBatch synthetic_batch(const learner::TrainableMlp& policy, std::
   }
   const kernel::TrajectoryEnd ends[3] = {kernel::TrajectoryEnd::exit, kernel::TrajectoryEnd::time_limit,
                                          kernel::TrajectoryEnd::time_limit};
-  for (std::uint32_t t = 0; t < 3; ++t) batch.trajectories.push_back({0, t, t * per_trajectory, per_trajectory, ends[t]});
+  for (std::uint32_t t = 0; t < 3; ++t)
+    batch.trajectories.push_back({0, t, t * per_trajectory, per_trajectory, ends[t]});
   batch.bootstrap_observations = random_matrix(11, 3, 3, 0.5);
   return batch;
 }
@@ -70,8 +71,8 @@ TEST(Trpo, ValueLossGradientMatchesCentralDifferences) {
   for (Eigen::Index s = 0; s < 50; ++s) targets.push_back(std::sin(static_cast<double>(s)));
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(value.parameter_count()));
   learner::value_loss(value, x, targets, &gradient);
-  const double worst = imin_test::worst_against_central_differences(value.parameters(), gradient,
-                                            [&] { return learner::value_loss(value, x, targets, nullptr); });
+  const double worst = imin_test::worst_against_central_differences(
+      value.parameters(), gradient, [&] { return learner::value_loss(value, x, targets, nullptr); });
   EXPECT_LT(worst, 1e-6);
 }
 
@@ -107,7 +108,9 @@ TEST(Trpo, AFailedLineSearchLeavesTheWeightsBitIdentical) {
   EXPECT_EQ(report.line_search_steps, options.line_search_halvings + 1) << "every halving was tried";
   EXPECT_EQ(report.kl, 0.0);
   ASSERT_EQ(policy.parameters().size(), before.size());
-  EXPECT_EQ(std::memcmp(policy.parameters().data(), before.data(), sizeof(double) * static_cast<std::size_t>(before.size())), 0);
+  EXPECT_EQ(
+      std::memcmp(policy.parameters().data(), before.data(), sizeof(double) * static_cast<std::size_t>(before.size())),
+      0);
 }
 
 }  // namespace

@@ -63,9 +63,10 @@ TEST(TrpoTrainer, LearnsTheTargetSpeedOfTheRingToWithinFivePercentOfTheOptimum) 
     EXPECT_LE(r.update.kl, trainer.options().trpo.max_kl) << "iteration " << r.iteration;
     if (k % 5 == 4) {
       best = std::max(best, evaluation_return(trainer));
-      std::printf("iteration %llu: sampled return %.2f, evaluation %.2f, kl %.5f, steps %d, entropy %.3f, value loss %.3f\n",
-                  static_cast<unsigned long long>(r.iteration), r.mean_return, evaluation_return(trainer), r.update.kl,
-                  r.update.line_search_steps, r.update.entropy, r.update.value_loss);
+      std::printf(
+          "iteration %llu: sampled return %.2f, evaluation %.2f, kl %.5f, steps %d, entropy %.3f, value loss %.3f\n",
+          static_cast<unsigned long long>(r.iteration), r.mean_return, evaluation_return(trainer), r.update.kl,
+          r.update.line_search_steps, r.update.entropy, r.update.value_loss);
     }
   }
   const double final_return = evaluation_return(trainer);

@@ -55,10 +55,12 @@ TEST(Runner, ARerunOfTheSameTrainingContinuesAndEndsWhereAnUninterruptedRunEnds)
   const std::unique_ptr<learner::Method> whole = make(1, 5);
   Notes quiet;
   ASSERT_TRUE(learner::run_training(*whole, kind(), 1, header("a"), folder.file("w.ckpt"), folder.file("w.log"),
-                                    learner::Resume::automatic, quiet.hooks()).ok());
+                                    learner::Resume::automatic, quiet.hooks())
+                  .ok());
   EXPECT_EQ(quiet.shown, 5);
   const std::unique_ptr<learner::Method> first = make(1, 3);
-  ASSERT_TRUE(learner::run_training(*first, kind(), 1, header("a"), ckpt, log, learner::Resume::automatic, quiet.hooks()).ok());
+  ASSERT_TRUE(
+      learner::run_training(*first, kind(), 1, header("a"), ckpt, log, learner::Resume::automatic, quiet.hooks()).ok());
   Notes rerun;
   const std::unique_ptr<learner::Method> second = make(1, 5);
   const kernel::Expected<learner::TrainingOutcome> done =
@@ -89,7 +91,8 @@ TEST(Runner, ARerunOfTheSameTrainingContinuesAndEndsWhereAnUninterruptedRunEnds)
   ASSERT_TRUE(over.ok());
   EXPECT_FALSE(over.value().resumed);
   ASSERT_EQ(other.notes.size(), 1u);
-  EXPECT_EQ(other.notes[0], "imin train: " + ckpt + " was left by a different command (see " + log + "); starting over");
+  EXPECT_EQ(other.notes[0],
+            "imin train: " + ckpt + " was left by a different command (see " + log + "); starting over");
 }
 
 TEST(Runner, ACheckpointOfAnotherMethodOrSeedIsRefusedByName) {
@@ -97,17 +100,24 @@ TEST(Runner, ACheckpointOfAnotherMethodOrSeedIsRefusedByName) {
   const std::string ckpt = folder.file("m.ckpt"), log = folder.file("m.train.log");
   Notes quiet;
   const std::unique_ptr<learner::Method> first = make(1, 2);
-  ASSERT_TRUE(learner::run_training(*first, kind(), 1, header("a"), ckpt, log, learner::Resume::never, quiet.hooks()).ok());
+  ASSERT_TRUE(
+      learner::run_training(*first, kind(), 1, header("a"), ckpt, log, learner::Resume::never, quiet.hooks()).ok());
   const std::unique_ptr<learner::Method> seed_two = make(2, 3);
   EXPECT_EQ(learner::run_training(*seed_two, kind(), 2, header("a"), ckpt, log, learner::Resume::always, quiet.hooks())
-                .error().message,
+                .error()
+                .message,
             ckpt + ": the checkpoint was made with seed 1; expected 2");
   const std::unique_ptr<learner::Method> bc = make(1, 3);
   EXPECT_EQ(learner::run_training(*bc, *learner::find_method("bc"), 1, header("a"), ckpt, log, learner::Resume::always,
-                                  quiet.hooks()).error().message,
+                                  quiet.hooks())
+                .error()
+                .message,
             ckpt + ": the checkpoint is from steepest-bc training, not bc");
   EXPECT_EQ(learner::run_training(*bc, kind(), 1, header("a"), folder.file("none.ckpt"), log, learner::Resume::always,
-                                  quiet.hooks()).error().message.rfind(folder.file("none.ckpt") + ": ", 0), 0u);
+                                  quiet.hooks())
+                .error()
+                .message.rfind(folder.file("none.ckpt") + ": ", 0),
+            0u);
 }
 
 TEST(Runner, AStopRequestStopsBetweenIterationsWithTheCheckpointWritten) {
@@ -130,15 +140,16 @@ TEST(Runner, ADivergedPolicyStopsTheRunBeforeItsCheckpointIsOverwritten) {
   const std::string ckpt = folder.file("m.ckpt"), log = folder.file("m.train.log");
   Notes quiet;
   const std::unique_ptr<learner::Method> method = make(1, 2);
-  ASSERT_TRUE(learner::run_training(*method, kind(), 1, header("a"), ckpt, log, learner::Resume::never, quiet.hooks()).ok());
+  ASSERT_TRUE(
+      learner::run_training(*method, kind(), 1, header("a"), ckpt, log, learner::Resume::never, quiet.hooks()).ok());
   const std::unique_ptr<learner::Method> more = make(1, 4);
   learner::RunnerHooks hooks = quiet.hooks();
   hooks.show = [&more](const std::string&, bool) { static_cast<imin_test::SteepestBc&>(*more).poison(); };
   const kernel::Expected<learner::TrainingOutcome> run =
       learner::run_training(*more, kind(), 1, header("a"), ckpt, log, learner::Resume::automatic, hooks);
   ASSERT_FALSE(run.ok());
-  EXPECT_EQ(run.error().message, "training diverged at iteration 4: the policy's weights are no longer finite; " + ckpt +
-                                     " keeps iteration 3");
+  EXPECT_EQ(run.error().message, "training diverged at iteration 4: the policy's weights are no longer finite; " +
+                                     ckpt + " keeps iteration 3");
   EXPECT_EQ(learner::load_checkpoint(ckpt).value().iteration, 3u);
 }
 

@@ -34,10 +34,12 @@ std::string refusal(const std::string& text) {
 TEST(TrainLog, TheWritersTextReadsBackToTheSameLog) {
   const learner::TrainLog log = example();
   const std::string text = learner::format_train_log(log);
-  EXPECT_EQ(text.rfind("imin-train-log 1\nmethod gail\nexpert runs/my expert/sparse.csv\nseed 1\niterations 50\n", 0), 0u)
+  EXPECT_EQ(text.rfind("imin-train-log 1\nmethod gail\nexpert runs/my expert/sparse.csv\nseed 1\niterations 50\n", 0),
+            0u)
       << text;
   EXPECT_NE(text.find("\niteration 1 return 0.10000000000000001 kl 0.33333333333333331\nresumed 1\niteration 2 "),
-            std::string::npos) << text;
+            std::string::npos)
+      << text;
   const learner::TrainLog back = learner::parse_train_log(text, "m.train.log").value();
   EXPECT_EQ(back.identity, log.identity);
   EXPECT_EQ(back.iterations, 50);
@@ -57,7 +59,8 @@ TEST(TrainLog, TheReaderRefusesNamingTheLine) {
   EXPECT_EQ(refusal(head + "iteration 2 kl 0\n"), "m.train.log: line 5: expected iteration 1");
   EXPECT_EQ(refusal(head + "iteration 1 kl 0\nepoch 2 loss 1\n"),
             "m.train.log: line 6: expected `iteration ...`, the records' unit");
-  EXPECT_EQ(refusal(head + "iteration 1 kl x\n"), "m.train.log: line 5: expected `<unit> <iteration> <name> <number> ...`");
+  EXPECT_EQ(refusal(head + "iteration 1 kl x\n"),
+            "m.train.log: line 5: expected `<unit> <iteration> <name> <number> ...`");
   EXPECT_EQ(refusal("imin-train-log 1\nmethod gail\n"),
             "m.train.log: line 2: expected the `iterations` and `threads` lines (the log is truncated)");
   EXPECT_EQ(refusal(head + "iterations 0\n"), "m.train.log: line 5: expected `iterations <1 to 1000000>`");

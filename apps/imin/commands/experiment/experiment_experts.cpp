@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "hal/file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/child_process.hpp"
-#include "hal/file.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 
@@ -57,8 +57,8 @@ CsvTable read_csv(const std::string& path) {
       at = comma + 1;
     }
     if (cells.size() != 14) {
-      throw std::runtime_error(path + ": row " + std::to_string(table.lines.size() + 2) + ": expected 14 columns, found " +
-                               std::to_string(cells.size()));
+      throw std::runtime_error(path + ": row " + std::to_string(table.lines.size() + 2) +
+                               ": expected 14 columns, found " + std::to_string(cells.size()));
     }
     table.lines.push_back(line);
     table.cells.push_back(std::move(cells));
@@ -103,7 +103,8 @@ std::string rows_at_keys(const CsvTable& run, const CsvTable& paper, const std::
     if (r[2] != p[2] || std::abs(number(r[4], where) - number(p[4], where)) > 0.01 ||
         std::abs(number(r[5], where) - number(p[5], where)) > 0.01) {
       throw std::runtime_error(where + ": " + p[0] + " at t = " + p[1] + " s: our run has lane " + r[2] + ", speed " +
-                               r[4] + ", position " + r[5] + "; expected the paper's " + p[2] + ", " + p[4] + ", " + p[5]);
+                               r[4] + ", position " + r[5] + "; expected the paper's " + p[2] + ", " + p[4] + ", " +
+                               p[5]);
     }
     out += run.lines[found->second] + "\n";
   }
@@ -118,69 +119,81 @@ std::string join(const std::vector<std::string>& args) {
 
 }  // namespace
 
-ExpertStats prepare_expert(const ExpertSpec& spec, const std::string& root, const std::string& program) {
+namespace {
+
+// Makes the expert of `spec` in `folder`: simulates it (a child `imin simulate`), takes the paper's dense and sparse
+// data where they exist, and writes dense.csv, sparse.csv and the record expert.json at `marker`.
+void make_expert(const ExpertSpec& spec, const std::string& root, const std::string& program, const fs::path& folder,
+                 const fs::path& marker) {
   const Dataset& d = *spec.dataset;
-  const fs::path folder = fs::path(root) / spec.folder();
-  const fs::path marker = folder / "expert.json";
   ExpertStats stats;
-  if (!fs::exists(marker)) {
-    const fs::path simulated = folder / "simulated";
-    fs::create_directories(simulated);
-    std::vector<std::string> args = {"simulate", "--scenario", d.scenario, "--seed", std::to_string(d.scenario_seed),
-                                     "--cityflow-version", d.cityflow_version, "--duration",
-                                     std::to_string(static_cast<int>(d.duration_s))};
-    args.insert(args.end(), d.driver_args.begin(), d.driver_args.end());
-    if (!spec.cameras().empty()) args.insert(args.end(), {"--cameras", spec.cameras()});
-    args.insert(args.end(), {"--out", spec.folder() + "/simulated"});
-    const ChildOutcome made = run_child(program, args, (folder / "simulate.stdout").string(),
-                                        (folder / "simulate.stderr").string(), root);
-    if (!made.ok) {
-      throw std::runtime_error("expert " + spec.folder() + ": imin " + join(args) + ": " + made.how + " (see " +
-                               (folder / "simulate.stderr").string() + ")");
-    }
-    const nlohmann::json summary = nlohmann::json::parse(read_text((simulated / "summary.json").string()));
-    stats.collision_interventions = summary.at("collision_interventions").get<std::size_t>();
-    if (stats.collision_interventions != 0) {
-      throw std::runtime_error("expert " + spec.folder() + ": the simulated run had " +
-                               std::to_string(stats.collision_interventions) +
-                               " collision-guard interventions; expected 0 for an expert");
-    }
-    const CsvTable run_dense = read_csv((simulated / "dense.csv").string());
-    const std::string data = kernel::spec::data_directory() + "/";
-    // dense.csv: the paper's where it exists, else our run.
-    std::string dense_text;
-    if (!d.paper_dense.empty()) {
-      dense_text = read_text(data + d.paper_dense);
-      stats.dense_from = "the paper's data/" + d.paper_dense;
-    } else {
-      dense_text = read_text((simulated / "dense.csv").string());
-      stats.dense_from = "imin " + join(args);
-    }
-    // sparse.csv: the paper's sightings with our features, or our cameras.
-    std::string sparse_text;
-    if (!d.paper_sparse.empty() && spec.rate_percent == 0) {
-      sparse_text = rows_at_keys(run_dense, read_csv(data + d.paper_sparse), "data/" + d.paper_sparse);
-      stats.sparse_from = "the paper's data/" + d.paper_sparse + " (every point found in our run; its features ours)";
-    } else {
-      sparse_text = read_text((simulated / "sparse.csv").string());
-      stats.sparse_from = spec.cameras().empty() ? "the dataset's cameras" : "--cameras " + spec.cameras();
-    }
-    write_file_or_throw((folder / "dense.csv").string(), dense_text);
-    write_file_or_throw((folder / "sparse.csv").string(), sparse_text);
-    const CsvTable dense = read_csv((folder / "dense.csv").string());
-    const CsvTable sparse = read_csv((folder / "sparse.csv").string());
-    const nlohmann::json record = {{"dataset", d.name},
-                                   {"rate_percent", spec.rate_percent},
-                                   {"vehicles", distinct_vehicles(dense)},
-                                   {"dense_points", dense.lines.size()},
-                                   {"sparse_points", sparse.lines.size()},
-                                   {"sparse_vehicles", distinct_vehicles(sparse)},
-                                   {"collision_interventions", stats.collision_interventions},
-                                   {"simulated_by", "imin " + join(args)},
-                                   {"dense_from", stats.dense_from},
-                                   {"sparse_from", stats.sparse_from}};
-    write_file_or_throw(marker.string(), record.dump(2) + "\n");
+  const fs::path simulated = folder / "simulated";
+  fs::create_directories(simulated);
+  std::vector<std::string> args = {"simulate",
+                                   "--scenario",
+                                   d.scenario,
+                                   "--seed",
+                                   std::to_string(d.scenario_seed),
+                                   "--cityflow-version",
+                                   d.cityflow_version,
+                                   "--duration",
+                                   std::to_string(static_cast<int>(d.duration_s))};
+  args.insert(args.end(), d.driver_args.begin(), d.driver_args.end());
+  if (!spec.cameras().empty()) args.insert(args.end(), {"--cameras", spec.cameras()});
+  args.insert(args.end(), {"--out", spec.folder() + "/simulated"});
+  const ChildOutcome made =
+      run_child(program, args, (folder / "simulate.stdout").string(), (folder / "simulate.stderr").string(), root);
+  if (!made.ok) {
+    throw std::runtime_error("expert " + spec.folder() + ": imin " + join(args) + ": " + made.how + " (see " +
+                             (folder / "simulate.stderr").string() + ")");
   }
+  const nlohmann::json summary = nlohmann::json::parse(read_text((simulated / "summary.json").string()));
+  stats.collision_interventions = summary.at("collision_interventions").get<std::size_t>();
+  if (stats.collision_interventions != 0) {
+    throw std::runtime_error("expert " + spec.folder() + ": the simulated run had " +
+                             std::to_string(stats.collision_interventions) +
+                             " collision-guard interventions; expected 0 for an expert");
+  }
+  const CsvTable run_dense = read_csv((simulated / "dense.csv").string());
+  const std::string data = kernel::spec::data_directory() + "/";
+  // dense.csv: the paper's where it exists, else our run.
+  std::string dense_text;
+  if (!d.paper_dense.empty()) {
+    dense_text = read_text(data + d.paper_dense);
+    stats.dense_from = "the paper's data/" + d.paper_dense;
+  } else {
+    dense_text = read_text((simulated / "dense.csv").string());
+    stats.dense_from = "imin " + join(args);
+  }
+  // sparse.csv: the paper's sightings with our features, or our cameras.
+  std::string sparse_text;
+  if (!d.paper_sparse.empty() && spec.rate_percent == 0) {
+    sparse_text = rows_at_keys(run_dense, read_csv(data + d.paper_sparse), "data/" + d.paper_sparse);
+    stats.sparse_from = "the paper's data/" + d.paper_sparse + " (every point found in our run; its features ours)";
+  } else {
+    sparse_text = read_text((simulated / "sparse.csv").string());
+    stats.sparse_from = spec.cameras().empty() ? "the dataset's cameras" : "--cameras " + spec.cameras();
+  }
+  write_file_or_throw((folder / "dense.csv").string(), dense_text);
+  write_file_or_throw((folder / "sparse.csv").string(), sparse_text);
+  const CsvTable dense = read_csv((folder / "dense.csv").string());
+  const CsvTable sparse = read_csv((folder / "sparse.csv").string());
+  const nlohmann::json record = {{"dataset", d.name},
+                                 {"rate_percent", spec.rate_percent},
+                                 {"vehicles", distinct_vehicles(dense)},
+                                 {"dense_points", dense.lines.size()},
+                                 {"sparse_points", sparse.lines.size()},
+                                 {"sparse_vehicles", distinct_vehicles(sparse)},
+                                 {"collision_interventions", stats.collision_interventions},
+                                 {"simulated_by", "imin " + join(args)},
+                                 {"dense_from", stats.dense_from},
+                                 {"sparse_from", stats.sparse_from}};
+  write_file_or_throw(marker.string(), record.dump(2) + "\n");
+}
+
+// The record of an expert made before, read back; refused naming it when it is not what make_expert writes.
+ExpertStats read_expert_record(const fs::path& marker, const fs::path& folder) {
+  ExpertStats stats;
   const nlohmann::json record = nlohmann::json::parse(read_text(marker.string()), nullptr, false);
   try {
     if (record.is_discarded()) throw std::runtime_error("not JSON");
@@ -196,6 +209,15 @@ ExpertStats prepare_expert(const ExpertSpec& spec, const std::string& root, cons
                              "(remove " + folder.string() + " to make the expert again)");
   }
   return stats;
+}
+
+}  // namespace
+
+ExpertStats prepare_expert(const ExpertSpec& spec, const std::string& root, const std::string& program) {
+  const fs::path folder = fs::path(root) / spec.folder();
+  const fs::path marker = folder / "expert.json";
+  if (!fs::exists(marker)) make_expert(spec, root, program, folder, marker);
+  return read_expert_record(marker, folder);
 }
 
 }  // namespace imin_app::experiment

@@ -17,13 +17,13 @@ namespace imin_app::experiment {
 
 // What expert.json records about one expert folder, for Table 1.
 struct ExpertStats {
-  std::size_t vehicles = 0;        // distinct vehicles in dense.csv
+  std::size_t vehicles = 0;  // distinct vehicles in dense.csv
   std::size_t dense_points = 0;
   std::size_t sparse_points = 0;
   std::size_t sparse_vehicles = 0;
   std::size_t collision_interventions = 0;  // of the simulated run
-  std::string dense_from;          // where dense.csv came from
-  std::string sparse_from;         // where sparse.csv came from
+  std::string dense_from;                   // where dense.csv came from
+  std::string sparse_from;                  // where sparse.csv came from
 };
 
 // Makes the expert folder of `spec` under `root` unless its expert.json is already there, running `program` (this

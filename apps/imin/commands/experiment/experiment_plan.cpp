@@ -14,12 +14,17 @@ std::vector<Dataset> make_datasets() {
   ring.name = ring.scenario = "ring";
   ring.title = "Ring";
   ring.points_per_rollout = 6.6e3;  // measured: 22 x 301
-  ring.paper_table3 = {{"cfm-rs-two-step-interpolator", {343.523, 0.074}}, {"gail-two-step-interpolator", {98.184, 0.025}}};
+  ring.paper_table3 = {{"cfm-rs-two-step-interpolator", {343.523, 0.074}},
+                       {"gail-two-step-interpolator", {98.184, 0.025}}};
   ring.scenario_seed = 1;
   ring.cityflow_version = "current";
   ring.driver_args = {"--driver", "idm", "--idm-spread", "0.1", "--idm-noise", "0.3"};
   ring.paper_vehicles = 22, ring.paper_dense_points = 1996, ring.paper_sparse_points = 40;
-  ring.paper_table2 = {{"cfm-rs", {343.506, 0.028}}, {"cfm-ts", {376.593, 0.025}}, {"bc", {201.273, 0.020}}, {"gail", {42.061, 0.023}}, {"imin-gail", {16.970, 0.018}}};
+  ring.paper_table2 = {{"cfm-rs", {343.506, 0.028}},
+                       {"cfm-ts", {376.593, 0.025}},
+                       {"bc", {201.273, 0.020}},
+                       {"gail", {42.061, 0.023}},
+                       {"imin-gail", {16.970, 0.018}}};
   out.push_back(ring);
 
   Dataset intersection;
@@ -31,7 +36,11 @@ std::vector<Dataset> make_datasets() {
   intersection.cityflow_version = "current";
   intersection.driver_args = {"--driver", "cityflow"};
   intersection.paper_vehicles = 109, intersection.paper_dense_points = 10960, intersection.paper_sparse_points = 283;
-  intersection.paper_table2 = {{"cfm-rs", {39.750, 0.144}}, {"cfm-ts", {95.330, 0.184}}, {"bc", {58.580, 0.342}}, {"gail", {14.405, 0.032}}, {"imin-gail", {4.550, 0.024}}};
+  intersection.paper_table2 = {{"cfm-rs", {39.750, 0.144}},
+                               {"cfm-ts", {95.330, 0.184}},
+                               {"bc", {58.580, 0.342}},
+                               {"gail", {14.405, 0.032}},
+                               {"imin-gail", {4.550, 0.024}}};
   out.push_back(intersection);
 
   Dataset la;
@@ -44,7 +53,11 @@ std::vector<Dataset> make_datasets() {
   la.paper_sparse = "imingail_paper/la_1x4/sparse.csv";
   la.from_first_step = true;
   la.paper_vehicles = 321, la.paper_dense_points = 23009, la.paper_sparse_points = 1014;
-  la.paper_table2 = {{"cfm-rs", {34.617, 0.593}}, {"cfm-ts", {33.298, 0.510}}, {"bc", {55.251, 0.698}}, {"gail", {30.475, 0.445}}, {"imin-gail", {19.671, 0.405}}};
+  la.paper_table2 = {{"cfm-rs", {34.617, 0.593}},
+                     {"cfm-ts", {33.298, 0.510}},
+                     {"bc", {55.251, 0.698}},
+                     {"gail", {30.475, 0.445}},
+                     {"imin-gail", {19.671, 0.405}}};
   out.push_back(la);
 
   Dataset hz;
@@ -56,7 +69,11 @@ std::vector<Dataset> make_datasets() {
   hz.driver_args = {"--driver", "cityflow"};
   hz.paper_sparse = "imingail_paper/hangzhou_4x4/sparse.csv";
   hz.paper_vehicles = 425, hz.paper_dense_points = 87739, hz.paper_sparse_points = 1481;
-  hz.paper_table2 = {{"cfm-rs", {27.142, 0.318}}, {"cfm-ts", {175.326, 0.359}}, {"bc", {148.629, 0.297}}, {"gail", {14.973, 0.196}}, {"imin-gail", {5.254, 0.130}}};
+  hz.paper_table2 = {{"cfm-rs", {27.142, 0.318}},
+                     {"cfm-ts", {175.326, 0.359}},
+                     {"bc", {148.629, 0.297}},
+                     {"gail", {14.973, 0.196}},
+                     {"imin-gail", {5.254, 0.130}}};
   out.push_back(hz);
   return out;
 }
@@ -98,9 +115,12 @@ int Budget::iterations(const learner::MethodKind& kind, const Dataset& dataset) 
   switch (kind.budget) {
     case learner::ExperimentBudget::adversarial:
       return dataset.name == "hangzhou_4x4" ? large_gail_iterations : gail_iterations;
-    case learner::ExperimentBudget::bc_epochs: return bc_epochs;
-    case learner::ExperimentBudget::random_draws: return cfm_draws;
-    case learner::ExperimentBudget::tabu_moves: return cfm_moves;
+    case learner::ExperimentBudget::bc_epochs:
+      return bc_epochs;
+    case learner::ExperimentBudget::random_draws:
+      return cfm_draws;
+    case learner::ExperimentBudget::tabu_moves:
+      return cfm_moves;
   }
   return bc_epochs;
 }
@@ -109,9 +129,7 @@ std::string ExpertSpec::folder() const {
   return "experts/" + dataset->name + (rate_percent > 0 ? "-rate" + std::to_string(rate_percent) : "");
 }
 
-std::string ExpertSpec::cameras() const {
-  return rate_percent > 0 ? "rate:" + number_text(rate_percent / 100.0) : "";
-}
+std::string ExpertSpec::cameras() const { return rate_percent > 0 ? "rate:" + number_text(rate_percent / 100.0) : ""; }
 
 std::string Run::key() const {
   std::string key = table + "-" + expert.dataset->name + "-" + method;
@@ -178,16 +196,28 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
   if (run.method == "oracle") return {};
   IMIN_ASSERT(run.kind != nullptr && run.kind->name == run.method, "a method's run carries its row");
   const Dataset& d = *run.expert.dataset;
-  std::vector<std::string> args = {"train", "--method", run.method, "--scenario", d.scenario, "--scenario-seed",
-                                   std::to_string(d.scenario_seed), "--cityflow-version", d.cityflow_version,
-                                   "--expert", expert_folder, "--seed", std::to_string(run.seed), "--threads", "1"};
+  std::vector<std::string> args = {"train",
+                                   "--method",
+                                   run.method,
+                                   "--scenario",
+                                   d.scenario,
+                                   "--scenario-seed",
+                                   std::to_string(d.scenario_seed),
+                                   "--cityflow-version",
+                                   d.cityflow_version,
+                                   "--expert",
+                                   expert_folder,
+                                   "--seed",
+                                   std::to_string(run.seed),
+                                   "--threads",
+                                   "1"};
   args.insert(args.end(), {"--iterations", std::to_string(budget.iterations(*run.kind, d))});
   if (run.kind->needs_cameras && !run.expert.cameras().empty()) {
     args.insert(args.end(), {"--cameras", run.expert.cameras()});
   }
   if (run.variant == "two-step-interpolator") {
-    args.insert(args.end(), {"--two-step", "interpolator", "--interpolator-epochs",
-                             std::to_string(budget.interpolator_epochs)});
+    args.insert(args.end(),
+                {"--two-step", "interpolator", "--interpolator-epochs", std::to_string(budget.interpolator_epochs)});
   } else if (run.variant == "two-step-linear") {
     args.insert(args.end(), {"--two-step", "linear"});
   }
@@ -195,10 +225,19 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
   return args;
 }
 
-std::vector<std::string> eval_arguments(const Run& run, const std::string& run_folder, const std::string& expert_folder) {
+std::vector<std::string> eval_arguments(const Run& run, const std::string& run_folder,
+                                        const std::string& expert_folder) {
   const Dataset& d = *run.expert.dataset;
-  std::vector<std::string> args = {"eval", "--scenario", d.scenario, "--scenario-seed", std::to_string(d.scenario_seed),
-                                   "--cityflow-version", d.cityflow_version, "--expert", expert_folder, "--json"};
+  std::vector<std::string> args = {"eval",
+                                   "--scenario",
+                                   d.scenario,
+                                   "--scenario-seed",
+                                   std::to_string(d.scenario_seed),
+                                   "--cityflow-version",
+                                   d.cityflow_version,
+                                   "--expert",
+                                   expert_folder,
+                                   "--json"};
   if (run.method == "oracle") {
     args.insert(args.end(), d.driver_args.begin(), d.driver_args.end());
   } else {

@@ -21,17 +21,17 @@ struct PaperCell {
 
 // One of the paper's datasets and how its expert is made.
 struct Dataset {
-  std::string name;                     // ring, intersection, la_1x4, hangzhou_4x4
-  std::string scenario;                 // --scenario
-  std::uint64_t scenario_seed = 0;      // --scenario-seed, as the expert was simulated
-  std::string cityflow_version;         // current or 2019 (the paper's CityFlow, for LA and Hangzhou)
-  double duration_s = 300.0;            // the expert's simulated seconds
-  std::vector<std::string> driver_args; // the expert's driver (and the oracle's): --driver ... and its options
-  std::string paper_dense;              // la_1x4: the paper's dense.csv (in the data folder), evaluated against as is
-  std::string paper_sparse;             // la_1x4, hangzhou_4x4: the paper's sparse.csv, whose points are trained on
-  bool from_first_step = false;         // the expert's dense.csv records a vehicle first after its first step
-  std::string title;                    // in the tables and figures: "LA 1x4"
-  double points_per_rollout = 0.0;      // the expert's points per rollout, for the runs' cost guess
+  std::string name;                      // ring, intersection, la_1x4, hangzhou_4x4
+  std::string scenario;                  // --scenario
+  std::uint64_t scenario_seed = 0;       // --scenario-seed, as the expert was simulated
+  std::string cityflow_version;          // current or 2019 (the paper's CityFlow, for LA and Hangzhou)
+  double duration_s = 300.0;             // the expert's simulated seconds
+  std::vector<std::string> driver_args;  // the expert's driver (and the oracle's): --driver ... and its options
+  std::string paper_dense;               // la_1x4: the paper's dense.csv (in the data folder), evaluated against as is
+  std::string paper_sparse;              // la_1x4, hangzhou_4x4: the paper's sparse.csv, whose points are trained on
+  bool from_first_step = false;          // the expert's dense.csv records a vehicle first after its first step
+  std::string title;                     // in the tables and figures: "LA 1x4"
+  double points_per_rollout = 0.0;       // the expert's points per rollout, for the runs' cost guess
   // The paper's Table 1 figures for the dataset, and its Table 2 and Table 3 cells by row (a method's name, or
   // "<method>-two-step-interpolator"); a row the paper does not have has no cell.
   std::size_t paper_vehicles = 0, paper_dense_points = 0, paper_sparse_points = 0;
@@ -53,47 +53,47 @@ struct Budget {
   int gail_iterations = 50;        // GAIL and ImIn-GAIL: TRPO iterations of 1 rollout
   int large_gail_iterations = 25;  // the same on hangzhou_4x4 (88,164 points per rollout), to fit the hour
   int bc_epochs = 50;
-  int cfm_draws = 100;             // CFM-RS random draws (the paper's 100)
-  int cfm_moves = 30;              // CFM-TS tabu moves (the paper's 30)
-  int interpolator_epochs = 50;    // two-step: pretraining epochs of the interpolator
+  int cfm_draws = 100;           // CFM-RS random draws (the paper's 100)
+  int cfm_moves = 30;            // CFM-TS tabu moves (the paper's 30)
+  int interpolator_epochs = 50;  // two-step: pretraining epochs of the interpolator
   // The iterations of a run of `kind` on `dataset`, by the row's budget.
   int iterations(const learner::MethodKind& kind, const Dataset& dataset) const;
 };
 
 // What to run.
 struct PlanOptions {
-  std::vector<std::string> scenarios;             // Table 2's datasets
-  std::vector<std::string> methods;               // Table 2's methods (oracle included or not)
-  std::vector<std::string> two_step_scenarios;    // Table 3's datasets (of the paper: ring, intersection)
-  std::vector<std::string> sparsity_scenarios;    // the sparsity study's datasets
-  std::vector<int> sparsity_rates_percent;        // 2, 20, 40, 60, 80, 100
-  int seeds = 5;                                  // training seeds 1..seeds
-  int sparsity_seeds = 3;                         // the sparsity study's seeds 1..sparsity_seeds
+  std::vector<std::string> scenarios;           // Table 2's datasets
+  std::vector<std::string> methods;             // Table 2's methods (oracle included or not)
+  std::vector<std::string> two_step_scenarios;  // Table 3's datasets (of the paper: ring, intersection)
+  std::vector<std::string> sparsity_scenarios;  // the sparsity study's datasets
+  std::vector<int> sparsity_rates_percent;      // 2, 20, 40, 60, 80, 100
+  int seeds = 5;                                // training seeds 1..seeds
+  int sparsity_seeds = 3;                       // the sparsity study's seeds 1..sparsity_seeds
   Budget budget;
-  std::string case_study_scenario = "ring";       // the case-study figure's dataset (its seed-1 runs)
+  std::string case_study_scenario = "ring";                         // the case-study figure's dataset (its seed-1 runs)
   const learner::MethodTable* table = &learner::builtin_methods();  // the methods runs are made of
 };
 
 // An expert folder of the experiment: a dataset, observed by its own cameras or at a sampling rate.
 struct ExpertSpec {
   const Dataset* dataset = nullptr;
-  int rate_percent = 0;  // 0: the dataset's cameras; else every dense point kept with this probability
-  std::string folder() const;                   // relative to the experiment's folder
-  std::string cameras() const;                  // the cameras the expert was seen by (for --cameras), "" default
+  int rate_percent = 0;         // 0: the dataset's cameras; else every dense point kept with this probability
+  std::string folder() const;   // relative to the experiment's folder
+  std::string cameras() const;  // the cameras the expert was seen by (for --cameras), "" default
 };
 
 // One run of the grid.
 struct Run {
-  std::string table;    // table2, table3, sparsity
+  std::string table;  // table2, table3, sparsity
   ExpertSpec expert;
-  std::string method;   // a method of the kind table, or oracle
+  std::string method;                         // a method of the kind table, or oracle
   const learner::MethodKind* kind = nullptr;  // the method's row (null for the oracle)
-  std::string variant;  // "", two-step-interpolator, two-step-linear
+  std::string variant;                        // "", two-step-interpolator, two-step-linear
   int seed = 1;
-  bool tracks = false;  // the evaluation also writes tracks.csv (the case-study figure)
-  std::string key() const;        // unique, also the run's folder name under runs/
-  std::string model_file() const; // the trained model's file name inside the run's folder
-  double expected_cost() const;   // a rough relative cost, to start the longest runs first
+  bool tracks = false;             // the evaluation also writes tracks.csv (the case-study figure)
+  std::string key() const;         // unique, also the run's folder name under runs/
+  std::string model_file() const;  // the trained model's file name inside the run's folder
+  double expected_cost() const;    // a rough relative cost, to start the longest runs first
 };
 
 // The runs of the plan, in a fixed order (tables, datasets, methods, seeds).
@@ -107,6 +107,7 @@ std::vector<ExpertSpec> plan_experts(const std::vector<Run>& runs);
 std::vector<std::string> train_arguments(const Run& run, const Budget& budget, const std::string& run_folder,
                                          const std::string& expert_folder);
 // The evaluation command of `run`, printing one JSON object.
-std::vector<std::string> eval_arguments(const Run& run, const std::string& run_folder, const std::string& expert_folder);
+std::vector<std::string> eval_arguments(const Run& run, const std::string& run_folder,
+                                        const std::string& expert_folder);
 
 }  // namespace imin_app::experiment

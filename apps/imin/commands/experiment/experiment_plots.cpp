@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "hal/file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/child_process.hpp"
-#include "hal/file.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 
 namespace imin_app::experiment {
@@ -26,8 +26,9 @@ void draw(const std::string& out, const std::string& stem, const std::string& sc
     const std::string gp = stem + "." + extension + ".gp";
     const std::string image = stem + "." + extension;
     const std::string temporary = image + ".tmp";
-    write_file_or_throw((fs::path(out) / gp).string(), std::string("set terminal ") + terminal + " noenhanced\nset output '" +
-                                                 temporary + "'\n" + script + "unset output\n");
+    write_file_or_throw((fs::path(out) / gp).string(), std::string("set terminal ") + terminal +
+                                                           " noenhanced\nset output '" + temporary + "'\n" + script +
+                                                           "unset output\n");
     const std::string log = (fs::path(out) / (stem + ".gnuplot.log")).string();
     const ChildOutcome drawn = run_child("gnuplot", {gp}, log, log, out);
     if (!drawn.ok) {
@@ -78,7 +79,8 @@ std::string plot_case_study(const std::string& out, const std::map<std::string, 
   const auto add = [&](const std::string& name, const std::string& style, const std::string& title) {
     const std::string data = "case_study_" + name + ".dat";
     write_file_or_throw((fs::path(out) / data).string(), series[name]);
-    plot += std::string(plot.size() > 5 ? ", \\\n     " : "") + quoted(data) + " using 1:2 " + style + " title '" + title + "'";
+    plot += std::string(plot.size() > 5 ? ", \\\n     " : "") + quoted(data) + " using 1:2 " + style + " title '" +
+            title + "'";
   };
   add("expert", "with points pt 7 ps 0.5 lc rgb '#999999'", "expert (dense, unobserved)");
   for (const learner::MethodKind& kind : learner::builtin_methods()) {
@@ -86,9 +88,11 @@ std::string plot_case_study(const std::string& out, const std::map<std::string, 
   }
   add("observed", "with points pt 9 ps 2.2 lc rgb '#d62728'", "observed by a camera");
   draw(out, "case_study",
-       "set title 'Case study: vehicle " + vehicle + " on the ring, each method driving every vehicle (seed 1)'\n"
-       "set xlabel 'time (s)'\nset ylabel 'distance travelled along the route (m)'\nset key top left box opaque\n"
-       "set grid\n" + plot + "\n");
+       "set title 'Case study: vehicle " + vehicle +
+           " on the ring, each method driving every vehicle (seed 1)'\n"
+           "set xlabel 'time (s)'\nset ylabel 'distance travelled along the route (m)'\nset key top left box opaque\n"
+           "set grid\n" +
+           plot + "\n");
   return vehicle;
 }
 
@@ -116,11 +120,13 @@ void plot_sparsity(const std::string& out, const nlohmann::json& sparsity) {
     pos_plot += sep + quoted(data) + " using 1:4:5 with yerrorlines lw 2 title '" + title + "'";
   }
   if (index == 0) throw std::runtime_error("sparsity study: no results to plot");
-  draw(out, "sparsity",
-       "set multiplot layout 1,2 title 'ImIn-GAIL against the sampling rate of the expert (mean and std over seeds)'\n"
-       "set grid\nset key top right box opaque\nset xrange [0:105]\nset xlabel 'sampling rate of the dense expert (%)'\n"
-       "set ylabel 'RMSE of travel time (s)'\nset title 'travel time'\n" + time_plot +
-       "\nset ylabel 'RMSE of position (km)'\nset title 'position'\n" + pos_plot + "\nunset multiplot\n");
+  draw(
+      out, "sparsity",
+      "set multiplot layout 1,2 title 'ImIn-GAIL against the sampling rate of the expert (mean and std over seeds)'\n"
+      "set grid\nset key top right box opaque\nset xrange [0:105]\nset xlabel 'sampling rate of the dense expert (%)'\n"
+      "set ylabel 'RMSE of travel time (s)'\nset title 'travel time'\n" +
+          time_plot + "\nset ylabel 'RMSE of position (km)'\nset title 'position'\n" + pos_plot +
+          "\nunset multiplot\n");
 }
 
 }  // namespace imin_app::experiment

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace imin_app::experiment {
@@ -139,8 +139,9 @@ json table_json(const std::vector<RunResult>& results, const std::string& table)
     for (const char* metric : kMetrics) {
       std::vector<double> values;
       for (const RunResult* r : runs) {
-        values.push_back(metric == kMetrics[0] ? r->rmse_time_s : metric == kMetrics[1] ? r->rmse_pos_km
-                                                                                         : r->rmse_speed_mps);
+        values.push_back(metric == kMetrics[0]   ? r->rmse_time_s
+                         : metric == kMetrics[1] ? r->rmse_pos_km
+                                                 : r->rmse_speed_mps);
       }
       row[metric] = summary_of(values);
     }
@@ -162,9 +163,10 @@ json table1_json(const std::vector<std::pair<const Dataset*, ExpertStats>>& expe
                     {"collision_interventions", s.collision_interventions},
                     {"dense_from", s.dense_from},
                     {"sparse_from", s.sparse_from},
-                    {"paper", {{"vehicles", d->paper_vehicles},
-                               {"dense_points", d->paper_dense_points},
-                               {"sparse_points", d->paper_sparse_points}}}};
+                    {"paper",
+                     {{"vehicles", d->paper_vehicles},
+                      {"dense_points", d->paper_dense_points},
+                      {"sparse_points", d->paper_sparse_points}}}};
   }
   return out;
 }
@@ -184,8 +186,8 @@ std::vector<std::string> rows_in_plan_order(const json& table) {
   std::vector<std::string> present = rows_in_order(table);
   std::vector<std::string> order;
   for (const std::string& m : table2_methods()) {
-    for (const std::string& suffix : {std::string(), std::string("-two-step-interpolator"),
-                                      std::string("-two-step-linear")}) {
+    for (const std::string& suffix :
+         {std::string(), std::string("-two-step-interpolator"), std::string("-two-step-linear")}) {
       if (std::find(present.begin(), present.end(), m + suffix) != present.end()) order.push_back(m + suffix);
     }
   }
@@ -215,8 +217,9 @@ std::string header_for(const std::vector<std::string>& names, const std::vector<
 }  // namespace
 
 std::string table1_markdown(const json& table1) {
-  std::string out = "| dataset | vehicles (ours / paper) | dense points (ours / paper) | sparse points (ours / paper) |"
-                    " sparse vehicles | collision-guard interventions |\n|---|---:|---:|---:|---:|---:|\n";
+  std::string out =
+      "| dataset | vehicles (ours / paper) | dense points (ours / paper) | sparse points (ours / paper) |"
+      " sparse vehicles | collision-guard interventions |\n|---|---:|---:|---:|---:|---:|\n";
   for (const std::string& d : datasets_in_order(table1)) {
     const json& t = table1[d];
     out += "| " + dataset_label(d) + " | " + std::to_string(t["vehicles"].get<std::size_t>()) + " / " +
@@ -310,11 +313,12 @@ std::string sparsity_markdown(const json& sparsity) {
 }
 
 std::string timing_markdown(const json& table2, const json& table3, const json& sparsity) {
-  std::string out = "| table | dataset | row | runs | wall s (train + eval, summed) | s per run |\n"
-                    "|---|---|---|---:|---:|---:|\n";
+  std::string out =
+      "| table | dataset | row | runs | wall s (train + eval, summed) | s per run |\n"
+      "|---|---|---|---:|---:|---:|\n";
   double total = 0.0;
-  for (const auto& [name, table] : {std::pair<const char*, const json*>{"Table 2", &table2}, {"Table 3", &table3},
-                                    {"sparsity", &sparsity}}) {
+  for (const auto& [name, table] :
+       {std::pair<const char*, const json*>{"Table 2", &table2}, {"Table 3", &table3}, {"sparsity", &sparsity}}) {
     for (const std::string& d : datasets_in_order(*table)) {
       for (const std::string& row : rows_in_plan_order(*table)) {
         if (!(*table)[d].contains(row)) continue;
@@ -345,7 +349,8 @@ std::string table_csv(const json& table) {
           seeds += (seeds.empty() ? "" : ";") + std::string(number);
         }
         std::snprintf(number, sizeof number, "%.17g,%.17g", s["mean"].get<double>(), s["std"].get<double>());
-        out += d + "," + row + "," + metric + "," + number + "," + std::to_string(s["seeds"].size()) + "," + seeds + "\n";
+        out +=
+            d + "," + row + "," + metric + "," + number + "," + std::to_string(s["seeds"].size()) + "," + seeds + "\n";
       }
     }
   }

@@ -14,13 +14,13 @@ namespace learner {
 
 // One expert driving point.
 struct ExpertPoint {
-  std::uint32_t ordinal = 0;      // the spawn of the scenario it belongs to
+  std::uint32_t ordinal = 0;  // the spawn of the scenario it belongs to
   std::int64_t time_ms = 0;
   std::uint32_t drivable = 0;
-  double route_m = 0.0;           // distance along the vehicle's path from its start (laps added on a ring)
+  double route_m = 0.0;  // distance along the vehicle's path from its start (laps added on a ring)
   double speed_mps = 0.0;
-  double next_speed_mps = 0.0;    // the action, m/s
-  float features[11] = {};        // as the policy sees them
+  double next_speed_mps = 0.0;  // the action, m/s
+  float features[11] = {};      // as the policy sees them
 };
 
 // The points of a set of vehicles, vehicle by vehicle (spawn ordinal), each in time order.

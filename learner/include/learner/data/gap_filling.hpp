@@ -24,10 +24,10 @@ Eigen::MatrixXd expert_driving_points(const ExpertTrajectories& sparse, double s
 
 // What the expert's sparse data offers the interpolator.
 struct ExpertGaps {
-  InterpolationSet queries;                  // no targets; anchors index sparse.points
-  std::int64_t interval_ms = 1000;           // the step between queries
+  InterpolationSet queries;         // no targets; anchors index sparse.points
+  std::int64_t interval_ms = 1000;  // the step between queries
   std::size_t vehicles = 0;
-  std::size_t vehicles_without_gaps = 0;     // a single point, or sightings on consecutive steps only
+  std::size_t vehicles_without_gaps = 0;  // a single point, or sightings on consecutive steps only
 };
 
 // The points to interpolate in the expert's sparse trajectories: every multiple of `interval_ms` strictly inside
@@ -37,8 +37,7 @@ ExpertGaps expert_gaps(const ExpertTrajectories& sparse, double speed_scale_mps,
 
 // The known answers of `queries` from a dense trajectory set of the same vehicles: the normalised dense point of
 // each query's vehicle and time (speed scale as for the anchors); a query without a dense point is dropped.
-InterpolationSet with_answers(const InterpolationSet& queries, const ExpertTrajectories& dense,
-                              double speed_scale_mps);
+InterpolationSet with_answers(const InterpolationSet& queries, const ExpertTrajectories& dense, double speed_scale_mps);
 
 // The warning for vehicles that give no gap ("" when every vehicle gives one): "N of M vehicles have a single point
 // or sightings on consecutive steps only; they give no gaps to interpolate".
@@ -53,15 +52,16 @@ struct RecoveredPoint {
 // The constant-velocity smoother's noise: white acceleration of spectral density q (m^2/s^3), and the cameras'
 // position and speed errors (standard deviations).
 struct KalmanNoise {
-  double acceleration_density = 3.0;   // chosen on the tuning expert (ring, scenario seed 2): flat above 3
+  double acceleration_density = 3.0;  // chosen on the tuning expert (ring, scenario seed 2): flat above 3
   double position_sd_m = 1.0;
   double speed_sd_mps = 0.5;
 };
 
 // Position-based gap filling from the anchors' route positions and speeds alone, for each query of `gaps` (built
 // from `sparse`): `method` is linear, pchip or kalman; any other name is refused.
-kernel::Expected<std::vector<RecoveredPoint>> fill_positions(const std::string& method, const ExpertTrajectories& sparse,
-                                                             const ExpertGaps& gaps, const KalmanNoise& noise = {});
+kernel::Expected<std::vector<RecoveredPoint>> fill_positions(const std::string& method,
+                                                             const ExpertTrajectories& sparse, const ExpertGaps& gaps,
+                                                             const KalmanNoise& noise = {});
 
 // The anchors' normalised driving points blended linearly in time, one column per query of `gaps` (the linear
 // two-step variant's points).
@@ -77,8 +77,9 @@ std::vector<RecoveredPoint> positions_of_points(const ExpertTrajectories& sparse
 // The dense expert of `sparse` with every query filled: observed points as they are, filled ones with the
 // features and action of `points` (denormalised; action times `speed_scale_mps` is the next speed) at `where`;
 // vehicle by vehicle, in time order.
-ExpertTrajectories filled_expert(const ExpertTrajectories& sparse, const ExpertGaps& gaps, const Eigen::MatrixXd& points,
-                                 const std::vector<RecoveredPoint>& where, double speed_scale_mps);
+ExpertTrajectories filled_expert(const ExpertTrajectories& sparse, const ExpertGaps& gaps,
+                                 const Eigen::MatrixXd& points, const std::vector<RecoveredPoint>& where,
+                                 double speed_scale_mps);
 
 // The filled gaps: the queries, a driving point (normalised) and a position and speed for each.
 struct FilledGaps {

@@ -32,8 +32,8 @@ struct InterpolationPlace {
 
 // Interpolation examples, one column each.
 struct InterpolationSet {
-  Eigen::MatrixXd inputs;                    // interpolator_input_size rows
-  Eigen::MatrixXd targets;                   // kDrivingPointSize rows when the answers are known, else none
+  Eigen::MatrixXd inputs;   // interpolator_input_size rows
+  Eigen::MatrixXd targets;  // kDrivingPointSize rows when the answers are known, else none
   std::vector<InterpolationPlace> places;
   // Number of examples.
   std::size_t size() const { return places.size(); }

@@ -24,9 +24,9 @@ struct TrajectorySample {
 
 // One vehicle's trajectory: its samples in time order, and its travel time when it completed the trip.
 struct VehicleTrack {
-  std::uint32_t vehicle = 0;            // an id shared by the expert and the generated set (the spawn ordinal)
+  std::uint32_t vehicle = 0;  // an id shared by the expert and the generated set (the spawn ordinal)
   std::vector<TrajectorySample> samples;
-  bool completed = false;               // travel_time_s is the time of the whole trip
+  bool completed = false;  // travel_time_s is the time of the whole trip
   double travel_time_s = 0.0;
 };
 
@@ -35,10 +35,10 @@ struct TrajectoryMetrics {
   double rmse_pos_km = 0.0;
   double rmse_speed_mps = 0.0;
   double rmse_time_s = 0.0;
-  std::size_t seconds = 0;                // seconds with at least one expert vehicle
+  std::size_t seconds = 0;  // seconds with at least one expert vehicle
   std::size_t expert_vehicles = 0;
-  std::size_t missing_vehicles = 0;       // expert vehicles the generated set never has
-  std::size_t timed_vehicles = 0;         // expert vehicles with a travel time (those RMSE_time covers)
+  std::size_t missing_vehicles = 0;  // expert vehicles the generated set never has
+  std::size_t timed_vehicles = 0;    // expert vehicles with a travel time (those RMSE_time covers)
 };
 
 // The metrics of `generated` against `expert` (each sorted by vehicle, samples in time order, times whole seconds

@@ -31,9 +31,9 @@ Eigen::MatrixXd interpolator_box_points(std::uint32_t inputs, std::size_t count)
 struct QuantizationCheck {
   std::size_t points = 0;
   bool policy = false;
-  QuantizationReport report;             // policy: the quantizer's report over the feature box
+  QuantizationReport report;  // policy: the quantizer's report over the feature box
   bool interpolator = false;
-  double worst_output_error = 0.0;       // interpolator: of the [-1, 1] range
+  double worst_output_error = 0.0;  // interpolator: of the [-1, 1] range
   double mean_output_error = 0.0;
 };
 
@@ -43,6 +43,7 @@ QuantizationCheck check_quantization(const nn::Model& original, const nn::Model&
 
 // Accepts the check when its worst error is at most `max_error`, else refuses with one line naming `model_path`,
 // the error, the limit and what to do.
-kernel::Expected<void> accept_quantization(const QuantizationCheck& check, double max_error, const std::string& model_path);
+kernel::Expected<void> accept_quantization(const QuantizationCheck& check, double max_error,
+                                           const std::string& model_path);
 
 }  // namespace learner

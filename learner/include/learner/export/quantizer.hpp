@@ -23,21 +23,21 @@ struct QuantizedMlp {
 
 // One layer's quantization.
 struct LayerQuantization {
-  int weight_frac_bits = 0;             // weights are integer x 2^-weight_frac_bits
+  int weight_frac_bits = 0;  // weights are integer x 2^-weight_frac_bits
   double max_abs_weight = 0.0;
-  double max_weight_rounding = 0.0;     // max |w - quantized w|
-  std::int64_t worst_accumulator = 0;   // over every int16 input; below 2^31
-  double pre_activation_bound = 0.0;    // max |pre-activation| over the input box (float network)
+  double max_weight_rounding = 0.0;    // max |w - quantized w|
+  std::int64_t worst_accumulator = 0;  // over every int16 input; below 2^31
+  double pre_activation_bound = 0.0;   // max |pre-activation| over the input box (float network)
 };
 
 // What the quantizer found.
 struct QuantizationReport {
   std::vector<LayerQuantization> layers;
-  double worst_output_error = 0.0;      // over the given inputs, max |fixed - float| of the network outputs
+  double worst_output_error = 0.0;  // over the given inputs, max |fixed - float| of the network outputs
   double mean_output_error = 0.0;
-  double worst_action_error = 0.0;      // of the Beta mean, over the given inputs
+  double worst_action_error = 0.0;  // of the Beta mean, over the given inputs
   double mean_action_error = 0.0;
-  double action_error_bound = 0.0;      // guaranteed for every input in the box of the given inputs
+  double action_error_bound = 0.0;  // guaranteed for every input in the box of the given inputs
 };
 
 // The worst |activate_q12(kind, x) - kind(x)| over every int16 input x, in real units, measured from nn/'s tables

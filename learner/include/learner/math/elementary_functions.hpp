@@ -43,8 +43,8 @@ inline ExpReduced exp_reduced(double y) {
   p = p * r + 1.0;
   p = p * r;
   // shifted and kShift share their exponent, so their bit patterns differ by k exactly.
-  const std::int64_t ki = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(shifted) -
-                                                    std::bit_cast<std::uint64_t>(kShift));
+  const std::int64_t ki =
+      static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(shifted) - std::bit_cast<std::uint64_t>(kShift));
   return {std::bit_cast<double>(static_cast<std::uint64_t>(ki + 1023) << 52), p};
 }
 

@@ -6,11 +6,11 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "kernel/random/random_stream.hpp"
 #include "kernel/expected.hpp"
-#include "learner/optim/adam.hpp"
-#include "learner/nets/trainable_mlp.hpp"
+#include "kernel/random/random_stream.hpp"
 #include "learner/methods/method.hpp"
+#include "learner/nets/trainable_mlp.hpp"
+#include "learner/optim/adam.hpp"
 #include "learner/training/checkpoint.hpp"
 
 namespace learner {

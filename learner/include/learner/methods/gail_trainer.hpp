@@ -19,13 +19,13 @@ struct GailOptions {
   TrainerOptions trainer;
   int discriminator_epochs = 10;
   int discriminator_minibatch = 32;
-  AdamOptions discriminator_adam;                 // learning rate 1e-3
+  AdamOptions discriminator_adam;  // learning rate 1e-3
   std::vector<std::uint32_t> discriminator_hidden = {32, 32};
 };
 
 // One GAIL iteration's report.
 struct GailReport {
-  TrpoIterationReport generator;                  // mean_return is the mean GAIL return
+  TrpoIterationReport generator;  // mean_return is the mean GAIL return
   DiscriminatorReport discriminator;
 };
 

@@ -27,8 +27,8 @@ struct ImInGailOptions {
 struct ImInGailReport {
   TrpoIterationReport generator;  // mean_return is the mean reward-sum of the rollouts
   InDNetReport indnet;
-  std::size_t examples = 0;       // generated interpolation examples of the iteration
-  double seconds_indnet = 0.0;    // wall seconds of the InDNet update (reporting only)
+  std::size_t examples = 0;     // generated interpolation examples of the iteration
+  double seconds_indnet = 0.0;  // wall seconds of the InDNet update (reporting only)
 };
 
 // The loop.
@@ -70,8 +70,8 @@ class ImInGailTrainer : public TrpoImitation {
   Adam interpolator_adam_;
   Adam discriminator_adam_;
   kernel::random::RandomStream shuffle_;
-  RolloutBatch last_batch_;       // the rollouts the TRPO step just used, for the InDNet update
-  Eigen::MatrixXd last_points_;   // their normalised driving points (rewarded, downsampled and discriminated)
+  RolloutBatch last_batch_;      // the rollouts the TRPO step just used, for the InDNet update
+  Eigen::MatrixXd last_points_;  // their normalised driving points (rewarded, downsampled and discriminated)
 };
 
 }  // namespace learner

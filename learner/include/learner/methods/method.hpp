@@ -29,7 +29,7 @@ struct Figure {
 
 // What one iteration did.
 struct IterationReport {
-  std::uint64_t iteration = 0;       // 1 for the first
+  std::uint64_t iteration = 0;  // 1 for the first
   std::vector<Figure> figures;
 };
 
@@ -44,7 +44,7 @@ struct TrainedNetwork {
 // What training produced: networks (BC, GAIL, ImIn-GAIL) or a calibrated Krauss parameter set (CFM-RS, CFM-TS),
 // with the figures that sum it up (a calibration's best loss, ...).
 struct TrainedResult {
-  std::vector<TrainedNetwork> networks;   // the first is the policy
+  std::vector<TrainedNetwork> networks;  // the first is the policy
   bool krauss = false;
   double max_speed_mps = 0.0, max_accel_mps2 = 0.0, max_decel_mps2 = 0.0, loss = 0.0;  // krauss only
   std::vector<Figure> summary;
@@ -65,11 +65,11 @@ struct MethodSetup {
   // What it trains on: the scenario with the policy driver (with the expert's cameras when the row asks for
   // them), or with the krauss1998 driver for a calibration. Must outlive the method.
   const kernel::Model* model = nullptr;
-  ExpertTrajectories expert;          // the points to imitate: sparse (the paper's setting), dense, or filled
-  std::uint64_t seed = 0;             // the training seed
-  int iterations = 0;                 // the budget, in the row's unit (CFM-TS: tabu moves)
-  int threads = 1;                    // rollout threads (results are the same for any count)
-  double speed_scale_mps = 20.0;      // the policy's action x in (0, 1) times this is the next speed
+  ExpertTrajectories expert;      // the points to imitate: sparse (the paper's setting), dense, or filled
+  std::uint64_t seed = 0;         // the training seed
+  int iterations = 0;             // the budget, in the row's unit (CFM-TS: tabu moves)
+  int threads = 1;                // rollout threads (results are the same for any count)
+  double speed_scale_mps = 20.0;  // the policy's action x in (0, 1) times this is the next speed
   const TrainableMlp* start_interpolator = nullptr;  // ImIn-GAIL: InDNet's interpolator starts from it (may be null)
   MethodSettings settings;
 };

@@ -14,8 +14,8 @@ namespace learner {
 
 // What a method trains, and so what its output file is.
 enum class Trains {
-  policy,   // a policy network (an .imn, run by the policy driver)
-  krauss,   // a calibrated Krauss driver (a Krauss parameter file, run by the krauss1998 driver)
+  policy,  // a policy network (an .imn, run by the policy driver)
+  krauss,  // a calibrated Krauss driver (a Krauss parameter file, run by the krauss1998 driver)
 };
 
 // Which budget of `imin experiment` sets a method's iterations (experiment_plan.hpp's Budget).
@@ -35,17 +35,17 @@ struct MethodOption {
 
 // A row.
 struct MethodKind {
-  std::string name;            // --method, the checkpoint's tag, the experiment's run keys: "imin-gail"
-  std::string title;           // the tables' and figures' name: "ImIn-GAIL"
-  std::string summary;         // one line for --method's help
-  std::string unit;            // what one iteration is: "iteration", "epoch", "evaluation"
+  std::string name;     // --method, the checkpoint's tag, the experiment's run keys: "imin-gail"
+  std::string title;    // the tables' and figures' name: "ImIn-GAIL"
+  std::string summary;  // one line for --method's help
+  std::string unit;     // what one iteration is: "iteration", "epoch", "evaluation"
   Trains trains = Trains::policy;
-  bool needs_cameras = false;  // the method downsamples its rollouts by the cameras that observed the expert
-  bool two_step = false;       // --two-step may fill the expert's gaps before training
+  bool needs_cameras = false;             // the method downsamples its rollouts by the cameras that observed the expert
+  bool two_step = false;                  // --two-step may fill the expert's gaps before training
   bool starts_from_interpolator = false;  // --interpolator gives the method a trained interpolator to start from
-  int default_iterations = 100;                 // imin train without --iterations (the paper's setting)
+  int default_iterations = 100;           // imin train without --iterations (the paper's setting)
   ExperimentBudget budget = ExperimentBudget::adversarial;
-  double relative_cost = 1e-4;                  // seconds per expert point of a run of the experiment's budget, roughly
+  double relative_cost = 1e-4;  // seconds per expert point of a run of the experiment's budget, roughly
   std::vector<MethodOption> options;
   // Builds the method; refuses inputs it cannot train on (an interpolator of another shape, ...).
   kernel::Expected<std::unique_ptr<Method>> (*make)(const MethodSetup& setup) = nullptr;

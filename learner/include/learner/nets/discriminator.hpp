@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "kernel/random/random_stream.hpp"
-#include "learner/optim/adam.hpp"
 #include "learner/nets/trainable_mlp.hpp"
+#include "learner/optim/adam.hpp"
 
 namespace learner {
 
@@ -39,10 +39,10 @@ std::vector<double> gail_rewards(const TrainableMlp& discriminator, const Eigen:
 
 // What a round of discriminator training did.
 struct DiscriminatorReport {
-  double loss = 0.0;               // mean BCE over both classes after training, each class weighted one half
-  double expert_accuracy = 0.0;    // fraction of expert samples with D > 0.5
-  double generated_accuracy = 0.0; // fraction of generated samples with D < 0.5
-  std::uint64_t steps = 0;         // Adam steps taken
+  double loss = 0.0;                // mean BCE over both classes after training, each class weighted one half
+  double expert_accuracy = 0.0;     // fraction of expert samples with D > 0.5
+  double generated_accuracy = 0.0;  // fraction of generated samples with D < 0.5
+  std::uint64_t steps = 0;          // Adam steps taken
 };
 
 // Trains `discriminator` for `epochs` passes over the generated samples in minibatches of `minibatch`, each step

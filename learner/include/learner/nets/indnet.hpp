@@ -18,25 +18,25 @@
 #include <vector>
 
 #include "kernel/random/random_stream.hpp"
-#include "learner/optim/adam.hpp"
 #include "learner/data/interpolation_set.hpp"
 #include "learner/nets/trainable_mlp.hpp"
+#include "learner/optim/adam.hpp"
 
 namespace learner {
 
 // InDNet's shape and training settings (the paper's Table "Hyper-parameter settings": batch 32, 10 epochs, learning
 // rate 1e-4, lambda 0.5).
 struct InDNetOptions {
-  std::uint32_t embedding = 10;                          // units of h_s and of h_e
+  std::uint32_t embedding = 10;  // units of h_s and of h_e
   std::vector<std::uint32_t> interpolator_hidden = {32, 32};
   std::vector<std::uint32_t> discriminator_hidden = {32};
-  bool gap_input = false;                                // (t_e - t_s) as a further interpolator input
+  bool gap_input = false;  // (t_e - t_s) as a further interpolator input
   double lambda = 0.5;
-  bool observed_expert = true;                           // the observed sparse points join the expert class
+  bool observed_expert = true;  // the observed sparse points join the expert class
   // The share of every expert minibatch drawn from the observed points (the rest interpolated), or below 0 to pool
   // both and draw from the pool (the paper: each in proportion to its count).
   double observed_share = -1.0;
-  bool discrimination_into_interpolator = true;          // false: L_D's gradient stops at the interpolated points
+  bool discrimination_into_interpolator = true;  // false: L_D's gradient stops at the interpolated points
   int epochs = 10;
   int minibatch = 32;
   AdamOptions adam{1e-4};
@@ -82,8 +82,8 @@ struct InDNetBatch {
 // The joint loss and its parts.
 struct InDNetLoss {
   double total = 0.0;
-  double interpolation = 0.0;     // mean over examples and entries of the squared error
-  double discrimination = 0.0;    // half the mean BCE of each class (a class without samples adds 0)
+  double interpolation = 0.0;   // mean over examples and entries of the squared error
+  double discrimination = 0.0;  // half the mean BCE of each class (a class without samples adds 0)
 };
 
 // The loss of `net` on `batch`; adds its gradients in the interpolator's parameters (masked) and the
@@ -102,12 +102,12 @@ InterpolationError interpolation_error(const InDNet& net, const InterpolationSet
 
 // What one round of InDNet training did.
 struct InDNetReport {
-  InDNetLoss loss;                       // over the last epoch's minibatches, averaged
-  double expert_accuracy = 0.0;          // after training: the expert class (gaps and observed points) with D > 0.5
-  double generated_accuracy = 0.0;       // generated points with D < 0.5
-  double interpolated_accuracy = 0.0;    // the interpolated expert points alone with D > 0.5
-  double observed_accuracy = 0.0;        // the observed expert points alone with D > 0.5 (whether or not they train)
-  InterpolationError before;             // on this round's generated examples before training on them (held out)
+  InDNetLoss loss;                     // over the last epoch's minibatches, averaged
+  double expert_accuracy = 0.0;        // after training: the expert class (gaps and observed points) with D > 0.5
+  double generated_accuracy = 0.0;     // generated points with D < 0.5
+  double interpolated_accuracy = 0.0;  // the interpolated expert points alone with D > 0.5
+  double observed_accuracy = 0.0;      // the observed expert points alone with D > 0.5 (whether or not they train)
+  InterpolationError before;           // on this round's generated examples before training on them (held out)
   InterpolationError after;
   std::uint64_t steps = 0;
 };

@@ -77,8 +77,8 @@ class TrainableMlp {
   const Eigen::MatrixXd& jvp(const MlpCache& cache, const Eigen::VectorXd& direction) const;
 
  private:
-  const Eigen::MatrixXd* backward_pass(const MlpCache& cache, const Eigen::MatrixXd& d_output, Eigen::VectorXd* gradient,
-                                       bool to_input) const;
+  const Eigen::MatrixXd* backward_pass(const MlpCache& cache, const Eigen::MatrixXd& d_output,
+                                       Eigen::VectorXd* gradient, bool to_input) const;
   std::vector<LayerShape> layers_;
   std::vector<std::size_t> offsets_;
   Eigen::VectorXd parameters_;
@@ -94,8 +94,8 @@ EigenBlocking eigen_blocking();
 
 // A network of the given widths with `hidden` activations on every layer but the last (identity); weights drawn
 // N(0, 1 / fan_in) from RandomStream(seed, stream) in layer, row, column order; biases 0.
-TrainableMlp initial_trainable_mlp(const std::vector<std::uint32_t>& widths, nn::Activation hidden,
-                                   std::uint64_t seed, std::uint64_t stream);
+TrainableMlp initial_trainable_mlp(const std::vector<std::uint32_t>& widths, nn::Activation hidden, std::uint64_t seed,
+                                   std::uint64_t stream);
 
 // The float32 network of nn/ with the same layers, parameters rounded to nearest (for .imn files and inference).
 FloatMlp to_float_mlp(const TrainableMlp& mlp);

@@ -10,9 +10,9 @@ namespace learner {
 // What conjugate gradient did.
 struct ConjugateGradientResult {
   Eigen::VectorXd x;
-  int iterations = 0;             // products of A taken
-  double residual_norm = 0.0;     // |b - A x| at the end
-  Eigen::VectorXd residual;       // b - A x as the iteration carries it (so x^T A x = x^T b - x^T r, no product)
+  int iterations = 0;          // products of A taken
+  double residual_norm = 0.0;  // |b - A x| at the end
+  Eigen::VectorXd residual;    // b - A x as the iteration carries it (so x^T A x = x^T b - x^T r, no product)
 };
 
 // Solves A x = b from x = 0 with at most `max_iterations` products of `apply` (A v), stopping early once the

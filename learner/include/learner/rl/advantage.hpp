@@ -23,8 +23,7 @@ struct Advantages {
 // v_T = 0 after an exit and `bootstrap_value` (the value of the state after the last point) after a time-limit
 // cut; A_t = sum_k (gamma lambda)^k delta_(t+k), summed from the end in a fixed order.
 Advantages generalized_advantages(const std::vector<double>& rewards, const std::vector<double>& values,
-                                  TrajectoryEnd end, double bootstrap_value, double gamma = 0.99,
-                                  double lambda = 0.97);
+                                  TrajectoryEnd end, double bootstrap_value, double gamma = 0.99, double lambda = 0.97);
 
 // The advantages scaled to mean 0 and standard deviation 1 over all of them (population deviation; unchanged
 // spread when it is 0), in index order.

@@ -20,8 +20,8 @@ namespace learner {
 
 // One vehicle's trajectory inside a RolloutBatch: samples [first, first + count).
 struct Trajectory {
-  std::uint32_t rollout = 0;        // index of the rollout in the batch
-  std::uint32_t ordinal = 0;        // the vehicle's spawn ordinal
+  std::uint32_t rollout = 0;  // index of the rollout in the batch
+  std::uint32_t ordinal = 0;  // the vehicle's spawn ordinal
   std::size_t first = 0;
   std::size_t count = 0;
   kernel::TrajectoryEnd end = kernel::TrajectoryEnd::time_limit;
@@ -29,14 +29,14 @@ struct Trajectory {
 
 // The transitions of one or more rollouts, trajectory by trajectory (rollout, then spawn ordinal, then time).
 struct RolloutBatch {
-  Eigen::MatrixXd observations;     // kFeatureCount x samples: the features the policy saw (float, widened)
-  std::vector<double> actions;      // x in (0, 1) drawn by the kernel
-  std::vector<double> speeds_mps;   // at the point
+  Eigen::MatrixXd observations;         // kFeatureCount x samples: the features the policy saw (float, widened)
+  std::vector<double> actions;          // x in (0, 1) drawn by the kernel
+  std::vector<double> speeds_mps;       // at the point
   std::vector<double> next_speeds_mps;  // driven at the end of the step (after the collision guard)
-  std::vector<double> route_m;      // distance travelled along the route at the point
+  std::vector<double> route_m;          // distance travelled along the route at the point
   std::vector<std::int64_t> time_ms;
   std::vector<std::uint8_t> sighted;  // 1 where the model's cameras see the point (ImIn-GAIL's downsampler)
-  std::vector<double> rewards;      // one per sample, filled by a reward function after the rollout
+  std::vector<double> rewards;        // one per sample, filled by a reward function after the rollout
   std::vector<Trajectory> trajectories;
   // Per trajectory: the features of the state after its last point (for a time-limit cut, whose value is
   // bootstrapped); zero for exits.
@@ -85,10 +85,10 @@ class RolloutWorker {
   kernel::Simulator simulator_;
   const kernel::State initial_;
   kernel::State state_;
-  std::int64_t steps_ = 0;      // steps of the run, then one bootstrap step
+  std::int64_t steps_ = 0;  // steps of the run, then one bootstrap step
   std::int64_t taken_ = 0;
   std::vector<Point> points_;
-  std::vector<float> bootstrap_;          // per spawn ordinal, kFeatureCount features after the run
+  std::vector<float> bootstrap_;  // per spawn ordinal, kFeatureCount features after the run
   std::vector<std::uint8_t> has_bootstrap_;
 };
 

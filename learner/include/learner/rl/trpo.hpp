@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "kernel/random/random_stream.hpp"
-#include "learner/optim/adam.hpp"
 #include "learner/distributions/beta_distribution.hpp"
-#include "learner/rl/rollout.hpp"
 #include "learner/nets/trainable_mlp.hpp"
+#include "learner/optim/adam.hpp"
+#include "learner/rl/rollout.hpp"
 
 namespace learner {
 
@@ -21,8 +21,8 @@ struct TrpoOptions {
   double max_kl = 0.01;
   int cg_iterations = 10;
   double cg_damping = 0.1;
-  int line_search_halvings = 10;   // the full step, then up to this many halvings
-  double min_surrogate_gain = 0.0; // a step is accepted only if the surrogate rises by more than this
+  int line_search_halvings = 10;    // the full step, then up to this many halvings
+  double min_surrogate_gain = 0.0;  // a step is accepted only if the surrogate rises by more than this
   double gamma = 0.99;
   double lambda = 0.97;
   int value_epochs = 5;
@@ -70,10 +70,10 @@ double value_loss(const TrainableMlp& value, const Eigen::MatrixXd& observations
 // The memory of an update's passes over the batch, kept between updates by a training loop so that a batch of a
 // similar size needs no fresh pages (first touches of new memory cost more than the arithmetic here).
 struct TrpoWorkspace {
-  MlpCache policy;      // the old policy's forward pass (and the FVP's tangents)
-  MlpCache trial;       // the line search's
-  MlpCache value;       // the value function over the whole batch
-  MlpCache minibatch;   // the value fit's
+  MlpCache policy;     // the old policy's forward pass (and the FVP's tangents)
+  MlpCache trial;      // the line search's
+  MlpCache value;      // the value function over the whole batch
+  MlpCache minibatch;  // the value fit's
 };
 
 // One TRPO iteration on `batch`: the policy step, then the value fit (Adam, `value_adam`, minibatches shuffled by

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "kernel/model.hpp"
-#include "learner/optim/adam.hpp"
 #include "learner/nets/float_mlp.hpp"
+#include "learner/optim/adam.hpp"
 #include "learner/rl/rollout.hpp"
-#include "learner/training/checkpoint.hpp"
 #include "learner/rl/trpo.hpp"
+#include "learner/training/checkpoint.hpp"
 
 namespace learner {
 
@@ -24,24 +24,24 @@ using RewardFunction = std::function<void(RolloutBatch& batch)>;
 // The training run's settings.
 struct TrainerOptions {
   std::uint64_t seed = 1;
-  int iterations = 100;                       // the budget (the trainer takes as many as it is asked; Method reads it)
+  int iterations = 100;  // the budget (the trainer takes as many as it is asked; Method reads it)
   int rollouts_per_iteration = 1;
   int threads = 1;
-  double speed_scale_mps = 20.0;              // action x in (0, 1) times this is the next speed
+  double speed_scale_mps = 20.0;                 // action x in (0, 1) times this is the next speed
   std::vector<std::uint32_t> hidden = {32, 32};  // both networks, tanh
   TrpoOptions trpo;
-  AdamOptions value_adam;                     // learning rate 1e-3
+  AdamOptions value_adam;  // learning rate 1e-3
 };
 
 // One TRPO iteration's report.
 struct TrpoIterationReport {
-  std::uint64_t iteration = 0;                // 1 for the first
+  std::uint64_t iteration = 0;  // 1 for the first
   std::size_t samples = 0;
-  double mean_return = 0.0;                   // mean over trajectories of the sum of rewards
+  double mean_return = 0.0;  // mean over trajectories of the sum of rewards
   TrpoReport update;
   // Wall seconds of the iteration's parts (reporting only; nothing depends on them).
   double seconds_rollout = 0.0;
-  double seconds_reward = 0.0;                // the reward function (GAIL: the discriminator's training)
+  double seconds_reward = 0.0;  // the reward function (GAIL: the discriminator's training)
   double seconds_update = 0.0;
 };
 

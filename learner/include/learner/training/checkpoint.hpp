@@ -23,8 +23,8 @@
 
 #include "kernel/expected.hpp"
 #include "kernel/random/random_stream.hpp"
-#include "learner/optim/adam.hpp"
 #include "learner/nets/trainable_mlp.hpp"
+#include "learner/optim/adam.hpp"
 
 namespace learner {
 
@@ -37,21 +37,21 @@ enum class PartKind : std::uint32_t { network = 1, adam = 2, stream = 3, table =
 struct CheckpointPart {
   std::string name;
   PartKind kind = PartKind::network;
-  TrainableMlp network;                                // network
-  std::uint64_t adam_steps = 0;                        // Adam
+  TrainableMlp network;          // network
+  std::uint64_t adam_steps = 0;  // Adam
   Eigen::VectorXd adam_first;
   Eigen::VectorXd adam_second;
-  kernel::random::RandomStream stream{0, 0};           // stream
-  std::uint64_t columns = 0;                           // table: values.size() / columns rows
+  kernel::random::RandomStream stream{0, 0};  // stream
+  std::uint64_t columns = 0;                  // table: values.size() / columns rows
   std::vector<double> values;
 };
 
 // The state of a training run between two iterations.
 class Checkpoint {
  public:
-  std::string method;              // the method kind's name; a method refuses another's checkpoint
-  std::uint64_t seed = 0;          // the training seed; a run of another seed refuses it
-  std::uint64_t iteration = 0;     // iterations (epochs, evaluations) done
+  std::string method;           // the method kind's name; a method refuses another's checkpoint
+  std::uint64_t seed = 0;       // the training seed; a run of another seed refuses it
+  std::uint64_t iteration = 0;  // iterations (epochs, evaluations) done
   std::vector<CheckpointPart> parts;
 
   // Adds a part (names are unique; adding a name twice replaces the first).

@@ -33,9 +33,9 @@ struct RunnerHooks {
 
 // What a training run ended with.
 struct TrainingOutcome {
-  bool stopped = false;         // stopped on request between iterations; the checkpoint holds `done`
-  std::uint64_t done = 0;       // iterations done (all runs of the same command together)
-  bool resumed = false;         // continued from the checkpoint
+  bool stopped = false;    // stopped on request between iterations; the checkpoint holds `done`
+  std::uint64_t done = 0;  // iterations done (all runs of the same command together)
+  bool resumed = false;    // continued from the checkpoint
 };
 
 // Trains `method` (built from `kind`'s row with the training seed `seed`) with the run's identity `header` (its

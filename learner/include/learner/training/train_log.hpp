@@ -40,8 +40,8 @@ struct TrainLog {
   int threads = 1;
   std::vector<std::pair<std::string, std::string>> facts;
   std::string unit = "iteration";
-  std::vector<TrainLogRecord> records;      // in iteration order
-  std::vector<std::uint64_t> resumed_after; // the iterations after which a later command continued
+  std::vector<TrainLogRecord> records;       // in iteration order
+  std::vector<std::uint64_t> resumed_after;  // the iterations after which a later command continued
   std::vector<std::pair<std::string, double>> result;
 };
 
