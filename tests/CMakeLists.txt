@@ -16,6 +16,8 @@ function(imin_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE imin_test_support GTest::gtest_main ${ARG_LIBRARIES})
+  # GoogleTest and Eigen are parsed once per binary, not once per test file.
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Core> <string> <vector>)
   imin_target_defaults(${name})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
@@ -254,9 +256,10 @@ add_test(NAME cli.imin_gail_interpolate_and_two_step
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/imin_gail_command
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/imin_gail_command.cmake)
 set_tests_properties(cli.imin_gail_interpolate_and_two_step PROPERTIES LABELS cli)
+# Under the sanitizers (several times slower) its --jobs 1 rerun covers GAIL's and BC's rows only (SMALL).
 add_test(NAME cli.experiment_tables_figures_and_resume
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/experiment_command
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/experiment_command.cmake)
+                 "-DSMALL=${IMIN_SANITIZERS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/experiment_command.cmake)
 set_tests_properties(cli.experiment_tables_figures_and_resume PROPERTIES LABELS cli TIMEOUT 600)
 add_executable(make_problem_models apps/make_problem_models.cpp)
 target_link_libraries(make_problem_models PRIVATE imin::learner imin::hal)

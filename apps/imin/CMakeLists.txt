@@ -65,6 +65,8 @@ add_library(imin_app STATIC
   commands/two_step_expert.cpp
 )
 target_include_directories(imin_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# CLI11 and nlohmann-json are header-only and take most of each command's compile time: parsed once.
+target_precompile_headers(imin_app PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core> <string> <vector>)
 target_link_libraries(imin_app PUBLIC imin_formats imin::learner imin::kernel_spec imin::kernel imin::hal CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 imin_target_defaults(imin_app)

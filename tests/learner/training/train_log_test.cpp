@@ -7,6 +7,7 @@
 // GCC 12 reports string concatenations as overlapping memcpy at -O3 (a false positive, GCC bug 105329).
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
 #pragma GCC diagnostic ignored "-Wrestrict"
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
 #endif
 
 #include <gtest/gtest.h>

@@ -1,9 +1,11 @@
 #include "commands/experiment/experiment_tables.hpp"
 
 // GCC 12 reports string concatenations such as "| " + std::string(...) as overlapping memcpy at -O3 (a false
-// positive, GCC bug 105329); the tables below are built from many of them.
+// positive, GCC bug 105329; with the precompiled headers as -Wstringop-overflow); the tables below are built from many
+// of them.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
 #pragma GCC diagnostic ignored "-Wrestrict"
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
 #endif
 
 #include <algorithm>
