@@ -62,7 +62,18 @@ class Reader {
                   std::to_string(most));
     }
     s->resize(length);
-    return raw(s->data(), length, field);
+    if (!raw(s->data(), length, field)) return false;
+    // A name is a word of letters, digits, '.', '_' and '-', so that every message naming it is one clear line.
+    for (std::size_t k = 0; k < s->size(); ++k) {
+      const char c = (*s)[k];
+      const bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                        c == '_' || c == '-';
+      if (!word) {
+        return fail(std::string(field) + ": byte " + std::to_string(k) + " (" +
+                    std::to_string(static_cast<unsigned char>(c)) + ") is not a letter, digit, '.', '_' or '-'");
+      }
+    }
+    return true;
   }
   bool network(TrainableMlp* mlp, const std::string& name) {
     std::uint32_t count = 0;

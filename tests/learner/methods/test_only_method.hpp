@@ -70,19 +70,16 @@ class SteepestBc final : public learner::Method {
 
 // The row.
 inline learner::MethodKind steepest_bc_kind() {
-  return {"steepest-bc",
-          "Steepest BC",
-          "one full-batch Adam step of behavioural cloning per iteration",
-          "iteration",
-          learner::Trains::policy,
-          false,
-          true,
-          false,
-          10,
-          learner::ExperimentBudget::bc_epochs,
-          1e-4,
-          {{"step", "steepest-bc: Adam's learning rate", learner::MethodOption::Type::number, 1e-2, 1e-6, 1.0, "0.01"}},
-          [](const learner::MethodSetup& setup) -> kernel::Expected<std::unique_ptr<learner::Method>> {
+  return {.name = "steepest-bc",
+          .title = "Steepest BC",
+          .summary = "one full-batch Adam step of behavioural cloning per iteration",
+          .unit = "iteration",
+          .trains = learner::Trains::policy,
+          .default_iterations = 10,
+          .budget = learner::ExperimentBudget::bc_epochs,
+          .options = {{"step", "steepest-bc: Adam's learning rate", learner::MethodOption::Type::number, 1e-2, 1e-6,
+                       1.0, "0.01"}},
+          .make = [](const learner::MethodSetup& setup) -> kernel::Expected<std::unique_ptr<learner::Method>> {
             return std::unique_ptr<learner::Method>(std::make_unique<SteepestBc>(setup));
           }};
 }

@@ -46,7 +46,7 @@ struct MethodKind {
   int default_iterations = 100;           // imin train without --iterations (the paper's setting)
   ExperimentBudget budget = ExperimentBudget::adversarial;
   double relative_cost = 1e-4;  // seconds per expert point of a run of the experiment's budget, roughly
-  std::vector<MethodOption> options;
+  std::vector<MethodOption> options = {};
   // Builds the method; refuses inputs it cannot train on (an interpolator of another shape, ...).
   kernel::Expected<std::unique_ptr<Method>> (*make)(const MethodSetup& setup) = nullptr;
 };

@@ -5,7 +5,7 @@
 //
 //   "IMCK" magic, u32 version (4), the method's name (u32 length, 1 to 32 bytes), u64 training seed, u64
 //   iterations done, u32 part count (at most 64), then per part its name (u32 length, 1 to 64 bytes), u32 kind and
-//   its content:
+//   its content (names are words of letters, digits, '.', '_' and '-'):
 //     1 network: u32 layer count (1 to nn::kMaxLayers); per layer u32 inputs, u32 outputs, u32 activation; then the
 //                flat parameters as f64;
 //     2 Adam:    u64 steps, u64 n, then n f64 first moments and n f64 second moments;
