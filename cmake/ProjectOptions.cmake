@@ -28,3 +28,11 @@ function(imin_target_defaults target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -Wshadow)
   endif()
 endfunction()
+
+# Under the sanitizers, code whose speed no test depends on (the tests' own code, the command line) compiles at -O0:
+# half the build time of -O1, and the sanitizers see more; the libraries the tests exercise stay at -O1.
+function(imin_sanitized_without_optimisation target)
+  if(IMIN_SANITIZERS)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()

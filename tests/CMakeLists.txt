@@ -19,6 +19,7 @@ function(imin_add_gtest name)
   # GoogleTest and Eigen are parsed once per binary, not once per test file.
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Core> <string> <vector>)
   imin_target_defaults(${name})
+  imin_sanitized_without_optimisation(${name})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
 endfunction()

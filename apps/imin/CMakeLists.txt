@@ -70,6 +70,7 @@ target_precompile_headers(imin_app PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Ei
 target_link_libraries(imin_app PUBLIC imin_formats imin::learner imin::kernel_spec imin::kernel imin::hal CLI11::CLI11
                                       nlohmann_json::nlohmann_json)
 imin_target_defaults(imin_app)
+imin_sanitized_without_optimisation(imin_app)
 
 add_executable(imin main.cpp)
 target_link_libraries(imin PRIVATE imin_app)
