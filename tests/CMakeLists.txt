@@ -12,12 +12,15 @@ target_link_libraries(imin_test_support PUBLIC GTest::gtest Eigen3::Eigen imin::
 imin_target_defaults(imin_test_support)
 
 # Adds a GoogleTest binary whose tests ctest lists one by one, with the given labels.
+# PRECOMPILED: GoogleTest and Eigen are parsed once for the binary, not once per test file (worth it for the
+# binaries of many files only: the precompiled header itself costs about as much as three of them).
 function(imin_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "PRECOMPILED" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE imin_test_support GTest::gtest_main ${ARG_LIBRARIES})
-  # GoogleTest and Eigen are parsed once per binary, not once per test file.
-  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Core> <string> <vector>)
+  if(ARG_PRECOMPILED)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Core> <string> <vector>)
+  endif()
   imin_target_defaults(${name})
   imin_sanitized_without_optimisation(${name})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
@@ -43,7 +46,7 @@ imin_add_gtest(kernel_spec_tests LABELS kernel LIBRARIES imin::kernel_spec nlohm
   SOURCES kernel/spec/cityflow_roadnet_test.cpp kernel/spec/cityflow_flow_test.cpp kernel/spec/signal_plan_test.cpp
           kernel/spec/cityflow_scenario_test.cpp kernel/spec/route_planner_test.cpp)
 
-imin_add_gtest(learner_tests LABELS learner LIBRARIES imin::learner imin::kernel_spec
+imin_add_gtest(learner_tests PRECOMPILED LABELS learner LIBRARIES imin::learner imin::kernel_spec
   SOURCES learner/data/expert_gaps_test.cpp
           learner/data/gap_filling_test.cpp
           learner/data/interpolation_set_test.cpp
@@ -182,12 +185,12 @@ add_test(NAME layering.include_rules_refuse_a_violating_tree
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_violating_tree.cmake)
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
 
-imin_add_gtest(app_tests LABELS cli LIBRARIES imin_app
+imin_add_gtest(app_tests PRECOMPILED LABELS cli LIBRARIES imin_app
   SOURCES apps/commands/experiment_tables_test.cpp apps/formats/c_header_export_test.cpp apps/formats/expert_csv_test.cpp
           apps/formats/shortest_decimal_test.cpp apps/formats/trajectory_row_formatter_test.cpp
           apps/formats/simulation_outputs_test.cpp apps/io/streamed_file_test.cpp)
 
-imin_add_gtest(kernel_sim_tests LABELS kernel LIBRARIES imin::kernel_spec imin::learner
+imin_add_gtest(kernel_sim_tests PRECOMPILED LABELS kernel LIBRARIES imin::kernel_spec imin::learner
   SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp
           kernel/sim/physics_test.cpp kernel/sim/model_builder_test.cpp
           kernel/sim/golden_runs_test.cpp kernel/sim/la_floor_test.cpp kernel/sim/policy_driver_test.cpp
@@ -252,16 +255,16 @@ set_tests_properties(cli.eval_scores_a_policy_against_an_expert PROPERTIES LABEL
 add_test(NAME cli.train_gail_and_bc
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/train_command
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/train_command.cmake)
-set_tests_properties(cli.train_gail_and_bc PROPERTIES LABELS cli)
+set_tests_properties(cli.train_gail_and_bc PROPERTIES LABELS cli COST 150)
 add_test(NAME cli.imin_gail_interpolate_and_two_step
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/imin_gail_command
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/imin_gail_command.cmake)
-set_tests_properties(cli.imin_gail_interpolate_and_two_step PROPERTIES LABELS cli)
+set_tests_properties(cli.imin_gail_interpolate_and_two_step PROPERTIES LABELS cli COST 400)
 # Under the sanitizers (several times slower) its --jobs 1 rerun covers GAIL's and BC's rows only (SMALL).
 add_test(NAME cli.experiment_tables_figures_and_resume
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/experiment_command
                  "-DSMALL=${IMIN_SANITIZERS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/experiment_command.cmake)
-set_tests_properties(cli.experiment_tables_figures_and_resume PROPERTIES LABELS cli TIMEOUT 600)
+set_tests_properties(cli.experiment_tables_figures_and_resume PROPERTIES LABELS cli TIMEOUT 600 COST 800)
 add_executable(make_problem_models apps/make_problem_models.cpp)
 target_link_libraries(make_problem_models PRIVATE imin::learner imin::hal)
 add_test(NAME cli.problem_models_are_refused
@@ -282,4 +285,4 @@ endif()
 add_test(NAME cli.interruption_loses_nothing
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/interruption_test.sh $<TARGET_FILE:imin>
                  ${CMAKE_CURRENT_BINARY_DIR}/interruption ${imin_interruption_budget})
-set_tests_properties(cli.interruption_loses_nothing PROPERTIES LABELS "cli;reliability" TIMEOUT 900)
+set_tests_properties(cli.interruption_loses_nothing PROPERTIES LABELS "cli;reliability" TIMEOUT 900 COST 1000)

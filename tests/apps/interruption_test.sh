@@ -5,7 +5,8 @@
 # tables). Each stop must say what it kept (SIGINT/SIGTERM), exit with 128 + the signal, leave no half-written file
 # and no child process behind.
 # Usage: interruption_test.sh IMIN WORK_DIR [small]   (IMIN_KILL_SEED picks other stop points; the default is fixed)
-#   small: budgets about a third as large, for the sanitizer build, still with every stop landing during a run
+#   small: budgets about a third as large and GAIL stopped 3 times, not 6, for the sanitizer build, still with every
+#   kind of stop of every command landing during a run
 set -euo pipefail
 imin=$1
 work=$2
@@ -89,8 +90,8 @@ check_train() {
 
 "$imin" simulate --scenario ring --duration 120 --seed 1 --out ring > /dev/null
 expert=(--scenario ring --scenario-seed 1 --expert ring)
-check_train gail "iteration [0-9]" "INT TERM KILL INT KILL TERM" --method gail "${expert[@]}" \
-  --iterations "$(budget 24 12)"
+check_train gail "iteration [0-9]" "$(budget "INT TERM KILL INT KILL TERM" "INT TERM KILL")" --method gail \
+  "${expert[@]}" --iterations "$(budget 24 8)"
 check_train imin-gail "iteration [0-9]" "TERM KILL" --method imin-gail "${expert[@]}" --iterations "$(budget 8 5)" \
   --indnet-epochs 2
 check_train bc "epoch [0-9]" "INT KILL" --method bc "${expert[@]}" --iterations "$(budget 1500 500)"
@@ -99,7 +100,7 @@ check_train cfm-rs "evaluation [0-9]" "TERM KILL" --method cfm-rs "${expert[@]}"
 echo "experiment: stops by TERM KILL INT"
 started=$SECONDS
 grid=(experiment --quick --scenarios ring --methods gail,bc,cfm-rs --two-step-scenarios none --sparsity-scenarios none
-      --iterations "$(budget 24 10)" --bc-epochs 60 --cfm-draws 30 --jobs 2)
+      --iterations "$(budget 24 6)" --bc-epochs 60 --cfm-draws 30 --jobs 2)
 "$imin" "${grid[@]}" --out ex-ref > ex-ref.stdout 2> ex-ref.stderr || { cat ex-ref.stderr; fail "reference experiment"; }
 for signal in TERM KILL INT; do
   # Progress of an experiment: iterations of its GAIL run (the longest, started first).
