@@ -21,6 +21,7 @@
 #include "io/child_process.hpp"
 #include "io/folder_lock.hpp"
 #include "io/interruption.hpp"
+#include "io/value_or_throw.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 
 namespace imin_app {
@@ -53,11 +54,7 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
-std::string read_text(const fs::path& path) {
-  kernel::Expected<std::string> text = kernel::spec::read_text_file(path.string());
-  if (!text.ok()) throw std::runtime_error(text.error().message);
-  return std::move(text).value();
-}
+std::string read_text(const fs::path& path) { return value_or_throw(kernel::spec::read_text_file(path.string())); }
 
 std::string join(const std::vector<std::string>& args) {
   std::string out;

@@ -18,6 +18,7 @@
 #include "hal/fatal.hpp"
 #include "hal/file.hpp"
 #include "io/interruption.hpp"
+#include "io/value_or_throw.hpp"
 #include "kernel/canonical_hash.hpp"
 #include "kernel/simulator.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
@@ -107,9 +108,7 @@ void simulate(RunSpec spec, const std::string& out, const std::string& outputs, 
     spec.scenario = std::filesystem::absolute(spec.scenario).lexically_normal().string();
   }
   if (!spec.model.empty()) spec.model = std::filesystem::absolute(spec.model).lexically_normal().string();
-  kernel::Expected<PreparedRun> prepared = prepare_run(spec);
-  if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
-  const PreparedRun& run = prepared.value();
+  const PreparedRun run = value_or_throw(prepare_run(spec));
   std::error_code error;
   std::filesystem::create_directories(out, error);
   if (error) throw std::runtime_error(out + ": cannot create the output folder: " + error.message());
@@ -200,15 +199,10 @@ void add_replay_command(CLI::App& app) {
                     "When an input file changed since the recording, say so and replay anyway, to find the first "
                     "step and field the change acts on");
   command->callback([path, despite_inputs] {
-    kernel::Expected<std::string> text = kernel::spec::read_text_file(*path);
-    if (!text.ok()) throw std::runtime_error(text.error().message);
-    kernel::Expected<RunLog> log = parse_run_log(text.value(), *path);
-    if (!log.ok()) throw std::runtime_error(log.error().message);
-    kernel::Expected<PreparedRun> prepared = prepare_run(log.value().spec);
-    if (!prepared.ok()) throw std::runtime_error(prepared.error().message);
-    const RunLog& recorded = log.value();
+    const RunLog recorded = value_or_throw(parse_run_log(value_or_throw(kernel::spec::read_text_file(*path)), *path));
+    const PreparedRun prepared = value_or_throw(prepare_run(recorded.spec));
     for (const auto& [input, hash] : recorded.inputs) {
-      for (const auto& [now_path, now_hash] : prepared.value().input_hashes) {
+      for (const auto& [now_path, now_hash] : prepared.input_hashes) {
         if (now_path == input && now_hash != hash) {
           std::printf("%s: input %s changed (recorded %s, now %s)\n", *despite_inputs ? "note" : "differs",
                       input.c_str(), hex(hash).c_str(), hex(now_hash).c_str());
@@ -217,8 +211,8 @@ void add_replay_command(CLI::App& app) {
       }
     }
     std::vector<kernel::StateDigest> now;
-    kernel::StateDigester digester(prepared.value().model.spawns.size());
-    run_steps(prepared.value(), nullptr,
+    kernel::StateDigester digester(prepared.model.spawns.size());
+    run_steps(prepared, nullptr,
               [&](std::int64_t, const kernel::State& state) { now.push_back(digester.digest(state)); });
     const std::size_t common = std::min(now.size(), recorded.steps.size());
     for (std::size_t k = 0; k < common; ++k) {

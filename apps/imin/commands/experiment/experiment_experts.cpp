@@ -11,6 +11,7 @@
 #include "hal/file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/child_process.hpp"
+#include "io/value_or_throw.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 
@@ -19,11 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const std::string& path) {
-  kernel::Expected<std::string> text = kernel::spec::read_text_file(path);
-  if (!text.ok()) throw std::runtime_error(text.error().message);
-  return std::move(text).value();
-}
+std::string read_text(const std::string& path) { return value_or_throw(kernel::spec::read_text_file(path)); }
 
 // A trajectory CSV's header and rows, each row split into its cells.
 struct CsvTable {

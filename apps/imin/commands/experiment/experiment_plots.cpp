@@ -10,6 +10,7 @@
 #include "hal/file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/child_process.hpp"
+#include "io/value_or_throw.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 
 namespace imin_app::experiment {
@@ -47,14 +48,13 @@ std::string plot_case_study(const std::string& out, const std::map<std::string, 
   std::string vehicle;
   std::map<std::string, std::string> series;  // name -> "t route" lines
   for (const auto& [method, path] : tracks_by_method) {
-    kernel::Expected<std::string> text = kernel::spec::read_text_file(path);
-    if (!text.ok()) throw std::runtime_error(text.error().message);
-    std::size_t start = text.value().find('\n') + 1;
+    const std::string text = value_or_throw(kernel::spec::read_text_file(path));
+    std::size_t start = text.find('\n') + 1;
     std::size_t row = 1;
-    while (start < text.value().size()) {
-      std::size_t end = text.value().find('\n', start);
-      if (end == std::string::npos) end = text.value().size();
-      const std::string line = text.value().substr(start, end - start);
+    while (start < text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) end = text.size();
+      const std::string line = text.substr(start, end - start);
       start = end + 1;
       ++row;
       char source[16] = {}, id[128] = {};
