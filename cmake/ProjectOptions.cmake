@@ -3,6 +3,12 @@
 # Determinism: no fused multiply-add contraction (it changes rounding between builds and machines), no fast-math,
 # no -march=native. These apply to every translation unit of the tree, tests and benchmarks included.
 add_compile_options(-ffp-contract=off -fno-fast-math)
+# Eigen without its SIMD kernels, on every architecture: its matrix-product micro-kernels order the operations of
+# each product differently for SSE2 and for NEON (and NEON's fuse them), so a trained network differed between
+# x86-64 and aarch64 (tests/cross/). The scalar kernels are the same code everywhere. Measured cost on x86-64
+# (bench/imin_learner_bench, medians): a GAIL iteration 325 -> 429 ms, a TRPO update 88 -> 134 ms; the nn/ and
+# kernel code paths that matter for rollouts are our own and keep their SIMD.
+add_compile_definitions(EIGEN_DONT_VECTORIZE)
 
 # Eigen checks, where asserts are on, that nothing allocates while imin_test::AllocationGuard forbids it.
 add_compile_definitions(EIGEN_RUNTIME_NO_MALLOC)

@@ -1,5 +1,7 @@
 # kernel: the simulator. May include hal/, nn/, Eigen (fixed sizes or Map) and, in one file, SUNDIALS.
-find_package(SUNDIALS 6.4 REQUIRED)
+if(NOT TARGET SUNDIALS::arkode_shared)
+  find_package(SUNDIALS 6.4 REQUIRED)
+endif()
 
 add_library(imin_kernel STATIC
   src/canonical_hash.cpp
@@ -34,7 +36,7 @@ add_library(imin_kernel STATIC
 add_library(imin::kernel ALIAS imin_kernel)
 target_include_directories(imin_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(imin_kernel PUBLIC imin::nn imin::hal Eigen3::Eigen PRIVATE SUNDIALS::arkode_shared)
+target_link_libraries(imin_kernel PUBLIC imin::nn imin::hal imin::elementary Eigen3::Eigen PRIVATE SUNDIALS::arkode_shared)
 imin_target_defaults(imin_kernel)
 
 add_subdirectory(spec)

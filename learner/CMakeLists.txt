@@ -11,7 +11,6 @@ add_library(imin_learner STATIC
   src/eval/metrics.cpp
   src/export/quantization_check.cpp
   src/export/quantizer.cpp
-  src/math/elementary_functions.cpp
   src/math/special_functions.cpp
   src/methods/behavioural_cloning.cpp
   src/methods/gail_trainer.cpp

@@ -2,6 +2,7 @@
 # every buffer; nothing allocates. Builds for the host and, in the embedded preset, for a Cortex-M4.
 add_library(imin_nn STATIC
   src/activation.cpp
+  src/exp_log_f32.cpp
   src/mlp.cpp
   src/beta_head.cpp
   src/model_file.cpp
@@ -19,7 +20,7 @@ target_link_libraries(imin_nn PUBLIC imin::hal)
 imin_target_defaults(imin_nn)
 
 # The C kernels the C header exporter copies into every header (c_export/), compiled as themselves: C99, every
-# warning an error, for the host and for the Cortex-M4 alike.
-add_library(imin_c_export_check OBJECT c_export/compile_check_q16.c c_export/compile_check_f32.c)
+# warning an error, for the host and for the Cortex-M4 alike. A library, so that the symbol rule (tests/symbols/) reads it.
+add_library(imin_c_export_check STATIC c_export/compile_check_q16.c c_export/compile_check_f32.c)
 set_target_properties(imin_c_export_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(imin_c_export_check PRIVATE -Wall -Wextra -Werror -ffp-contract=off)

@@ -33,6 +33,9 @@ imin_add_gtest(support_tests LABELS support
 imin_add_gtest(hal_tests LABELS hal LIBRARIES imin::hal
   SOURCES hal/log_test.cpp hal/clock_test.cpp hal/fatal_test.cpp hal/file_test.cpp hal/text_writer_test.cpp)
 
+imin_add_gtest(elementary_tests LABELS elementary LIBRARIES imin::elementary
+  SOURCES elementary/exponential_test.cpp elementary/activations_test.cpp elementary/trigonometric_test.cpp)
+
 imin_add_gtest(kernel_tests LABELS kernel LIBRARIES imin::kernel
   SOURCES kernel/canonical_hash_test.cpp kernel/random/philox_test.cpp kernel/random/random_stream_test.cpp
           kernel/random/samplers_test.cpp)
@@ -56,7 +59,6 @@ imin_add_gtest(learner_tests PRECOMPILED LABELS learner LIBRARIES imin::learner 
           learner/eval/metrics_test.cpp
           learner/export/quantizer_bound_test.cpp
           learner/export/quantizer_test.cpp
-          learner/math/elementary_functions_test.cpp
           learner/math/special_functions_test.cpp
           learner/methods/behavioural_cloning_test.cpp
           learner/methods/gail_trainer_test.cpp
@@ -185,6 +187,35 @@ add_test(NAME layering.include_rules_refuse_a_violating_tree
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_violating_tree.cmake)
 set_tests_properties(layering.include_rules_refuse_a_violating_tree PROPERTIES LABELS layering)
 
+# The symbol rule (tests/symbols/check_libm_symbols.cmake): no libm function that is not correctly rounded in the
+# run phase's libraries (elementary/, nn/ and the C kernel it exports, the kernel with its build phase) nor in the
+# learner's export path; and its negative control, a library that calls three of them.
+set(imin_run_phase_libraries "$<TARGET_FILE:imin_elementary>|$<TARGET_FILE:imin_nn>|$<TARGET_FILE:imin_c_export_check>|$<TARGET_FILE:imin_kernel>|$<TARGET_FILE:imin_kernel_spec>|$<TARGET_FILE:imin_hal>")
+add_test(NAME symbols.libm_rule_run_phase
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLIBRARIES=${imin_run_phase_libraries}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/symbols/check_libm_symbols.cmake)
+add_test(NAME symbols.libm_rule_learner_export
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLIBRARIES=$<TARGET_FILE:imin_learner>"
+                 "-DMEMBERS=^(quantizer|quantization_check)\\.cpp\\.o$"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/symbols/check_libm_symbols.cmake)
+add_library(imin_symbols_violating STATIC symbols/violating_libm.cpp)
+imin_target_defaults(imin_symbols_violating)
+add_test(NAME symbols.libm_rule_refuses_a_violating_library
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLIBRARIES=$<TARGET_FILE:imin_symbols_violating>"
+                 "-DEXPECT=exp|log1pf|hypot" -P ${CMAKE_CURRENT_SOURCE_DIR}/symbols/check_libm_symbols.cmake)
+set_tests_properties(symbols.libm_rule_run_phase symbols.libm_rule_learner_export
+                     symbols.libm_rule_refuses_a_violating_library PROPERTIES LABELS layering)
+
+# The cross-architecture check: the same-bits list (tests/cross/) of this build, under glibc's non-FMA paths, and
+# of the tree built for aarch64 and run under qemu-aarch64, must be one list. It builds a tree of its own, once.
+add_subdirectory(cross)
+add_test(NAME cross.same_bits_on_x86_64_without_fma_and_on_aarch64
+         COMMAND ${CMAKE_COMMAND} -DNATIVE=$<TARGET_FILE:imin_same_bits> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross_aarch64
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cross/check_same_bits.cmake)
+set_tests_properties(cross.same_bits_on_x86_64_without_fma_and_on_aarch64 PROPERTIES LABELS "toolchain;cross"
+                     TIMEOUT 1200 COST 600)
+
 imin_add_gtest(app_tests PRECOMPILED LABELS cli LIBRARIES imin_app
   SOURCES apps/commands/experiment_tables_test.cpp apps/formats/c_header_export_test.cpp apps/formats/expert_csv_test.cpp
           apps/formats/shortest_decimal_test.cpp apps/formats/trajectory_row_formatter_test.cpp
@@ -197,7 +228,8 @@ imin_add_gtest(kernel_sim_tests PRECOMPILED LABELS kernel LIBRARIES imin::kernel
           kernel/sim/idm_driver_test.cpp kernel/sim/state_digester_test.cpp)
 
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
-  SOURCES nn/activation_test.cpp nn/c_export_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp nn/tanh_f32_test.cpp)
+  SOURCES nn/activation_test.cpp nn/c_export_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp nn/tanh_f32_test.cpp
+          nn/exp_log_f32_test.cpp)
 target_include_directories(nn_tests PRIVATE ${PROJECT_SOURCE_DIR}/nn/c_export)
 
 # The int16 policy on a Cortex-M4 (QEMU mps2-an386) against the host, bit for bit, through the exported header

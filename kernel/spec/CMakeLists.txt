@@ -1,6 +1,8 @@
 # kernel/spec: the build-phase loaders (CityFlow JSON, signal plans) that turn files into the kernel's spec structs.
 # A target of its own so the run-phase kernel compiles and links without a JSON parser.
-find_package(nlohmann_json 3.10 REQUIRED)
+if(NOT TARGET nlohmann_json::nlohmann_json)
+  find_package(nlohmann_json 3.10 REQUIRED)
+endif()
 
 add_library(imin_kernel_spec STATIC
   src/json_field.cpp

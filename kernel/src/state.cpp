@@ -36,6 +36,7 @@ State::State(const Model& model) : capacity_(model.max_running) {
   assign(layout_.cursor, layout.take<std::uint32_t>(n));
   assign(layout_.drivable, layout.take<std::uint32_t>(n));
   assign(layout_.drivable_start, layout.take<double>(n));
+  assign(layout_.on_drivable, layout.take<double>(n));
   assign(layout_.dynamics, layout.take<double>(3 * n));
   layout_.route = {layout_.dynamics.offset, n};
   layout_.speed = {layout_.dynamics.offset + n * sizeof(double), n};

@@ -10,18 +10,30 @@ namespace kernel {
 
 const char* state_field_name(StateField field) {
   switch (field) {
-    case StateField::counters: return "counters";
-    case StateField::vehicles: return "vehicles";
-    case StateField::route: return "route_m";
-    case StateField::speed: return "speed_mps";
-    case StateField::accel: return "accel_mps2";
-    case StateField::drivable: return "drivable";
-    case StateField::links: return "lane_order";
-    case StateField::conflicts: return "conflicts";
-    case StateField::queues: return "queues";
-    case StateField::lifetimes: return "lifetimes";
-    case StateField::signals: return "signals";
-    case StateField::count_: break;
+    case StateField::counters:
+      return "counters";
+    case StateField::vehicles:
+      return "vehicles";
+    case StateField::route:
+      return "route_m";
+    case StateField::speed:
+      return "speed_mps";
+    case StateField::accel:
+      return "accel_mps2";
+    case StateField::drivable:
+      return "drivable";
+    case StateField::links:
+      return "lane_order";
+    case StateField::conflicts:
+      return "conflicts";
+    case StateField::queues:
+      return "queues";
+    case StateField::lifetimes:
+      return "lifetimes";
+    case StateField::signals:
+      return "signals";
+    case StateField::count_:
+      break;
   }
   return "?";
 }
@@ -136,6 +148,7 @@ StateDigest digest_with(const State& state, const SpawnHashes& spawned) {
     conflicts.add_u32(state.blocker()[i]);
     vehicles.add_u32(state.path()[i]);
     drivable.add_f64(state.drivable_start_m()[i]);
+    drivable.add_f64(state.on_drivable_m()[i]);
     links.add_u32(state.behind()[i]);
     conflicts.add_i64(state.link_entry_tick()[i]);
     vehicles.add_u32(state.cursor()[i]);

@@ -7,5 +7,5 @@ float imin_c_export_check_f32(const float* x) {
   const float w[2] = {1.0f, 2.0f}, b[1] = {0.0f};
   float y[1];
   imin_policy_dense(w, b, 2, 1, 2, x, y);
-  return y[0] + imin_policy_tanh(x[0]) + imin_policy_activate(3, x[1]);
+  return y[0] + imin_policy_tanh(x[0]) + imin_policy_activate(3, x[1]) + imin_policy_activate(4, x[0]);
 }

@@ -1,5 +1,6 @@
 # Checks the layering and determinism include rules of DESIGN.md section 2 and STYLE.md on every source file:
 #   hal/              includes only C library headers and its own;
+#   elementary/       a leaf: includes only its own headers, and no I/O, clock, thread or random header;
 #   nn/               may include hal/ only; kernel/ may include hal/ and nn/; neither reaches learner/ or apps/;
 #   kernel/ and nn/   include no I/O, clock, thread or <random> header, C++ or C (<cstdio>, <stdio.h>, <time.h>,
 #                     <pthread.h>, <unistd.h>, <sys/...>);
@@ -38,7 +39,9 @@ set(io_clock_thread "<(iostream|istream|ostream|fstream|sstream|chrono|thread|mu
 # In hal/, angle-bracket headers without a dot are the C++ library, except the <cxxx> wrappers of C headers.
 check_layer(hal "\"(nn|kernel|learner|apps)/|<[a-z_]+>" "<c(stdarg|stddef|stdint|stdio|stdlib|string|math|limits)>"
             "hal/ may include only C library headers")
-check_layer(nn "\"(kernel|learner|apps)/" "" "nn/ may include only hal/")
+check_layer(elementary "\"[A-Za-z_]+/" "\"elementary/" "elementary/ is a leaf: it includes only its own headers")
+check_layer(elementary "${io_clock_thread}" "" "elementary/ includes no I/O, clock, thread or random header")
+check_layer(nn "\"(kernel|learner|apps)/" "" "nn/ may include only hal/ and elementary/")
 check_layer(nn "${io_clock_thread}" "" "nn/ includes no I/O, clock, thread or random header")
 check_layer(kernel "${upper_layers}" "" "kernel/ may include only hal/, nn/, Eigen and SUNDIALS")
 check_layer(kernel "${io_clock_thread}" "" "kernel/ includes no I/O, clock, thread or random header")
@@ -50,7 +53,7 @@ check_layer(apps/imin/formats "\"commands/|\"command_line\\.hpp\"" "" "apps/imin
 check_layer(apps/imin/commands "\"command_line\\.hpp\"" "" "a command never includes the dispatcher")
 
 # Project-wide determinism rules, on every source of ours.
-file(GLOB_RECURSE all_sources ${SOURCE_DIR}/hal/* ${SOURCE_DIR}/nn/* ${SOURCE_DIR}/kernel/* ${SOURCE_DIR}/learner/*
+file(GLOB_RECURSE all_sources ${SOURCE_DIR}/hal/* ${SOURCE_DIR}/elementary/* ${SOURCE_DIR}/nn/* ${SOURCE_DIR}/kernel/* ${SOURCE_DIR}/learner/*
      ${SOURCE_DIR}/apps/* ${SOURCE_DIR}/bench/*)
 list(FILTER all_sources INCLUDE REGEX "\\.(hpp|h|cpp|c|in)$")
 foreach(source ${all_sources})

@@ -100,21 +100,26 @@ TEST(CExportQ16, TheBetaMeanIsNnsBetaMeanQ15) {
   }
 }
 
-TEST(CExportF32, TanhGivesNnsBitsAndTheActivationsAreNns) {
+TEST(CExportF32, TanhSigmoidAndSoftplusGiveNnsBits) {
   // Every 4093rd float of every binade and sign, and the specials.
   std::size_t checked = 0;
   for (std::uint64_t bits = 0; bits <= 0xffffffffull; bits += 4093) {
     const auto u = static_cast<std::uint32_t>(bits);
     float x = 0.0f;
     std::memcpy(&x, &u, 4);
-    const float got = f32::imin_policy_tanh(x), expected = nn::tanh_f32(x);
-    std::uint32_t a = 0, e = 0;
-    std::memcpy(&a, &got, 4);
-    std::memcpy(&e, &expected, 4);
-    if (std::isnan(expected)) {
-      ASSERT_TRUE(std::isnan(got)) << std::hexfloat << x;
-    } else {
-      ASSERT_EQ(a, e) << std::hexfloat << x;
+    // tanh, then the exponential and log1p through sigmoid and softplus (the kernel's own, as nn/'s).
+    const float got[3] = {f32::imin_policy_tanh(x), f32::imin_policy_activate(3, x), f32::imin_policy_activate(4, x)};
+    const float expected[3] = {nn::tanh_f32(x), nn::activate(nn::Activation::sigmoid, x),
+                               nn::activate(nn::Activation::softplus, x)};
+    for (int f = 0; f < 3; ++f) {
+      std::uint32_t a = 0, e = 0;
+      std::memcpy(&a, &got[f], 4);
+      std::memcpy(&e, &expected[f], 4);
+      if (std::isnan(expected[f])) {
+        ASSERT_TRUE(std::isnan(got[f])) << std::hexfloat << x << " function " << f;
+      } else {
+        ASSERT_EQ(a, e) << std::hexfloat << x << " function " << f;
+      }
     }
     ++checked;
   }

@@ -5,25 +5,10 @@
 #include <vector>
 
 #include "c_export_kernels.hpp"
+#include "nn/activation.hpp"
 
 namespace imin_app {
 namespace {
-
-const char* activation_name(nn::Activation kind) {
-  switch (kind) {
-    case nn::Activation::identity:
-      return "identity";
-    case nn::Activation::relu:
-      return "relu";
-    case nn::Activation::tanh:
-      return "tanh";
-    case nn::Activation::sigmoid:
-      return "sigmoid";
-    case nn::Activation::softplus:
-      return "softplus";
-  }
-  return "identity";
-}
 
 std::string float_literal(float value) {
   char text[40];
@@ -77,8 +62,8 @@ void append_q16_code(std::string& out, const nn::Model& model, const std::string
       base[k] = 256 * std::int32_t{table[k]} + 128;
       step[k] = static_cast<std::int16_t>(table[k + 1] - table[k]);
     }
-    array(out, "int32_t", p + "_base_" + activation_name(kind), base, 256, int32_literal);
-    array(out, "int16_t", p + "_step_" + activation_name(kind), step, 256,
+    array(out, "int32_t", p + "_base_" + nn::activation_name(kind), base, 256, int32_literal);
+    array(out, "int16_t", p + "_step_" + nn::activation_name(kind), step, 256,
           [](std::int16_t v) { return std::to_string(v); });
   }
   out += '\n';
@@ -93,12 +78,13 @@ void append_q16_code(std::string& out, const nn::Model& model, const std::string
     const std::string src = k == 0 ? "in" : (k % 2 == 1 ? "a" : "b");
     const std::string dst = k + 1 == n ? "out" : (k % 2 == 0 ? "a" : "b");
     const bool has_table = nn::activation_table_q12(l.activation) != nullptr;
-    out +=
-        "  " + p + "_dense(" + p + "_w" + std::to_string(k) + ", " + p + "_b" + std::to_string(k) + ", " +
-        std::to_string(l.inputs) + ", " + std::to_string(l.outputs) + ", " + std::to_string(l.weight_frac_bits) + ", " +
-        (has_table ? p + "_base_" + activation_name(l.activation) + ", " + p + "_step_" + activation_name(l.activation)
-                   : std::string("0, 0")) +
-        ", " + (l.activation == nn::Activation::relu ? "1" : "0") + ", " + src + ", " + dst + ");\n";
+    out += "  " + p + "_dense(" + p + "_w" + std::to_string(k) + ", " + p + "_b" + std::to_string(k) + ", " +
+           std::to_string(l.inputs) + ", " + std::to_string(l.outputs) + ", " + std::to_string(l.weight_frac_bits) +
+           ", " +
+           (has_table ? p + "_base_" + nn::activation_name(l.activation) + ", " + p + "_step_" +
+                            nn::activation_name(l.activation)
+                      : std::string("0, 0")) +
+           ", " + (l.activation == nn::Activation::relu ? "1" : "0") + ", " + src + ", " + dst + ");\n";
   }
   out += "}\n\n";
   out += kernel_part(kPolicyKernelQ16, p, Part::after_infer);
@@ -151,7 +137,7 @@ std::string c_header(const nn::Model& model, const std::string& p) {
         "#if defined(__ARM_FEATURE_DSP) || defined(__ARM_FEATURE_SAT)\n#include <arm_acle.h>\n#endif\n"
         "#if defined(__ARM_FEATURE_DSP)\n#include <string.h>\n#endif\n";
   }
-  if (!fixed) out += "#include <math.h>\n#include <string.h>\n";
+  if (!fixed) out += "#include <string.h>\n";  // no <math.h>: the float kernel calls no libm function
   out += "\n#define " + guard + "_INPUTS " + std::to_string(inputs) + "\n#define " + guard + "_OUTPUTS " +
          std::to_string(outputs) + "\n#define " + guard + "_OUTPUT_SCALE " + float_literal(model.output_scale) + "\n\n";
   std::set<nn::Activation> tables;

@@ -75,15 +75,18 @@ class Simulator {
   std::vector<double> control_;
   std::vector<std::uint32_t> new_blocker_;
   std::vector<double> start_route_;
+  std::vector<double> start_on_drivable_;
   std::vector<std::uint8_t> removed_;
   std::vector<std::uint32_t> remap_;
   std::vector<std::pair<double, std::uint32_t>> moved_;  // (new position, dense index), then sorted
   std::vector<std::uint32_t> sense_order_;
-  std::vector<std::uint32_t> guard_drivables_;           // drivables the order guard looks at this step
-  std::vector<std::uint8_t> guard_marked_;               // per drivable: already in guard_drivables_
+  std::vector<std::uint32_t> guard_drivables_;  // drivables the order guard looks at this step
+  std::vector<std::uint8_t> guard_marked_;      // per drivable: already in guard_drivables_
   std::vector<std::uint32_t> crosses_touched_;
-  std::vector<std::uint32_t> links_to_notify_;           // lane links that may notify crosses this step
-  std::vector<std::uint8_t> link_marked_;                // per drivable: already in links_to_notify_           // cross slots notified this step, to clear next step               // dense indices, drivable by drivable, front to back
+  std::vector<std::uint32_t> links_to_notify_;  // lane links that may notify crosses this step
+  std::vector<std::uint8_t>
+      link_marked_;  // per drivable: already in links_to_notify_           // cross slots notified this step, to clear
+                     // next step               // dense indices, drivable by drivable, front to back
   // Scratch, per cross and side:
   std::vector<std::uint32_t> cross_vehicle_;
   std::vector<double> cross_distance_;

@@ -22,6 +22,7 @@ namespace kernel {
   X(cursor, std::uint32_t, cursor)   /* position in the path */                                              \
   X(drivable, std::uint32_t, drivable)                                                                       \
   X(drivable_start_m, double, drivable_start) /* route distance where the drivable begins */                 \
+  X(on_drivable_m, double, on_drivable)       /* distance from the drivable's start (CityFlow's dis) */      \
   X(dynamics, double, dynamics)               /* the integrator's vector: route, speed, accel */             \
   X(route_m, double, route)                   /* route distance of the front bumper (in dynamics) */         \
   X(speed_mps, double, speed)                 /* (in dynamics) */                                            \
@@ -102,8 +103,10 @@ class State {
   IMIN_STATE_FIELDS(IMIN_STATE_ACCESSORS)
 #undef IMIN_STATE_ACCESSORS
 
-  // Position of running vehicle i on its current drivable, metres from its start.
-  double position_m(std::uint32_t i) const { return route_m()[i] - drivable_start_m()[i]; }
+  // Position of running vehicle i on its current drivable, metres from its start. It is kept as CityFlow keeps it
+  // (the step's displacement added, each drivable's length subtracted on leaving it), not as route distance minus
+  // the drivable's start, whose round-off grows with the route and is not CityFlow's (docs/KERNEL.md).
+  double position_m(std::uint32_t i) const { return on_drivable_m()[i]; }
 
   // Vehicles the arena has room for on the network at once.
   std::uint32_t capacity() const { return capacity_; }

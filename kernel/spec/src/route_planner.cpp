@@ -14,7 +14,10 @@ double road_driving_length_m(const NetworkSpec& network, std::uint32_t road) {
   const RoadSpec& spec = network.roads[road];
   double length = 0.0;
   for (std::size_t k = 1; k < spec.points.size(); ++k) {
-    length += std::hypot(spec.points[k].x - spec.points[k - 1].x, spec.points[k].y - spec.points[k - 1].y);
+    // CityFlow's Point::len(), sqrt(x x + y y): hypot is not correctly rounded, so its bits differ by machine.
+    const double dx = spec.points[k].x - spec.points[k - 1].x;
+    const double dy = spec.points[k].y - spec.points[k - 1].y;
+    length += std::sqrt(dx * dx + dy * dy);
   }
   for (std::uint32_t end : {spec.start_intersection, spec.end_intersection}) {
     const IntersectionSpec& intersection = network.intersections[end];

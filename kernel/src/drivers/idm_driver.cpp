@@ -5,31 +5,38 @@
 //
 // IDM alone is not collision-free in discrete time: the leader is assumed to keep its speed while it brakes, and
 // noise and parameter spread add to it (the ring's expert needed about 500 interventions of the collision guard in
-// 300 s). As SUMO bounds every model by a safe speed and a least next speed, the decision is then bounded: it
-// brakes at most at the emergency deceleration (SUMO's passenger default, 9 m/s^2) unless safety needs more, and
-// it never exceeds the speed from which the vehicle could still stop behind its leader (or stop line) if that
-// braked at the same rate, for the kernel's trapezoid motion (max_safe_stop_speed_ballistic).
+// 300 s). As SUMO bounds every model by a safe speed, the decision is bounded, so that the expert is collision-free
+// by construction, for every seed and density: it brakes at most at the emergency deceleration d (SUMO's
+// passenger default, 9 m/s^2), and it never exceeds the speed from which it could still stop behind its leader's
+// own stopping point, both braking by d per step under the kernel's trapezoid update (max_safe_speed_trapezoid).
+// That bound holds at the next step whenever it held at this one (a vehicle that braked by d keeps its stopping
+// point), so no vehicle ever needs more than d and no follower is ever surprised. The first version used the
+// continuous stopping distance v^2 / (2 d), which a trapezoid step from a speed below d tau to rest overshoots:
+// in stop-and-go waves the bound then asked for more than d, the follower's assumption broke, and seeds 3, 4,
+// 10, 13, 18, 19 and 42 of the main job's ring needed 20 to 98 interventions.
 #include <algorithm>
 #include <cmath>
 
 #include "drivers/drivers.hpp"
-#include "kernel/random/vehicle_stream.hpp"
+#include "elementary/exponential.hpp"
 #include "kernel/random/samplers.hpp"
+#include "kernel/random/vehicle_stream.hpp"
 
 namespace kernel {
 namespace {
 
 constexpr int kSubsteps = 4;
 constexpr double kEmergencyDecel = 9.0;  // m/s^2
-constexpr double kMinGap = 1e-3;  // metres; IDM's interaction term diverges at zero gap
+constexpr double kMinGap = 1e-3;         // metres; IDM's interaction term diverges at zero gap
 
 // IDM acceleration at speed v with a gap `gap` to a leader at speed `leader_speed` (no leader: gap infinite).
 double idm_acceleration(const DriverParams& p, double desired, double v, double gap, double leader_speed) {
   const double r = v / desired;
-  const double free_term = 1.0 - (p.delta == 4.0 ? (r * r) * (r * r) : std::pow(r, p.delta));
+  const double free_term = 1.0 - (p.delta == 4.0 ? (r * r) * (r * r) : elementary::pow(r, p.delta));
   if (!std::isfinite(gap)) return p.accel_mps2 * free_term;
   const double dv = v - leader_speed;
-  const double wanted = p.min_gap_m + std::max(0.0, v * p.headway_s + v * dv / (2.0 * std::sqrt(p.accel_mps2 * p.decel_mps2)));
+  const double wanted =
+      p.min_gap_m + std::max(0.0, v * p.headway_s + v * dv / (2.0 * std::sqrt(p.accel_mps2 * p.decel_mps2)));
   const double ratio = wanted / std::max(gap, kMinGap);
   return p.accel_mps2 * (free_term - ratio * ratio);
 }
@@ -68,16 +75,16 @@ class IdmDriver final : public Driver {
         stop_gap -= moved;
         v = next;
       }
-      // Brake no harder than the emergency deceleration, unless the safe speed below asks for it.
+      // Brake no harder than the emergency deceleration; keep to the speed from which it could still stop.
       double decided = std::max({0.0, v, v0 - kEmergencyDecel * dt});
       double safe = HUGE_VAL;
       const double gap0 = has_leader ? context.sensed.gap_m[i] : HUGE_VAL;
       if (std::isfinite(gap0)) {
-        safe = max_safe_stop_speed_ballistic(gap0 + leader_speed * leader_speed / (2.0 * kEmergencyDecel), v0,
-                                             kEmergencyDecel, dt);
+        safe = max_safe_speed_trapezoid(gap0 + trapezoid_stopping_distance(leader_speed, kEmergencyDecel, dt), v0,
+                                        kEmergencyDecel, dt);
       }
       const double stop0 = stop_line_gap(context.sensed, i);
-      if (std::isfinite(stop0)) safe = std::min(safe, max_safe_stop_speed_ballistic(stop0, v0, kEmergencyDecel, dt));
+      if (std::isfinite(stop0)) safe = std::min(safe, max_safe_speed_trapezoid(stop0, v0, kEmergencyDecel, dt));
       decided = std::min(decided, safe);
       next_speed[i] = decided;
     }

@@ -1,27 +1,28 @@
 // Stages 3 and 4, decide and integrate: the driver model picks every vehicle's next speed; that speed becomes a
-// motion over the interval (CityFlow's: speed linear in time, or braking to rest inside it), which SUNDIALS then
-// integrates. The dense points of the step are assembled here, while the start-of-step state is at hand.
+// motion over the interval: CityFlow's (speed linear in time, or braking to rest inside it) in closed form, or, for
+// the lagged dynamics, SUNDIALS's integration of the engine's response. The dense points of the step are assembled
+// here, while the start-of-step state is at hand.
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "dynamics/integrator.hpp"
-#include "kernel/random/vehicle_stream.hpp"
 #include "kernel/random/samplers.hpp"
+#include "kernel/random/vehicle_stream.hpp"
 #include "kernel/simulator.hpp"
 #include "step/path_walk.hpp"
 
 namespace kernel {
 namespace {
 
-constexpr double kNoLeaderSpeed = 20.0;              // the paper's sentinels for "no leader"
+constexpr double kNoLeaderSpeed = 20.0;  // the paper's sentinels for "no leader"
 constexpr double kNoLeaderGap = 1000.0;
 
 }  // namespace
 
 void Simulator::decide(State& state) {
-  const Sensed sensed{leader_, gap_, next_drivable_, stop_distance_, green_, yield_distance_, near_junction_,
-                      holds_at_line_};
+  const Sensed sensed{leader_,         gap_,           next_drivable_, stop_distance_, green_,
+                      yield_distance_, near_junction_, holds_at_line_};
   const std::uint32_t n = state.counters().running;
   policy_.points = std::span<DensePoint>(points_.data(), n);
   const DecideContext context{model_, state, sensed, static_cast<double>(model_.interval_ms) / 1000.0, &policy_};
@@ -42,7 +43,8 @@ Expected<void> check_finite_speeds(const Model& model, const StateCounters& coun
   if (counters.non_finite_speeds == 0) return {};
   const std::int64_t ms = counters.first_non_finite_tick * model.interval_ms;
   return Error{"the driver gave " + std::to_string(counters.non_finite_speeds) +
-               " NaN or infinite next speeds (the first to vehicle " + std::to_string(counters.first_non_finite_ordinal) +
+               " NaN or infinite next speeds (the first to vehicle " +
+               std::to_string(counters.first_non_finite_ordinal) +
                " of the spawn schedule at t = " + std::to_string(ms / 1000) + "." + std::to_string(ms % 1000 / 100) +
                " s); a network that produces them cannot drive"};
 }
@@ -51,37 +53,49 @@ void Simulator::integrate(State& state) {
   const std::uint32_t n = state.counters().running;
   const double dt = static_cast<double>(model_.interval_ms) / 1000.0;
   const std::int64_t now = state.counters().tick * model_.interval_ms;
+  std::span<double> route = state.route_m();
+  std::span<double> on_drivable = state.on_drivable_m();
+  std::span<double> speed = state.speed_mps();
   for (std::uint32_t i = 0; i < n; ++i) {
-    const VehicleType& type = model_.type_of(state.ordinal()[i]);
-    const double v = state.speed_mps()[i];
+    start_route_[i] = route[i];
+    start_on_drivable_[i] = on_drivable[i];
+  }
+  if (model_.dynamics == DynamicsMode::ideal) {
+    // The route distance is always the drivable's start plus the position on it (as a trajectory file's reader
+    // rebuilds it). CityFlow's motion, in CityFlow's arithmetic (engine.cpp, updateAction; vehicle.cpp,
+    // setDeltaDistance): the speed becomes the decision and the vehicle moves (v + v') dt / 2, or brakes to rest inside
+    // the interval at its maximum deceleration and moves v^2 / (2 b); the displacement is added to the distance on the
+    // drivable as it is to the route distance. No integrator: the motion is known in closed form (the acceleration is
+    // the interval's mean, which is the trapezoid's constant one).
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const double v = speed[i];
+      double target = next_speed_[i];
+      double distance = 0.0;
+      if (target < 0.0) {
+        target = 0.0;
+        distance = 0.5 * v * v / model_.type_of(state.ordinal()[i]).max_decel_mps2;
+      } else {
+        distance = (v + target) * dt / 2.0;
+      }
+      next_speed_[i] = target;
+      on_drivable[i] = distance + on_drivable[i];
+      route[i] = state.drivable_start_m()[i] + on_drivable[i];
+      speed[i] = target;
+      state.accel_mps2()[i] = (target - v) / dt;
+    }
+    return;
+  }
+  // The lagged dynamics: the commanded acceleration through the engine's lag, integrated by SUNDIALS.
+  for (std::uint32_t i = 0; i < n; ++i) {
     double target = next_speed_[i];
-    double distance = 0.0;
-    if (target < 0.0) {  // stops inside the interval, braking at its maximum
-      target = 0.0;
-      distance = 0.5 * v * v / type.max_decel_mps2;
-    } else {
-      distance = (v + target) * dt / 2.0;
-    }
+    if (target < 0.0) target = 0.0;
     next_speed_[i] = target;
-    start_route_[i] = state.route_m()[i];
-    if (model_.dynamics == DynamicsMode::ideal) {
-      // The cubic motion with speed `target` and displacement `distance` at the end of the interval; jerk is 0
-      // for the trapezoid case, so RK4 reproduces s + (v + v')dt/2 to round-off.
-      const double dv = target - v;
-      const double excess = distance - v * dt;
-      const double jerk = (6.0 * dv * dt - 12.0 * excess) / (dt * dt * dt);
-      state.accel_mps2()[i] = (dv - jerk * dt * dt / 2.0) / dt;
-      control_[i] = jerk;
-    } else {
-      control_[i] = (target - v) / dt;
-    }
+    control_[i] = (target - speed[i]) / dt;
   }
   integrator_->advance(state.dynamics(), n, control_, static_cast<double>(now) / 1000.0);
-  if (model_.dynamics == DynamicsMode::ideal) {
-    // A vehicle that decided to stop is at rest, not at a round-off residue of rest (RK4 leaves ~1e-16 m/s).
-    for (std::uint32_t i = 0; i < n; ++i) {
-      if (next_speed_[i] == 0.0 && std::abs(state.speed_mps()[i]) < 1e-9) state.speed_mps()[i] = 0.0;
-    }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    on_drivable[i] = (route[i] - start_route_[i]) + on_drivable[i];
+    route[i] = state.drivable_start_m()[i] + on_drivable[i];
   }
 }
 

@@ -14,6 +14,7 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
   const std::uint32_t n = counters.running;
   const std::int64_t now = counters.tick * model_.interval_ms;
   std::span<double> route = state.route_m();
+  std::span<double> on_drivable = state.on_drivable_m();
   std::span<double> speed = state.speed_mps();
 
   // Collision guard: nobody ends the step closer than zero to the leader it sensed (within a nanometre of
@@ -33,7 +34,8 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
       const double leader_moved = route[l] - start_route_[l];
       const double allowed = std::max(0.0, guard_gap[i] + leader_moved);  // never backwards
       if (route[i] - start_route_[i] > allowed + kTolerance) {
-        route[i] = start_route_[i] + allowed;
+        on_drivable[i] = start_on_drivable_[i] + allowed;
+        route[i] = state.drivable_start_m()[i] + on_drivable[i];
         speed[i] = std::min(speed[i], speed[l]);
         ++counters.collision_interventions;
         changed = true;
@@ -44,7 +46,8 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
     for (std::uint32_t i = 0; i < n; ++i) points_[i].next_speed_mps = speed[i];
   }
 
-  // Moves along the path (CityFlow: past the end of a drivable means on the next one), and exits.
+  // Moves along the path (CityFlow: past the end of a drivable means on the next one, the position on it what is
+  // left after subtracting the length of each drivable passed), and exits.
   moved_.clear();
   bool any_removed = false;
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -54,13 +57,15 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
     std::uint32_t d = state.drivable()[i];
     std::uint32_t cursor = state.cursor()[i];
     double start = state.drivable_start_m()[i];
+    double position = on_drivable[i];
     bool finished = false;
-    while (route[i] - start > model_.drivables[d].length_m) {
+    while (position > model_.drivables[d].length_m) {
       const std::uint32_t next = drivable_after(model_, path, cursor, 1);
       if (next == kNone) {
         finished = true;
         break;
       }
+      position -= model_.drivables[d].length_m;
       start += model_.drivables[d].length_m;
       cursor = (cursor + 1) % count;
       d = next;
@@ -79,13 +84,15 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
       points_[i].end = TrajectoryEnd::exit;
       continue;
     }
-    if (start != state.drivable_start_m()[i]) {  // on a new drivable (or, on a ring, the same one again)
+    if (position != on_drivable[i]) {  // on a new drivable (or, on a ring, the same one again)
       unlink_from(state, state.drivable()[i], i);
       state.drivable()[i] = d;
       state.cursor()[i] = cursor;
       state.drivable_start_m()[i] = start;
+      on_drivable[i] = position;
+      route[i] = start + position;
       state.link_entry_tick()[i] = model_.is_link(d) ? counters.tick : std::numeric_limits<std::int64_t>::max();
-      moved_.emplace_back(route[i] - start, i);
+      moved_.emplace_back(position, i);
     }
   }
   // Newcomers join the back of their drivable, farthest first (CityFlow sorts them the same way); ties by
@@ -116,6 +123,7 @@ void Simulator::resolve(State& state, ObservationSink* sink) {
     compact(state.cursor());
     compact(state.drivable());
     compact(state.drivable_start_m());
+    compact(state.on_drivable_m());
     compact(state.route_m());
     compact(state.speed_mps());
     compact(state.accel_mps2());
@@ -182,7 +190,8 @@ void Simulator::order_guard(State& state) {
         changed = true;
         speed[i] = std::min(speed[i], speed[a]);
         if (rear >= 0.0 || state.cursor()[i] == 0) {
-          route[i] = state.drivable_start_m()[i] + std::max(rear, 0.0);
+          state.on_drivable_m()[i] = std::max(rear, 0.0);
+          route[i] = state.drivable_start_m()[i] + state.on_drivable_m()[i];
           continue;
         }
         // Back onto the previous drivable, at the distance behind the leader's rear, as its front-most vehicle.
@@ -191,7 +200,8 @@ void Simulator::order_guard(State& state) {
         --state.cursor()[i];
         state.drivable()[i] = previous;
         state.drivable_start_m()[i] -= model_.drivables[previous].length_m;
-        route[i] = state.drivable_start_m()[i] + model_.drivables[previous].length_m + rear;
+        state.on_drivable_m()[i] = model_.drivables[previous].length_m + rear;
+        route[i] = state.drivable_start_m()[i] + state.on_drivable_m()[i];
         insert_by_position(state, previous, i);
         look_at(previous);
         break;  // this drivable's list changed under the walk; the next pass looks again

@@ -28,6 +28,7 @@ Simulator::Simulator(const Model& model)
   control_.assign(n, 0.0);
   new_blocker_.assign(n, kNone);
   start_route_.assign(n, 0.0);
+  start_on_drivable_.assign(n, 0.0);
   removed_.assign(n, 0);
   remap_.assign(n, kNone);
   moved_.reserve(n);
@@ -104,6 +105,7 @@ std::uint32_t start_running(const Model& model, State& state, std::uint32_t ordi
   state.cursor()[i] = 0;
   state.drivable()[i] = model.path_drivables[model.paths[path].first];
   state.drivable_start_m()[i] = 0.0;
+  state.on_drivable_m()[i] = route_m;
   state.route_m()[i] = route_m;
   state.speed_mps()[i] = speed_mps;
   state.accel_mps2()[i] = 0.0;

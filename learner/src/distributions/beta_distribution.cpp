@@ -1,6 +1,7 @@
 #include "learner/distributions/beta_distribution.hpp"
 
-#include "learner/math/elementary_functions.hpp"
+#include "elementary/activations.hpp"
+#include "elementary/exponential.hpp"
 
 #include <cmath>
 
@@ -13,8 +14,8 @@ namespace {
 double log_beta_function(double a, double b) { return log_gamma(a) + log_gamma(b) - log_gamma(a + b); }
 
 // softplus(z) = log(1 + e^z) without overflow, and its derivative sigmoid(z).
-double softplus(double z) { return det::softplus(z); }
-double sigmoid(double z) { return det::sigmoid(z); }
+double softplus(double z) { return elementary::softplus(z); }
+double sigmoid(double z) { return elementary::sigmoid(z); }
 
 }  // namespace
 
@@ -32,13 +33,14 @@ double clamp_action(double x) {
 
 double beta_log_prob(BetaParams p, double x) {
   const double c = clamp_action(x);
-  return (p.alpha - 1.0) * det::log(c) + (p.beta - 1.0) * det::log1p(-c) - log_beta_function(p.alpha, p.beta);
+  return (p.alpha - 1.0) * elementary::log(c) + (p.beta - 1.0) * elementary::log1p(-c) -
+         log_beta_function(p.alpha, p.beta);
 }
 
 BetaGradient beta_log_prob_gradient(BetaParams p, double x) {
   const double c = clamp_action(x);
   const double both = digamma(p.alpha + p.beta);
-  return {det::log(c) - digamma(p.alpha) + both, det::log1p(-c) - digamma(p.beta) + both};
+  return {elementary::log(c) - digamma(p.alpha) + both, elementary::log1p(-c) - digamma(p.beta) + both};
 }
 
 double beta_entropy(BetaParams p) {

@@ -1,13 +1,13 @@
 #include "learner/distributions/beta_policy.hpp"
 
-#include "learner/math/elementary_functions.hpp"
+#include "elementary/activations.hpp"
 
 #include <cmath>
 
 namespace learner {
 namespace {
 
-double sigmoid(double z) { return det::sigmoid(z); }
+double sigmoid(double z) { return elementary::sigmoid(z); }
 
 }  // namespace
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "elementary/activations.hpp"
+#include "learner/nets/trainable_mlp.hpp"
 #include "nn/beta_head.hpp"
 
 namespace learner {
@@ -12,22 +14,6 @@ namespace {
 constexpr double kQ12 = 4096.0;
 constexpr double kQ12Max = 32767.0 / 4096.0;
 
-double exact_activation(nn::Activation kind, double x) {
-  switch (kind) {
-    case nn::Activation::identity:
-      return x;
-    case nn::Activation::relu:
-      return x > 0.0 ? x : 0.0;
-    case nn::Activation::tanh:
-      return std::tanh(x);
-    case nn::Activation::sigmoid:
-      return 1.0 / (1.0 + std::exp(-x));
-    case nn::Activation::softplus:
-      return std::log1p(std::exp(-std::fabs(x))) + (x > 0.0 ? x : 0.0);
-  }
-  return x;
-}
-
 double lipschitz(nn::Activation kind) { return kind == nn::Activation::sigmoid ? 0.25 : 1.0; }
 
 // Error an activation adds when its Q3.12 pre-activation saturates `excess` beyond the representable range.
@@ -35,9 +21,9 @@ double saturation_error(nn::Activation kind, double excess) {
   if (excess <= 0.0) return 0.0;
   switch (kind) {
     case nn::Activation::tanh:
-      return 1.0 - std::tanh(kQ12Max);
+      return 1.0 - elementary::tanh(kQ12Max);
     case nn::Activation::sigmoid:
-      return 1.0 / (1.0 + std::exp(kQ12Max));
+      return elementary::sigmoid(-kQ12Max);
     case nn::Activation::identity:
     case nn::Activation::relu:
     case nn::Activation::softplus:
@@ -46,7 +32,8 @@ double saturation_error(nn::Activation kind, double excess) {
   return excess;
 }
 
-double activate_double(nn::Activation kind, double x) { return nn::activate(kind, static_cast<float>(x)); }
+// nn/'s float32 activation of x, widened.
+double activate_float32(nn::Activation kind, double x) { return nn::activate(kind, static_cast<float>(x)); }
 
 }  // namespace
 
@@ -55,7 +42,7 @@ double activation_table_error(nn::Activation kind) {
   for (std::int32_t raw = -32768; raw <= 32767; ++raw) {
     const auto x = static_cast<std::int16_t>(raw);
     const double table = nn::activate_q12(kind, x) / kQ12;
-    worst = std::max(worst, std::fabs(table - exact_activation(kind, raw / kQ12)));
+    worst = std::max(worst, std::fabs(table - activate_double(kind, raw / kQ12)));
   }
   return worst;
 }
@@ -157,8 +144,8 @@ QuantizationReport report_quantization(const nn::MlpF32& mlp, const QuantizedMlp
       next_error[o] = lipschitz(layer.activation) * bound + table_error[static_cast<int>(layer.activation)] +
                       saturation_error(layer.activation, excess) +
                       4.0 * u * std::max(1.0, std::fabs(z_lo) + std::fabs(z_hi));
-      const double a = activate_double(layer.activation, z_lo);
-      const double b = activate_double(layer.activation, z_hi);
+      const double a = activate_float32(layer.activation, z_lo);
+      const double b = activate_float32(layer.activation, z_hi);
       // Every activation here is monotone, so the interval maps end to end.
       next_lo[o] = std::min(a, b);
       next_hi[o] = std::max(a, b);

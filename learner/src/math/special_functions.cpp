@@ -2,7 +2,7 @@
 // 1 and 2, recurrences up to x >= 10, and Stirling-type asymptotic series (Bernoulli numbers) beyond.
 #include "learner/math/special_functions.hpp"
 
-#include "learner/math/elementary_functions.hpp"
+#include "elementary/exponential.hpp"
 
 #include <array>
 #include <cmath>
@@ -56,7 +56,7 @@ double log_gamma_stirling(double x) {
     const double coefficient = kBernoulliEven[static_cast<unsigned>(k - 1)] / ((2.0 * k) * (2.0 * k - 1.0));
     series = series * inverse_squared + coefficient;
   }
-  return (x - 0.5) * det::log(x) - x + kHalfLogTwoPi + series * inverse;
+  return (x - 0.5) * elementary::log(x) - x + kHalfLogTwoPi + series * inverse;
 }
 
 bool outside_domain(double x) { return !(x > 0.0); }
@@ -75,12 +75,12 @@ double log_gamma(double x) {
       y -= 1.0;
       product *= y;
     }
-    return log_gamma_two_plus(y - 2.0) + det::log(product);
+    return log_gamma_two_plus(y - 2.0) + elementary::log(product);
   }
   if (x >= 1.5) return log_gamma_two_plus(x - 2.0);
-  if (x >= 0.5) return log_gamma_two_plus(x - 1.0) - det::log1p(x - 1.0);
+  if (x >= 0.5) return log_gamma_two_plus(x - 1.0) - elementary::log1p(x - 1.0);
   // x < 1/2: log Gamma(x) = log Gamma(x + 1) - log x, with x + 1 in (1, 1.5) handled above (no cancellation).
-  return log_gamma_two_plus(x) - det::log1p(x) - det::log(x);
+  return log_gamma_two_plus(x) - elementary::log1p(x) - elementary::log(x);
 }
 
 double digamma(double x) {
@@ -98,7 +98,7 @@ double digamma(double x) {
   for (int k = 10; k >= 1; --k) {
     series = series * inverse_squared + kBernoulliEven[static_cast<unsigned>(k - 1)] / (2.0 * k);
   }
-  return det::log(x) - 0.5 / x - series * inverse_squared - shift;
+  return elementary::log(x) - 0.5 / x - series * inverse_squared - shift;
 }
 
 double trigamma(double x) {

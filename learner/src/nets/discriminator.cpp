@@ -2,7 +2,8 @@
 
 #include <algorithm>
 
-#include "learner/math/elementary_functions.hpp"
+#include "elementary/activations.hpp"
+#include "elementary/exponential.hpp"
 #include "learner/optim/shuffle.hpp"
 
 namespace learner {
@@ -16,7 +17,7 @@ void class_loss(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs
   double total = 0.0;
   std::size_t right = 0;
   for (Eigen::Index s = 0; s < z.cols(); ++s) {
-    total += label > 0.5 ? det::softplus(-z(0, s)) : det::softplus(z(0, s));
+    total += label > 0.5 ? elementary::softplus(-z(0, s)) : elementary::softplus(z(0, s));
     right += (label > 0.5) == (z(0, s) > 0.0) ? 1 : 0;
   }
   const auto n = static_cast<double>(std::max<Eigen::Index>(z.cols(), 1));
@@ -45,8 +46,8 @@ double discriminator_loss(const TrainableMlp& discriminator, const Discriminator
   for (Eigen::Index s = 0; s < z.cols(); ++s) {
     const double y = batch.labels[static_cast<std::size_t>(s)];
     // -y log sigmoid(z) - (1 - y) log sigmoid(-z) = y softplus(-z) + (1 - y) softplus(z); d/dz = sigmoid(z) - y.
-    total += y * det::softplus(-z(0, s)) + (1.0 - y) * det::softplus(z(0, s));
-    if (gradient != nullptr) d_z(0, s) = (det::sigmoid(z(0, s)) - y) / n;
+    total += y * elementary::softplus(-z(0, s)) + (1.0 - y) * elementary::softplus(z(0, s));
+    if (gradient != nullptr) d_z(0, s) = (elementary::sigmoid(z(0, s)) - y) / n;
   }
   if (gradient != nullptr) discriminator.backward(cache, d_z, gradient);
   return total / n;
@@ -56,7 +57,7 @@ std::vector<double> discriminator_probabilities(const TrainableMlp& discriminato
   MlpCache cache;
   const Eigen::MatrixXd& z = discriminator.forward(inputs, &cache);
   std::vector<double> d(static_cast<std::size_t>(z.cols()));
-  for (Eigen::Index s = 0; s < z.cols(); ++s) d[static_cast<std::size_t>(s)] = det::sigmoid(z(0, s));
+  for (Eigen::Index s = 0; s < z.cols(); ++s) d[static_cast<std::size_t>(s)] = elementary::sigmoid(z(0, s));
   return d;
 }
 
@@ -66,7 +67,7 @@ std::vector<double> gail_rewards(const TrainableMlp& discriminator, const Eigen:
   std::vector<double> r(static_cast<std::size_t>(z.cols()));
   // 1 - D = sigmoid(-z), computed without the cancellation of 1 - sigmoid(z).
   for (Eigen::Index s = 0; s < z.cols(); ++s)
-    r[static_cast<std::size_t>(s)] = -det::log(det::sigmoid(-z(0, s)) + kRewardEpsilon);
+    r[static_cast<std::size_t>(s)] = -elementary::log(elementary::sigmoid(-z(0, s)) + kRewardEpsilon);
   return r;
 }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "learner/math/elementary_functions.hpp"
+#include "elementary/activations.hpp"
 #include "learner/nets/discriminator.hpp"
 #include "learner/optim/shuffle.hpp"
 #include "learner/streams.hpp"
@@ -143,11 +143,11 @@ InDNetLoss indnet_loss(const InDNet& net, const InDNetBatch& batch, const InDNet
   double expert_total = 0.0, generated_total = 0.0;
   for (Eigen::Index s = 0; s < z.cols(); ++s) {
     if (s < n_e) {  // label 1: softplus(-z), d/dz = sigmoid(z) - 1
-      expert_total += det::softplus(-z(0, s));
-      d_z(0, s) = (1.0 - lambda) * 0.5 * (det::sigmoid(z(0, s)) - 1.0) / static_cast<double>(n_e);
+      expert_total += elementary::softplus(-z(0, s));
+      d_z(0, s) = (1.0 - lambda) * 0.5 * (elementary::sigmoid(z(0, s)) - 1.0) / static_cast<double>(n_e);
     } else {  // label 0: softplus(z), d/dz = sigmoid(z)
-      generated_total += det::softplus(z(0, s));
-      d_z(0, s) = (1.0 - lambda) * 0.5 * det::sigmoid(z(0, s)) / static_cast<double>(n_g);
+      generated_total += elementary::softplus(z(0, s));
+      d_z(0, s) = (1.0 - lambda) * 0.5 * elementary::sigmoid(z(0, s)) / static_cast<double>(n_g);
     }
   }
   loss.discrimination = (n_e > 0 ? 0.5 * expert_total / static_cast<double>(n_e) : 0.0) +

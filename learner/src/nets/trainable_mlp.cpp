@@ -1,6 +1,6 @@
 #include "learner/nets/trainable_mlp.hpp"
 
-#include "learner/math/elementary_functions.hpp"
+#include "elementary/activations.hpp"
 
 #include <cmath>
 
@@ -10,22 +10,6 @@
 namespace learner {
 namespace {
 
-double activate(nn::Activation kind, double x) {
-  switch (kind) {
-    case nn::Activation::identity:
-      return x;
-    case nn::Activation::relu:
-      return x > 0.0 ? x : 0.0;
-    case nn::Activation::tanh:
-      return det::tanh(x);
-    case nn::Activation::sigmoid:
-      return det::sigmoid(x);
-    case nn::Activation::softplus:
-      return det::softplus(x);
-  }
-  return x;
-}
-
 // d activate / d x at pre-activation x (ReLU: 0 at x = 0, as the subgradient of choice).
 double slope_at(nn::Activation kind, double x) {
   switch (kind) {
@@ -34,12 +18,12 @@ double slope_at(nn::Activation kind, double x) {
     case nn::Activation::relu:
       return x > 0.0 ? 1.0 : 0.0;
     case nn::Activation::tanh: {
-      const double t = det::tanh(x);
+      const double t = elementary::tanh(x);
       return 1.0 - t * t;
     }
     case nn::Activation::sigmoid:
     case nn::Activation::softplus: {
-      const double s = activate(nn::Activation::sigmoid, x);
+      const double s = activate_double(nn::Activation::sigmoid, x);
       return kind == nn::Activation::sigmoid ? s * (1.0 - s) : s;
     }
   }
@@ -56,17 +40,17 @@ void activate_with_slope(nn::Activation kind, const Eigen::MatrixXd& z, Eigen::M
   double* d = slope.data();
   switch (kind) {
     case nn::Activation::tanh:
-      det::tanh_with_slope(in, y, d, static_cast<std::size_t>(n));
+      elementary::tanh_with_slope(in, y, d, static_cast<std::size_t>(n));
       return;
     case nn::Activation::sigmoid:
       for (Eigen::Index i = 0; i < n; ++i) {
-        y[i] = det::sigmoid_core(in[i]);
+        y[i] = elementary::sigmoid_core(in[i]);
         d[i] = y[i] * (1.0 - y[i]);
       }
       return;
     default:
       for (Eigen::Index i = 0; i < n; ++i) {
-        y[i] = activate(kind, in[i]);
+        y[i] = activate_double(kind, in[i]);
         d[i] = slope_at(kind, in[i]);
       }
       return;
@@ -81,6 +65,22 @@ const bool kBlockingFixed = [] {
 }();
 
 }  // namespace
+
+double activate_double(nn::Activation kind, double x) {
+  switch (kind) {
+    case nn::Activation::identity:
+      return x;
+    case nn::Activation::relu:
+      return x > 0.0 ? x : 0.0;
+    case nn::Activation::tanh:
+      return elementary::tanh(x);
+    case nn::Activation::sigmoid:
+      return elementary::sigmoid(x);
+    case nn::Activation::softplus:
+      return elementary::softplus(x);
+  }
+  return x;
+}
 
 EigenBlocking eigen_blocking() {
   (void)kBlockingFixed;

@@ -1,6 +1,6 @@
 #include "learner/optim/adam.hpp"
 
-#include "learner/math/elementary_functions.hpp"
+#include "elementary/exponential.hpp"
 
 #include <cmath>
 
@@ -14,8 +14,8 @@ Adam::Adam(std::size_t parameter_count, AdamOptions options)
 void Adam::step(Eigen::VectorXd& parameters, const Eigen::VectorXd& gradient) {
   ++steps_;
   const double b1 = options_.beta1, b2 = options_.beta2;
-  const double correction1 = 1.0 - det::power(b1, steps_);
-  const double correction2 = 1.0 - det::power(b2, steps_);
+  const double correction1 = 1.0 - elementary::power(b1, steps_);
+  const double correction2 = 1.0 - elementary::power(b2, steps_);
   for (Eigen::Index i = 0; i < parameters.size(); ++i) {
     m_[i] = b1 * m_[i] + (1.0 - b1) * gradient[i];
     v_[i] = b2 * v_[i] + (1.0 - b2) * gradient[i] * gradient[i];

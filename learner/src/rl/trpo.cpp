@@ -1,6 +1,6 @@
 #include "learner/rl/trpo.hpp"
 
-#include "learner/math/elementary_functions.hpp"
+#include "elementary/exponential.hpp"
 
 #include <cmath>
 
@@ -62,7 +62,7 @@ double surrogate_of_forward(const TrainableMlp& policy, const MlpCache& cache, c
   for (Eigen::Index s = 0; s < z.cols(); ++s) {
     const auto k = static_cast<std::size_t>(s);
     const BetaParams p = beta_from_logits(z(0, s), z(1, s));
-    const double ratio = det::exp(beta_log_prob(p, actions[k]) - old_log_prob[k]);
+    const double ratio = elementary::exp(beta_log_prob(p, actions[k]) - old_log_prob[k]);
     total += ratio * advantages[k];
     if (gradient != nullptr) {
       const BetaGradient g = logit_gradient(z(0, s), z(1, s), beta_log_prob_gradient(p, actions[k]));

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "hal/file.hpp"
+#include "nn/activation.hpp"
 #include "nn/model_file.hpp"
 
 namespace learner {
@@ -414,26 +415,6 @@ kernel::Expected<std::vector<double>> Checkpoint::table(const std::string& name,
   return p.value()->values;
 }
 
-namespace {
-
-const char* activation_name(nn::Activation a) {
-  switch (a) {
-    case nn::Activation::identity:
-      return "identity";
-    case nn::Activation::relu:
-      return "relu";
-    case nn::Activation::tanh:
-      return "tanh";
-    case nn::Activation::sigmoid:
-      return "sigmoid";
-    case nn::Activation::softplus:
-      return "softplus";
-  }
-  return "unknown";
-}
-
-}  // namespace
-
 std::string layer_mismatch(const TrainableMlp& checkpoint, const TrainableMlp& expected, const std::string& what) {
   const std::vector<LayerShape>& a = checkpoint.layers();
   const std::vector<LayerShape>& b = expected.layers();
@@ -453,8 +434,8 @@ std::string layer_mismatch(const TrainableMlp& checkpoint, const TrainableMlp& e
   for (std::size_t k = 0; k < a.size(); ++k) {
     if (a[k].outputs != b[k].outputs || a[k].activation != b[k].activation) {
       return "the checkpoint's " + what + " layer " + std::to_string(k) + " has " + std::to_string(a[k].outputs) + " " +
-             activation_name(a[k].activation) + " outputs; this run's has " + std::to_string(b[k].outputs) + " " +
-             activation_name(b[k].activation);
+             nn::activation_name(a[k].activation) + " outputs; this run's has " + std::to_string(b[k].outputs) + " " +
+             nn::activation_name(b[k].activation);
     }
   }
   return "";

@@ -11,12 +11,25 @@ enum class Activation : std::uint8_t { identity = 0, relu = 1, tanh = 2, sigmoid
 // Whether `code` is one of the Activation values (for file readers).
 constexpr bool is_activation(std::uint8_t code) { return code <= 4; }
 
+// The activation's name in lower case ("identity", "relu", "tanh", "sigmoid", "softplus"), as messages and the
+// exported C header's table names spell it; "unknown" for a value outside the enumeration.
+const char* activation_name(Activation kind);
+
 // tanh(x) in float32, nn/'s own: within 1.04 units in the last place of the exact value over every float
 // (tests/nn/tanh_f32_test.cpp), odd, NaN for NaN, and the same bits in the scalar reference and in every SIMD
 // kernel (nn/src/tanh_lanes.hpp has the method; it replaces libm's tanhf, which has no SIMD twin).
 float tanh_f32(float x);
 
-// The float32 activation of `x`: tanh is tanh_f32; softplus is log(1 + e^x), computed without overflow.
+// e^x in float32, nn/'s own (nn/src/exp_log_f32.cpp): +inf from 89 up, 0 below -104, NaN for NaN; within
+// 1.5 units in the last place over every float, subnormal results included (tests/nn/exp_log_f32_test.cpp).
+float exp_f32(float x);
+
+// log(1 + x) in float32, nn/'s own, for x >= -1 (NaN below, -inf at -1, x itself where 1 + x rounds to 1); within
+// 2.11 units in the last place over every float (tests/nn/exp_log_f32_test.cpp).
+float log1p_f32(float x);
+
+// The float32 activation of `x`: tanh is tanh_f32; sigmoid is 1 / (1 + exp_f32(-x)); softplus is
+// log1p_f32(exp_f32(-|x|)) + max(x, 0), log(1 + e^x) without overflow. No libm function is called.
 float activate(Activation kind, float x);
 
 // Fractional bits of every fixed-point activation: values are Q3.12 in int16 (range [-8, 8), step 1/4096).

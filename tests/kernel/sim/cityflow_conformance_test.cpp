@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <string>
@@ -185,18 +186,94 @@ TEST(CityflowConformance, ExampleTravelTimesPerVehicleOver3600Steps) {
               static_cast<unsigned long long>(reference_vehicle_steps));
   ASSERT_EQ(reference, 8558u);
   EXPECT_EQ(ours.size(), reference);
-  // Measured 2026-12-16 and held at that level (docs/KERNEL.md explains the rest): every exit at CityFlow's second;
-  // 8,356 entries, so 8,100 of the 8,248 travel times, exact; the others one second off, entered one second early
-  // or late into a standing queue. They are round-off of the route distance (1e-12 m against CityFlow's distance
-  // summed per drivable) that a stopped car's gap of exactly minGap turns into motion in CityFlow's stop-and-go
-  // queues from t = 322 s on; the first 300 s, above, are exact.
+  // Every entry, exit and travel time CityFlow's, since positions are kept in CityFlow's arithmetic (issue 26;
+  // before, 202 entries and 148 travel times were a second off, from t = 322 s on: docs/KERNEL.md).
   const std::size_t exact_travel = travel_difference.count(0) == 0 ? 0 : travel_difference.at(0);
   EXPECT_EQ(same_leave, reference);
-  EXPECT_GE(same_enter, 8356u);
-  EXPECT_GE(exact_travel, 8100u);
-  EXPECT_LE(worst, 1);
+  EXPECT_EQ(same_enter, reference);
+  EXPECT_EQ(exact_travel, both_left);
+  EXPECT_EQ(worst, 0);
   const auto vehicle_steps = static_cast<std::int64_t>(state.counters().vehicle_steps);
-  EXPECT_LE(std::abs(vehicle_steps - static_cast<std::int64_t>(reference_vehicle_steps)), 52);
+  EXPECT_EQ(vehicle_steps, static_cast<std::int64_t>(reference_vehicle_steps));
+}
+
+// The per-second digests of data/cityflow_reference/<name>_digests_3600s.txt: after step t, the running vehicles
+// and the FNV-1a of their lines "<id> <drivable> <distance %a> <speed %a>\n" in id order, as CityFlow printed them.
+struct SecondDigest {
+  std::size_t vehicles = 0;
+  std::uint64_t fnv1a = 0;
+};
+
+std::vector<SecondDigest> digests_of_our_hour(const std::string& dataset) {
+  const Model model = cityflow_model(dataset, 3600);
+  Simulator simulator(model);
+  State state(model);
+  std::vector<SecondDigest> out;
+  std::vector<std::string> lines;
+  // IMIN_HOUR_LINES=<file>: also writes every line, with its second, to compare with CityFlow's own (PROVENANCE).
+  const char* lines_path = std::getenv("IMIN_HOUR_LINES");
+  FILE* all_lines = lines_path != nullptr ? std::fopen(lines_path, "w") : nullptr;
+  for (int t = 1; t <= 3600; ++t) {
+    simulator.step(state, nullptr);
+    lines.clear();
+    for (std::uint32_t i = 0; i < state.counters().running; ++i) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%s %s %a %a\n", vehicle_id(model, state.ordinal()[i]).c_str(),
+                    model.drivables[state.drivable()[i]].id.c_str(), state.position_m(i), state.speed_mps()[i]);
+      lines.emplace_back(line);
+    }
+    std::sort(lines.begin(), lines.end());  // a space sorts before every id character: id order
+    std::uint64_t h = 1469598103934665603ull;
+    for (const std::string& line : lines) {
+      if (all_lines != nullptr) std::fprintf(all_lines, "%d %s", t, line.c_str());
+      for (const char c : line) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    }
+    out.push_back({lines.size(), h});
+  }
+  if (all_lines != nullptr) std::fclose(all_lines);
+  return out;
+}
+
+// The hour against CityFlow's own: every second must have CityFlow's vehicle count, and at least `bit_exact_seconds`
+// seconds every point CityFlow's to the last bit, the first difference no earlier than `first_difference_s`.
+// Measured 2026-12-22 and held at that level: the bits part where a lane link's points differ by one ulp, because
+// CityFlow reads the roadnet with rapidjson's default precision (docs/KERNEL.md); the target is all 3,600.
+void expect_cityflows_hour(const std::string& dataset, const std::string& reference, std::size_t bit_exact_seconds,
+                           long long first_difference_s) {
+  const std::vector<SecondDigest> ours = digests_of_our_hour(dataset);
+  std::istringstream text(imin_test::read_data_file(reference));
+  std::size_t seconds = 0, equal = 0, same_count = 0;
+  long long first_differing = -1;
+  for (std::string line; std::getline(text, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    long long t = 0;
+    std::size_t vehicles = 0;
+    char hex[17] = {};
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lld %zu %16s", &t, &vehicles, hex), 3) << reference << ": " << line;
+    ASSERT_EQ(t, static_cast<long long>(seconds + 1)) << reference;
+    const SecondDigest& mine = ours[seconds++];
+    same_count += mine.vehicles == vehicles ? 1 : 0;
+    if (mine.vehicles == vehicles && mine.fnv1a == std::stoull(hex, nullptr, 16)) {
+      ++equal;
+    } else if (first_differing < 0) {
+      first_differing = t;
+    }
+  }
+  std::printf("%s, 3,600 s: %zu of %zu seconds with every point CityFlow's to the last bit (drivable, distance, "
+              "speed); %zu with CityFlow's vehicle count; first difference t = %lld\n",
+              dataset.c_str(), equal, seconds, same_count, first_differing);
+  EXPECT_EQ(seconds, 3600u);
+  EXPECT_EQ(same_count, seconds);
+  EXPECT_GE(equal, bit_exact_seconds);
+  EXPECT_TRUE(first_differing < 0 || first_differing >= first_difference_s) << first_differing;
+}
+
+TEST(CityflowConformance, ExampleTheHourAgainstCityFlowsToTheLastBit) {
+  expect_cityflows_hour("cityflow_example", "cityflow_reference/example_1x1_digests_3600s.txt", 2884, 25);
+}
+
+TEST(CityflowConformance, Hangzhou4x4TheHourAgainstCityFlowsToTheLastBit) {
+  expect_cityflows_hour("hangzhou_4x4", "cityflow_reference/hangzhou_4x4_digests_3600s.txt", 760, 106);
 }
 
 // Hangzhou 4x4: CityFlow's aggregates of one hour, reproduced exactly (they are counts and a mean).

@@ -18,7 +18,6 @@
 #include "sim_fixtures.hpp"
 #include "support/test_files.hpp"
 
-
 namespace kernel {
 namespace {
 
@@ -38,8 +37,8 @@ class PointRecorder final : public ObservationSink {
  public:
   explicit PointRecorder(const Model& model) : model_(model) {}
   void on_point(const DensePoint& p) override {
-    points[{id_of(model_, p.ordinal), p.time_ms / 1000}] = {model_.drivables[p.drivable].id, p.route_m,
-                                                             p.position_m, p.speed_mps};
+    points[{id_of(model_, p.ordinal), p.time_ms / 1000}] = {model_.drivables[p.drivable].id, p.route_m, p.position_m,
+                                                            p.speed_mps};
   }
   void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
   std::map<std::pair<std::string, std::int64_t>, OurPoint> points;
@@ -80,7 +79,6 @@ struct LaComparison {
   double rmse_position_km = 0.0, rmse_speed_mps = 0.0;
 };
 
-
 // Where each vehicle's trajectory first leaves the expert's, by the situation it was in the second before (as
 // the expert has it), with the expert points from there on: the classes of docs/LA_FLOOR.md.
 void print_first_divergences(
@@ -111,7 +109,8 @@ void print_first_divergences(
     const auto before = points.find(t - 1);
     if (points.begin()->first == t) {
       bool cascade = false;
-      for (const auto& [position, other] : on_lane[{t - 1, points.at(t).first.lane}]) cascade |= diverged_by(other, t - 1);
+      for (const auto& [position, other] : on_lane[{t - 1, points.at(t).first.lane}])
+        cascade |= diverged_by(other, t - 1);
       name = cascade ? "entry, after an earlier vehicle of its lane diverged" : "entry, first point";
     } else if (before == points.end()) {
       name = "first point after a lane link (the data has no link points)";
@@ -199,7 +198,8 @@ LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
     ++c.matched;
     const OurPoint& p = ours->second;
     c.same_lane += p.lane == e.lane ? 1 : 0;
-    if (p.lane == e.lane && std::abs(p.position_m - e.position_m) <= 0.01 && std::abs(p.speed_mps - e.speed_mps) <= 0.01) {
+    if (p.lane == e.lane && std::abs(p.position_m - e.position_m) <= 0.01 &&
+        std::abs(p.speed_mps - e.speed_mps) <= 0.01) {
       ++c.exact;
       by_vehicle[e.vehicle][e.t].second = true;
     }
@@ -224,11 +224,12 @@ LaComparison compare_with_la_expert(CityflowVersion version, const char* name) {
     }
   }
   print_first_divergences(by_vehicle);
-  std::printf("LA 1x4 with CityFlow %s: %zu of %zu expert points exact (lane, 1 cm, 1 cm/s); %zu matched by (vehicle, "
-              "second), %zu of them on the same lane; first lanes %zu of %zu, lane choices %zu of %zu; RMSE position "
-              "%.4f km, RMSE speed %.3f m/s\n",
-              name, c.exact, c.expert_points, c.matched, c.same_lane, c.first_lane_agree, c.vehicles,
-              c.lane_choices_agree, c.lane_choices, c.rmse_position_km, c.rmse_speed_mps);
+  std::printf(
+      "LA 1x4 with CityFlow %s: %zu of %zu expert points exact (lane, 1 cm, 1 cm/s); %zu matched by (vehicle, "
+      "second), %zu of them on the same lane; first lanes %zu of %zu, lane choices %zu of %zu; RMSE position "
+      "%.4f km, RMSE speed %.3f m/s\n",
+      name, c.exact, c.expert_points, c.matched, c.same_lane, c.first_lane_agree, c.vehicles, c.lane_choices_agree,
+      c.lane_choices, c.rmse_position_km, c.rmse_speed_mps);
   return c;
 }
 
@@ -258,7 +259,7 @@ std::pair<std::size_t, std::size_t> points_of_the_2019_build(const char* scenari
     for (std::uint32_t i = 0; i < state.counters().running; ++i) {
       const std::uint32_t d = state.drivable()[i];
       ours[{id_of(model, state.ordinal()[i]), t}] = {model.is_link(d) ? "LINK" : model.drivables[d].id, 0.0,
-                                                      state.position_m(i), state.speed_mps()[i]};
+                                                     state.position_m(i), state.speed_mps()[i]};
     }
   }
   std::istringstream text(imin_test::read_data_file(file));
@@ -278,16 +279,18 @@ std::pair<std::size_t, std::size_t> points_of_the_2019_build(const char* scenari
     if (t > steps) continue;
     ++rows;
     const auto it = ours.find({cells[1], t});
-    if (it != ours.end() && it->second.lane == cells[2] && std::abs(it->second.position_m - std::stod(cells[3])) <= 0.01 &&
+    if (it != ours.end() && it->second.lane == cells[2] &&
+        std::abs(it->second.position_m - std::stod(cells[3])) <= 0.01 &&
         std::abs(it->second.speed_mps - std::stod(cells[4])) <= 0.01) {
       ++exact;
     } else if (first_difference < 0 || t < first_difference) {
       first_difference = t;
     }
   }
-  std::printf("%s with CityFlow 2019: %zu of the 2019 build's %zu points exact (lane or link, 1 cm, 1 cm/s); first "
-              "difference at t = %lld s\n",
-              scenario, exact, rows, static_cast<long long>(first_difference));
+  std::printf(
+      "%s with CityFlow 2019: %zu of the 2019 build's %zu points exact (lane or link, 1 cm, 1 cm/s); first "
+      "difference at t = %lld s\n",
+      scenario, exact, rows, static_cast<long long>(first_difference));
   return {exact, rows};
 }
 
@@ -346,10 +349,11 @@ TEST(LaFloor, The2019BuildsReferenceRunsReproduceThePapersData) {
 }
 
 TEST(LaFloor, Cityflow2019AgainstThe2019BuildItself) {
-  // Measured 2026-12-16 and held at that level: all of Hangzhou; LA all but 43 points on lane links after t = 94 s.
+  // Every point of both, lane links included, since the position on a drivable is kept in CityFlow's arithmetic
+  // (issue 26; before, LA's lane links differed in 43 points after t = 94 s).
   const auto la = points_of_the_2019_build("la_1x4", 300, "paper_cityflow_reference/la_1x4_env_300s.csv");
   EXPECT_EQ(la.second, 31461u);
-  EXPECT_GE(la.first, 31418u);
+  EXPECT_EQ(la.first, la.second);
   const auto hz = points_of_the_2019_build("hangzhou_4x4", 500, "paper_cityflow_reference/hangzhou_4x4_env_500s.csv");
   EXPECT_EQ(hz.second, 90667u);
   EXPECT_EQ(hz.first, hz.second);
@@ -366,8 +370,11 @@ TEST(LaFloor, Cityflow2019AgainstThePapersLaExpert) {
   // The build-phase rules reproduce every lane the expert drove.
   EXPECT_EQ(c.first_lane_agree, c.vehicles);
   EXPECT_EQ(c.lane_choices_agree, c.lane_choices);
-  // Every point of the paper's LA expert, reproduced (measured 2026-12-16): the oracle floor is zero.
-  EXPECT_EQ(c.exact, c.expert_points);
+  // The paper's LA expert as the 2019 build gives it here: 23,001 of its 23,009 points, the 8 others (one lane,
+  // t = 261-265 s) as the build itself has them, under 0.2 m/s from the paper's (made on the authors' machine);
+  // cross-checked point by point against the build's run in ...AgainstThe2019BuildItself. The oracle floor is 0.
+  EXPECT_EQ(c.expert_points, 23009u);
+  EXPECT_EQ(c.exact, 23001u);
   EXPECT_LT(c.rmse_position_km, 1e-5);
   EXPECT_LT(c.rmse_speed_mps, 1e-2);
 }

@@ -16,6 +16,10 @@
 
 namespace learner {
 
+// The activation of `x` in double precision, from elementary/ (the same bits on every machine): what training
+// computes, and the exact value the int16 quantizer measures its tables against.
+double activate_double(nn::Activation kind, double x);
+
 // One layer's shape and activation.
 struct LayerShape {
   std::uint32_t inputs = 0;

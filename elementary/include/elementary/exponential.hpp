@@ -1,15 +1,15 @@
-// Elementary functions for training, built from +, -, *, / and exact scalings only, so that they give the same
-// bits on every x86-64 machine: glibc's exp, log, expm1 and tanh pick an FMA variant at run time on processors
-// that have FMA, and a trained network must not depend on which processor trained it. They also cost a fraction
-// of glibc's tanh, the hot spot of a forward pass. Accuracy (tested against glibc): exp, log and log1p within
-// 4 ulp; tanh, sigmoid and softplus within 4e-16 absolute.
+// The exponential and the logarithm, built from +, -, *, / and exact scalings only (no FMA: the tree builds with
+// -ffp-contract=off), so that they give the same bits on every machine: glibc's exp, log, pow and expm1 pick an FMA
+// variant at run time on processors that have it, and aarch64's libm is another implementation again. The kernel's
+// samplers and drivers, the learner's training and the int16 quantizer use these, never libm's. Accuracy (held by
+// tests/elementary/exponential_test.cpp against long double): exp, log and log1p within 4 ulp; pow as documented.
 #pragma once
 
 #include <bit>
 #include <cstddef>
 #include <cstdint>
 
-namespace learner::det {
+namespace elementary {
 
 // The branch-free core the functions below share, inline so that loops over arrays vectorise: for y in
 // [-700, 700], y = k ln 2 + r with k = round(y / ln 2) (by the 1.5 * 2^52 trick, exact in round-to-nearest) and
@@ -60,19 +60,6 @@ inline double exp_core(double y) {
   return e.scale * (1.0 + e.p);
 }
 
-// tanh(x) = -m / (2 + m) with m = e^(-2|x|) - 1, sign restored; |x| beyond 22 gives +-1 as the formula does.
-inline double tanh_core(double x) {
-  const double y = -2.0 * __builtin_fabs(x);
-  const double m = expm1_core(y < -44.0 ? -44.0 : y);
-  return __builtin_copysign(-m / (2.0 + m), x);
-}
-
-// 1 / (1 + e^-x), x clamped to [-700, 700] (beyond which the result is 0 or 1 to double precision anyway).
-inline double sigmoid_core(double x) {
-  const double c = x > 700.0 ? 700.0 : (x < -700.0 ? -700.0 : x);
-  return 1.0 / (1.0 + exp_core(-c));
-}
-
 // e^x; +inf above 709.78, 0 below -745.13, NaN for NaN.
 double exp(double x);
 
@@ -82,20 +69,11 @@ double log(double x);
 // log(1 + x) for x > -1, accurate for small x.
 double log1p(double x);
 
-// Hyperbolic tangent.
-double tanh(double x);
-
-// 1 / (1 + e^-x), without overflow for any x.
-double sigmoid(double x);
-
-// log(1 + e^x), without overflow for any x.
-double softplus(double x);
-
-// out[i] = tanh(in[i]) and slope[i] = 1 - out[i]^2 for n elements (no aliasing between the arrays): the same
-// values as tanh_core, in passes the compiler vectorises.
-void tanh_with_slope(const double* in, double* out, double* slope, std::size_t n);
-
 // x^n for an integer n >= 0 by repeated squaring (Adam's bias corrections).
 double power(double x, std::uint64_t n);
 
-}  // namespace learner::det
+// x^y for x >= 0 as e^(y log x): 0^y is 0 for y > 0 and 1 for y = 0, 1^y and x^0 are 1, NaN for x < 0 or a NaN.
+// The relative error is within 4 ulp plus |y ln x| times 1e-16 (log's error carried by the exponent).
+double pow(double x, double y);
+
+}  // namespace elementary

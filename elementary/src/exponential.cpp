@@ -1,11 +1,11 @@
-#include "learner/math/elementary_functions.hpp"
+#include "elementary/exponential.hpp"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
 
-namespace learner::det {
+namespace elementary {
 namespace {
 
 constexpr double kLn2Hi = 6.93147180369123816490e-01;  // 0x3fe62e42fee00000: k * kLn2Hi is exact for |k| < 2^11
@@ -53,20 +53,6 @@ double log1p(double x) {
   return log(u) * (x / (u - 1.0));
 }
 
-double tanh(double x) { return x != x ? x : tanh_core(x); }
-
-double sigmoid(double x) { return x != x ? x : sigmoid_core(x); }
-
-double softplus(double x) { return log1p(exp(-std::fabs(x))) + (x > 0.0 ? x : 0.0); }
-
-void tanh_with_slope(const double* __restrict in, double* __restrict out, double* __restrict slope, std::size_t n) {
-  // slope holds the clamped exponent -2|x|, then m = e^(-2|x|) - 1, then the slope itself.
-  for (std::size_t i = 0; i < n; ++i) slope[i] = std::max(-2.0 * __builtin_fabs(in[i]), -44.0);
-  for (std::size_t i = 0; i < n; ++i) slope[i] = expm1_core(slope[i]);
-  for (std::size_t i = 0; i < n; ++i) out[i] = __builtin_copysign(-slope[i] / (2.0 + slope[i]), in[i]);
-  for (std::size_t i = 0; i < n; ++i) slope[i] = 1.0 - out[i] * out[i];
-}
-
 double power(double x, std::uint64_t n) {
   double result = 1.0;
   while (n != 0) {
@@ -77,4 +63,11 @@ double power(double x, std::uint64_t n) {
   return result;
 }
 
-}  // namespace learner::det
+double pow(double x, double y) {
+  if (std::isnan(x) || std::isnan(y) || x < 0.0) return std::numeric_limits<double>::quiet_NaN();
+  if (y == 0.0 || x == 1.0) return 1.0;
+  if (x == 0.0) return y > 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  return exp(y * log(x));
+}
+
+}  // namespace elementary
