@@ -47,7 +47,8 @@ target_include_directories(kernel_dynamics_tests PRIVATE ${PROJECT_SOURCE_DIR}/k
 
 imin_add_gtest(kernel_spec_tests LABELS kernel LIBRARIES imin::kernel_spec nlohmann_json::nlohmann_json
   SOURCES kernel/spec/cityflow_roadnet_test.cpp kernel/spec/cityflow_flow_test.cpp kernel/spec/signal_plan_test.cpp
-          kernel/spec/cityflow_scenario_test.cpp kernel/spec/route_planner_test.cpp)
+          kernel/spec/cityflow_scenario_test.cpp kernel/spec/route_planner_test.cpp kernel/spec/rapidjson_number_test.cpp)
+target_include_directories(kernel_spec_tests PRIVATE ${PROJECT_SOURCE_DIR}/kernel/spec/src)
 
 imin_add_gtest(learner_tests PRECOMPILED LABELS learner LIBRARIES imin::learner imin::kernel_spec
   SOURCES learner/data/expert_gaps_test.cpp

@@ -6,6 +6,7 @@ endif()
 
 add_library(imin_kernel_spec STATIC
   src/json_field.cpp
+  src/rapidjson_number.cpp
   src/cityflow_roadnet.cpp
   src/cityflow_flow.cpp
   src/signal_plan.cpp

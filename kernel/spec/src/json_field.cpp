@@ -1,21 +1,30 @@
 // JsonField: typed, path-tracking reads of a parsed JSON document with one-line errors.
 #include "json_field.hpp"
 
+#include "rapidjson_number.hpp"
+
 #include <cmath>
 
 namespace kernel::spec {
 
 std::string JsonField::type_name() const {
   switch (value_->type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::object: return "an object";
-    case nlohmann::json::value_t::array: return "an array";
-    case nlohmann::json::value_t::string: return value_->get_ref<const std::string&>().empty() ? "an empty string" : "a string";
-    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::string:
+      return value_->get_ref<const std::string&>().empty() ? "an empty string" : "a string";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
     case nlohmann::json::value_t::number_integer:
     case nlohmann::json::value_t::number_unsigned:
-    case nlohmann::json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
+    case nlohmann::json::value_t::number_float:
+      return "a number";
+    default:
+      return "an unsupported value";
   }
 }
 
@@ -105,9 +114,40 @@ std::string place_in(std::string_view text, std::string_view file, std::size_t o
 
 }  // namespace
 
+// nlohmann-json's DOM builder with one change: a floating-point number gets the value rapidjson's default parse
+// gives its text (CityFlow's reader), not the correctly rounded one.
+class RapidjsonValuedDom {
+ public:
+  explicit RapidjsonValuedDom(nlohmann::json& result) : dom_(result, true) {}
+  bool null() { return dom_.null(); }
+  bool boolean(bool value) { return dom_.boolean(value); }
+  bool number_integer(nlohmann::json::number_integer_t value) { return dom_.number_integer(value); }
+  bool number_unsigned(nlohmann::json::number_unsigned_t value) { return dom_.number_unsigned(value); }
+  bool number_float(nlohmann::json::number_float_t, const std::string& text) {
+    return dom_.number_float(rapidjson_default_double(text), text);
+  }
+  bool string(std::string& value) { return dom_.string(value); }
+  bool binary(nlohmann::json::binary_t& value) { return dom_.binary(value); }
+  bool start_object(std::size_t elements) { return dom_.start_object(elements); }
+  bool key(std::string& value) { return dom_.key(value); }
+  bool end_object() { return dom_.end_object(); }
+  bool start_array(std::size_t elements) { return dom_.start_array(elements); }
+  bool end_array() { return dom_.end_array(); }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& error) {
+    return dom_.parse_error(position, token, error);  // throws `error`
+  }
+
+ private:
+  nlohmann::detail::json_sax_dom_parser<nlohmann::json> dom_;
+};
+
 nlohmann::json parse_json_document(std::string_view text, std::string_view file) {
   try {
-    return nlohmann::json::parse(text.begin(), text.end());
+    nlohmann::json document;
+    RapidjsonValuedDom builder(document);
+    nlohmann::json::sax_parse(text.begin(), text.end(), &builder);
+    return document;
   } catch (const nlohmann::json::parse_error& error) {
     // The parser reports a 1-based byte offset.
     std::string reason = error.what();
@@ -120,11 +160,10 @@ nlohmann::json parse_json_document(std::string_view text, std::string_view file)
     const std::string reason = error.what();
     const std::size_t open = reason.find('\'');
     const std::size_t close = open == std::string::npos ? open : reason.find('\'', open + 1);
-    const std::string token =
-        close == std::string::npos ? std::string() : reason.substr(open + 1, close - open - 1);
+    const std::string token = close == std::string::npos ? std::string() : reason.substr(open + 1, close - open - 1);
     const std::size_t at = token.empty() ? 0 : text.find(token);
-    throw SpecFailure{place_in(text, file, at == std::string_view::npos ? 0 : at) + ": invalid JSON: number " +
-                      token + " is not finite; expected a finite number"};
+    throw SpecFailure{place_in(text, file, at == std::string_view::npos ? 0 : at) + ": invalid JSON: number " + token +
+                      " is not finite; expected a finite number"};
   }
 }
 

@@ -61,6 +61,7 @@ class JsonField {
 };
 
 // Parses `text` as JSON, throwing a SpecFailure "<file>:<line>:<column>: invalid JSON: ..." on a syntax error.
+// Floating-point numbers get the values CityFlow's reader (rapidjson, default precision) gives them.
 nlohmann::json parse_json_document(std::string_view text, std::string_view file);
 
 }  // namespace kernel::spec

@@ -74,7 +74,7 @@ struct PointComparison {
   std::size_t off_on_drivable = 0;  // same vehicle, second and drivable, distance or speed off
   std::size_t missing = 0;          // CityFlow has it, we have no vehicle there at that second
   std::int64_t first_differing_s = -1;
-  std::string first_differing;      // the vehicle of the first point that is not exact
+  std::string first_differing;  // the vehicle of the first point that is not exact
 };
 
 PointComparison compare_first_300_steps() {
@@ -85,14 +85,14 @@ PointComparison compare_first_300_steps() {
   for (std::int64_t t = 1; t <= 300; ++t) {
     simulator.step(state, nullptr);
     for (std::uint32_t i = 0; i < state.counters().running; ++i) {
-      ours[{t, vehicle_id(model, state.ordinal()[i])}] = {model.drivables[state.drivable()[i]].id,
-                                                          state.position_m(i), state.speed_mps()[i]};
+      ours[{t, vehicle_id(model, state.ordinal()[i])}] = {model.drivables[state.drivable()[i]].id, state.position_m(i),
+                                                          state.speed_mps()[i]};
     }
   }
   PointComparison c;
   c.ours = ours.size();
-  for (const auto& row : csv_rows("cityflow_reference/example_1x1_points_300s.csv",
-                                  "t,vehicle_id,drivable,distance_m,speed_mps")) {
+  for (const auto& row :
+       csv_rows("cityflow_reference/example_1x1_points_300s.csv", "t,vehicle_id,drivable,distance_m,speed_mps")) {
     EXPECT_EQ(row.size(), 5u);
     ++c.reference;
     const std::int64_t t = std::stoll(row[0]);
@@ -114,10 +114,11 @@ PointComparison compare_first_300_steps() {
       c.first_differing = row[1];
     }
   }
-  std::printf("CityFlow example, first 300 s: %zu of CityFlow's %zu points exact (1 cm, 1 cm/s); other drivable %zu, "
-              "off on the same drivable %zu, missing %zu; ours %zu; first difference t = %lld (%s)\n",
-              c.exact, c.reference, c.other_drivable, c.off_on_drivable, c.missing, c.ours,
-              static_cast<long long>(c.first_differing_s), c.first_differing.c_str());
+  std::printf(
+      "CityFlow example, first 300 s: %zu of CityFlow's %zu points exact (1 cm, 1 cm/s); other drivable %zu, "
+      "off on the same drivable %zu, missing %zu; ours %zu; first difference t = %lld (%s)\n",
+      c.exact, c.reference, c.other_drivable, c.off_on_drivable, c.missing, c.ours,
+      static_cast<long long>(c.first_differing_s), c.first_differing.c_str());
   return c;
 }
 
@@ -157,7 +158,7 @@ TEST(CityflowConformance, ExampleTravelTimesPerVehicleOver3600Steps) {
     }
   }
   std::size_t reference = 0, same_enter = 0, same_leave = 0, both_left = 0;
-  std::uint64_t reference_vehicle_steps = 0;  // each vehicle is counted after every step it is listed
+  std::uint64_t reference_vehicle_steps = 0;              // each vehicle is counted after every step it is listed
   std::map<std::int64_t, std::size_t> travel_difference;  // ours - CityFlow's, seconds -> vehicles
   std::int64_t worst = 0;
   for (const auto& row : csv_rows("cityflow_reference/example_1x1_vehicles_3600s.csv", "vehicle_id,enter_s,leave_s")) {
@@ -177,9 +178,10 @@ TEST(CityflowConformance, ExampleTravelTimesPerVehicleOver3600Steps) {
       worst = std::max(worst, std::abs(d));
     }
   }
-  std::printf("CityFlow example, 3,600 s: %zu vehicles (ours %zu); same entry %zu, same exit %zu; of %zu that left in "
-              "both, travel time differences (s: vehicles):",
-              reference, ours.size(), same_enter, same_leave, both_left);
+  std::printf(
+      "CityFlow example, 3,600 s: %zu vehicles (ours %zu); same entry %zu, same exit %zu; of %zu that left in "
+      "both, travel time differences (s: vehicles):",
+      reference, ours.size(), same_enter, same_leave, both_left);
   for (const auto& [d, n] : travel_difference) std::printf(" %lld: %zu", static_cast<long long>(d), n);
   std::printf("\n  vehicle-steps: ours %llu, CityFlow's %llu\n",
               static_cast<unsigned long long>(state.counters().vehicle_steps),
@@ -234,12 +236,9 @@ std::vector<SecondDigest> digests_of_our_hour(const std::string& dataset) {
   return out;
 }
 
-// The hour against CityFlow's own: every second must have CityFlow's vehicle count, and at least `bit_exact_seconds`
-// seconds every point CityFlow's to the last bit, the first difference no earlier than `first_difference_s`.
-// Measured 2026-12-22 and held at that level: the bits part where a lane link's points differ by one ulp, because
-// CityFlow reads the roadnet with rapidjson's default precision (docs/KERNEL.md); the target is all 3,600.
-void expect_cityflows_hour(const std::string& dataset, const std::string& reference, std::size_t bit_exact_seconds,
-                           long long first_difference_s) {
+// The hour against CityFlow's own: every second, every running vehicle's drivable, distance and speed CityFlow's to
+// the last bit (and so CityFlow's vehicle count).
+void expect_cityflows_hour(const std::string& dataset, const std::string& reference) {
   const std::vector<SecondDigest> ours = digests_of_our_hour(dataset);
   std::istringstream text(imin_test::read_data_file(reference));
   std::size_t seconds = 0, equal = 0, same_count = 0;
@@ -259,21 +258,21 @@ void expect_cityflows_hour(const std::string& dataset, const std::string& refere
       first_differing = t;
     }
   }
-  std::printf("%s, 3,600 s: %zu of %zu seconds with every point CityFlow's to the last bit (drivable, distance, "
-              "speed); %zu with CityFlow's vehicle count; first difference t = %lld\n",
-              dataset.c_str(), equal, seconds, same_count, first_differing);
+  std::printf(
+      "%s, 3,600 s: %zu of %zu seconds with every point CityFlow's to the last bit (drivable, distance, "
+      "speed); %zu with CityFlow's vehicle count; first difference t = %lld\n",
+      dataset.c_str(), equal, seconds, same_count, first_differing);
   EXPECT_EQ(seconds, 3600u);
   EXPECT_EQ(same_count, seconds);
-  EXPECT_GE(equal, bit_exact_seconds);
-  EXPECT_TRUE(first_differing < 0 || first_differing >= first_difference_s) << first_differing;
+  EXPECT_EQ(equal, seconds) << "first difference at t = " << first_differing << " s";
 }
 
-TEST(CityflowConformance, ExampleTheHourAgainstCityFlowsToTheLastBit) {
-  expect_cityflows_hour("cityflow_example", "cityflow_reference/example_1x1_digests_3600s.txt", 2884, 25);
+TEST(CityflowConformance, ExampleEveryPointOfTheHourIsCityFlowsToTheLastBit) {
+  expect_cityflows_hour("cityflow_example", "cityflow_reference/example_1x1_digests_3600s.txt");
 }
 
-TEST(CityflowConformance, Hangzhou4x4TheHourAgainstCityFlowsToTheLastBit) {
-  expect_cityflows_hour("hangzhou_4x4", "cityflow_reference/hangzhou_4x4_digests_3600s.txt", 760, 106);
+TEST(CityflowConformance, Hangzhou4x4EveryPointOfTheHourIsCityFlowsToTheLastBit) {
+  expect_cityflows_hour("hangzhou_4x4", "cityflow_reference/hangzhou_4x4_digests_3600s.txt");
 }
 
 // Hangzhou 4x4: CityFlow's aggregates of one hour, reproduced exactly (they are counts and a mean).
