@@ -9,12 +9,31 @@
 #include <string.h>
 
 /* imin-export: begin */
+/* e^y = 2^k e^r, k = round(y / ln 2), r = y - k ln 2 in two parts: tanh's and exp's shared reduction, as nn/
+   computes it. Returns e^r and writes k (two's complement) to *k_out. */
+static inline float imin_policy_exp_reduced(float y, uint32_t* k_out) {
+  uint32_t shifted_bits, magic_bits;
+  float shifted, k, r, q;
+  const float magic = 0x1.8p+23f;
+  shifted = y * 0x1.715476p+0f + magic;
+  k = shifted - magic;
+  r = (y - k * 0x1.62ep-1f) - k * 0x1.0bfbe8p-15f;
+  q = 0x1.6d10fcp-10f;
+  q = q * r + 0x1.120b62p-7f;
+  q = q * r + 0x1.55551ap-5f;
+  q = q * r + 0x1.5554dep-3f;
+  q = q * r + 0x1p-1f;
+  memcpy(&shifted_bits, &shifted, 4);
+  memcpy(&magic_bits, &magic, 4);
+  *k_out = shifted_bits - magic_bits;
+  return (r + 1.0f) + (r * r) * q;
+}
+
 /* tanh as nn/ computes it (nn::tanh_f32), operation for operation: with IEEE single precision and no
    fused multiply-add (-ffp-contract=off, GCC's default in ISO C modes) it gives nn/'s bits. */
 static inline float imin_policy_tanh(float x) {
-  uint32_t bits, magnitude_bits, magic_bits, two_k_bits;
-  float a, s, p, small, y, shifted, k, r, q, e_r, two_k, e, large, magnitude;
-  const float magic = 0x1.8p+23f;
+  uint32_t bits, magnitude_bits, k_bits, two_k_bits;
+  float a, s, p, small, y, e_r, two_k, e, large, magnitude;
   memcpy(&bits, &x, 4);
   magnitude_bits = bits & 0x7fffffffu;
   memcpy(&a, &magnitude_bits, 4);
@@ -28,18 +47,8 @@ static inline float imin_policy_tanh(float x) {
   small = a + (a * s) * p;
   y = a + a;
   y = 0x1.4p+4f < y ? 0x1.4p+4f : y;
-  shifted = y * 0x1.715476p+0f + magic;
-  k = shifted - magic;
-  r = (y - k * 0x1.62ep-1f) - k * 0x1.0bfbe8p-15f;
-  q = 0x1.6d10fcp-10f;
-  q = q * r + 0x1.120b62p-7f;
-  q = q * r + 0x1.55551ap-5f;
-  q = q * r + 0x1.5554dep-3f;
-  q = q * r + 0x1p-1f;
-  e_r = (r + 1.0f) + (r * r) * q;
-  memcpy(&two_k_bits, &shifted, 4);
-  memcpy(&magic_bits, &magic, 4);
-  two_k_bits = (two_k_bits - magic_bits + 127u) << 23;
+  e_r = imin_policy_exp_reduced(y, &k_bits);
+  two_k_bits = (k_bits + 127u) << 23;
   memcpy(&two_k, &two_k_bits, 4);
   e = e_r * two_k;
   large = 1.0f - 2.0f / (e + 1.0f);
@@ -53,23 +62,12 @@ static inline float imin_policy_tanh(float x) {
 /* e^x as nn/ computes it (nn::exp_f32, nn/src/exp_log_f32.cpp), operation for operation: tanh's reduction, and 2^k
    as two powers of two so that a subnormal result is rounded once. */
 static inline float imin_policy_exp(float x) {
-  uint32_t shifted_bits, magic_bits, biased, half, a_bits, b_bits;
-  float y, shifted, k, r, q, e_r, scale_a, scale_b;
-  const float magic = 0x1.8p+23f;
+  uint32_t k_bits, biased, half, a_bits, b_bits;
+  float y, e_r, scale_a, scale_b;
   y = 0x1.64p+6f < x ? 0x1.64p+6f : x;
   y = y < -0x1.ap+6f ? -0x1.ap+6f : y;
-  shifted = y * 0x1.715476p+0f + magic;
-  k = shifted - magic;
-  r = (y - k * 0x1.62ep-1f) - k * 0x1.0bfbe8p-15f;
-  q = 0x1.6d10fcp-10f;
-  q = q * r + 0x1.120b62p-7f;
-  q = q * r + 0x1.55551ap-5f;
-  q = q * r + 0x1.5554dep-3f;
-  q = q * r + 0x1p-1f;
-  e_r = (r + 1.0f) + (r * r) * q;
-  memcpy(&shifted_bits, &shifted, 4);
-  memcpy(&magic_bits, &magic, 4);
-  biased = shifted_bits - magic_bits + 256u;
+  e_r = imin_policy_exp_reduced(y, &k_bits);
+  biased = k_bits + 256u;
   half = biased >> 1;
   a_bits = (half - 1u) << 23;
   b_bits = (biased - half - 1u) << 23;
