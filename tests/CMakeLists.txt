@@ -40,9 +40,9 @@ imin_add_gtest(kernel_tests LABELS kernel LIBRARIES imin::kernel
   SOURCES kernel/canonical_hash_test.cpp kernel/random/philox_test.cpp kernel/random/random_stream_test.cpp
           kernel/random/samplers_test.cpp)
 
-# The kernel's private dynamics code (kernel/src), against ERKStep.
+# The kernel's private code (kernel/src): the dynamics against ERKStep, the drivers' discrete safe speed.
 imin_add_gtest(kernel_dynamics_tests LABELS kernel LIBRARIES imin::kernel
-  SOURCES kernel/dynamics/ideal_rk4_test.cpp)
+  SOURCES kernel/dynamics/ideal_rk4_test.cpp kernel/drivers/safe_speed_test.cpp)
 target_include_directories(kernel_dynamics_tests PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
 
 imin_add_gtest(kernel_spec_tests LABELS kernel LIBRARIES imin::kernel_spec nlohmann_json::nlohmann_json
