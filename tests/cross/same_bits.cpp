@@ -1,7 +1,8 @@
 // The same bits on every machine (docs/DETERMINISM.md): prints one line per run, `<run> <16 hex digits>`, for the
 // kernel's golden runs (the ring's noisy IDM expert, with ideal and lagged dynamics; the intersection; Hangzhou
 // 4x4's hour under CityFlow's current and 2019 rules; a ring driven by a float32 and by an int16 policy, both
-// sampling their Beta heads), then the trained-weight hash of a short GAIL run and the hash of its int16 export.
+// sampling their Beta heads), then the policy's and the whole trained state's hash after each iteration of a short
+// GAIL run (so a difference names the iteration it starts in) and the hash of its int16 export: 12 lines.
 // tests/cross/check_same_bits.cmake runs it on x86-64, under glibc's non-FMA paths, and built for aarch64 under
 // qemu-aarch64, and requires the same list from each. No GoogleTest: it must build with a cross compiler alone.
 #include <algorithm>
