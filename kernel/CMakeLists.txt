@@ -32,6 +32,7 @@ add_library(imin_kernel STATIC
   src/drivers/policy_driver.cpp
   src/drivers/policy_input.cpp
   src/scenarios/builtin_scenarios.cpp
+  src/scenarios/scenario_realisation.cpp
 )
 add_library(imin::kernel ALIAS imin_kernel)
 target_include_directories(imin_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -12,6 +12,7 @@ add_library(imin_learner STATIC
   src/export/quantization_check.cpp
   src/export/quantizer.cpp
   src/math/special_functions.cpp
+  src/methods/adversarial_options.cpp
   src/methods/behavioural_cloning.cpp
   src/methods/gail_trainer.cpp
   src/methods/imin_gail_trainer.cpp
@@ -20,11 +21,13 @@ add_library(imin_learner STATIC
   src/methods/method_kinds.cpp
   src/nets/discriminator.cpp
   src/nets/float_mlp.cpp
+  src/nets/gradient_penalty.cpp
   src/nets/indnet.cpp
   src/nets/trainable_mlp.cpp
   src/optim/adam.cpp
   src/optim/conjugate_gradient.cpp
   src/rl/advantage.cpp
+  src/rl/reward_scale.cpp
   src/rl/rollout.cpp
   src/rl/trpo.cpp
   src/rl/trpo_trainer.cpp

@@ -61,6 +61,7 @@ imin_add_gtest(learner_tests PRECOMPILED LABELS learner LIBRARIES imin::learner 
           learner/export/quantizer_bound_test.cpp
           learner/export/quantizer_test.cpp
           learner/math/special_functions_test.cpp
+          learner/methods/adversarial_options_test.cpp
           learner/methods/behavioural_cloning_test.cpp
           learner/methods/gail_trainer_test.cpp
           learner/methods/imin_gail_trainer_test.cpp
@@ -68,10 +69,12 @@ imin_add_gtest(learner_tests PRECOMPILED LABELS learner LIBRARIES imin::learner 
           learner/methods/method_kind_test.cpp
           learner/methods/method_test.cpp
           learner/nets/discriminator_test.cpp
+          learner/nets/gradient_penalty_test.cpp
           learner/nets/indnet_test.cpp
           learner/nets/trainable_mlp_test.cpp
           learner/optim/adam_test.cpp
           learner/rl/advantage_test.cpp
+          learner/rl/reward_scale_test.cpp
           learner/rl/rollout_test.cpp
           learner/rl/trpo_properties_test.cpp
           learner/rl/trpo_test.cpp
@@ -226,7 +229,8 @@ imin_add_gtest(kernel_sim_tests PRECOMPILED LABELS kernel LIBRARIES imin::kernel
   SOURCES kernel/sim/cityflow_conformance_test.cpp kernel/sim/simulator_test.cpp kernel/sim/allocation_test.cpp
           kernel/sim/physics_test.cpp kernel/sim/model_builder_test.cpp
           kernel/sim/golden_runs_test.cpp kernel/sim/la_floor_test.cpp kernel/sim/policy_driver_test.cpp
-          kernel/sim/idm_driver_test.cpp kernel/sim/state_digester_test.cpp)
+          kernel/sim/idm_driver_test.cpp kernel/sim/state_digester_test.cpp
+          kernel/scenarios/scenario_realisation_test.cpp)
 
 imin_add_gtest(nn_tests LABELS nn LIBRARIES imin::nn
   SOURCES nn/activation_test.cpp nn/c_export_test.cpp nn/mlp_test.cpp nn/model_file_test.cpp nn/tanh_f32_test.cpp

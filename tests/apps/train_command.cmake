@@ -13,7 +13,7 @@ if(NOT output MATCHES "iteration 2/2  return [-0-9.]+  reward [-0-9.]+  d_expert
   message(FATAL_ERROR "gail's iteration lines: ${output}")
 endif()
 file(READ "${w}/a.imn.train.log" log)
-if(NOT log MATCHES "^imin-train-log 1\nmethod gail\nscenario ring\nseed 1\nscenario_seed 0\nexpert [^\n]*/sparse.csv\nexpert_hash [0-9a-f]+\n" OR
+if(NOT log MATCHES "^imin-train-log 1\nmethod gail\nscenario ring\nseed 1\nscenario_seed 0\nrealisation 0\nexpert [^\n]*/sparse.csv\nexpert_hash [0-9a-f]+\n" OR
    NOT log MATCHES "\niterations 2\nthreads 1\n" OR NOT log MATCHES "\niteration 2 return [-0-9.e]+ reward ")
   message(FATAL_ERROR "train.log: ${log}")
 endif()
@@ -38,6 +38,23 @@ endif()
 file(SHA256 "${w}/d.imn" hd)
 if(hd STREQUAL ha)
   message(FATAL_ERROR "--discriminator-epochs 1 --discriminator-lr 1e-4 wrote the default run's bytes")
+endif()
+# So are issue 27's remedies: each recorded, and together they change the model.
+run_imin(0 train --method gail --scenario ring --expert "${w}/expert" --seed 1 --iterations 2 --discriminator-steps 4
+         --discriminator-batch 64 --discriminator-replay 2 --gradient-penalty 10 --observation-matched --sighted-rewards
+         --logit-reward --warm-start-epochs 2 --policy-steps 2 --out "${w}/remedies.imn")
+file(READ "${w}/remedies.imn.train.log" rlog)
+foreach(line "discriminator-steps 4" "discriminator-batch 64" "discriminator-replay 2" "discriminator-freeze off"
+             "gradient-penalty 10" "wasserstein-critic 0" "policy-steps 2" "bootstrap-exits 0" "observation-matched 1"
+             "sighted-rewards 1" "logit-reward 1" "warm-start-epochs 2" "cameras points:0,57.5,115,172.5")
+  string(FIND "${rlog}" "\n${line}\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "train.log lacks '${line}': ${rlog}")
+  endif()
+endforeach()
+file(SHA256 "${w}/remedies.imn" hremedies)
+if(hremedies STREQUAL ha)
+  message(FATAL_ERROR "the remedies wrote the default run's bytes")
 endif()
 # Every method: same seed same bytes, another seed other bytes, resumed equals uninterrupted.
 function(check_method method iterations first extension)

@@ -17,6 +17,13 @@ void add_scenario_options(CLI::App& command, RunSpec& spec, ScenarioRole role) {
     command.add_option("--scenario-seed", spec.seed, "The scenario's seed, as the expert was made")->default_str("0");
   }
   command
+      .add_option("--realisation", spec.realisation,
+                  role == ScenarioRole::simulated
+                      ? "0: the scenario as given; k >= 1: a tuning realisation of the same traffic (flows of one "
+                        "departure k x 600 s earlier, periodic flows at seeded phases)"
+                      : "The realisation of the scenario the expert was made on (0: the scenario as given)")
+      ->default_str("0");
+  command
       .add_option("--cityflow-version", spec.cityflow_version,
                   "CityFlow's rules for the cityflow driver and CityFlow scenarios: current (CityFlow 81ee0f4) "
                   "or 2019 (the pre-release build that made the paper's LA and Hangzhou data)")

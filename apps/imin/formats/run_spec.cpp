@@ -6,6 +6,7 @@
 #include "formats/krauss_model_file.hpp"
 #include "kernel/canonical_hash.hpp"
 #include "kernel/scenarios/builtin_scenarios.hpp"
+#include "kernel/scenarios/scenario_realisation.hpp"
 #include "kernel/spec/cityflow_scenario.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
 #include "learner/methods/krauss_calibration.hpp"
@@ -77,7 +78,7 @@ Expected<PreparedRun> prepare_run(const RunSpec& spec) {
   PreparedRun run;
   Expected<kernel::spec::ScenarioSpec> scenario = kernel::spec::load_scenario(spec.scenario);
   if (!scenario.ok()) return scenario.error();
-  run.scenario = std::move(scenario).value();
+  run.scenario = kernel::scenario_realisation(std::move(scenario).value(), spec.realisation);
   kernel::ModelOptions options;
   if (!parse_driver(spec.driver, &options.driver)) {
     return Error{"--driver " + spec.driver + ": unknown driver; expected one of " + driver_names()};
@@ -157,6 +158,7 @@ std::vector<std::pair<std::string, std::string>> run_spec_fields(const RunSpec& 
   return {{"scenario", spec.scenario},
           {"driver", spec.driver},
           {"seed", std::to_string(spec.seed)},
+          {"realisation", std::to_string(spec.realisation)},
           {"duration_s", format_double(spec.duration_s)},
           {"cameras", spec.cameras.empty() ? "default" : spec.cameras},
           {"dynamics", spec.dynamics},
@@ -178,6 +180,8 @@ bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string
     spec.driver = value;
   else if (key == "seed")
     return parse_unsigned(value, &spec.seed);
+  else if (key == "realisation")
+    return parse_unsigned(value, &spec.realisation);
   else if (key == "duration_s")
     return parse_double(value, &spec.duration_s);
   else if (key == "cameras")

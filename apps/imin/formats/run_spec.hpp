@@ -20,8 +20,9 @@ struct RunSpec {
   std::string scenario;
   std::string driver = "cityflow";
   std::uint64_t seed = 0;
-  double duration_s = 0.0;  // 0: the scenario's default (300 s built-in, 3600 s from files)
-  std::string cameras;      // empty: the scenario's default (ring: its four points; else signals)
+  std::uint32_t realisation = 0;  // 0: the scenario as given; k >= 1: a tuning realisation (scenario_realisation.hpp)
+  double duration_s = 0.0;        // 0: the scenario's default (300 s built-in, 3600 s from files)
+  std::string cameras;            // empty: the scenario's default (ring: its four points; else signals)
   std::string dynamics = "ideal";
   std::string cityflow_version = "current";  // current (CityFlow 81ee0f4) or 2019 (the build of the paper's data)
   std::uint32_t substeps = 0;

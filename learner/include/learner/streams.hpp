@@ -20,6 +20,9 @@ inline constexpr std::uint64_t kValueShuffle = 0x7473'6875'6666'0004ull;  // "ts
 inline constexpr std::uint64_t kDiscriminatorInit = 0x7464'6973'6372'0005ull;     // "tdiscr", 5
 inline constexpr std::uint64_t kDiscriminatorShuffle = 0x7464'6973'6372'0006ull;  // "tdiscr", 6
 
+// The adversarial methods' behavioural-cloning warm start (methods/adversarial_options.cpp): its minibatch order.
+inline constexpr std::uint64_t kWarmStartShuffle = 0x7477'6172'6d73'0007ull;  // "twarms", 7
+
 // InDNet (nets/indnet.cpp, methods/imin_gail_trainer.cpp, data/interpolator_pretraining.cpp): the interpolator's
 // and the discriminator module's initial weights, ImIn-GAIL's minibatch order and the pretraining's.
 inline constexpr std::uint64_t kInterpolatorInit = 0x696e'646e'6574'0001ull;         // "indnet", 1

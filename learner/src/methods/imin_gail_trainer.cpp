@@ -30,7 +30,8 @@ ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions opt
     // Algorithm 1: the rewards come from the discriminator as it is; InDNet learns from these rollouts after the
     // TRPO step.
     last_points_ = generated_driving_points(b);
-    b.rewards = gail_rewards(net_.discriminator(), last_points_);
+    MlpCache cache;
+    b.rewards = adversarial_rewards(net_.discriminator().forward(last_points_, &cache), b, options_.adversarial);
     last_batch_ = b;
   });
 }
@@ -56,7 +57,8 @@ ImInGailReport ImInGailTrainer::step() {
   const std::uint64_t start = hal::monotonic_ns();
   const InterpolationSet examples = downsample(last_batch_, last_points_, options_.indnet.gap_input);
   report.examples = examples.size();
-  report.indnet = train_indnet(net_, interpolator_adam_, discriminator_adam_, last_points_, examples,
+  report.indnet = train_indnet(net_, interpolator_adam_, discriminator_adam_,
+                               generated_class(last_points_, last_batch_, options_.adversarial), examples,
                                gaps_.queries.inputs, expert_points_, options_.indnet, shuffle_);
   report.seconds_indnet = static_cast<double>(hal::monotonic_ns() - start) * 1e-9;
   last_batch_ = RolloutBatch{};
@@ -148,7 +150,9 @@ kernel::Expected<std::unique_ptr<Method>> make_imin_gail(const MethodSetup& setu
   options.indnet.discrimination_into_interpolator = !s.flag("stop-discrimination-gradient");
   options.indnet.epochs = s.integer("indnet-epochs");
   options.indnet.adam.learning_rate = s.number("indnet-lr");
+  options.adversarial = adversarial_options(setup);
   auto method = std::make_unique<ImInGailTrainer>(*setup.model, options, setup.expert);
+  if (kernel::Expected<void> started = warm_start(*method, setup); !started.ok()) return started.error();
   if (setup.start_interpolator != nullptr) {
     if (kernel::Expected<void> started = method->start_from_interpolator(*setup.start_interpolator); !started.ok()) {
       return started.error();

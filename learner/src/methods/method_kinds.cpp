@@ -20,6 +20,53 @@ constexpr double kPositive = std::numeric_limits<double>::min();
 
 const MethodOption kRollouts = {"rollouts", "Rollouts per iteration", Type::integer, 1, 1, 1024, "1"};
 
+// The remedies of issue 27 both adversarial methods take (adversarial_options.hpp, trpo.hpp); each off by default.
+std::vector<MethodOption> adversarial_options() {
+  return {{"policy-steps", "TRPO steps per rollout batch, each within the KL bound (DESIGN.md: 1)", Type::integer, 1, 1,
+           100, "1"},
+          {"bootstrap-exits",
+           "value an exit as the value at the trajectory's last point, not 0 (a fix of the survival bias)", Type::flag,
+           0, 0, 1, ""},
+          {"observation-matched", "the discriminator's generated class: the points the expert's cameras would see",
+           Type::flag, 0, 0, 1, ""},
+          {"sighted-rewards", "reward the policy at the points the expert's cameras would see only (0 elsewhere)",
+           Type::flag, 0, 0, 1, ""},
+          {"logit-reward", "reward log D - log(1 - D) (AIRL's form) instead of -log(1 - D)", Type::flag, 0, 0, 1, ""},
+          {"warm-start-epochs", "behavioural-cloning epochs on the expert's points before the first iteration",
+           Type::integer, 0, 0, 10000, "0"}};
+}
+
+// GAIL's discriminator schedule and loss.
+std::vector<MethodOption> discriminator_options() {
+  return {
+      {"discriminator-epochs", "GAIL: discriminator epochs per iteration (DESIGN.md: 10; 0 freezes it)", Type::integer,
+       10, 0, 1000, "10"},
+      {"discriminator-lr", "GAIL: the discriminator's Adam learning rate (DESIGN.md: 1e-3)", Type::number, 1e-3,
+       kPositive, kNoLimit, "0.001"},
+      {"discriminator-steps", "GAIL: exactly this many discriminator Adam steps per iteration (0: by the epochs)",
+       Type::integer, 0, 0, 1000000, "0"},
+      {"discriminator-batch", "GAIL: generated samples per discriminator step, each paired with an expert one",
+       Type::integer, 32, 1, 1000000, "32"},
+      {"discriminator-replay", "GAIL: the discriminator learns from the generated points of this many last rounds",
+       Type::integer, 1, 1, 64, "1"},
+      {"discriminator-freeze", "GAIL: skip the discriminator's round when it starts with both accuracies at least this",
+       Type::number, 2.0, 0.5, 1.0, "off"},
+      {"discriminator-entropy", "GAIL: minus this times the mean entropy of D in its loss (baselines: 0.001)",
+       Type::number, 0.0, 0.0, kNoLimit, "0"},
+      {"gradient-penalty", "GAIL: plus this times the mean (|grad D| - 1)^2 at interpolates (DAC: 10)", Type::number,
+       0.0, 0.0, kNoLimit, "0"},
+      {"wasserstein-critic",
+       "GAIL: a WGAN critic instead of the cross-entropy, its score the reward scaled by its running deviation",
+       Type::flag, 0, 0, 1, ""}};
+}
+
+template <class... Lists>
+std::vector<MethodOption> joined(Lists... lists) {
+  std::vector<MethodOption> out;
+  (out.insert(out.end(), lists.begin(), lists.end()), ...);
+  return out;
+}
+
 MethodTable make_builtin_methods() {
   MethodTable table;
   table.push_back({.name = "cfm-rs",
@@ -52,23 +99,19 @@ MethodTable make_builtin_methods() {
                    .budget = ExperimentBudget::bc_epochs,
                    .relative_cost = 1e-4,
                    .make = make_bc});
-  table.push_back({.name = "gail",
-                   .title = "GAIL",
-                   .summary = "generative adversarial imitation with TRPO on the expert's points",
-                   .unit = "iteration",
-                   .trains = Trains::policy,
-                   .two_step = true,
-                   .default_iterations = 100,
-                   .budget = ExperimentBudget::adversarial,
-                   .relative_cost = 3.5e-3,
-                   .options = {kRollouts,
-                               {"discriminator-epochs",
-                                "GAIL: discriminator epochs per iteration (DESIGN.md: 10; 0 "
-                                "freezes it)",
-                                Type::integer, 10, 0, 1000, "10"},
-                               {"discriminator-lr", "GAIL: the discriminator's Adam learning rate (DESIGN.md: 1e-3)",
-                                Type::number, 1e-3, kPositive, kNoLimit, "0.001"}},
-                   .make = make_gail});
+  table.push_back(
+      {.name = "gail",
+       .title = "GAIL",
+       .summary = "generative adversarial imitation with TRPO on the expert's points",
+       .unit = "iteration",
+       .trains = Trains::policy,
+       .needs_cameras = true,  // observation matching sees the rollouts as the expert's cameras did
+       .two_step = true,
+       .default_iterations = 100,
+       .budget = ExperimentBudget::adversarial,
+       .relative_cost = 3.5e-3,
+       .options = joined(std::vector<MethodOption>{kRollouts}, discriminator_options(), adversarial_options()),
+       .make = make_gail});
   table.push_back(
       {.name = "imin-gail",
        .title = "ImIn-GAIL",
@@ -80,22 +123,25 @@ MethodTable make_builtin_methods() {
        .default_iterations = 100,
        .budget = ExperimentBudget::adversarial,
        .relative_cost = 5e-3,
-       .options = {kRollouts,
-                   {"lambda", "imin-gail: the weight of L_INT in InDNet's loss", Type::number, 0.5, 0.0, 1.0, "0.5"},
-                   {"gap-input", "imin-gail: give the interpolator t_e - t_s too", Type::flag, 0, 0, 1, ""},
-                   {"no-observed-expert",
-                    "imin-gail: keep the observed sparse points out of the expert class (interpolated points only)",
-                    Type::flag, 0, 0, 1, ""},
-                   {"observed-share",
-                    "imin-gail: the share of each expert minibatch taken from the observed points (default: pooled "
-                    "with the interpolated ones, in proportion to their counts)",
-                    Type::number, -1.0, 0.0, 1.0, "pooled"},
-                   {"stop-discrimination-gradient",
-                    "imin-gail: L_D does not train the interpolator (the ablation of the paper's joint training)",
-                    Type::flag, 0, 0, 1, ""},
-                   {"indnet-epochs", "imin-gail: InDNet epochs per iteration", Type::integer, 10, 0, 1000, "10"},
-                   {"indnet-lr", "imin-gail: InDNet's Adam learning rate", Type::number, 1e-4, kPositive, kNoLimit,
-                    "0.0001"}},
+       .options = joined(
+           std::vector<MethodOption>{
+               kRollouts,
+               {"lambda", "imin-gail: the weight of L_INT in InDNet's loss", Type::number, 0.5, 0.0, 1.0, "0.5"},
+               {"gap-input", "imin-gail: give the interpolator t_e - t_s too", Type::flag, 0, 0, 1, ""},
+               {"no-observed-expert",
+                "imin-gail: keep the observed sparse points out of the expert class (interpolated points only)",
+                Type::flag, 0, 0, 1, ""},
+               {"observed-share",
+                "imin-gail: the share of each expert minibatch taken from the observed points (default: pooled "
+                "with the interpolated ones, in proportion to their counts)",
+                Type::number, -1.0, 0.0, 1.0, "pooled"},
+               {"stop-discrimination-gradient",
+                "imin-gail: L_D does not train the interpolator (the ablation of the paper's joint training)",
+                Type::flag, 0, 0, 1, ""},
+               {"indnet-epochs", "imin-gail: InDNet epochs per iteration", Type::integer, 10, 0, 1000, "10"},
+               {"indnet-lr", "imin-gail: InDNet's Adam learning rate", Type::number, 1e-4, kPositive, kNoLimit,
+                "0.0001"}},
+           adversarial_options()),
        .make = make_imin_gail});
   return table;
 }

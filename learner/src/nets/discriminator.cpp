@@ -4,6 +4,8 @@
 
 #include "elementary/activations.hpp"
 #include "elementary/exponential.hpp"
+#include "kernel/random/samplers.hpp"
+#include "learner/nets/gradient_penalty.hpp"
 #include "learner/optim/shuffle.hpp"
 
 namespace learner {
@@ -53,12 +55,64 @@ double discriminator_loss(const TrainableMlp& discriminator, const Discriminator
   return total / n;
 }
 
+double discriminator_loss(const TrainableMlp& discriminator, const DiscriminatorBatch& batch,
+                          const DiscriminatorRegularisers& regularisers, Eigen::VectorXd* gradient, MlpCache* scratch) {
+  const bool plain = regularisers.objective == DiscriminatorObjective::cross_entropy &&
+                     regularisers.entropy_bonus == 0.0 && regularisers.gradient_penalty == 0.0;
+  if (plain) return discriminator_loss(discriminator, batch, gradient, scratch);
+  MlpCache local;
+  MlpCache& cache = scratch != nullptr ? *scratch : local;
+  const Eigen::MatrixXd& z = discriminator.forward(batch.inputs, &cache);
+  const Eigen::Index n = z.cols();
+  double experts = 0.0;
+  for (const double y : batch.labels) experts += y;
+  const double generated = static_cast<double>(n) - experts;
+  double total = 0.0;
+  Eigen::MatrixXd d_z(1, gradient != nullptr ? n : 0);
+  const double c = regularisers.entropy_bonus;
+  for (Eigen::Index s = 0; s < n; ++s) {
+    const double y = batch.labels[static_cast<std::size_t>(s)];
+    const double zs = z(0, s);
+    double loss = 0.0, slope = 0.0;
+    if (regularisers.objective == DiscriminatorObjective::cross_entropy) {
+      loss = (y * elementary::softplus(-zs) + (1.0 - y) * elementary::softplus(zs)) / static_cast<double>(n);
+      slope = (elementary::sigmoid(zs) - y) / static_cast<double>(n);
+    } else if (y > 0.5) {  // the critic: mean generated score - mean expert score
+      loss = -zs / std::max(experts, 1.0);
+      slope = -1.0 / std::max(experts, 1.0);
+    } else {
+      loss = zs / std::max(generated, 1.0);
+      slope = 1.0 / std::max(generated, 1.0);
+    }
+    if (c != 0.0) {
+      // H(p) = p softplus(-z) + (1 - p) softplus(z) for p = sigmoid(z); dH/dz = -z p (1 - p).
+      const double p = elementary::sigmoid(zs);
+      loss -= c * (p * elementary::softplus(-zs) + (1.0 - p) * elementary::softplus(zs)) / static_cast<double>(n);
+      slope += c * zs * p * (1.0 - p) / static_cast<double>(n);
+    }
+    total += loss;
+    if (gradient != nullptr) d_z(0, s) = slope;
+  }
+  if (gradient != nullptr) discriminator.backward(cache, d_z, gradient);
+  if (regularisers.gradient_penalty != 0.0 && batch.interpolates.cols() > 0) {
+    total += regularisers.gradient_penalty *
+             input_gradient_penalty(discriminator, batch.interpolates, regularisers.gradient_penalty, gradient);
+  }
+  return total;
+}
+
 std::vector<double> discriminator_probabilities(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs) {
   MlpCache cache;
   const Eigen::MatrixXd& z = discriminator.forward(inputs, &cache);
   std::vector<double> d(static_cast<std::size_t>(z.cols()));
   for (Eigen::Index s = 0; s < z.cols(); ++s) d[static_cast<std::size_t>(s)] = elementary::sigmoid(z(0, s));
   return d;
+}
+
+std::vector<double> logit_rewards(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs) {
+  MlpCache cache;
+  const Eigen::MatrixXd& z = discriminator.forward(inputs, &cache);
+  return std::vector<double>(z.data(), z.data() + z.cols());
 }
 
 std::vector<double> gail_rewards(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs) {
@@ -71,40 +125,71 @@ std::vector<double> gail_rewards(const TrainableMlp& discriminator, const Eigen:
   return r;
 }
 
+void discriminator_accuracies(const TrainableMlp& discriminator, const Eigen::MatrixXd& expert,
+                              const Eigen::MatrixXd& generated, double* expert_accuracy, double* generated_accuracy) {
+  double ignored = 0.0;
+  class_loss(discriminator, expert, 1.0, &ignored, expert_accuracy);
+  class_loss(discriminator, generated, 0.0, &ignored, generated_accuracy);
+}
+
 DiscriminatorReport train_discriminator(TrainableMlp& discriminator, Adam& adam, const Eigen::MatrixXd& expert,
                                         const Eigen::MatrixXd& generated, int epochs, int minibatch,
+                                        kernel::random::RandomStream& shuffle) {
+  DiscriminatorSchedule schedule;
+  schedule.epochs = epochs;
+  schedule.minibatch = minibatch;
+  return train_discriminator(discriminator, adam, expert, generated, schedule, shuffle);
+}
+
+DiscriminatorReport train_discriminator(TrainableMlp& discriminator, Adam& adam, const Eigen::MatrixXd& expert,
+                                        const Eigen::MatrixXd& generated, const DiscriminatorSchedule& schedule,
                                         kernel::random::RandomStream& shuffle) {
   DiscriminatorReport report;
   const std::size_t n_g = static_cast<std::size_t>(generated.cols());
   const std::size_t n_e = static_cast<std::size_t>(expert.cols());
   if (n_g == 0 || n_e == 0) return report;
-  const std::size_t size = static_cast<std::size_t>(std::max(minibatch, 1));
+  const std::size_t size = static_cast<std::size_t>(std::max(schedule.minibatch, 1));
+  const std::size_t per_cycle = (n_g + size - 1) / size;
+  const std::uint64_t steps = schedule.steps > 0 ? static_cast<std::uint64_t>(schedule.steps)
+                                                 : static_cast<std::uint64_t>(std::max(schedule.epochs, 0)) * per_cycle;
+  const bool penalty = schedule.regularisers.gradient_penalty != 0.0;
   std::vector<std::size_t> g_order = identity_order(n_g), e_order = identity_order(n_e);
   shuffle_in_place(e_order, shuffle);
-  std::size_t e_at = 0;
+  std::size_t e_at = 0, g_at = n_g;
   DiscriminatorBatch batch;
   MlpCache cache;
   Eigen::VectorXd gradient(static_cast<Eigen::Index>(discriminator.parameter_count()));
-  for (int epoch = 0; epoch < epochs; ++epoch) {
-    shuffle_in_place(g_order, shuffle);
-    for (std::size_t start = 0; start < n_g; start += size) {
-      const std::size_t m = std::min(size, n_g - start);
-      batch.inputs.resize(generated.rows(), static_cast<Eigen::Index>(2 * m));
-      batch.labels.assign(2 * m, 0.0);
-      for (std::size_t k = 0; k < m; ++k) {
-        batch.inputs.col(static_cast<Eigen::Index>(k)) = generated.col(static_cast<Eigen::Index>(g_order[start + k]));
-        if (e_at == n_e) {  // the expert cycle starts again, in a new order
-          shuffle_in_place(e_order, shuffle);
-          e_at = 0;
-        }
-        batch.inputs.col(static_cast<Eigen::Index>(m + k)) = expert.col(static_cast<Eigen::Index>(e_order[e_at++]));
-        batch.labels[m + k] = 1.0;
-      }
-      gradient.setZero();
-      discriminator_loss(discriminator, batch, &gradient, &cache);
-      adam.step(discriminator.parameters(), gradient);
-      ++report.steps;
+  for (std::uint64_t step = 0; step < steps; ++step) {
+    if (g_at == n_g) {  // a new cycle of the generated samples, in a new order
+      shuffle_in_place(g_order, shuffle);
+      g_at = 0;
     }
+    const std::size_t m = std::min(size, n_g - g_at);
+    batch.inputs.resize(generated.rows(), static_cast<Eigen::Index>(2 * m));
+    batch.labels.assign(2 * m, 0.0);
+    for (std::size_t k = 0; k < m; ++k) {
+      batch.inputs.col(static_cast<Eigen::Index>(k)) = generated.col(static_cast<Eigen::Index>(g_order[g_at + k]));
+      if (e_at == n_e) {  // the expert cycle starts again, in a new order
+        shuffle_in_place(e_order, shuffle);
+        e_at = 0;
+      }
+      batch.inputs.col(static_cast<Eigen::Index>(m + k)) = expert.col(static_cast<Eigen::Index>(e_order[e_at++]));
+      batch.labels[m + k] = 1.0;
+    }
+    g_at += m;
+    if (penalty) {
+      batch.interpolates.resize(generated.rows(), static_cast<Eigen::Index>(m));
+      for (std::size_t k = 0; k < m; ++k) {
+        const double u = kernel::random::uniform01(shuffle);
+        const auto e = batch.inputs.col(static_cast<Eigen::Index>(m + k));
+        batch.interpolates.col(static_cast<Eigen::Index>(k)) =
+            e + u * (batch.inputs.col(static_cast<Eigen::Index>(k)) - e);
+      }
+    }
+    gradient.setZero();
+    discriminator_loss(discriminator, batch, schedule.regularisers, &gradient, &cache);
+    adam.step(discriminator.parameters(), gradient);
+    ++report.steps;
   }
   double loss_e = 0.0, loss_g = 0.0;
   class_loss(discriminator, expert, 1.0, &loss_e, &report.expert_accuracy);

@@ -23,6 +23,17 @@ void advantages_of(const TrainableMlp& value, const RolloutBatch& batch, const T
   const Eigen::MatrixXd& values = value.forward(batch.observations, scratch != nullptr ? scratch : &local);
   MlpCache boot_cache;
   const Eigen::MatrixXd bootstrap = value.forward(batch.bootstrap_observations, &boot_cache);
+  MlpCache last_cache;  // with bootstrapped exits: the value at each trajectory's last point
+  Eigen::MatrixXd last_values;
+  if (options.bootstrap_exits && !batch.trajectories.empty()) {
+    Eigen::MatrixXd last(batch.observations.rows(), static_cast<Eigen::Index>(batch.trajectories.size()));
+    for (std::size_t t = 0; t < batch.trajectories.size(); ++t) {
+      const Trajectory& trajectory = batch.trajectories[t];
+      last.col(static_cast<Eigen::Index>(t)) =
+          batch.observations.col(static_cast<Eigen::Index>(trajectory.first + trajectory.count - 1));
+    }
+    last_values = value.forward(last, &last_cache);
+  }
   advantages->assign(batch.samples(), 0.0);
   value_targets->assign(batch.samples(), 0.0);
   std::vector<double> rewards, v;
@@ -33,8 +44,11 @@ void advantages_of(const TrainableMlp& value, const RolloutBatch& batch, const T
     v.resize(trajectory.count);
     for (std::size_t k = 0; k < trajectory.count; ++k)
       v[k] = values(0, static_cast<Eigen::Index>(trajectory.first + k));
-    const Advantages a = generalized_advantages(rewards, v, trajectory.end, bootstrap(0, static_cast<Eigen::Index>(t)),
-                                                options.gamma, options.lambda);
+    const bool exit_bootstrapped = options.bootstrap_exits && trajectory.end == TrajectoryEnd::exit;
+    const Advantages a = generalized_advantages(
+        rewards, v, exit_bootstrapped ? TrajectoryEnd::time_limit : trajectory.end,
+        exit_bootstrapped ? last_values(0, static_cast<Eigen::Index>(t)) : bootstrap(0, static_cast<Eigen::Index>(t)),
+        options.gamma, options.lambda);
     for (std::size_t k = 0; k < trajectory.count; ++k) {
       (*advantages)[trajectory.first + k] = a.advantage[k];
       (*value_targets)[trajectory.first + k] = a.value_target[k];
@@ -118,47 +132,63 @@ TrpoReport trpo_update(TrainableMlp& policy, TrainableMlp& value, Adam& value_ad
   const std::vector<BetaParams> old = beta_params_of(cache);
   std::vector<double> old_log_prob(n);
   for (std::size_t s = 0; s < n; ++s) old_log_prob[s] = beta_log_prob(old[s], batch.actions[s]);
-  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy.parameter_count()));
-  const double surrogate_before =
-      surrogate_of_forward(policy, cache, batch.actions, old_log_prob, advantages, &gradient);
-  const auto fisher = [&](const Eigen::VectorXd& v) {
-    return fisher_vector_product(policy, cache, v, options.cg_damping);
-  };
-  const ConjugateGradientResult solved = conjugate_gradient(fisher, gradient, options.cg_iterations);
-  report.cg_residual = solved.residual_norm;
-  // s^T F s = s^T (g - r) from CG's own residual: no eleventh product.
-  const double half_curvature = 0.5 * (solved.x.dot(gradient) - solved.x.dot(solved.residual));
-  if (time_it) {
-    report.seconds_fvp_cg = seconds_since(clock);
-    clock = hal::monotonic_ns();
-  }
-  const Eigen::VectorXd before = policy.parameters();
+  std::vector<BetaParams> step_start = old;  // the policy where this step starts (its KL bound's reference)
+  Eigen::VectorXd gradient(static_cast<Eigen::Index>(policy.parameter_count()));
   MlpCache& trial = w.trial;  // every pass of the line search reuses this memory
-  if (half_curvature > 0.0 && std::isfinite(half_curvature)) {
-    const Eigen::VectorXd full_step = solved.x * std::sqrt(options.max_kl / half_curvature);
-    double fraction = 1.0;
-    for (int k = 0; k <= options.line_search_halvings; ++k, fraction *= 0.5) {
-      policy.parameters() = before + fraction * full_step;
-      policy.forward(batch.observations, &trial);
-      const double surrogate = surrogate_of_forward(policy, trial, batch.actions, old_log_prob, advantages, nullptr);
-      const double kl = mean_beta_kl_of_outputs(trial.output, old);
-      report.line_search_steps = k + 1;
-      if (surrogate - surrogate_before > options.min_surrogate_gain && kl <= options.max_kl &&
-          std::isfinite(surrogate)) {
-        report.accepted = true;
-        report.kl = kl;
-        report.surrogate_gain = surrogate - surrogate_before;
-        break;
+  bool last_accepted = false;
+  double surrogate_first = 0.0;
+  for (int step = 0; step < std::max(options.policy_steps, 1); ++step) {
+    if (step > 0) {
+      if (!last_accepted) break;  // the surrogate cannot rise from here: the next step would be the same search
+      policy.forward(batch.observations, &cache);
+      step_start = beta_params_of(cache);
+    }
+    gradient.setZero();
+    const double surrogate_before =
+        surrogate_of_forward(policy, cache, batch.actions, old_log_prob, advantages, &gradient);
+    if (step == 0) surrogate_first = surrogate_before;
+    const auto fisher = [&](const Eigen::VectorXd& v) {
+      return fisher_vector_product(policy, cache, v, options.cg_damping);
+    };
+    const ConjugateGradientResult solved = conjugate_gradient(fisher, gradient, options.cg_iterations);
+    report.cg_residual = solved.residual_norm;
+    // s^T F s = s^T (g - r) from CG's own residual: no eleventh product.
+    const double half_curvature = 0.5 * (solved.x.dot(gradient) - solved.x.dot(solved.residual));
+    if (time_it) {
+      report.seconds_fvp_cg += seconds_since(clock);
+      clock = hal::monotonic_ns();
+    }
+    const Eigen::VectorXd before = policy.parameters();
+    last_accepted = false;
+    if (half_curvature > 0.0 && std::isfinite(half_curvature)) {
+      const Eigen::VectorXd full_step = solved.x * std::sqrt(options.max_kl / half_curvature);
+      double fraction = 1.0;
+      for (int k = 0; k <= options.line_search_halvings; ++k, fraction *= 0.5) {
+        policy.parameters() = before + fraction * full_step;
+        policy.forward(batch.observations, &trial);
+        const double surrogate = surrogate_of_forward(policy, trial, batch.actions, old_log_prob, advantages, nullptr);
+        const double kl = mean_beta_kl_of_outputs(trial.output, step_start);
+        ++report.line_search_steps;
+        if (surrogate - surrogate_before > options.min_surrogate_gain && kl <= options.max_kl &&
+            std::isfinite(surrogate)) {
+          last_accepted = true;
+          report.accepted = true;
+          ++report.policy_steps_accepted;
+          report.surrogate_gain = surrogate - surrogate_first;
+          report.kl = step == 0 ? kl : mean_beta_kl_of_outputs(trial.output, old);
+          break;
+        }
       }
     }
+    if (!last_accepted) policy.parameters() = before;  // exactly the weights the step started from
+    if (time_it) {
+      report.seconds_line_search += seconds_since(clock);
+      clock = hal::monotonic_ns();
+    }
   }
-  if (!report.accepted) policy.parameters() = before;  // exactly the old weights
-  for (const BetaParams& p : beta_params_of(report.accepted ? trial : cache)) report.entropy += beta_entropy(p);
+  // The final weights' forward pass: the accepted trial, or (after a refused step, or none) the cache.
+  for (const BetaParams& p : beta_params_of(last_accepted ? trial : cache)) report.entropy += beta_entropy(p);
   report.entropy /= static_cast<double>(n);
-  if (time_it) {
-    report.seconds_line_search = seconds_since(clock);
-    clock = hal::monotonic_ns();
-  }
 
   // The value fit: Adam over shuffled minibatches.
   MlpCache& minibatch_cache = w.minibatch;

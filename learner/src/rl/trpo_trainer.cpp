@@ -63,6 +63,15 @@ TrpoIterationReport TrpoTrainer::iterate() {
   return report;
 }
 
+kernel::Expected<void> TrpoTrainer::start_policy_from(const TrainableMlp& policy) {
+  if (iteration_ != 0) return kernel::Error{"the policy can be replaced before the first iteration only"};
+  if (const std::string why = layer_mismatch(policy, policy_, "policy"); !why.empty()) {
+    return kernel::Error{"the starting policy does not fit: " + why};
+  }
+  policy_ = policy;
+  return {};
+}
+
 Checkpoint TrpoTrainer::checkpoint() const {
   Checkpoint c;
   c.method = "trpo";

@@ -1,6 +1,7 @@
 // GAIL end to end on the ring: imitating the dense IDM expert brings the policy's trajectories closer to the
 // expert's (RMSE of position against the untrained policy); the run is a function of its seed, and a run resumed
-// from a checkpoint equals the uninterrupted one.
+// from a checkpoint equals the uninterrupted one; the discriminator's schedule options take the steps they say
+// (a fixed count; observation matching trains on the sighted points only; a replay of three rounds; a freeze).
 #include "learner/methods/gail_trainer.hpp"
 
 #include <gtest/gtest.h>
@@ -98,6 +99,54 @@ TEST(GailTrainer, AResumedRunEqualsTheUninterruptedOneAndTheSeedDecides) {
   bare.put_stream("discriminator", kernel::random::RandomStream(3, 0));
   EXPECT_EQ(resumed.restore(bare).error().message,
             "the checkpoint's 'discriminator' is a random stream; expected a network");
+}
+
+const kernel::Model& short_ring_with_cameras() {
+  static const kernel::Model model =
+      imin_test::model_of("ring", kernel::DriverKind::policy, 30, imin_test::ring_cameras());
+  return model;
+}
+
+// The steps a round of D training takes over `n` generated points in one epoch of minibatch 32.
+std::uint64_t one_epoch(std::size_t n) { return (n + 31) / 32; }
+
+TEST(GailTrainer, TheDiscriminatorScheduleOptionsTakeTheStepsTheySay) {
+  learner::GailOptions o = options(6);
+  o.trainer.rollouts_per_iteration = 1;
+  o.discriminator.epochs = 1;
+  // A fixed number of steps.
+  learner::GailOptions steps = o;
+  steps.discriminator.steps = 5;
+  learner::GailTrainer fixed(short_ring_with_cameras(), steps, ring_expert().inputs);
+  EXPECT_EQ(fixed.step().discriminator.steps, 5u);
+  // Observation matching: the sighted points only (the ring's four cameras see a few of the 22 x 30 points).
+  learner::GailOptions matched = o;
+  matched.adversarial.observation_matched = true;
+  learner::GailTrainer all(short_ring_with_cameras(), o, ring_expert().inputs);
+  learner::GailTrainer sighted(short_ring_with_cameras(), matched, ring_expert().inputs);
+  const learner::GailReport a = all.step(), s = sighted.step();
+  EXPECT_EQ(a.discriminator.steps, one_epoch(a.generator.samples));
+  EXPECT_LT(s.discriminator.steps, a.discriminator.steps / 4);
+  EXPECT_GE(s.discriminator.steps, 1u);
+  // A replay of three rounds: the pool grows for three rounds, then stays three rounds long.
+  learner::GailOptions replay = o;
+  replay.replay_rounds = 3;
+  learner::GailTrainer replayed(short_ring_with_cameras(), replay, ring_expert().inputs);
+  std::vector<std::size_t> sizes;
+  for (int k = 0; k < 4; ++k) {
+    const learner::GailReport r = replayed.step();
+    sizes.push_back(r.generator.samples);
+    std::size_t pool = 0;
+    for (std::size_t j = sizes.size() > 3 ? sizes.size() - 3 : 0; j < sizes.size(); ++j) pool += sizes[j];
+    EXPECT_EQ(r.discriminator.steps, one_epoch(pool)) << "round " << k + 1;
+  }
+  // A freeze at accuracy 0 holds from the first round: D never moves.
+  learner::GailOptions frozen = o;
+  frozen.freeze_accuracy = 0.0;
+  learner::GailTrainer still(short_ring_with_cameras(), frozen, ring_expert().inputs);
+  const Eigen::VectorXd before = still.discriminator().parameters();
+  EXPECT_EQ(still.step().discriminator.steps, 0u);
+  EXPECT_EQ(still.discriminator().parameters(), before);
 }
 
 }  // namespace

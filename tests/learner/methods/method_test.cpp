@@ -1,6 +1,8 @@
-// Every method of the method-kind table through learner::Method alone (one typed test, a type per row): built by
-// its row's factory from the same MethodSetup, the same seed gives the same checkpoint bytes and result, another
-// seed other ones, and a run restored after iteration 1 from the checkpoint's bytes equals the uninterrupted one.
+// Every method of the method-kind table through learner::Method alone (one typed test, a type per row, and the
+// adversarial rows again with every remedy of issue 27 on): built by its row's factory from the same MethodSetup,
+// the same seed gives the same checkpoint bytes and result, another seed other ones, a run restored after
+// iteration 1 from the checkpoint's bytes equals the uninterrupted one, and two rollout threads give one thread's
+// bytes.
 #include <gtest/gtest.h>
 
 #include "learner/methods/method_kind.hpp"
@@ -23,21 +25,54 @@ const kernel::Model& model_for(const learner::MethodKind& kind) {
   return kind.trains == learner::Trains::krauss ? krauss : policy;
 }
 
-// The row of each type of the typed test.
+using Given = std::vector<std::pair<std::string, double>>;
+
+// The row of each type of the typed test, and the options it is given beyond the small budgets.
 struct CfmRs {
   static constexpr const char* kName = "cfm-rs";
+  static Given given() { return {}; }
 };
 struct CfmTs {
   static constexpr const char* kName = "cfm-ts";
+  static Given given() { return {}; }
 };
 struct Bc {
   static constexpr const char* kName = "bc";
+  static Given given() { return {}; }
 };
 struct Gail {
   static constexpr const char* kName = "gail";
+  static Given given() { return {}; }
 };
 struct ImInGail {
   static constexpr const char* kName = "imin-gail";
+  static Given given() { return {}; }
+};
+// The remedies both adversarial rows share.
+Given shared_remedies() {
+  return {{"policy-steps", 2},    {"bootstrap-exits", 1}, {"observation-matched", 1},
+          {"sighted-rewards", 1}, {"logit-reward", 1},    {"warm-start-epochs", 2}};
+}
+struct GailEveryRemedy {
+  static constexpr const char* kName = "gail";
+  static Given given() {
+    Given g = shared_remedies();
+    g.insert(g.end(), {{"discriminator-steps", 5},
+                       {"discriminator-batch", 16},
+                       {"discriminator-replay", 3},
+                       {"discriminator-freeze", 0.99},
+                       {"discriminator-entropy", 1e-3},
+                       {"gradient-penalty", 10.0}});
+    return g;
+  }
+};
+struct GailWassersteinCritic {
+  static constexpr const char* kName = "gail";
+  static Given given() { return {{"wasserstein-critic", 1}, {"gradient-penalty", 2.0}, {"discriminator-replay", 2}}; }
+};
+struct ImInGailEveryRemedy {
+  static constexpr const char* kName = "imin-gail";
+  static Given given() { return shared_remedies(); }
 };
 
 template <class Row>
@@ -46,13 +81,16 @@ class EveryMethod : public ::testing::Test {
   const learner::MethodKind& kind() const { return *learner::find_method(Row::kName); }
 
   // The row's method for `seed`, with small budgets (one InDNet epoch, one discriminator epoch).
-  std::unique_ptr<learner::Method> make(std::uint64_t seed, int iterations = 3) const {
+  std::unique_ptr<learner::Method> make(std::uint64_t seed, int iterations = 3, int threads = 1,
+                                        int rollouts = 1) const {
     learner::MethodSetup setup;
     setup.model = &model_for(kind());
     setup.expert = expert().sparse;
     setup.seed = seed;
     setup.iterations = iterations;
-    std::vector<std::pair<std::string, double>> given;
+    setup.threads = threads;
+    Given given = Row::given();
+    if (rollouts > 1 && learner::has_option(kind(), "rollouts")) given.emplace_back("rollouts", rollouts);
     if (learner::has_option(kind(), "indnet-epochs")) given.emplace_back("indnet-epochs", 1);
     if (learner::has_option(kind(), "discriminator-epochs")) given.emplace_back("discriminator-epochs", 1);
     setup.settings = learner::settings_for(kind(), given);
@@ -73,7 +111,8 @@ class EveryMethod : public ::testing::Test {
   }
 };
 
-using Rows = ::testing::Types<CfmRs, CfmTs, Bc, Gail, ImInGail>;
+using Rows =
+    ::testing::Types<CfmRs, CfmTs, Bc, Gail, ImInGail, GailEveryRemedy, GailWassersteinCritic, ImInGailEveryRemedy>;
 TYPED_TEST_SUITE(EveryMethod, Rows);
 
 TYPED_TEST(EveryMethod, TheSameSeedGivesTheSameBytesAndAnotherSeedOthers) {
@@ -110,6 +149,13 @@ TYPED_TEST(EveryMethod, ARunRestoredAfterIterationOneEqualsTheUninterruptedOne) 
   EXPECT_EQ(resumed->iterations_done(), whole->iterations_done());
   EXPECT_EQ(this->bytes_of(*resumed), this->bytes_of(*whole));
   EXPECT_EQ(resumed->weight_hash(), whole->weight_hash());
+}
+
+TYPED_TEST(EveryMethod, TwoThreadsGiveOneThreadsBytes) {
+  const std::unique_ptr<learner::Method> one = this->make(7, 2, 1, 2), two = this->make(7, 2, 2, 2);
+  this->run(*one);
+  this->run(*two);
+  EXPECT_EQ(this->bytes_of(*one), this->bytes_of(*two));
 }
 
 }  // namespace

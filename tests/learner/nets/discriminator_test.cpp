@@ -1,6 +1,7 @@
-// GAIL's discriminator: the BCE gradient against central differences (relative 1e-6); training on two
-// distinguishable sets of samples separates them; the reward -log(1 - D + 1e-8) rises with D and stays finite when
-// D is 1; the same shuffle stream gives the same weights.
+// GAIL's discriminator: the BCE gradient, and that of the regularised losses (entropy bonus, gradient penalty, the
+// Wasserstein critic), against central differences (relative 1e-6); training on two distinguishable sets of samples
+// separates them; a schedule of steps takes exactly that many; the reward -log(1 - D + 1e-8) rises with D and stays
+// finite when D is 1, the logit reward is the logit; the same shuffle stream gives the same weights.
 #include "learner/nets/discriminator.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 
 #include "kernel/random/samplers.hpp"
 #include "learner/central_differences.hpp"
+#include "learner/nets/gradient_penalty.hpp"
 
 namespace {
 
@@ -74,6 +76,77 @@ TEST(Discriminator, TheRewardIsMinusLogOfOneMinusDAndStaysFinite) {
   EXPECT_NEAR(r[1], std::log(2.0), 1e-7);
   EXPECT_NEAR(r[2], -std::log(1e-8), 1e-9) << "D = 1 is capped by the epsilon";
   EXPECT_LT(r[0], r[1]);
+}
+
+learner::DiscriminatorBatch labelled_batch() {
+  learner::DiscriminatorBatch batch;
+  batch.inputs.resize(12, 40);
+  batch.inputs << samples(20, 0.2, 1), samples(20, 0.8, 2);
+  for (int k = 0; k < 40; ++k) batch.labels.push_back(k < 20 ? 0.0 : 1.0);
+  batch.interpolates = 0.5 * (batch.inputs.leftCols(20) + batch.inputs.rightCols(20));
+  return batch;
+}
+
+TEST(Discriminator, RegularisedLossGradientsMatchCentralDifferences) {
+  const learner::DiscriminatorBatch batch = labelled_batch();
+  using Objective = learner::DiscriminatorObjective;
+  for (const learner::DiscriminatorRegularisers r :
+       {learner::DiscriminatorRegularisers{Objective::cross_entropy, 0.3, 0.0},
+        learner::DiscriminatorRegularisers{Objective::cross_entropy, 0.0, 10.0},
+        learner::DiscriminatorRegularisers{Objective::cross_entropy, 1e-3, 10.0},
+        learner::DiscriminatorRegularisers{Objective::wasserstein, 0.0, 2.0}}) {
+    learner::TrainableMlp d = discriminator();
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(d.parameter_count()));
+    const double loss = learner::discriminator_loss(d, batch, r, &gradient);
+    EXPECT_EQ(loss, learner::discriminator_loss(d, batch, r, nullptr));
+    const double worst = imin_test::worst_against_central_differences(
+        d.parameters(), gradient, [&] { return learner::discriminator_loss(d, batch, r, nullptr); });
+    EXPECT_LT(worst, 1e-6) << "entropy " << r.entropy_bonus << " penalty " << r.gradient_penalty;
+  }
+}
+
+TEST(Discriminator, TheRegularisersChangeTheLossByTheirOwnTerms) {
+  const learner::DiscriminatorBatch batch = labelled_batch();
+  const learner::TrainableMlp d = discriminator();
+  const double bce = learner::discriminator_loss(d, batch, nullptr);
+  EXPECT_EQ(learner::discriminator_loss(d, batch, learner::DiscriminatorRegularisers{}, nullptr), bce);
+  // The entropy bonus lowers the loss by c times the mean entropy, at most c log 2.
+  learner::DiscriminatorRegularisers entropy;
+  entropy.entropy_bonus = 0.5;
+  const double with_entropy = learner::discriminator_loss(d, batch, entropy, nullptr);
+  EXPECT_LT(with_entropy, bce);
+  EXPECT_GE(with_entropy, bce - 0.5 * std::log(2.0) - 1e-12);
+  // The penalty adds lambda times the penalty at the interpolates.
+  learner::DiscriminatorRegularisers penalty;
+  penalty.gradient_penalty = 10.0;
+  EXPECT_NEAR(learner::discriminator_loss(d, batch, penalty, nullptr) - bce,
+              10.0 * learner::input_gradient_penalty(d, batch.interpolates, 1.0, nullptr), 1e-12);
+  // The critic's loss is the generated class's mean logit minus the expert class's.
+  learner::DiscriminatorRegularisers critic;
+  critic.objective = learner::DiscriminatorObjective::wasserstein;
+  learner::MlpCache cache;
+  const Eigen::MatrixXd& z = d.forward(batch.inputs, &cache);
+  EXPECT_NEAR(learner::discriminator_loss(d, batch, critic, nullptr), z.leftCols(20).mean() - z.rightCols(20).mean(),
+              1e-12);
+}
+
+TEST(Discriminator, AScheduleOfStepsTakesExactlyThatManyAndTheLogitRewardIsTheLogit) {
+  const Eigen::MatrixXd expert = samples(300, 0.2, 3), generated = samples(1000, 1.4, 4);
+  learner::TrainableMlp d = discriminator();
+  learner::Adam adam(d.parameter_count(), {1e-3});
+  kernel::random::RandomStream shuffle(5, 1);
+  learner::DiscriminatorSchedule schedule;
+  schedule.steps = 7;
+  schedule.minibatch = 64;
+  schedule.regularisers.gradient_penalty = 10.0;
+  const learner::DiscriminatorReport report =
+      learner::train_discriminator(d, adam, expert, generated, schedule, shuffle);
+  EXPECT_EQ(report.steps, 7u);
+  EXPECT_EQ(adam.steps(), 7u);
+  learner::MlpCache cache;
+  const Eigen::MatrixXd& z = d.forward(generated, &cache);
+  const std::vector<double> logits = learner::logit_rewards(d, generated);
+  for (Eigen::Index s = 0; s < z.cols(); ++s) ASSERT_EQ(logits[static_cast<std::size_t>(s)], z(0, s));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // TRPO's parts: the surrogate's and the value loss's gradients against central differences (relative error below
 // 1e-6), an update that stays within the KL bound and raises the surrogate, and a line search forced to fail that
-// leaves the policy's weights bit-identical.
+// leaves the policy's weights bit-identical; several policy steps per batch, each within the bound from where the
+// last ended, raise the surrogate further than one; a bootstrapped exit takes the value at its last point.
 #include "learner/rl/trpo.hpp"
 
 #include <gtest/gtest.h>
@@ -111,6 +112,53 @@ TEST(Trpo, AFailedLineSearchLeavesTheWeightsBitIdentical) {
   EXPECT_EQ(
       std::memcmp(policy.parameters().data(), before.data(), sizeof(double) * static_cast<std::size_t>(before.size())),
       0);
+}
+
+TEST(Trpo, SeveralPolicyStepsEachStayWithinTheBoundAndRaiseTheSurrogateFurther) {
+  learner::TrainableMlp policy = learner::initial_trainable_mlp({11, 32, 32, 2}, nn::Activation::tanh, 5, 1);
+  learner::TrainableMlp value = learner::initial_trainable_mlp({11, 32, 32, 1}, nn::Activation::tanh, 5, 2);
+  const learner::RolloutBatch batch = synthetic_batch(policy, 200);
+  learner::TrpoOptions one;
+  learner::TrpoOptions three = one;
+  three.policy_steps = 3;
+  learner::TrainableMlp p1 = policy, v1 = value, p3 = policy, v3 = value;
+  learner::Adam a1(value.parameter_count(), {}), a3(value.parameter_count(), {});
+  kernel::random::RandomStream s1(1, 1), s3(1, 1);
+  const learner::TrpoReport r1 = learner::trpo_update(p1, v1, a1, batch, one, s1);
+  const learner::TrpoReport r3 = learner::trpo_update(p3, v3, a3, batch, three, s3);
+  EXPECT_EQ(r1.policy_steps_accepted, 1);
+  EXPECT_EQ(r3.policy_steps_accepted, 3);
+  EXPECT_GT(r3.surrogate_gain, r1.surrogate_gain);
+  EXPECT_GT(r3.kl, r1.kl) << "KL from the sampling policy after all steps";
+  EXPECT_LE(r3.kl, 9.0 * three.max_kl);
+  // The first of the three steps is the single step: replaying it from the same start gives its weights.
+  learner::TrpoOptions first = three;
+  first.policy_steps = 1;
+  learner::TrainableMlp again = policy, v_again = value;
+  learner::Adam a_again(value.parameter_count(), {});
+  kernel::random::RandomStream s_again(1, 1);
+  learner::trpo_update(again, v_again, a_again, batch, first, s_again);
+  EXPECT_EQ(again.parameters(), p1.parameters());
+  EXPECT_NE(p3.parameters(), p1.parameters());
+}
+
+TEST(Trpo, ABootstrappedExitTakesTheValueAtItsLastPoint) {
+  const learner::TrainableMlp policy = learner::initial_trainable_mlp({11, 8, 2}, nn::Activation::tanh, 5, 1);
+  learner::TrainableMlp value = learner::initial_trainable_mlp({11, 8, 1}, nn::Activation::tanh, 5, 2);
+  value.parameters()[static_cast<Eigen::Index>(value.parameter_count() - 1)] = 3.0;  // values far from 0
+  const learner::RolloutBatch batch = synthetic_batch(policy, 10);                   // trajectory 0 ends by an exit
+  learner::TrpoOptions terminal;
+  learner::TrpoOptions bootstrapped;
+  bootstrapped.bootstrap_exits = true;
+  std::vector<double> adv_t, target_t, adv_b, target_b;
+  learner::advantages_of(value, batch, terminal, &adv_t, &target_t);
+  learner::advantages_of(value, batch, bootstrapped, &adv_b, &target_b);
+  learner::MlpCache cache;
+  const Eigen::MatrixXd v = value.forward(batch.observations, &cache);
+  // The exit's last target: r + gamma * 0, or r + gamma * V(last point).
+  EXPECT_NEAR(target_t[9], batch.rewards[9], 1e-12);
+  EXPECT_NEAR(target_b[9], batch.rewards[9] + terminal.gamma * v(0, 9), 1e-12);
+  for (std::size_t s = 10; s < 30; ++s) ASSERT_EQ(target_t[s], target_b[s]) << "time-limit cuts are unchanged";
 }
 
 }  // namespace

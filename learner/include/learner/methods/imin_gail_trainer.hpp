@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "learner/data/gap_filling.hpp"
+#include "learner/methods/adversarial_options.hpp"
 #include "learner/methods/gail_trainer.hpp"
 #include "learner/methods/method.hpp"
 #include "learner/nets/indnet.hpp"
@@ -21,6 +22,7 @@ namespace learner {
 struct ImInGailOptions {
   TrainerOptions trainer;
   InDNetOptions indnet;
+  AdversarialOptions adversarial;  // the shared remedies (observation matching: D's generated class is sighted)
 };
 
 // One iteration's report.

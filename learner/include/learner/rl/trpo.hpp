@@ -27,18 +27,25 @@ struct TrpoOptions {
   double lambda = 0.97;
   int value_epochs = 5;
   int value_minibatch = 64;
+  // Policy steps per batch (issue 27): each a full TRPO step from where the last one ended (its own Fisher matrix,
+  // its own KL bound), all against the sampling policy's probabilities; 1 is DESIGN.md's single step.
+  int policy_steps = 1;
+  // An exit is bootstrapped from the value at the trajectory's last point instead of ending the return, so that
+  // leaving the network is worth what staying would be (a fix of the survival bias; DESIGN.md: terminal).
+  bool bootstrap_exits = false;
 };
 
 // What one update did.
 struct TrpoReport {
   bool accepted = false;           // the line search found a step
-  int line_search_steps = 0;       // surrogate evaluations the line search took (1: the full step)
-  double kl = 0.0;                 // mean KL(old || new) of the accepted step (0 when none)
-  double surrogate_gain = 0.0;     // surrogate improvement of the accepted step (0 when none)
+  int line_search_steps = 0;       // surrogate evaluations the line searches took (1: one full step)
+  double kl = 0.0;                 // mean KL(sampling || new) after the accepted steps (0 when none)
+  double surrogate_gain = 0.0;     // surrogate improvement of the accepted steps (0 when none)
   double entropy = 0.0;            // mean Beta entropy of the policy after the update, nats
   double value_loss_before = 0.0;  // mean squared error of the value function on the batch before its fit
   double value_loss = 0.0;         // and after it
   double mean_reward = 0.0;        // per sample
+  int policy_steps_accepted = 0;   // of options.policy_steps
   double cg_residual = 0.0;        // |F s - g| after conjugate gradient
   // Seconds spent, when timing is asked for (bench/): gradient + FVP/CG, line search, value fit.
   double seconds_fvp_cg = 0.0;

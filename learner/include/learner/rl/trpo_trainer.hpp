@@ -54,6 +54,9 @@ class TrpoTrainer {
   // One iteration: rollouts, rewards, TRPO update.
   TrpoIterationReport iterate();
 
+  // Replaces the policy (same layers) before the first iteration, as a warm start; an error after it.
+  kernel::Expected<void> start_policy_from(const TrainableMlp& policy);
+
   // Iterations taken so far.
   std::uint64_t iteration() const { return iteration_; }
   const TrainableMlp& policy() const { return policy_; }
