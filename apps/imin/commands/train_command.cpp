@@ -15,6 +15,8 @@
 #include "io/interruption.hpp"
 #include "io/progress_line.hpp"
 #include "io/value_or_throw.hpp"
+#include "learner/eval/evaluation.hpp"
+#include "learner/methods/krauss_calibration.hpp"
 #include "learner/nets/float_mlp.hpp"
 #include "learner/training/runner.hpp"
 
@@ -34,6 +36,8 @@ struct TrainOptions {
   std::string interpolator;
   bool resume = false;
   bool fresh = false;
+  int curve_every = 0;  // 0: no learning curve
+  bool expert_from_first_step = false;
   std::string out;
   MethodOptionValues method_options;
 };
@@ -65,6 +69,38 @@ const learner::MethodKind& checked_kind(const TrainOptions& o) {
         "--interpolator: used by --two-step interpolator and by imin-gail (its starting point) only");
   }
   return *kind;
+}
+
+// The learning curve's measure: every `every` iterations and at the last, the method's policy (or calibrated
+// parameters) driven once on `model` and compared with `dense` as `imin eval` compares.
+struct LearningCurve {
+  const kernel::Model* model = nullptr;
+  learner::ExpertTrajectories dense;
+  learner::RecordingRule rule;
+  int every = 0;
+};
+
+std::vector<learner::Figure> curve_figures(const LearningCurve& curve, const learner::Method& method,
+                                           std::uint64_t iteration) {
+  if (curve.every <= 0 ||
+      (iteration % static_cast<std::uint64_t>(curve.every) != 0 && iteration != method.planned_iterations()))
+    return {};
+  const learner::TrainedResult result = method.result();
+  kernel::Expected<learner::ExpertComparison> compared = kernel::Error{"no model"};
+  if (result.krauss) {
+    const kernel::Model calibrated = learner::with_krauss_parameters(
+        *curve.model, {result.max_speed_mps, result.max_accel_mps2, result.max_decel_mps2});
+    compared = learner::compare_with_expert(calibrated, nullptr, curve.dense, curve.rule);
+  } else {
+    const learner::FloatMlp policy = learner::to_float_mlp(result.networks.front().network);
+    const nn::Model network = learner::float_model(policy, static_cast<float>(result.networks.front().output_scale));
+    compared = learner::compare_with_expert(*curve.model, &network, curve.dense, curve.rule);
+  }
+  if (!compared.ok()) return {{"curve_failed", 1.0, 0}};
+  const learner::TrajectoryMetrics& m = compared.value().metrics;
+  return {{"curve_rmse_pos_km", m.rmse_pos_km, 4},
+          {"curve_rmse_time_s", m.rmse_time_s, 3},
+          {"curve_rmse_speed_mps", m.rmse_speed_mps, 3}};
 }
 
 // How the runner talks to the terminal: progress lines, notes on stderr, and a stop on SIGINT or SIGTERM.
@@ -145,8 +181,22 @@ void train(const CLI::App& command, TrainOptions o) {
   const learner::Resume resume = o.resume  ? learner::Resume::always
                                  : o.fresh ? learner::Resume::never
                                            : learner::Resume::automatic;
+  learner::RunnerHooks h = hooks();
+  LearningCurve curve;
+  kernel::Model curve_model;
+  if (o.curve_every > 0) {
+    // The curve drives the model the method trains on (the policy driver, or the krauss1998 driver for a
+    // calibration) against the training expert's dense points.
+    const std::string dense = (std::filesystem::path(o.expert) / "dense.csv").string();
+    curve_model = model;
+    curve.model = &curve_model;
+    curve.dense = value_or_throw(read_expert_csv(dense, prepared.model));
+    curve.rule.from_first_step = o.expert_from_first_step;
+    curve.every = o.curve_every;
+    h.measure = [&curve](const learner::Method& m, std::uint64_t k) { return curve_figures(curve, m, k); };
+  }
   const learner::TrainingOutcome outcome =
-      value_or_throw(learner::run_training(*method, kind, o.seed, header, checkpoint_path, log_path, resume, hooks()));
+      value_or_throw(learner::run_training(*method, kind, o.seed, header, checkpoint_path, log_path, resume, h));
   if (outcome.stopped) {
     throw Interrupted(interruption_signal(), checkpoint_path + " holds " + std::to_string(outcome.done) + " " +
                                                  kind.unit + "s; rerun the same command to continue");
@@ -187,6 +237,15 @@ void add_train_command(CLI::App& app) {
   command->add_flag("--resume", o->resume,
                     "Continue from <out>.ckpt (a rerun of the same command does so by itself; this insists)");
   command->add_flag("--fresh", o->fresh, "Start over even if <out>.ckpt was left by the same command");
+  command
+      ->add_option("--curve-every", o->curve_every,
+                   "A learning curve: every N iterations (and at the last) the model as it stands is evaluated "
+                   "against the expert's dense.csv, as imin eval does, and train.log records curve_rmse_pos_km, "
+                   "curve_rmse_time_s and curve_rmse_speed_mps (for tuning realisations; never select by it on "
+                   "the evaluated expert)")
+      ->check(CLI::Range(1, 1000000));
+  command->add_flag("--expert-from-first-step", o->expert_from_first_step,
+                    "The curve's dense.csv records a vehicle first after its first step (the paper's LA data)");
   command->add_option("--out", o->out, "The trained model (.imn; CFM-RS and CFM-TS: a Krauss parameter file)")
       ->required();
   command->callback([o, command] {

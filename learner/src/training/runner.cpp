@@ -121,12 +121,13 @@ kernel::Expected<TrainingOutcome> run_training(Method& method, const MethodKind&
   const std::uint64_t start = hal::monotonic_ns();
   const std::uint64_t first = method.iterations_done();
   while (!method.finished()) {
-    const IterationReport report = method.iterate();
+    IterationReport report = method.iterate();
     if (!method.finite()) {
       return kernel::Error{"training diverged at " + kind.unit + " " + std::to_string(report.iteration) +
                            ": the policy's weights are no longer finite; " + checkpoint_path + " keeps " + kind.unit +
                            " " + std::to_string(report.iteration - 1)};
     }
+    for (Figure& f : hooks.measure(method, report.iteration)) report.figures.push_back(std::move(f));
     log.records.push_back(record_of(report));
     if (kernel::Expected<void> written = write_log(log_path, log); !written.ok()) return written.error();
     Checkpoint c = method.checkpoint();

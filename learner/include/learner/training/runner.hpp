@@ -29,6 +29,10 @@ struct RunnerHooks {
   std::function<void(const std::string& line, bool last)> show = [](const std::string&, bool) {};
   std::function<void(const std::string& note)> note = [](const std::string&) {};
   std::function<bool()> stop_requested = [] { return false; };
+  // Figures measured outside the method after an iteration (a learning curve's evaluation of the method as it
+  // stands), appended to that iteration's record and progress line; they must not change the method.
+  std::function<std::vector<Figure>(const Method& method, std::uint64_t iteration)> measure =
+      [](const Method&, std::uint64_t) { return std::vector<Figure>{}; };
 };
 
 // What a training run ended with.
