@@ -17,6 +17,19 @@ void add_vector(kernel::CanonicalHasher& hasher, const Eigen::VectorXd& v) {
 
 }  // namespace
 
+Eigen::MatrixXd symmetric_generated_class(const InDNet& net, const Eigen::MatrixXd& points, const RolloutBatch& batch,
+                                          const InterpolationSet& examples) {
+  AdversarialOptions sighted;
+  sighted.observation_matched = true;
+  const Eigen::MatrixXd observed = generated_class(points, batch, sighted);
+  const Eigen::MatrixXd filled =
+      examples.size() > 0 ? net.interpolate(examples.inputs) : Eigen::MatrixXd(points.rows(), 0);
+  Eigen::MatrixXd out(points.rows(), observed.cols() + filled.cols());
+  out.leftCols(observed.cols()) = observed;
+  out.rightCols(filled.cols()) = filled;
+  return out;
+}
+
 ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions options, const ExpertTrajectories& sparse)
     : options_(std::move(options)),
       gaps_(
@@ -57,9 +70,11 @@ ImInGailReport ImInGailTrainer::step() {
   const std::uint64_t start = hal::monotonic_ns();
   const InterpolationSet examples = downsample(last_batch_, last_points_, options_.indnet.gap_input);
   report.examples = examples.size();
-  report.indnet = train_indnet(net_, interpolator_adam_, discriminator_adam_,
-                               generated_class(last_points_, last_batch_, options_.adversarial), examples,
-                               gaps_.queries.inputs, expert_points_, options_.indnet, shuffle_);
+  const Eigen::MatrixXd generated = options_.symmetric_generated
+                                        ? symmetric_generated_class(net_, last_points_, last_batch_, examples)
+                                        : generated_class(last_points_, last_batch_, options_.adversarial);
+  report.indnet = train_indnet(net_, interpolator_adam_, discriminator_adam_, generated, examples, gaps_.queries.inputs,
+                               expert_points_, options_.indnet, shuffle_);
   report.seconds_indnet = static_cast<double>(hal::monotonic_ns() - start) * 1e-9;
   last_batch_ = RolloutBatch{};
   last_points_.resize(0, 0);
@@ -150,7 +165,10 @@ kernel::Expected<std::unique_ptr<Method>> make_imin_gail(const MethodSetup& setu
   options.indnet.discrimination_into_interpolator = !s.flag("stop-discrimination-gradient");
   options.indnet.epochs = s.integer("indnet-epochs");
   options.indnet.adam.learning_rate = s.number("indnet-lr");
+  options.indnet.steps = s.integer("indnet-steps");
+  options.indnet.minibatch = s.integer("indnet-batch");
   options.adversarial = adversarial_options(setup);
+  options.symmetric_generated = s.flag("symmetric-generated");
   auto method = std::make_unique<ImInGailTrainer>(*setup.model, options, setup.expert);
   if (kernel::Expected<void> started = warm_start(*method, setup); !started.ok()) return started.error();
   if (setup.start_interpolator != nullptr) {

@@ -140,7 +140,14 @@ MethodTable make_builtin_methods() {
                 Type::flag, 0, 0, 1, ""},
                {"indnet-epochs", "imin-gail: InDNet epochs per iteration", Type::integer, 10, 0, 1000, "10"},
                {"indnet-lr", "imin-gail: InDNet's Adam learning rate", Type::number, 1e-4, kPositive, kNoLimit,
-                "0.0001"}},
+                "0.0001"},
+               {"indnet-steps", "imin-gail: exactly this many InDNet Adam steps per iteration (0: by the epochs)",
+                Type::integer, 0, 0, 1000000, "0"},
+               {"indnet-batch", "imin-gail: generated points per InDNet step", Type::integer, 32, 1, 1000000, "32"},
+               {"symmetric-generated",
+                "imin-gail: D's generated class made as the expert's: sighted points, and the gaps between them "
+                "re-interpolated from the rollouts' sightings",
+                Type::flag, 0, 0, 1, ""}},
            adversarial_options()),
        .make = make_imin_gail});
   return table;

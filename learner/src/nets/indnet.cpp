@@ -224,12 +224,24 @@ InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discrimina
   Eigen::VectorXd g_int(static_cast<Eigen::Index>(net.interpolator().parameter_count()));
   Eigen::VectorXd g_disc(static_cast<Eigen::Index>(net.discriminator().parameter_count()));
   std::vector<std::size_t> gaps, observed;
-  for (int epoch = 0; epoch < options.epochs; ++epoch) {
-    shuffle_in_place(g_order, shuffle);
-    InDNetLoss sum;
-    std::size_t batches = 0;
-    for (std::size_t start = 0; start < n_g; start += size) {
+  // Epochs of the generated points, or a fixed number of steps; a minibatch ends where its cycle does.
+  const std::uint64_t per_cycle = (n_g + size - 1) / size;
+  const std::uint64_t steps = options.steps > 0 ? static_cast<std::uint64_t>(options.steps)
+                                                : static_cast<std::uint64_t>(std::max(options.epochs, 0)) * per_cycle;
+  std::size_t g_at = n_g;
+  InDNetLoss sum;
+  std::size_t batches = 0;
+  for (std::uint64_t step = 0; step < steps; ++step) {
+    if (g_at == n_g) {  // a new cycle of the generated points, in a new order
+      shuffle_in_place(g_order, shuffle);
+      g_at = 0;
+      sum = InDNetLoss{};
+      batches = 0;
+    }
+    const std::size_t start = g_at;
+    {
       const std::size_t m = std::min(size, n_g - start);
+      g_at += m;
       const std::size_t m_t = std::min(m, n_t), m_e = std::min(m, n_e);
       batch.generated.resize(K, static_cast<Eigen::Index>(m));
       for (std::size_t k = 0; k < m; ++k) {

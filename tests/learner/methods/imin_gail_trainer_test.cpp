@@ -1,7 +1,8 @@
 // ImIn-GAIL end to end on the ring, from the IDM expert's camera sightings (four cameras): on a small budget the
 // interpolator's error on each iteration's fresh (held-out) generated examples falls, and the policy's RMSE_pos
 // improves on the untrained policy's; the run is a function of its seed, and a resumed run equals the
-// uninterrupted one.
+// uninterrupted one; a fixed count of InDNet steps is taken, and the symmetric generated class is the sighted
+// generated points then the interpolator's fill of the rollouts' gaps.
 #include "learner/methods/imin_gail_trainer.hpp"
 
 #include <gtest/gtest.h>
@@ -116,6 +117,34 @@ TEST(ImInGailTrainer, AnExpertWithoutGapsTrainsOnItsObservedPoints) {
   const learner::ImInGailReport r = trainer.step();
   EXPECT_GT(r.indnet.steps, 0u);
   EXPECT_TRUE(std::isfinite(r.indnet.loss.total));
+}
+
+TEST(ImInGailTrainer, StepsAreCountedAndTheSymmetricGeneratedClassIsSightingsThenFills) {
+  learner::ImInGailOptions o = options(8);
+  o.trainer.rollouts_per_iteration = 1;
+  o.indnet.steps = 6;
+  learner::ImInGailTrainer trainer(ring_model(30), o, ring_expert().sparse);
+  EXPECT_EQ(trainer.step().indnet.steps, 6u);
+  // The class itself, on a rollout of the short ring.
+  const learner::InDNet net(o.indnet, 8);
+  learner::RolloutWorker worker(ring_model(30));
+  const learner::FloatMlp policy = trainer.generator().float_policy();
+  const learner::RolloutBatch batch = worker.run({learner::float_model(policy, 20.0f), true, 3}, 0);
+  const Eigen::MatrixXd points = learner::generated_driving_points(batch);
+  const learner::InterpolationSet examples = learner::downsample(batch, points, false);
+  ASSERT_GT(examples.size(), 0u);
+  const Eigen::MatrixXd generated = learner::symmetric_generated_class(net, points, batch, examples);
+  std::size_t sighted = 0;
+  for (const std::uint8_t s : batch.sighted) sighted += s;
+  ASSERT_GT(sighted, 0u);
+  ASSERT_EQ(static_cast<std::size_t>(generated.cols()), sighted + examples.size());
+  Eigen::Index at = 0;
+  for (std::size_t k = 0; k < batch.sighted.size(); ++k) {
+    if (batch.sighted[k] != 0) {
+      ASSERT_EQ(generated.col(at++), points.col(static_cast<Eigen::Index>(k)));
+    }
+  }
+  EXPECT_EQ(generated.rightCols(static_cast<Eigen::Index>(examples.size())), net.interpolate(examples.inputs));
 }
 
 }  // namespace

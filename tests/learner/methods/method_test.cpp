@@ -72,7 +72,11 @@ struct GailWassersteinCritic {
 };
 struct ImInGailEveryRemedy {
   static constexpr const char* kName = "imin-gail";
-  static Given given() { return shared_remedies(); }
+  static Given given() {
+    Given g = shared_remedies();
+    g.insert(g.end(), {{"indnet-steps", 5}, {"indnet-batch", 16}, {"symmetric-generated", 1}});
+    return g;
+  }
 };
 
 template <class Row>

@@ -23,7 +23,16 @@ struct ImInGailOptions {
   TrainerOptions trainer;
   InDNetOptions indnet;
   AdversarialOptions adversarial;  // the shared remedies (observation matching: D's generated class is sighted)
+  // D's generated class made as the expert class is: the sighted generated points as they are, and the points
+  // between sightings re-interpolated by the current interpolator from the rollouts' own sightings (so that
+  // interpolation artefacts are no cue); DESIGN.md: every generated point as driven.
+  bool symmetric_generated = false;
 };
+
+// D's generated class with `symmetric_generated`: the sighted columns of `points` (one per sample of `batch`), then
+// `net`'s interpolation of every example of `examples` (the rollouts' gaps).
+Eigen::MatrixXd symmetric_generated_class(const InDNet& net, const Eigen::MatrixXd& points, const RolloutBatch& batch,
+                                          const InterpolationSet& examples);
 
 // One iteration's report.
 struct ImInGailReport {

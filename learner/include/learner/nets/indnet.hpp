@@ -38,6 +38,7 @@ struct InDNetOptions {
   double observed_share = -1.0;
   bool discrimination_into_interpolator = true;  // false: L_D's gradient stops at the interpolated points
   int epochs = 10;
+  int steps = 0;  // > 0: exactly this many Adam steps per round instead of the epochs (issue 27's D schedule)
   int minibatch = 32;
   AdamOptions adam{1e-4};
 };
@@ -102,7 +103,7 @@ InterpolationError interpolation_error(const InDNet& net, const InterpolationSet
 
 // What one round of InDNet training did.
 struct InDNetReport {
-  InDNetLoss loss;                     // over the last epoch's minibatches, averaged
+  InDNetLoss loss;                     // over the last cycle's minibatches, averaged
   double expert_accuracy = 0.0;        // after training: the expert class (gaps and observed points) with D > 0.5
   double generated_accuracy = 0.0;     // generated points with D < 0.5
   double interpolated_accuracy = 0.0;  // the interpolated expert points alone with D > 0.5
@@ -112,8 +113,9 @@ struct InDNetReport {
   std::uint64_t steps = 0;
 };
 
-// Trains `net` for `options.epochs` passes over the generated points in minibatches of `options.minibatch`, each
-// step pairing them with as many generated examples and expert samples, each taken in a shuffled cycle of its own;
+// Trains `net` for `options.epochs` passes over the generated points in minibatches of `options.minibatch` (or for
+// `options.steps` steps, a minibatch ending where its pass does), each step pairing them with as many generated
+// examples and expert samples, each taken in a shuffled cycle of its own;
 // every order comes from `shuffle`. `expert_points` is used only with options.observed_expert.
 InDNetReport train_indnet(InDNet& net, Adam& interpolator_adam, Adam& discriminator_adam,
                           const Eigen::MatrixXd& generated, const InterpolationSet& examples,
