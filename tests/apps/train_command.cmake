@@ -56,6 +56,16 @@ file(SHA256 "${w}/remedies.imn" hremedies)
 if(hremedies STREQUAL ha)
   message(FATAL_ERROR "the remedies wrote the default run's bytes")
 endif()
+# BC's learning rate, tuned like the adversarial settings (issue 27), is recorded and changes the model.
+run_imin(0 train --method bc --scenario ring --expert "${w}/expert" --seed 1 --iterations 2 --out "${w}/bc_lr_a.imn")
+run_imin(0 train --method bc --scenario ring --expert "${w}/expert" --seed 1 --iterations 2 --bc-lr 0.003
+         --out "${w}/bc_lr_b.imn")
+file(READ "${w}/bc_lr_b.imn.train.log" bclog)
+file(SHA256 "${w}/bc_lr_a.imn" hbca)
+file(SHA256 "${w}/bc_lr_b.imn" hbcb)
+if(NOT bclog MATCHES "\nbc-lr 0.003\n" OR hbca STREQUAL hbcb)
+  message(FATAL_ERROR "--bc-lr 0.003: recorded? changes the model? ${bclog}")
+endif()
 # A learning curve evaluates the model as it stands, as imin eval does, and leaves the training as it was.
 run_imin(0 train --method gail --scenario ring --expert "${w}/expert" --seed 1 --iterations 2 --curve-every 1
          --out "${w}/curve.imn")

@@ -139,7 +139,8 @@ kernel::Expected<std::unique_ptr<Method>> make_bc(const MethodSetup& setup) {
   BcOptions options;
   options.epochs = setup.iterations;
   auto method = std::make_unique<BcTrainer>(setup.expert.observations(), setup.expert.actions(setup.speed_scale_mps),
-                                            options, setup.seed);
+                                            options, setup.seed, std::vector<std::uint32_t>{32, 32},
+                                            AdamOptions{setup.settings.number("bc-lr")});
   method->set_speed_scale(setup.speed_scale_mps);
   return std::unique_ptr<Method>(std::move(method));
 }

@@ -98,6 +98,8 @@ MethodTable make_builtin_methods() {
                    .default_iterations = 100,
                    .budget = ExperimentBudget::bc_epochs,
                    .relative_cost = 1e-4,
+                   .options = {{"bc-lr", "bc: the Adam learning rate (DESIGN.md: 1e-3)", Type::number, 1e-3, kPositive,
+                                kNoLimit, "0.001"}},
                    .make = make_bc});
   table.push_back(
       {.name = "gail",
