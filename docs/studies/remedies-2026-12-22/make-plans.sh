@@ -32,3 +32,24 @@ write ring.plan "expert tune-ring --scenario ring --driver idm --seed 2 --idm-sp
   "--scenario ring --scenario-seed 2" bootstrap-exits
 write intersection.plan "expert tune-intersection --scenario intersection --driver cityflow --realisation 1" \
   tune-intersection "--scenario intersection --realisation 1" none
+
+# The baselines with the same tuning budget on the same realisations: BC's epochs and learning rate, CFM-RS's
+# draws and CFM-TS's moves.
+baselines() {  # <file> <expert line> <expert folder> <scenario flags>
+  local file=$1 expert=$2 folder=$3 flags=$4
+  echo "$expert" > "$file"
+  for seed in 1 2 3; do
+    for epochs in 50 200; do
+      for lr in 0.0001 0.001 0.003; do
+        echo "bc-e$epochs-lr$lr $folder bc $seed $flags -- --iterations $epochs --bc-lr $lr" >> "$file"
+      done
+    done
+    for draws in 100 300; do echo "cfm-rs-d$draws $folder cfm-rs $seed $flags -- --iterations $draws" >> "$file"; done
+    for moves in 30 100; do echo "cfm-ts-m$moves $folder cfm-ts $seed $flags -- --iterations $moves" >> "$file"; done
+  done
+}
+baselines ring-baselines.plan "expert tune-ring --scenario ring --driver idm --seed 2 --idm-spread 0.1 --idm-noise 0.3" \
+  tune-ring "--scenario ring --scenario-seed 2"
+baselines intersection-baselines.plan \
+  "expert tune-intersection --scenario intersection --driver cityflow --realisation 1" tune-intersection \
+  "--scenario intersection --realisation 1"
