@@ -196,6 +196,14 @@ bool has_option(const MethodKind& kind, const std::string& name) {
   return false;
 }
 
+std::vector<std::pair<std::string, double>> design_settings(const MethodKind& kind) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const MethodOption& o : kind.options) {
+    if (o.design.has_value() && *o.design != o.fallback) out.emplace_back(o.name, *o.design);
+  }
+  return out;
+}
+
 MethodSettings settings_for(const MethodKind& kind, const std::vector<std::pair<std::string, double>>& given) {
   MethodSettings settings;
   for (const MethodOption& option : kind.options) {

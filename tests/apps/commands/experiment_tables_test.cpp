@@ -4,6 +4,7 @@
 // committed tables exactly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -88,6 +89,49 @@ TEST(ExperimentPlan, EachRunsCommandsCarryItsDatasetMethodAndBudget) {
   const std::vector<std::string> eval = eval_arguments(run, "runs/x", "experts/y");
   EXPECT_NE(std::find(eval.begin(), eval.end(), "--expert-from-first-step"), eval.end());
   EXPECT_EQ(*(std::find(eval.begin(), eval.end(), "--driver") + 1), "cityflow");
+}
+
+TEST(ExperimentPlan, AMethodTunedAwayFromDesignGetsADesignSettingsRowThatGivesDesignsValues) {
+  // A table in which GAIL's defaults were tuned: its learning rate (DESIGN 1e-3) and a flag (DESIGN off).
+  learner::MethodTable table = learner::builtin_methods();
+  for (learner::MethodKind& kind : table) {
+    if (kind.name != "gail") continue;
+    kind.design_title = "GAIL, DESIGN settings";
+    for (learner::MethodOption& o : kind.options) {
+      if (o.name == "discriminator-lr") o.fallback = 1e-4, o.design = 1e-3;
+      if (o.name == "sighted-rewards") o.fallback = 1.0, o.design = 0.0;
+      if (o.name == "discriminator-epochs") o.design = o.fallback;  // the same as DESIGN's: not given
+    }
+  }
+  const std::vector<std::string> rows = table2_methods(table);
+  const auto gail = std::find(rows.begin(), rows.end(), "gail");
+  ASSERT_NE(gail, rows.end());
+  EXPECT_EQ(*(gail + 1), "gail-design-settings");
+  EXPECT_EQ(std::count_if(rows.begin(), rows.end(),
+                          [](const std::string& r) { return r.find("design-settings") != std::string::npos; }),
+            1);
+  PlanOptions plan;
+  plan.scenarios = {"ring"};
+  plan.methods = {"gail", "gail-design-settings"};
+  plan.seeds = 2;
+  plan.table = &table;
+  const std::vector<GridRun> runs = plan_runs(plan);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[2].key(), "table2-ring-gail-design-settings-seed1");
+  EXPECT_EQ(row_name(runs[2]), "gail-design-settings");
+  const std::vector<std::string> tuned = train_arguments(runs[0], Budget{}, "runs/x", "experts/y");
+  const std::vector<std::string> design = train_arguments(runs[2], Budget{}, "runs/x", "experts/y");
+  EXPECT_EQ(std::find(tuned.begin(), tuned.end(), "--discriminator-lr"), tuned.end());
+  const auto lr = std::find(design.begin(), design.end(), "--discriminator-lr");
+  ASSERT_NE(lr, design.end());
+  EXPECT_EQ(*(lr + 1), "0.001");
+  EXPECT_NE(std::find(design.begin(), design.end(), "--sighted-rewards=false"), design.end());
+  EXPECT_EQ(std::find(design.begin(), design.end(), "--discriminator-epochs"), design.end());
+  // The built-in table's defaults are DESIGN's until the tuned ones are frozen into it.
+  for (const learner::MethodKind& kind : learner::builtin_methods()) {
+    if (learner::design_settings(kind).empty()) continue;
+    EXPECT_FALSE(kind.design_title.empty()) << kind.name;
+  }
 }
 
 TEST(ExperimentTables, SummariesAreMeanSampleStdAndTheSeedsInOrder) {

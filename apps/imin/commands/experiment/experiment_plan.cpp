@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "formats/shortest_decimal.hpp"
 #include "hal/fatal.hpp"
 
 namespace imin_app::experiment {
@@ -101,7 +102,10 @@ const Dataset* find_dataset(const std::string& name) {
 
 std::vector<std::string> table2_methods(const learner::MethodTable& table) {
   std::vector<std::string> rows;
-  for (const learner::MethodKind& kind : table) rows.push_back(kind.name);
+  for (const learner::MethodKind& kind : table) {
+    rows.push_back(kind.name);
+    if (!learner::design_settings(kind).empty()) rows.push_back(kind.name + "-" + kDesignSettings);
+  }
   rows.push_back("oracle");
   return rows;
 }
@@ -163,8 +167,17 @@ std::vector<Run> plan_runs(const PlanOptions& options) {
       runs.push_back(run);
     }
   };
+  const std::string design_suffix = std::string("-") + kDesignSettings;
   for (const std::string& name : options.scenarios) {
-    for (const std::string& method : options.methods) add("table2", find_dataset(name), 0, method, "");
+    for (const std::string& row : options.methods) {
+      const bool design = row.size() > design_suffix.size() &&
+                          row.compare(row.size() - design_suffix.size(), design_suffix.size(), design_suffix) == 0;
+      if (design) {
+        add("table2", find_dataset(name), 0, row.substr(0, row.size() - design_suffix.size()), kDesignSettings);
+      } else {
+        add("table2", find_dataset(name), 0, row, "");
+      }
+    }
   }
   for (const std::string& name : options.two_step_scenarios) {
     for (const std::string& method : table3_methods()) {
@@ -220,6 +233,18 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
                 {"--two-step", "interpolator", "--interpolator-epochs", std::to_string(budget.interpolator_epochs)});
   } else if (run.variant == "two-step-linear") {
     args.insert(args.end(), {"--two-step", "linear"});
+  } else if (run.variant == kDesignSettings) {
+    for (const auto& [name, value] : learner::design_settings(*run.kind)) {
+      const learner::MethodOption* option = nullptr;
+      for (const learner::MethodOption& o : run.kind->options) option = o.name == name ? &o : option;
+      if (option->type == learner::MethodOption::Type::flag) {
+        args.push_back("--" + name + (value != 0.0 ? "=true" : "=false"));
+      } else {
+        char text[32];
+        *write_shortest_decimal(value, text) = '\0';
+        args.insert(args.end(), {"--" + name, text});
+      }
+    }
   }
   args.insert(args.end(), {"--out", run_folder + "/" + run.model_file()});
   return args;

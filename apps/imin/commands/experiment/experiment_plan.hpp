@@ -42,7 +42,12 @@ struct Dataset {
 const Dataset* find_dataset(const std::string& name);
 const std::vector<Dataset>& datasets();
 
-// The rows of Table 2: the methods of `table`, in its order, then the oracle (the expert's own model re-simulated).
+// The variant of a method's row with DESIGN.md's settings (the paper's for ImIn-GAIL), where issue 27's tuning
+// moved its defaults away from them: Table 2's row "<method>-design-settings".
+inline constexpr const char* kDesignSettings = "design-settings";
+
+// The rows of Table 2: the methods of `table`, in its order, each followed by its DESIGN-settings row when it has
+// one, then the oracle (the expert's own model re-simulated).
 std::vector<std::string> table2_methods(const learner::MethodTable& table = learner::builtin_methods());
 
 // The methods of the paper's Table 3, each in both two-step variants.
@@ -88,7 +93,7 @@ struct Run {
   ExpertSpec expert;
   std::string method;                         // a method of the kind table, or oracle
   const learner::MethodKind* kind = nullptr;  // the method's row (null for the oracle)
-  std::string variant;                        // "", two-step-interpolator, two-step-linear
+  std::string variant;                        // "", two-step-interpolator, two-step-linear, design-settings
   int seed = 1;
   bool tracks = false;             // the evaluation also writes tracks.csv (the case-study figure)
   std::string key() const;         // unique, also the run's folder name under runs/

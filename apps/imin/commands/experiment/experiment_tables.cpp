@@ -43,6 +43,9 @@ std::string label(const std::string& row) {
   if (row == "oracle") return "oracle (the expert's own model)";
   for (const learner::MethodKind& kind : learner::builtin_methods()) {
     if (row == kind.name) return kind.title;
+    if (row == kind.name + "-" + kDesignSettings) {
+      return kind.design_title.empty() ? kind.title + ", DESIGN settings" : kind.design_title;
+    }
     if (row.rfind(kind.name + "-two-step-", 0) == 0) {
       return kind.title + " (two-step, " + row.substr(kind.name.size() + 10) + ")";
     }

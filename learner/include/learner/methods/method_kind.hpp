@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,11 @@ struct MethodOption {
   double fallback = 0.0;
   double low = 0.0, high = 0.0;
   std::string fallback_text;
+  std::optional<double> design = std::nullopt;  // DESIGN.md's value when the default differs from it
 };
 
-// A row.
+// Options whose default was tuned away from DESIGN.md's (issue 27) keep DESIGN.md's value (the paper's, for
+// ImIn-GAIL) as `design`, so that the experiment can run that row too.
 struct MethodKind {
   std::string name;     // --method, the checkpoint's tag, the experiment's run keys: "imin-gail"
   std::string title;    // the tables' and figures' name: "ImIn-GAIL"
@@ -47,6 +50,7 @@ struct MethodKind {
   ExperimentBudget budget = ExperimentBudget::adversarial;
   double relative_cost = 1e-4;  // seconds per expert point of a run of the experiment's budget, roughly
   std::vector<MethodOption> options = {};
+  std::string design_title = "";  // the tables' name of the row with DESIGN.md's settings: "GAIL, DESIGN settings"
   // Builds the method; refuses inputs it cannot train on (an interpolator of another shape, ...).
   kernel::Expected<std::unique_ptr<Method>> (*make)(const MethodSetup& setup) = nullptr;
 };
@@ -71,5 +75,9 @@ MethodSettings settings_for(const MethodKind& kind, const std::vector<std::pair<
 
 // Whether `kind` declares the option `name`.
 bool has_option(const MethodKind& kind, const std::string& name);
+
+// The options of `kind` whose default differs from DESIGN.md's value, with that value (empty: the defaults are
+// DESIGN.md's).
+std::vector<std::pair<std::string, double>> design_settings(const MethodKind& kind);
 
 }  // namespace learner
