@@ -1,55 +1,91 @@
 #!/bin/bash
-# Writes the plan files of issue 27's first ablation (each remedy alone, GAIL, 3 seeds, 50 iterations) on the
-# tuning realisations: the ring with scenario seed 2 and the intersection's realisation 1.
+# Writes the plan files of issue 27's ablations on the tuning realisations (the ring with scenario seed 2, the
+# intersection's realisation 1; LEARNER.md "The fair tuning protocol"), each job 3 training seeds:
+#   <dataset>.plan            round 1: each remedy alone, GAIL, 50 iterations
+#   <dataset>-baselines.plan  the baselines' share of the tuning budget (BC's epochs and rate, CFM's draws and moves)
+#   <dataset>-round2.plan     round 2: around the weak discriminator, the strongest single lever on the ring
+#   <dataset>-imin.plan       ImIn-GAIL's variants
 set -euo pipefail
 cd "$(dirname "$0")"
-variants=(
-  "design|"
-  "weak-d|--discriminator-epochs 1 --discriminator-lr 0.0001"
-  "d-steps16|--discriminator-steps 16 --discriminator-batch 256 --discriminator-lr 0.0003"
-  "d-steps16-replay4|--discriminator-steps 16 --discriminator-batch 256 --discriminator-lr 0.0003 --discriminator-replay 4"
-  "d-freeze0.9|--discriminator-freeze 0.9"
-  "gp10|--gradient-penalty 10"
-  "entropy1e-3|--discriminator-entropy 0.001"
-  "wgan-gp2|--wasserstein-critic --gradient-penalty 2"
-  "obs-matched|--observation-matched"
-  "obs-matched-rewards|--observation-matched --sighted-rewards"
-  "logit-reward|--logit-reward"
-  "bootstrap-exits|--bootstrap-exits"
-  "warm-start50|--warm-start-epochs 50"
-  "policy-steps3|--policy-steps 3"
-)
-write() {  # <file> <expert line> <expert folder> <scenario flags> <skip-label>
-  local file=$1 expert=$2 folder=$3 flags=$4 skip=$5
+ring_expert="expert tune-ring --scenario ring --driver idm --seed 2 --idm-spread 0.1 --idm-noise 0.3"
+ring_flags="--scenario ring --scenario-seed 2"
+intersection_expert="expert tune-intersection --scenario intersection --driver cityflow --realisation 1"
+intersection_flags="--scenario intersection --realisation 1"
+
+# plan <file> <expert line> <expert folder> <scenario flags> <method> <label prefix> <skip label> <variant>...
+# (a variant is "label|train flags"; every job trains 50 iterations unless its flags say otherwise)
+plan() {
+  local file=$1 expert=$2 folder=$3 flags=$4 method=$5 prefix=$6 skip=$7
+  shift 7
   echo "$expert" > "$file"
-  for v in "${variants[@]}"; do
+  for v in "$@"; do
     local label=${v%%|*} train=${v#*|}
     [ "$label" = "$skip" ] && continue
-    for seed in 1 2 3; do echo "$label $folder gail $seed $flags -- --iterations 50${train:+ $train}" >> "$file"; done
-  done
-}
-write ring.plan "expert tune-ring --scenario ring --driver idm --seed 2 --idm-spread 0.1 --idm-noise 0.3" tune-ring \
-  "--scenario ring --scenario-seed 2" bootstrap-exits
-write intersection.plan "expert tune-intersection --scenario intersection --driver cityflow --realisation 1" \
-  tune-intersection "--scenario intersection --realisation 1" none
-
-# The baselines with the same tuning budget on the same realisations: BC's epochs and learning rate, CFM-RS's
-# draws and CFM-TS's moves.
-baselines() {  # <file> <expert line> <expert folder> <scenario flags>
-  local file=$1 expert=$2 folder=$3 flags=$4
-  echo "$expert" > "$file"
-  for seed in 1 2 3; do
-    for epochs in 50 200; do
-      for lr in 0.0001 0.001 0.003; do
-        echo "bc-e$epochs-lr$lr $folder bc $seed $flags -- --iterations $epochs --bc-lr $lr" >> "$file"
-      done
+    for seed in 1 2 3; do
+      echo "$prefix$label $folder $method $seed $flags -- --iterations 50${train:+ $train}" >> "$file"
     done
-    for draws in 100 300; do echo "cfm-rs-d$draws $folder cfm-rs $seed $flags -- --iterations $draws" >> "$file"; done
-    for moves in 30 100; do echo "cfm-ts-m$moves $folder cfm-ts $seed $flags -- --iterations $moves" >> "$file"; done
   done
 }
-baselines ring-baselines.plan "expert tune-ring --scenario ring --driver idm --seed 2 --idm-spread 0.1 --idm-noise 0.3" \
-  tune-ring "--scenario ring --scenario-seed 2"
-baselines intersection-baselines.plan \
-  "expert tune-intersection --scenario intersection --driver cityflow --realisation 1" tune-intersection \
-  "--scenario intersection --realisation 1"
+both() {  # <name suffix> <method> <label prefix> <ring's skip label> <variant>...
+  local suffix=$1 method=$2 prefix=$3 skip=$4
+  shift 4
+  plan "ring$suffix.plan" "$ring_expert" tune-ring "$ring_flags" "$method" "$prefix" "$skip" "$@"
+  plan "intersection$suffix.plan" "$intersection_expert" tune-intersection "$intersection_flags" "$method" \
+    "$prefix" none "$@"
+}
+
+both "" gail "" bootstrap-exits \
+  "design|" \
+  "weak-d|--discriminator-epochs 1 --discriminator-lr 0.0001" \
+  "d-steps16|--discriminator-steps 16 --discriminator-batch 256 --discriminator-lr 0.0003" \
+  "d-steps16-replay4|--discriminator-steps 16 --discriminator-batch 256 --discriminator-lr 0.0003 --discriminator-replay 4" \
+  "d-freeze0.9|--discriminator-freeze 0.9" \
+  "gp10|--gradient-penalty 10" \
+  "entropy1e-3|--discriminator-entropy 0.001" \
+  "wgan-gp2|--wasserstein-critic --gradient-penalty 2" \
+  "obs-matched|--observation-matched" \
+  "obs-matched-rewards|--observation-matched --sighted-rewards" \
+  "logit-reward|--logit-reward" \
+  "bootstrap-exits|--bootstrap-exits" \
+  "warm-start50|--warm-start-epochs 50" \
+  "policy-steps3|--policy-steps 3"
+
+# The baselines, with their own budgets in the flags (the last --iterations wins).
+baselines=()
+for epochs in 50 200; do
+  for lr in 0.0001 0.001 0.003; do baselines+=("bc-e$epochs-lr$lr|--iterations $epochs --bc-lr $lr"); done
+done
+for f in ring intersection; do
+  expert_var=${f}_expert flags_var=${f}_flags
+  echo "${!expert_var}" > "$f-baselines.plan"
+  for seed in 1 2 3; do
+    for v in "${baselines[@]}"; do
+      echo "${v%%|*} tune-$f bc $seed ${!flags_var} -- ${v#*|}" >> "$f-baselines.plan"
+    done
+    for draws in 100 300; do echo "cfm-rs-d$draws tune-$f cfm-rs $seed ${!flags_var} -- --iterations $draws" >> "$f-baselines.plan"; done
+    for moves in 30 100; do echo "cfm-ts-m$moves tune-$f cfm-ts $seed ${!flags_var} -- --iterations $moves" >> "$f-baselines.plan"; done
+  done
+done
+
+weak="--discriminator-epochs 1 --discriminator-lr 0.0001"
+both -round2 gail "" none \
+  "weak-d-lr3e-5|--discriminator-epochs 1 --discriminator-lr 0.00003" \
+  "weak-d-e2|--discriminator-epochs 2 --discriminator-lr 0.0001" \
+  "weak-d-steps64|--discriminator-steps 64 --discriminator-lr 0.0001" \
+  "weak-d+freeze0.9|$weak --discriminator-freeze 0.9" \
+  "weak-d+entropy1e-3|$weak --discriminator-entropy 0.001" \
+  "weak-d+obs-rewards|$weak --observation-matched --sighted-rewards" \
+  "weak-d+logit|$weak --logit-reward" \
+  "weak-d+warm50|$weak --warm-start-epochs 50" \
+  "weak-d+psteps3|$weak --policy-steps 3" \
+  "weak-d+gp10|$weak --gradient-penalty 10"
+
+both -imin imin-gail imin- none \
+  "paper|" \
+  "stopgrad|--stop-discrimination-gradient" \
+  "indnet-e1|--indnet-epochs 1" \
+  "stopgrad+indnet-e1|--stop-discrimination-gradient --indnet-epochs 1" \
+  "stopgrad+symmetric|--stop-discrimination-gradient --symmetric-generated" \
+  "stopgrad+symmetric+sighted-rewards|--stop-discrimination-gradient --symmetric-generated --sighted-rewards" \
+  "stopgrad+indnet-e1+symmetric|--stop-discrimination-gradient --indnet-epochs 1 --symmetric-generated" \
+  "stopgrad+warm50|--stop-discrimination-gradient --warm-start-epochs 50"
