@@ -17,6 +17,7 @@
 #include "commands/experiment/experiment_plan.hpp"
 #include "commands/experiment/experiment_plots.hpp"
 #include "commands/experiment/experiment_tables.hpp"
+#include "commands/method_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/child_process.hpp"
 #include "io/folder_lock.hpp"
@@ -260,6 +261,26 @@ std::vector<std::string> draw_figures(const fs::path& root, const std::vector<ex
 
 // What experiment.json records: the grid, its budgets and each invocation of the command on this folder (so that a
 // folder finished by a rerun still shows what the runs took when they were made).
+// The settings each method trains with where they are not DESIGN.md's (issue 27's tuned defaults): one line per
+// such method, "gail: --discriminator-epochs 1 (DESIGN.md: 10), ...", and the same as JSON for experiment.json.
+std::vector<std::string> tuned_settings_lines(const learner::MethodTable& table, json* record) {
+  std::vector<std::string> lines;
+  *record = json::object();
+  for (const learner::MethodKind& kind : table) {
+    std::string line;
+    for (const auto& [name, design] : learner::design_settings(kind)) {
+      for (const learner::MethodOption& option : kind.options) {
+        if (option.name != name) continue;
+        line += std::string(line.empty() ? "" : ", ") + "--" + name + " " + setting_text(option, option.fallback) +
+                " (DESIGN.md: " + setting_text(option, design) + ")";
+        (*record)[kind.name][name] = {{"value", option.fallback}, {"design", design}};
+      }
+    }
+    if (!line.empty()) lines.push_back(kind.name + ": " + line);
+  }
+  return lines;
+}
+
 json experiment_record(const fs::path& root, const ExperimentOptions& o, const ex::PlanOptions& plan, std::size_t runs,
                        std::size_t experts, std::size_t kept, int jobs, const std::vector<ex::RunResult>& results,
                        double wall) {
@@ -273,6 +294,8 @@ json experiment_record(const fs::path& root, const ExperimentOptions& o, const e
   invocations.push_back({{"wall_seconds", wall}, {"runs_made", runs - kept}, {"jobs", jobs}});
   double run_seconds = 0.0;
   for (const ex::RunResult& r : results) run_seconds += r.train_seconds + r.eval_seconds;
+  json tuned;
+  tuned_settings_lines(*plan.table, &tuned);
   return {{"runs", runs},
           {"runs_kept_from_earlier", kept},
           {"experts", experts},
@@ -287,6 +310,7 @@ json experiment_record(const fs::path& root, const ExperimentOptions& o, const e
             {"cfm_rs_draws", plan.budget.cfm_draws},
             {"cfm_ts_moves", plan.budget.cfm_moves},
             {"interpolator_epochs", plan.budget.interpolator_epochs}}},
+          {"tuned_settings", tuned},
           {"run_seconds_summed", run_seconds},
           {"wall_seconds", wall},
           {"invocations", invocations}};
@@ -304,6 +328,10 @@ void run_experiment(const ExperimentOptions& o) {
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::printf("imin experiment: %zu runs on %zu experts, %d at a time, in %s\n", runs.size(), experts.size(), jobs,
               root.c_str());
+  json tuned;
+  for (const std::string& line : tuned_settings_lines(*plan.table, &tuned)) {
+    std::printf("  tuned settings (docs/LEARNER.md) %s\n", line.c_str());
+  }
   std::fflush(stdout);
   std::vector<std::pair<const ex::Dataset*, ex::ExpertStats>> table1;
   for (const ex::ExpertSpec& e : experts) {
