@@ -13,7 +13,9 @@ intersection_expert="expert tune-intersection --scenario intersection --driver c
 intersection_flags="--scenario intersection --realisation 1"
 
 # plan <file> <expert line> <expert folder> <scenario flags> <method> <label prefix> <skip label> <variant>...
-# (a variant is "label|train flags"; every job trains 50 iterations unless its flags say otherwise)
+# (a variant is "label|train flags"; every job trains 50 iterations unless its flags say otherwise; $curve is added
+# to every job's flags)
+curve=""
 plan() {
   local file=$1 expert=$2 folder=$3 flags=$4 method=$5 prefix=$6 skip=$7
   shift 7
@@ -22,7 +24,7 @@ plan() {
     local label=${v%%|*} train=${v#*|}
     [ "$label" = "$skip" ] && continue
     for seed in 1 2 3; do
-      echo "$prefix$label $folder $method $seed $flags -- --iterations 50${train:+ $train}" >> "$file"
+      echo "$prefix$label $folder $method $seed $flags -- --iterations 50${train:+ $train}$curve" >> "$file"
     done
   done
 }
@@ -80,6 +82,8 @@ both -round2 gail "" none \
   "weak-d+psteps3|$weak --policy-steps 3" \
   "weak-d+gp10|$weak --gradient-penalty 10"
 
+# From here on every job records a learning curve (every 5 iterations; the models' bytes do not change).
+curve=" --curve-every 5"
 both -imin imin-gail imin- none \
   "paper|" \
   "stopgrad|--stop-discrimination-gradient" \
@@ -89,3 +93,14 @@ both -imin imin-gail imin- none \
   "stopgrad+symmetric+sighted-rewards|--stop-discrimination-gradient --symmetric-generated --sighted-rewards" \
   "stopgrad+indnet-e1+symmetric|--stop-discrimination-gradient --indnet-epochs 1 --symmetric-generated" \
   "stopgrad+warm50|--stop-discrimination-gradient --warm-start-epochs 50"
+
+# Round 3: observation matching with its reward matched, on a behavioural-cloning start (BC's best rate, 1e-4), with a weak or the DESIGN
+# discriminator and with bootstrapped exits (the intersection's survival bias).
+obs="--observation-matched --sighted-rewards"
+both -round3 gail "" bootstrap-exits+obs-rewards \
+  "obs-rewards+warm50|$obs --warm-start-epochs 50 --warm-start-lr 0.0001" \
+  "obs-rewards+warm50+weak-d|$obs --warm-start-epochs 50 --warm-start-lr 0.0001 $weak" \
+  "bootstrap-exits+obs-rewards|$obs --bootstrap-exits" \
+  "obs-rewards+warm50+bootstrap|$obs --warm-start-epochs 50 --warm-start-lr 0.0001 --bootstrap-exits" \
+  "obs-matched+logit|--observation-matched --logit-reward" \
+  "obs-rewards+freeze0.9|$obs --discriminator-freeze 0.9"

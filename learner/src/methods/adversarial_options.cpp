@@ -38,10 +38,10 @@ std::vector<double> adversarial_rewards(const Eigen::MatrixXd& z, const RolloutB
 }
 
 TrainableMlp warm_started_policy(const TrainableMlp& policy, const ExpertTrajectories& expert, double speed_scale_mps,
-                                 int epochs, std::uint64_t seed) {
+                                 int epochs, std::uint64_t seed, double learning_rate) {
   TrainableMlp out = policy;
   if (epochs <= 0) return out;
-  Adam adam(out.parameter_count(), AdamOptions{1e-3});
+  Adam adam(out.parameter_count(), AdamOptions{learning_rate});
   kernel::random::RandomStream shuffle(seed, streams::kWarmStartShuffle);
   BcOptions bc;
   bc.epochs = epochs;

@@ -199,14 +199,15 @@ AdversarialOptions adversarial_options(const MethodSetup& setup) {
   options.sighted_rewards = setup.settings.flag("sighted-rewards");
   options.reward = setup.settings.flag("logit-reward") ? RewardForm::logit : RewardForm::gail;
   options.warm_start_epochs = setup.settings.integer("warm-start-epochs");
+  options.warm_start_lr = setup.settings.number("warm-start-lr");
   return options;
 }
 
 kernel::Expected<void> warm_start(TrpoImitation& method, const MethodSetup& setup) {
-  const int epochs = setup.settings.integer("warm-start-epochs");
-  if (epochs <= 0) return {};
-  return method.start_policy_from(
-      warm_started_policy(*method.policy(), setup.expert, setup.speed_scale_mps, epochs, setup.seed));
+  const AdversarialOptions options = adversarial_options(setup);
+  if (options.warm_start_epochs <= 0) return {};
+  return method.start_policy_from(warm_started_policy(*method.policy(), setup.expert, setup.speed_scale_mps,
+                                                      options.warm_start_epochs, setup.seed, options.warm_start_lr));
 }
 
 kernel::Expected<std::unique_ptr<Method>> make_gail(const MethodSetup& setup) {

@@ -33,7 +33,8 @@ std::vector<MethodOption> adversarial_options() {
            Type::flag, 0, 0, 1, ""},
           {"logit-reward", "reward log D - log(1 - D) (AIRL's form) instead of -log(1 - D)", Type::flag, 0, 0, 1, ""},
           {"warm-start-epochs", "behavioural-cloning epochs on the expert's points before the first iteration",
-           Type::integer, 0, 0, 10000, "0"}};
+           Type::integer, 0, 0, 10000, "0"},
+          {"warm-start-lr", "the warm start's Adam learning rate", Type::number, 1e-3, kPositive, kNoLimit, "0.001"}};
 }
 
 // GAIL's discriminator schedule and loss.

@@ -61,6 +61,8 @@ TEST(AdversarialOptions, AWarmStartLowersTheCloningLossAndZeroEpochsChangeNothin
   EXPECT_LT(loss(warmed), loss(policy) - 0.1);
   EXPECT_EQ(learner::warm_started_policy(policy, expert, 20.0, 5, 1).parameters(), warmed.parameters());
   EXPECT_NE(learner::warm_started_policy(policy, expert, 20.0, 5, 2).parameters(), warmed.parameters());
+  EXPECT_NE(learner::warm_started_policy(policy, expert, 20.0, 5, 1, 1e-4).parameters(), warmed.parameters())
+      << "the learning rate is used";
 }
 
 }  // namespace

@@ -50,8 +50,8 @@ struct ImInGail {
 };
 // The remedies both adversarial rows share.
 Given shared_remedies() {
-  return {{"policy-steps", 2},    {"bootstrap-exits", 1}, {"observation-matched", 1},
-          {"sighted-rewards", 1}, {"logit-reward", 1},    {"warm-start-epochs", 2}};
+  return {{"policy-steps", 2}, {"bootstrap-exits", 1},   {"observation-matched", 1}, {"sighted-rewards", 1},
+          {"logit-reward", 1}, {"warm-start-epochs", 2}, {"warm-start-lr", 3e-4}};
 }
 struct GailEveryRemedy {
   static constexpr const char* kName = "gail";

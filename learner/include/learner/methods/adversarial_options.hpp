@@ -28,8 +28,10 @@ struct AdversarialOptions {
   // The generator is rewarded at those points only (0 elsewhere), so that the reward matches D's training set.
   bool sighted_rewards = false;
   RewardForm reward = RewardForm::gail;
-  // Epochs of behavioural cloning on the expert's points (minibatch 64, Adam 1e-3) before the first iteration.
+  // Epochs of behavioural cloning on the expert's points (minibatch 64, Adam at `warm_start_lr`) before the first
+  // iteration.
   int warm_start_epochs = 0;
+  double warm_start_lr = 1e-3;
 };
 
 // The columns of `inputs` (one per sample of `batch`) that D learns from as generated: every one, or with
@@ -43,8 +45,8 @@ std::vector<double> adversarial_rewards(const Eigen::MatrixXd& z, const RolloutB
                                         const AdversarialOptions& options);
 
 // `policy` after `epochs` epochs of behavioural cloning (Beta likelihood) on `expert`'s points with a fresh Adam
-// and the shuffle stream (seed, streams::kWarmStartShuffle); unchanged for 0 epochs.
+// of rate `learning_rate` and the shuffle stream (seed, streams::kWarmStartShuffle); unchanged for 0 epochs.
 TrainableMlp warm_started_policy(const TrainableMlp& policy, const ExpertTrajectories& expert, double speed_scale_mps,
-                                 int epochs, std::uint64_t seed);
+                                 int epochs, std::uint64_t seed, double learning_rate = 1e-3);
 
 }  // namespace learner

@@ -104,7 +104,7 @@ std::vector<Figure> generator_figures(const TrpoIterationReport& report, double 
 TrainerOptions trainer_options(const MethodSetup& setup);
 
 // The shared remedies of a method's setup (options "observation-matched", "sighted-rewards", "logit-reward",
-// "warm-start-epochs").
+// "warm-start-epochs", "warm-start-lr").
 AdversarialOptions adversarial_options(const MethodSetup& setup);
 
 // Starts `method`'s policy from behavioural cloning on the setup's expert when "warm-start-epochs" asks for it.
