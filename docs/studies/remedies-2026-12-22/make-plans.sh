@@ -16,6 +16,7 @@ intersection_flags="--scenario intersection --realisation 1"
 # (a variant is "label|train flags"; every job trains 50 iterations unless its flags say otherwise; $curve is added
 # to every job's flags)
 curve=""
+iterations=50
 plan() {
   local file=$1 expert=$2 folder=$3 flags=$4 method=$5 prefix=$6 skip=$7
   shift 7
@@ -24,7 +25,7 @@ plan() {
     local label=${v%%|*} train=${v#*|}
     [ "$label" = "$skip" ] && continue
     for seed in 1 2 3; do
-      echo "$prefix$label $folder $method $seed $flags -- --iterations 50${train:+ $train}$curve" >> "$file"
+      echo "$prefix$label $folder $method $seed $flags -- --iterations $iterations${train:+ $train}$curve" >> "$file"
     done
   done
 }
@@ -104,3 +105,29 @@ both -round3 gail "" bootstrap-exits+obs-rewards \
   "obs-rewards+warm50+bootstrap|$obs --warm-start-epochs 50 --warm-start-lr 0.0001 --bootstrap-exits" \
   "obs-matched+logit|--observation-matched --logit-reward" \
   "obs-rewards+freeze0.9|$obs --discriminator-freeze 0.9"
+
+# LA 1x4 and Hangzhou 4x4 (realisation 1 of their flow files under the 2019 rules, the signals cameras): the DESIGN
+# settings, the best of the ring and of the intersection, and the baselines at their best settings there. Hangzhou
+# trains 25 iterations, as in the experiment.
+gail_variants=(
+  "design|"
+  "weak-d|$weak"
+  "obs-rewards+warm50|$obs --warm-start-epochs 50 --warm-start-lr 0.0001"
+  "obs-matched|--observation-matched"
+)
+la_expert="expert tune-la --scenario la_1x4 --driver cityflow --cityflow-version 2019 --duration 300 --realisation 1"
+la_flags="--scenario la_1x4 --cityflow-version 2019 --realisation 1"
+hz_expert="expert tune-hz --scenario hangzhou_4x4 --driver cityflow --cityflow-version 2019 --duration 500 --realisation 1"
+hz_flags="--scenario hangzhou_4x4 --cityflow-version 2019 --realisation 1"
+plan la.plan "$la_expert" tune-la "$la_flags" gail "" none "${gail_variants[@]}"
+iterations=25
+plan hz.plan "$hz_expert" tune-hz "$hz_flags" gail "" none "${gail_variants[@]}"
+iterations=50
+for f in la hz; do
+  expert_var=${f}_expert flags_var=${f}_flags
+  echo "${!expert_var}" > "$f-baselines.plan"
+  for seed in 1 2 3; do
+    for epochs in 50 200; do echo "bc-e$epochs-lr0.0001 tune-$f bc $seed ${!flags_var} -- --iterations $epochs --bc-lr 0.0001" >> "$f-baselines.plan"; done
+    echo "cfm-rs-d100 tune-$f cfm-rs $seed ${!flags_var} -- --iterations 100" >> "$f-baselines.plan"
+  done
+done
