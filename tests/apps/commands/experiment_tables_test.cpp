@@ -127,6 +127,18 @@ TEST(ExperimentPlan, AMethodTunedAwayFromDesignGetsADesignSettingsRowThatGivesDe
   EXPECT_EQ(*(lr + 1), "0.001");
   EXPECT_NE(std::find(design.begin(), design.end(), "--sighted-rewards=false"), design.end());
   EXPECT_EQ(std::find(design.begin(), design.end(), "--discriminator-epochs"), design.end());
+  // A dataset's own tuned flags go to every run of the method on it but the DESIGN row, which undoes them.
+  Dataset tuned_ring = *find_dataset("ring");
+  tuned_ring.tuned_flags["gail"] = {"--discriminator-epochs", "1", "--observation-matched"};
+  GridRun on_tuned = runs[0], design_on_tuned = runs[2];
+  on_tuned.expert.dataset = design_on_tuned.expert.dataset = &tuned_ring;
+  const std::vector<std::string> t = train_arguments(on_tuned, Budget{}, "runs/x", "experts/y");
+  const std::vector<std::string> u = train_arguments(design_on_tuned, Budget{}, "runs/x", "experts/y");
+  EXPECT_EQ(*(std::find(t.begin(), t.end(), "--discriminator-epochs") + 1), "1");
+  EXPECT_NE(std::find(t.begin(), t.end(), "--observation-matched"), t.end());
+  EXPECT_EQ(*(std::find(u.begin(), u.end(), "--discriminator-epochs") + 1), "10");
+  EXPECT_NE(std::find(u.begin(), u.end(), "--observation-matched=false"), u.end());
+  EXPECT_EQ(std::find(u.begin(), u.end(), "--observation-matched"), u.end());
   // The built-in table's defaults are DESIGN's until the tuned ones are frozen into it.
   for (const learner::MethodKind& kind : learner::builtin_methods()) {
     if (learner::design_settings(kind).empty()) continue;

@@ -104,7 +104,9 @@ std::vector<std::string> table2_methods(const learner::MethodTable& table) {
   std::vector<std::string> rows;
   for (const learner::MethodKind& kind : table) {
     rows.push_back(kind.name);
-    if (!learner::design_settings(kind).empty()) rows.push_back(kind.name + "-" + kDesignSettings);
+    bool tuned = !learner::design_settings(kind).empty();
+    for (const Dataset& d : datasets()) tuned = tuned || d.tuned_flags.count(kind.name) > 0;
+    if (tuned) rows.push_back(kind.name + "-" + kDesignSettings);
   }
   rows.push_back("oracle");
   return rows;
@@ -233,18 +235,25 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
                 {"--two-step", "interpolator", "--interpolator-epochs", std::to_string(budget.interpolator_epochs)});
   } else if (run.variant == "two-step-linear") {
     args.insert(args.end(), {"--two-step", "linear"});
-  } else if (run.variant == kDesignSettings) {
-    for (const auto& [name, value] : learner::design_settings(*run.kind)) {
-      const learner::MethodOption* option = nullptr;
-      for (const learner::MethodOption& o : run.kind->options) option = o.name == name ? &o : option;
-      if (option->type == learner::MethodOption::Type::flag) {
-        args.push_back("--" + name + (value != 0.0 ? "=true" : "=false"));
+  }
+  const auto tuned = d.tuned_flags.find(run.method);
+  if (run.variant == kDesignSettings) {
+    // DESIGN.md's value of every option the defaults or this dataset's tuning moved away from it.
+    for (const learner::MethodOption& option : run.kind->options) {
+      const double design = option.design.value_or(option.fallback);
+      const bool retuned = tuned != d.tuned_flags.end() && std::find(tuned->second.begin(), tuned->second.end(),
+                                                                     "--" + option.name) != tuned->second.end();
+      if (design == option.fallback && !retuned) continue;
+      if (option.type == learner::MethodOption::Type::flag) {
+        args.push_back("--" + option.name + (design != 0.0 ? "=true" : "=false"));
       } else {
         char text[32];
-        *write_shortest_decimal(value, text) = '\0';
-        args.insert(args.end(), {"--" + name, text});
+        *write_shortest_decimal(design, text) = '\0';
+        args.insert(args.end(), {"--" + option.name, text});
       }
     }
+  } else if (tuned != d.tuned_flags.end()) {
+    args.insert(args.end(), tuned->second.begin(), tuned->second.end());
   }
   args.insert(args.end(), {"--out", run_folder + "/" + run.model_file()});
   return args;

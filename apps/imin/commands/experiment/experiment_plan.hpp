@@ -36,6 +36,10 @@ struct Dataset {
   // "<method>-two-step-interpolator"); a row the paper does not have has no cell.
   std::size_t paper_vehicles = 0, paper_dense_points = 0, paper_sparse_points = 0;
   std::map<std::string, PaperCell> paper_table2, paper_table3;
+  // The settings chosen for a method on this dataset's tuning realisation (issue 27, docs/LEARNER.md), as flags of
+  // `imin train`, beyond the method table's defaults: given to every run of the method on the dataset but its
+  // DESIGN-settings row.
+  std::map<std::string, std::vector<std::string>> tuned_flags;
 };
 
 // The four datasets, in the paper's order; nullptr for an unknown name.
@@ -46,8 +50,8 @@ const std::vector<Dataset>& datasets();
 // moved its defaults away from them: Table 2's row "<method>-design-settings".
 inline constexpr const char* kDesignSettings = "design-settings";
 
-// The rows of Table 2: the methods of `table`, in its order, each followed by its DESIGN-settings row when it has
-// one, then the oracle (the expert's own model re-simulated).
+// The rows of Table 2: the methods of `table`, in its order, each followed by its DESIGN-settings row when its
+// defaults or a dataset's tuned flags differ from DESIGN.md, then the oracle (the expert's own model re-simulated).
 std::vector<std::string> table2_methods(const learner::MethodTable& table = learner::builtin_methods());
 
 // The methods of the paper's Table 3, each in both two-step variants.
