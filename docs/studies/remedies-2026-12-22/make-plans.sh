@@ -104,6 +104,7 @@ both -round3 gail "" bootstrap-exits+obs-rewards \
   "bootstrap-exits+obs-rewards|$obs --bootstrap-exits" \
   "obs-rewards+warm50+bootstrap|$obs --warm-start-epochs 50 --warm-start-lr 0.0001 --bootstrap-exits" \
   "obs-matched+logit|--observation-matched --logit-reward" \
+  "obs-matched+bootstrap-exits|--observation-matched --bootstrap-exits" \
   "obs-rewards+freeze0.9|$obs --discriminator-freeze 0.9"
 
 # LA 1x4 and Hangzhou 4x4 (realisation 1 of their flow files under the 2019 rules, the signals cameras): the DESIGN
