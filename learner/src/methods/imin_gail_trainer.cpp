@@ -37,7 +37,7 @@ ImInGailTrainer::ImInGailTrainer(const kernel::Model& model, ImInGailOptions opt
       expert_points_(expert_driving_points(sparse, options_.trainer.speed_scale_mps)),
       net_(options_.indnet, options_.trainer.seed),
       interpolator_adam_(net_.interpolator().parameter_count(), options_.indnet.adam),
-      discriminator_adam_(net_.discriminator().parameter_count(), options_.indnet.adam),
+      discriminator_adam_(net_.discriminator().parameter_count(), options_.indnet.discriminator_adam()),
       shuffle_(options_.trainer.seed, streams::kInDNetShuffle) {
   generator_ = std::make_unique<TrpoTrainer>(model, options_.trainer, [this](RolloutBatch& b) {
     // Algorithm 1: the rewards come from the discriminator as it is; InDNet learns from these rollouts after the
@@ -166,6 +166,7 @@ kernel::Expected<std::unique_ptr<Method>> make_imin_gail(const MethodSetup& setu
   options.indnet.epochs = s.integer("indnet-epochs");
   options.indnet.adam.learning_rate = s.number("indnet-lr");
   options.indnet.steps = s.integer("indnet-steps");
+  options.indnet.discriminator_learning_rate = s.number("indnet-discriminator-lr");
   options.indnet.minibatch = s.integer("indnet-batch");
   options.adversarial = adversarial_options(setup);
   options.symmetric_generated = s.flag("symmetric-generated");

@@ -147,4 +147,20 @@ TEST(ImInGailTrainer, StepsAreCountedAndTheSymmetricGeneratedClassIsSightingsThe
   EXPECT_EQ(generated.rightCols(static_cast<Eigen::Index>(examples.size())), net.interpolate(examples.inputs));
 }
 
+TEST(ImInGailTrainer, TheDiscriminatorModuleTakesItsOwnLearningRate) {
+  learner::ImInGailOptions o = options(9);
+  o.trainer.rollouts_per_iteration = 1;
+  o.indnet.epochs = 1;
+  o.indnet.discriminator_learning_rate = 0.0;  // D stays where it started; the interpolator still learns
+  learner::ImInGailTrainer frozen(ring_model(30), o, ring_expert().sparse);
+  const learner::InDNet start(o.indnet, 9);
+  frozen.step();
+  EXPECT_EQ(frozen.indnet().discriminator().parameters(), start.discriminator().parameters());
+  EXPECT_NE(frozen.indnet().interpolator().parameters(), start.interpolator().parameters());
+  o.indnet.discriminator_learning_rate = -1.0;  // the shared rate
+  learner::ImInGailTrainer shared(ring_model(30), o, ring_expert().sparse);
+  shared.step();
+  EXPECT_NE(shared.indnet().discriminator().parameters(), start.discriminator().parameters());
+}
+
 }  // namespace

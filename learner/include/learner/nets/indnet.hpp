@@ -41,6 +41,15 @@ struct InDNetOptions {
   int steps = 0;  // > 0: exactly this many Adam steps per round instead of the epochs (issue 27's D schedule)
   int minibatch = 32;
   AdamOptions adam{1e-4};
+  // The discriminator module's own Adam learning rate, below 0 to take adam's (issue 27: a weaker D beside a
+  // well-trained interpolator).
+  double discriminator_learning_rate = -1.0;
+  // The discriminator module's Adam settings.
+  AdamOptions discriminator_adam() const {
+    AdamOptions a = adam;
+    if (discriminator_learning_rate >= 0.0) a.learning_rate = discriminator_learning_rate;
+    return a;
+  }
 };
 
 // The two modules.
