@@ -132,3 +132,13 @@ for f in la hz; do
     echo "cfm-rs-d100 tune-$f cfm-rs $seed ${!flags_var} -- --iterations 100" >> "$f-baselines.plan"
   done
 done
+
+# ImIn-GAIL round 2: the stopped gradient on a BC start (BC's rate), with a weaker discriminator module (its own
+# rate; the interpolator keeps 1e-4) and with sighted rewards.
+istart="--stop-discrimination-gradient --warm-start-epochs 50 --warm-start-lr 0.0001"
+both -imin-round2 imin-gail imin- none \
+  "stopgrad+warm50lr1e-4|$istart" \
+  "stopgrad+warm50lr1e-4+dlr1e-5|$istart --indnet-discriminator-lr 0.00001" \
+  "stopgrad+warm50lr1e-4+dlr1e-5+sighted-rewards|$istart --indnet-discriminator-lr 0.00001 --sighted-rewards" \
+  "stopgrad+dlr1e-5|--stop-discrimination-gradient --indnet-discriminator-lr 0.00001" \
+  "stopgrad+symmetric+dlr1e-5|--stop-discrimination-gradient --symmetric-generated --indnet-discriminator-lr 0.00001"
