@@ -1,0 +1,38 @@
+#!/bin/bash
+# Prints the ablation tables of docs/LEARNER.md ("The ablation on the tuning realisations") from the committed
+# results CSVs of this folder.
+set -euo pipefail
+cd "$(dirname "$0")"
+pairs=../../../tools/study-pairs
+R=ring-results.csv I=intersection-results.csv
+echo "**Round 1: each remedy alone** (design: DESIGN.md's GAIL; weak-d: 1 epoch at lr 1e-4; d-steps16: 16 steps of"
+echo "256 at 3e-4; the ring has no exits, so bootstrapped exits are not run there):"
+echo
+$pairs $R $I '^(design|weak-d|d-steps16|d-steps16-replay4|d-freeze0.9|gp10|entropy1e-3|wgan-gp2|obs-matched|obs-matched-rewards|logit-reward|bootstrap-exits|warm-start50|policy-steps3)$'
+echo
+echo "**The baselines' share of the tuning budget** (BC: epochs and learning rate; CFM-RS: draws; CFM-TS: moves):"
+echo
+$pairs $R $I '^(bc-|cfm-)'
+echo
+echo "**Round 2: around the weak discriminator** (the ring's strongest single lever), each other remedy added to it:"
+echo
+$pairs $R $I '^(weak-d-|weak-d\+)'
+if grep -q '^obs-rewards+\|^obs-matched+\|^bootstrap-exits+' $I; then
+  echo
+  echo "**Round 3: observation matching with its reward matched or with bootstrapped exits** (warm50: 50 BC epochs at"
+  echo "1e-4 first):"
+  echo
+  $pairs $R $I '^(obs-rewards\+|obs-matched\+|bootstrap-exits\+)'
+fi
+echo
+echo "**ImIn-GAIL** (paper: its settings; stopgrad: --stop-discrimination-gradient; indnet-e1: one InDNet epoch;"
+echo "symmetric: --symmetric-generated; dlr1e-5: the discriminator module at 1e-5, the interpolator at 1e-4):"
+echo
+$pairs $R $I '^imin-'
+for d in la hz; do
+  [ -f $d-results.csv ] || continue
+  echo
+  echo "**${d^^}** (realisation 1 under the 2019 rules, the signals cameras):"
+  echo
+  ../../../tools/study-table $d-results.csv
+done
