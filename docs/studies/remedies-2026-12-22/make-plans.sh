@@ -142,3 +142,10 @@ both -imin-round2 imin-gail imin- none \
   "stopgrad+warm50lr1e-4+dlr1e-5+sighted-rewards|$istart --indnet-discriminator-lr 0.00001 --sighted-rewards" \
   "stopgrad+dlr1e-5|--stop-discrimination-gradient --indnet-discriminator-lr 0.00001" \
   "stopgrad+symmetric+dlr1e-5|--stop-discrimination-gradient --symmetric-generated --indnet-discriminator-lr 0.00001"
+
+# Longer training of the intersection's best: its curves still fall at iteration 50.
+iterations=150
+plan intersection-long.plan "$intersection_expert" tune-intersection "$intersection_flags" gail "long150-" none \
+  "weak-d+obs-rewards|$weak $obs" \
+  "obs-rewards+warm50+weak-d|$obs --warm-start-epochs 50 --warm-start-lr 0.0001 $weak"
+iterations=50
