@@ -13,7 +13,7 @@ if(NOT output MATCHES "iteration 2/2  return [-0-9.]+  reward [-0-9.]+  d_expert
   message(FATAL_ERROR "gail's iteration lines: ${output}")
 endif()
 file(READ "${w}/a.imn.train.log" log)
-if(NOT log MATCHES "^imin-train-log 1\nmethod gail\nscenario ring\nseed 1\nscenario_seed 0\nrealisation 0\nexpert [^\n]*/sparse.csv\nexpert_hash [0-9a-f]+\n" OR
+if(NOT log MATCHES "^imin-train-log 1\nmethod gail\nscenario ring\nseed 1\nscenario_seed 0\nrealisation 0\npolicy_stop_lines no\nexpert [^\n]*/sparse.csv\nexpert_hash [0-9a-f]+\n" OR
    NOT log MATCHES "\niterations 2\nthreads 1\n" OR NOT log MATCHES "\niteration 2 return [-0-9.e]+ reward ")
   message(FATAL_ERROR "train.log: ${log}")
 endif()

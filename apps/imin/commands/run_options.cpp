@@ -23,6 +23,9 @@ void add_scenario_options(CLI::App& command, RunSpec& spec, ScenarioRole role) {
                         "departure k x 600 s earlier, periodic flows at seeded phases)"
                       : "The realisation of the scenario the expert was made on (0: the scenario as given)")
       ->default_str("0");
+  command.add_flag("--policy-stop-lines", spec.policy_stop_lines,
+                   "The policy driver keeps to red and blocked stop lines and yields as every other driver does "
+                   "(default: it drives freely, only the collision guard holding it)");
   command
       .add_option("--cityflow-version", spec.cityflow_version,
                   "CityFlow's rules for the cityflow driver and CityFlow scenarios: current (CityFlow 81ee0f4) "

@@ -129,6 +129,7 @@ void train(const CLI::App& command, TrainOptions o) {
                      {"seed", std::to_string(o.seed)},
                      {"scenario_seed", std::to_string(o.spec.seed)},
                      {"realisation", std::to_string(o.spec.realisation)},
+                     {"policy_stop_lines", o.spec.policy_stop_lines ? "yes" : "no"},
                      {"expert", expert_path},
                      {"expert_hash", input_hash_hex(expert_path)},
                      {"duration_s", std::to_string(spec.duration_s)},

@@ -111,6 +111,7 @@ Expected<PreparedRun> prepare_run(const RunSpec& spec) {
   options.seed = spec.seed;
   options.substeps = spec.substeps;
   options.use_signal_plan = spec.signal_plan;
+  options.policy_stop_lines = spec.policy_stop_lines;
   options.krauss_sigma = spec.krauss_sigma;
   options.idm_spread = spec.idm_spread;
   options.idm_accel_noise_mps2 = spec.idm_noise_mps2;
@@ -168,6 +169,7 @@ std::vector<std::pair<std::string, std::string>> run_spec_fields(const RunSpec& 
           {"idm_noise_mps2", format_double(spec.idm_noise_mps2)},
           {"krauss_sigma", format_double(spec.krauss_sigma)},
           {"signal_plan", spec.signal_plan ? "yes" : "no"},
+          {"policy_stop_lines", spec.policy_stop_lines ? "yes" : "no"},
           {"max_vehicles", std::to_string(spec.max_vehicles)},
           {"model", spec.model.empty() ? "none" : spec.model},
           {"policy_sample", spec.policy_sample ? "yes" : "no"}};
@@ -198,7 +200,10 @@ bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string
     return parse_double(value, &spec.idm_noise_mps2);
   else if (key == "krauss_sigma")
     return parse_double(value, &spec.krauss_sigma);
-  else if (key == "signal_plan") {
+  else if (key == "policy_stop_lines") {
+    if (value != "yes" && value != "no") return false;
+    spec.policy_stop_lines = value == "yes";
+  } else if (key == "signal_plan") {
     if (value != "yes" && value != "no") return false;
     spec.signal_plan = value == "yes";
   } else if (key == "max_vehicles")

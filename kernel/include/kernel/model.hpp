@@ -122,6 +122,10 @@ struct Model {
   LaggedDynamics lagged;
   std::uint32_t substeps = 1;  // integrator steps per control interval
   bool external_signal_control = false;
+  // The policy driver keeps to red or blocked stop lines and to yield points as every other driver does: a decision
+  // that would carry a vehicle past one becomes the stop before it (issue 27; off: the policy drives freely, only
+  // the collision guard holding it).
+  bool policy_stop_lines = false;
 
   std::vector<std::string> road_ids;
   std::vector<Drivable> drivables;       // lanes first (road by road), then lane links

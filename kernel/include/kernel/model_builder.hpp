@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "kernel/driver_kind.hpp"
+#include "kernel/expected.hpp"
 #include "kernel/model.hpp"
 #include "kernel/spec/scenario_spec.hpp"
-#include "kernel/expected.hpp"
 
 namespace kernel {
 
@@ -18,8 +18,8 @@ namespace kernel {
 // every dense point kept with a probability.
 struct CameraOptions {
   enum class Kind : std::uint8_t { none, signals, points, rate } kind = Kind::none;
-  std::vector<double> points_m;     // points: distances from the lane start, metres
-  double keep_probability = 0.0;    // rate: in (0, 1]
+  std::vector<double> points_m;   // points: distances from the lane start, metres
+  double keep_probability = 0.0;  // rate: in (0, 1]
 };
 
 // Parses a camera preset: `none`, `signals`, `points:A,B,...` (metres) or `rate:p`; the error says what was expected.
@@ -31,10 +31,11 @@ struct ModelOptions {
   DriverKind driver = DriverKind::cityflow;
   CityflowVersion cityflow_version = CityflowVersion::current;  // CityFlow's rules to follow (see driver_kind.hpp)
   DynamicsMode dynamics = DynamicsMode::ideal;
-  std::uint32_t substeps = 0;             // 0: 1 for ideal dynamics (exact), 10 per second for lagged
-  std::optional<std::uint64_t> seed;      // overrides the scenario's seed
+  std::uint32_t substeps = 0;         // 0: 1 for ideal dynamics (exact), 10 per second for lagged
+  std::optional<std::uint64_t> seed;  // overrides the scenario's seed
   CameraOptions cameras;
   bool use_signal_plan = true;            // drive signals by the scenario's signal plan when it has one
+  bool policy_stop_lines = false;         // the policy driver keeps to stop lines as the other drivers do (model.hpp)
   double krauss_sigma = 0.5;              // Krauss driver imperfection
   double idm_spread = 0.0;                // relative standard deviation of each vehicle's IDM a, b, T, v0
   double idm_accel_noise_mps2 = 0.0;      // white noise on IDM accelerations

@@ -28,6 +28,18 @@ inline double stop_line_gap(const Sensed& sensed, std::uint32_t i) {
                                                                 : sensed.yield_distance_m[i];
 }
 
+// A stop line is absolute: when `next_speed` would carry vehicle i (at `speed`) past its stop line or yield point
+// within the interval `dt` under the trapezoid update, the speed that ends the interval exactly there, or -1
+// (brake to rest inside the interval) when even stopping at once would pass it; else `next_speed`.
+inline double stop_before_stop_line(const Sensed& sensed, std::uint32_t i, double speed, double next_speed, double dt) {
+  const double stop_gap = stop_line_gap(sensed, i);
+  if (!std::isfinite(stop_gap) || (speed + next_speed) * dt / 2.0 <= stop_gap) {
+    return next_speed;
+  }
+  if (speed * dt / 2.0 > stop_gap) return -1.0;
+  return std::max(0.0, 2.0 * stop_gap / dt - speed);
+}
+
 // SUMO's maximumSafeStopSpeedBallistic, the Krauss safe speed for a trapezoid position update (the kernel's
 // ideal dynamics): the largest v1 with tau (v0 + v1) / 2 + v1^2 / (2 decel) <= room, where room is the gap plus
 // the leader's braking distance. SUMO's default Euler form would let a vehicle that brakes move farther than it

@@ -1,17 +1,18 @@
-// The `krauss` drivers: SUMO's Krauss model (its ballistic safe speed, dawdling with sigma) and the original Krauss (1998) form the paper's calibration baselines fit. A red light is a standing
-// obstacle at the stop line. The dawdling draw is keyed by (seed, vehicle, tick), so it needs no state.
+// The `krauss` drivers: SUMO's Krauss model (its ballistic safe speed, dawdling with sigma) and the original Krauss
+// (1998) form the paper's calibration baselines fit. A red light is a standing obstacle at the stop line. The dawdling
+// draw is keyed by (seed, vehicle, tick), so it needs no state.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "drivers/drivers.hpp"
-#include "kernel/random/vehicle_stream.hpp"
 #include "kernel/random/samplers.hpp"
+#include "kernel/random/vehicle_stream.hpp"
 
 namespace kernel {
 namespace {
 
-constexpr double kEmergencyDecel = 9.0;              // SUMO's default emergencyDecel, m/s^2
+constexpr double kEmergencyDecel = 9.0;  // SUMO's default emergencyDecel, m/s^2
 
 // The original Krauss (1998) safe speed.
 double krauss1998_safe_speed(double leader_speed, double gap, double decel, double tau, double dt) {
@@ -48,9 +49,9 @@ class KraussDriver final : public Driver {
       }
       const double stop_gap = stop_line_gap(context.sensed, i);
       if (std::isfinite(stop_gap)) {
-        safe = std::min(safe, kOriginal ? krauss1998_safe_speed(0.0, stop_gap, p.decel_mps2, p.headway_s, dt)
-                                        : max_safe_stop_speed_ballistic(stop_gap, v, p.decel_mps2,
-                                                                        std::max(p.headway_s, dt)));
+        safe = std::min(
+            safe, kOriginal ? krauss1998_safe_speed(0.0, stop_gap, p.decel_mps2, p.headway_s, dt)
+                            : max_safe_stop_speed_ballistic(stop_gap, v, p.decel_mps2, std::max(p.headway_s, dt)));
       }
       const double lane_limit = model.drivables[state.drivable()[i]].max_speed_mps;
       double vmax = std::min({v + p.accel_mps2 * dt, p.max_speed_mps, lane_limit, safe});
@@ -68,10 +69,7 @@ class KraussDriver final : public Driver {
       next_speed[i] = std::max({vmin, vmax, 0.0});
       // A stop line is absolute: if even the slowest speed the interval allows would carry the vehicle past it,
       // it stops inside the interval (a negative decision: braking to rest at its maximum deceleration).
-      if (std::isfinite(stop_gap) && (v + next_speed[i]) * dt / 2.0 > stop_gap) {
-        next_speed[i] = std::max(0.0, 2.0 * stop_gap / dt - v);
-        if (v * dt / 2.0 > stop_gap) next_speed[i] = -1.0;
-      }
+      next_speed[i] = stop_before_stop_line(context.sensed, i, v, next_speed[i], dt);
     }
   }
 };

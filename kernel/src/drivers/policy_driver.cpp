@@ -9,14 +9,13 @@
 
 #include "drivers/drivers.hpp"
 #include "kernel/observation_features.hpp"
-#include "kernel/random/vehicle_stream.hpp"
 #include "kernel/random/samplers.hpp"
+#include "kernel/random/vehicle_stream.hpp"
 #include "nn/beta_head.hpp"
 #include "nn/mlp.hpp"
 
 namespace kernel {
 namespace {
-
 
 class PolicyDriver final : public Driver {
  public:
@@ -56,6 +55,18 @@ class PolicyDriver final : public Driver {
       // NaN passes (std::max would turn it into 0): the simulator counts it and the run is refused.
       const double speed = action * static_cast<double>(network.output_scale);
       next_speed[i] = std::isnan(speed) ? speed : std::max(0.0, speed);
+      if (model.policy_stop_lines && !std::isnan(speed)) {
+        // A stop line ahead bounds the speed as it bounds Krauss's: no faster than a stop before it at the
+        // vehicle's maximum deceleration allows (and no harder braking than that), then the absolute rule.
+        const double stop_gap = stop_line_gap(context.sensed, i);
+        if (std::isfinite(stop_gap)) {
+          const double v = context.state.speed_mps()[i];
+          const double decel = model.type_of(w.points[i].ordinal).max_decel_mps2;
+          const double dt = context.interval_s;
+          const double safe = std::max(max_safe_stop_speed_ballistic(stop_gap, v, decel, dt), v - decel * dt);
+          next_speed[i] = stop_before_stop_line(context.sensed, i, v, std::min(next_speed[i], safe), dt);
+        }
+      }
     }
   }
 };

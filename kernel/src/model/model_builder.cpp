@@ -34,6 +34,7 @@ Expected<Model> Builder::build() {
   model_.rules = cityflow_rules(options_.cityflow_version);
   model_.dynamics = options_.dynamics;
   model_.external_signal_control = scenario_.external_signal_control;
+  model_.policy_stop_lines = options_.policy_stop_lines;
   if (options_.substeps > 0) {
     model_.substeps = options_.substeps;
   } else {

@@ -1,9 +1,12 @@
 // The policy driver and the kernel's training API: a network supplied per run (Simulator::set_policy) drives every
 // vehicle of the ring; the run is deterministic (same seed, same hash) and allocation-free, with float32 and
 // fixed-point models, evaluating the Beta mean or sampling it; new weights cost no allocation; every point
-// reports the features the policy saw, its action and Beta parameters, and how the trajectory ends.
+// reports the features the policy saw, its action and Beta parameters, and how the trajectory ends; with the
+// model's policy stop lines, a policy that always asks for top speed never enters a link on red (without them, it
+// does).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <vector>
@@ -244,6 +247,59 @@ TEST(TrajectoryEnds, OnTheRingEveryTrajectoryIsCutByTheTimeLimit) {
   for (int k = 0; k < 60; ++k) simulator.step(state, &recorder);
   EXPECT_TRUE(recorder.exits.empty());
   expect_one_end_per_trajectory(model, recorder, 60);
+}
+
+// Vehicles that enter a lane link whose light has been red for the last 6 s (longer than a stop from 20 m/s at
+// 4.5 m/s^2 takes, so that the light did not change inside a vehicle's stopping distance), over 300 s of the
+// intersection: driven by a policy that always asks for top speed, or by another driver.
+std::size_t red_link_entries(bool stop_lines, DriverKind driver = DriverKind::policy) {
+  learner::FloatMlp fast = learner::initial_mlp({11, 8, 2}, nn::Activation::tanh, 3, 1);
+  for (std::vector<float>& w : fast.weights) std::fill(w.begin(), w.end(), 0.0f);
+  fast.biases.back() = {4.0f, -2.0f};  // Beta mean near 1: 20 m/s whatever the state
+  ModelOptions options;
+  options.policy_stop_lines = stop_lines;
+  const Model model = imin_test::model_of("intersection", driver, 300, options);
+  Simulator simulator(model);
+  if (driver == DriverKind::policy) {
+    EXPECT_TRUE(simulator.set_policy({learner::float_model(fast, 20.0f), false, 0}).ok());
+  }
+  State state(model);
+  std::vector<std::vector<std::uint32_t>> phases;  // the signals' phases at the start of each step so far
+  const auto red = [&model](const std::vector<std::uint32_t>& phase, const Drivable& link) {
+    const Signal& signal = model.signals[link.signal];
+    return model.phase_green[signal.first_green + phase[link.signal] * signal.road_link_count + link.road_link] == 0;
+  };
+  std::map<std::uint32_t, std::uint32_t> drivable_of;  // by spawn ordinal, before the step
+  std::size_t entries = 0;
+  for (int k = 0; k < 300; ++k) {
+    phases.emplace_back(state.phase().begin(), state.phase().end());
+    drivable_of.clear();
+    for (std::uint32_t i = 0; i < state.counters().running; ++i) drivable_of[state.ordinal()[i]] = state.drivable()[i];
+    simulator.step(state, nullptr);
+    for (std::uint32_t i = 0; i < state.counters().running; ++i) {
+      const auto before = drivable_of.find(state.ordinal()[i]);
+      const std::uint32_t d = state.drivable()[i];
+      if (before == drivable_of.end() || before->second == d || !model.is_link(d) || model.is_link(before->second))
+        continue;
+      const Drivable& link = model.drivables[d];
+      if (link.signal == kNone || phases.size() < 6) continue;
+      bool long_red = true;
+      for (std::size_t back = phases.size() - 6; back < phases.size(); ++back)
+        long_red = long_red && red(phases[back], link);
+      entries += long_red ? 1 : 0;
+    }
+  }
+  EXPECT_GT(state.counters().finished, 10u) << "the vehicles must drive";
+  return entries;
+}
+
+TEST(PolicyDriver, WithThePolicyStopLinesATopSpeedPolicyNeverEntersALinkLongOnRed) {
+  const std::size_t with = red_link_entries(true), without = red_link_entries(false);
+  std::printf("links entered 6 s or more into red: %zu with the policy stop lines, %zu without; cityflow %zu\n", with,
+              without, red_link_entries(false, DriverKind::cityflow));
+  EXPECT_EQ(with, 0u);
+  EXPECT_EQ(red_link_entries(false, DriverKind::cityflow), 0u) << "as CityFlow's own model";
+  EXPECT_GT(without, 10u) << "without them the policy drives through red lights";
 }
 
 }  // namespace
