@@ -149,3 +149,17 @@ plan intersection-long.plan "$intersection_expert" tune-intersection "$intersect
   "weak-d+obs-rewards|$weak $obs" \
   "obs-rewards+warm50+weak-d|$obs --warm-start-epochs 50 --warm-start-lr 0.0001 $weak"
 iterations=50
+
+# The policy keeping to stop lines (--policy-stop-lines, in training and evaluation alike), as CFM's Krauss and the
+# expert do: the learned methods on the intersection and LA with it.
+stop_plan() {  # <file> <expert line> <folder> <flags>
+  local file=$1 expert=$2 folder=$3 flags="$4 --policy-stop-lines"
+  plan "$file" "$expert" "$folder" "$flags" gail "stop-lines+" none "design|" "weak-d+obs-rewards|$weak $obs" \
+    "obs-rewards+warm50+weak-d|$obs --warm-start-epochs 50 --warm-start-lr 0.0001 $weak"
+  for seed in 1 2 3; do
+    echo "stop-lines+bc-e50-lr0.0001 $folder bc $seed $flags -- --iterations 50 --bc-lr 0.0001" >> "$file"
+    echo "stop-lines+imin-stopgrad+warm50 $folder imin-gail $seed $flags -- --iterations 50 --stop-discrimination-gradient --warm-start-epochs 50 --warm-start-lr 0.0001$curve" >> "$file"
+  done
+}
+stop_plan intersection-stop-lines.plan "$intersection_expert" tune-intersection "$intersection_flags"
+stop_plan la-stop-lines.plan "$la_expert" tune-la "$la_flags"
