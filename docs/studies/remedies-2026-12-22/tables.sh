@@ -24,11 +24,26 @@ if grep -q '^obs-rewards+\|^obs-matched+\|^bootstrap-exits+' $I; then
   echo
   $pairs $R $I '^(obs-rewards\+|obs-matched\+|bootstrap-exits\+)'
 fi
+if grep -q '^long150-' $I; then
+  echo
+  echo "**Longer training** (150 iterations) of the intersection's best two:"
+  echo
+  $pairs $R $I '^long150-'
+fi
+if grep -q '^stop-lines+' $I; then
+  echo
+  echo "**With the policy stop lines** (\`--policy-stop-lines\` in training and evaluation; CFM's Krauss and the expert"
+  echo "keep to stop lines anyway, so their rows above stand):"
+  echo
+  $pairs $R $I '^stop-lines\+'
+fi
 echo
 echo "**ImIn-GAIL** (paper: its settings; stopgrad: --stop-discrimination-gradient; indnet-e1: one InDNet epoch;"
 echo "symmetric: --symmetric-generated; dlr1e-5: the discriminator module at 1e-5, the interpolator at 1e-4):"
 echo
 $pairs $R $I '^imin-'
+echo
+echo "(Runs with an empty cell were not made; the LA and Hangzhou tables list every setting run there.)"
 for d in la hz; do
   [ -f $d-results.csv ] || continue
   echo
