@@ -1,7 +1,5 @@
 #include "learner/methods/adversarial_options.hpp"
 
-#include "elementary/activations.hpp"
-#include "elementary/exponential.hpp"
 #include "learner/methods/behavioural_cloning.hpp"
 #include "learner/nets/discriminator.hpp"
 #include "learner/streams.hpp"
@@ -30,8 +28,8 @@ std::vector<double> adversarial_rewards(const Eigen::MatrixXd& z, const RolloutB
       r[k] = 0.0;
     } else if (options.reward == RewardForm::logit) {
       r[k] = z(0, s);
-    } else {  // 1 - D = sigmoid(-z), without the cancellation of 1 - sigmoid(z)
-      r[k] = -elementary::log(elementary::sigmoid(-z(0, s)) + kRewardEpsilon);
+    } else {
+      r[k] = gail_reward_of_logit(z(0, s));
     }
   }
   return r;

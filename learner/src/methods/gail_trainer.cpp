@@ -58,11 +58,10 @@ void GailTrainer::reward(RolloutBatch& batch) {
   MlpCache cache;
   const Eigen::MatrixXd& z = discriminator_.forward(inputs, &cache);
   if (options_.discriminator.regularisers.objective == DiscriminatorObjective::wasserstein) {
-    // The critic's score is the reward, scaled by its running deviation (PS-GAIL).
-    batch.rewards.assign(z.data(), z.data() + z.cols());
-    if (options_.adversarial.sighted_rewards) {
-      for (std::size_t s = 0; s < batch.rewards.size(); ++s) batch.rewards[s] *= batch.sighted[s] != 0 ? 1.0 : 0.0;
-    }
+    // The critic's score itself is the reward (where it is given), scaled by its running deviation (PS-GAIL).
+    AdversarialOptions score = options_.adversarial;
+    score.reward = RewardForm::logit;
+    batch.rewards = adversarial_rewards(z, batch, score);
     reward_scale_.apply(batch.rewards);
   } else {
     batch.rewards = adversarial_rewards(z, batch, options_.adversarial);

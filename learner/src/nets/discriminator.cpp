@@ -109,19 +109,13 @@ std::vector<double> discriminator_probabilities(const TrainableMlp& discriminato
   return d;
 }
 
-std::vector<double> logit_rewards(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs) {
-  MlpCache cache;
-  const Eigen::MatrixXd& z = discriminator.forward(inputs, &cache);
-  return std::vector<double>(z.data(), z.data() + z.cols());
-}
+double gail_reward_of_logit(double z) { return -elementary::log(elementary::sigmoid(-z) + kRewardEpsilon); }
 
 std::vector<double> gail_rewards(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs) {
   MlpCache cache;
   const Eigen::MatrixXd& z = discriminator.forward(inputs, &cache);
   std::vector<double> r(static_cast<std::size_t>(z.cols()));
-  // 1 - D = sigmoid(-z), computed without the cancellation of 1 - sigmoid(z).
-  for (Eigen::Index s = 0; s < z.cols(); ++s)
-    r[static_cast<std::size_t>(s)] = -elementary::log(elementary::sigmoid(-z(0, s)) + kRewardEpsilon);
+  for (Eigen::Index s = 0; s < z.cols(); ++s) r[static_cast<std::size_t>(s)] = gail_reward_of_logit(z(0, s));
   return r;
 }
 

@@ -1,7 +1,7 @@
 // GAIL's discriminator: the BCE gradient, and that of the regularised losses (entropy bonus, gradient penalty, the
 // Wasserstein critic), against central differences (relative 1e-6); training on two distinguishable sets of samples
 // separates them; a schedule of steps takes exactly that many; the reward -log(1 - D + 1e-8) rises with D and stays
-// finite when D is 1, the logit reward is the logit; the same shuffle stream gives the same weights.
+// finite when D is 1, the rewards are those of the logits; the same shuffle stream gives the same weights.
 #include "learner/nets/discriminator.hpp"
 
 #include <gtest/gtest.h>
@@ -130,7 +130,7 @@ TEST(Discriminator, TheRegularisersChangeTheLossByTheirOwnTerms) {
               1e-12);
 }
 
-TEST(Discriminator, AScheduleOfStepsTakesExactlyThatManyAndTheLogitRewardIsTheLogit) {
+TEST(Discriminator, AScheduleOfStepsTakesExactlyThatManyAndRewardsFollowTheLogits) {
   const Eigen::MatrixXd expert = samples(300, 0.2, 3), generated = samples(1000, 1.4, 4);
   learner::TrainableMlp d = discriminator();
   learner::Adam adam(d.parameter_count(), {1e-3});
@@ -145,8 +145,9 @@ TEST(Discriminator, AScheduleOfStepsTakesExactlyThatManyAndTheLogitRewardIsTheLo
   EXPECT_EQ(adam.steps(), 7u);
   learner::MlpCache cache;
   const Eigen::MatrixXd& z = d.forward(generated, &cache);
-  const std::vector<double> logits = learner::logit_rewards(d, generated);
-  for (Eigen::Index s = 0; s < z.cols(); ++s) ASSERT_EQ(logits[static_cast<std::size_t>(s)], z(0, s));
+  const std::vector<double> rewards = learner::gail_rewards(d, generated);
+  for (Eigen::Index s = 0; s < z.cols(); ++s)
+    ASSERT_EQ(rewards[static_cast<std::size_t>(s)], learner::gail_reward_of_logit(z(0, s)));
 }
 
 }  // namespace

@@ -53,12 +53,12 @@ double discriminator_loss(const TrainableMlp& discriminator, const Discriminator
 // D (the probability of "expert") for every column of `inputs`.
 std::vector<double> discriminator_probabilities(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs);
 
+// The generator's reward -log(1 - D + 1e-8) for D's logit z (1 - D = sigmoid(-z), without the cancellation of
+// 1 - sigmoid(z)).
+double gail_reward_of_logit(double z);
+
 // The generator's reward -log(1 - D + 1e-8) for every column of `inputs`.
 std::vector<double> gail_rewards(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs);
-
-// The reward log D - log(1 - D), which is D's logit (AIRL's form, Fu et al. 2018): negative where D calls a point
-// generated, so that staying longer in the network is not rewarded for its own sake.
-std::vector<double> logit_rewards(const TrainableMlp& discriminator, const Eigen::MatrixXd& inputs);
 
 // What a round of discriminator training did.
 struct DiscriminatorReport {
