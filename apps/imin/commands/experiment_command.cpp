@@ -40,6 +40,7 @@ struct ExperimentOptions {
   std::string rates = "2,20,40,60,80,100";
   int seeds = 5;
   int sparsity_seeds = 3;
+  int design_seeds = 3;
   int jobs = 0;
   bool quick = false;
   std::string out;
@@ -112,6 +113,7 @@ ex::PlanOptions plan_options(const ExperimentOptions& o) {
   }
   plan.seeds = o.seeds;
   plan.sparsity_seeds = std::min(o.seeds, o.sparsity_seeds);
+  plan.design_seeds = std::min(o.seeds, o.design_seeds);
   if (o.quick) {  // the README's main job: one seed, small budgets
     plan.budget.gail_iterations = plan.budget.large_gail_iterations = 20;
     plan.budget.bc_epochs = 20;
@@ -261,22 +263,24 @@ std::vector<std::string> draw_figures(const fs::path& root, const std::vector<ex
 
 // What experiment.json records: the grid, its budgets and each invocation of the command on this folder (so that a
 // folder finished by a rerun still shows what the runs took when they were made).
-// The settings each method trains with where they are not DESIGN.md's (issue 27's tuned defaults): one line per
-// such method, "gail: --discriminator-epochs 1 (DESIGN.md: 10), ...", and the same as JSON for experiment.json.
-std::vector<std::string> tuned_settings_lines(const learner::MethodTable& table, json* record) {
+// The settings each method trains with on each dataset of the plan where they are not DESIGN.md's (issue 27's
+// choices on the tuning realisations, docs/LEARNER.md): one line per such (dataset, method), "ring gail:
+// --discriminator-epochs 1 --discriminator-lr 0.0001", and the same as JSON for experiment.json.
+std::vector<std::string> tuned_settings_lines(const ex::PlanOptions& plan, json* record) {
   std::vector<std::string> lines;
   *record = json::object();
-  for (const learner::MethodKind& kind : table) {
-    std::string line;
-    for (const auto& [name, design] : learner::design_settings(kind)) {
-      for (const learner::MethodOption& option : kind.options) {
-        if (option.name != name) continue;
-        line += std::string(line.empty() ? "" : ", ") + "--" + name + " " + setting_text(option, option.fallback) +
-                " (DESIGN.md: " + setting_text(option, design) + ")";
-        (*record)[kind.name][name] = {{"value", option.fallback}, {"design", design}};
-      }
+  for (const std::string& name : plan.scenarios) {
+    const ex::Dataset* d = ex::find_dataset(name);
+    if (d == nullptr) continue;
+    for (const learner::MethodKind& kind : *plan.table) {
+      if (std::find(plan.methods.begin(), plan.methods.end(), kind.name) == plan.methods.end()) continue;
+      const std::vector<std::string> flags = ex::tuned_arguments(kind, *d);
+      if (flags.empty()) continue;
+      std::string line = name + " " + kind.name + ":";
+      for (const std::string& f : flags) line += " " + f;
+      lines.push_back(line);
+      (*record)[name][kind.name] = flags;
     }
-    if (!line.empty()) lines.push_back(kind.name + ": " + line);
   }
   return lines;
 }
@@ -295,13 +299,18 @@ json experiment_record(const fs::path& root, const ExperimentOptions& o, const e
   double run_seconds = 0.0;
   for (const ex::RunResult& r : results) run_seconds += r.train_seconds + r.eval_seconds;
   json tuned;
-  tuned_settings_lines(*plan.table, &tuned);
+  tuned_settings_lines(plan, &tuned);
+  json stop_lines = json::object();
+  for (const std::string& name : plan.scenarios) {
+    if (const ex::Dataset* d = ex::find_dataset(name)) stop_lines[name] = d->policy_stop_lines;
+  }
   return {{"runs", runs},
           {"runs_kept_from_earlier", kept},
           {"experts", experts},
           {"jobs", jobs},
           {"seeds", plan.seeds},
           {"sparsity_seeds", plan.sparsity_seeds},
+          {"design_seeds", plan.design_seeds},
           {"quick", o.quick},
           {"budget",
            {{"gail_iterations", plan.budget.gail_iterations},
@@ -311,6 +320,7 @@ json experiment_record(const fs::path& root, const ExperimentOptions& o, const e
             {"cfm_ts_moves", plan.budget.cfm_moves},
             {"interpolator_epochs", plan.budget.interpolator_epochs}}},
           {"tuned_settings", tuned},
+          {"policy_stop_lines", stop_lines},
           {"run_seconds_summed", run_seconds},
           {"wall_seconds", wall},
           {"invocations", invocations}};
@@ -329,8 +339,15 @@ void run_experiment(const ExperimentOptions& o) {
   std::printf("imin experiment: %zu runs on %zu experts, %d at a time, in %s\n", runs.size(), experts.size(), jobs,
               root.c_str());
   json tuned;
-  for (const std::string& line : tuned_settings_lines(*plan.table, &tuned)) {
-    std::printf("  tuned settings (docs/LEARNER.md) %s\n", line.c_str());
+  for (const std::string& line : tuned_settings_lines(plan, &tuned)) {
+    std::printf("  chosen settings (docs/LEARNER.md) %s\n", line.c_str());
+  }
+  for (const std::string& name : plan.scenarios) {
+    const ex::Dataset* d = ex::find_dataset(name);
+    if (d != nullptr && d->policy_stop_lines) {
+      std::printf("  %s: the policy keeps to stop lines in training and evaluation (--policy-stop-lines)\n",
+                  name.c_str());
+    }
   }
   std::fflush(stdout);
   std::vector<std::pair<const ex::Dataset*, ex::ExpertStats>> table1;
@@ -383,6 +400,11 @@ void add_experiment_command(CLI::App& app) {
   command
       ->add_option("--sparsity-seeds", o->sparsity_seeds,
                    "Seeds of the sparsity study (at most --seeds; default 3, so that the full run fits in an hour)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  command
+      ->add_option("--design-seeds", o->design_seeds,
+                   "Seeds of the DESIGN-settings rows of Table 2 (at most --seeds; default 3, for the hour)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   command->add_option("--rates", o->rates, "The sparsity study's sampling rates, percent")->capture_default_str();

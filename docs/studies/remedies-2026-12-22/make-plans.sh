@@ -163,3 +163,35 @@ stop_plan() {  # <file> <expert line> <folder> <flags>
 }
 stop_plan intersection-stop-lines.plan "$intersection_expert" tune-intersection "$intersection_flags"
 stop_plan la-stop-lines.plan "$la_expert" tune-la "$la_flags"
+
+# Round 4 (2026-12-23), every run with the policy stop lines (the strict protocol from now on, LEARNER.md): the
+# settings of each method not yet measured with them on the intersection, LA and Hangzhou, and the ring's chosen
+# and DESIGN settings again with learning curves. Every job records a curve.
+imin_stop_variants=(
+  "imin-paper|"
+  "imin-stopgrad+indnet-e1|--stop-discrimination-gradient --indnet-epochs 1"
+  "imin-stopgrad+symmetric|--stop-discrimination-gradient --symmetric-generated"
+  "imin-stopgrad+dlr1e-5|--stop-discrimination-gradient --indnet-discriminator-lr 0.00001"
+)
+plan intersection-imin-stop-lines.plan "$intersection_expert" tune-intersection \
+  "$intersection_flags --policy-stop-lines" imin-gail "stop-lines+" none "${imin_stop_variants[@]}"
+for seed in 1 2 3; do
+  echo "stop-lines+bc-e200-lr0.0001 tune-intersection bc $seed $intersection_flags --policy-stop-lines -- --iterations 200 --bc-lr 0.0001" >> intersection-imin-stop-lines.plan
+done
+plan la-stop-lines-round2.plan "$la_expert" tune-la "$la_flags --policy-stop-lines" imin-gail "stop-lines+" none \
+  "imin-paper|" "imin-stopgrad+dlr1e-5|--stop-discrimination-gradient --indnet-discriminator-lr 0.00001"
+for seed in 1 2 3; do
+  echo "stop-lines+bc-e200-lr0.0001 tune-la bc $seed $la_flags --policy-stop-lines -- --iterations 200 --bc-lr 0.0001" >> la-stop-lines-round2.plan
+done
+iterations=25
+plan hz-stop-lines-gail.plan "$hz_expert" tune-hz "$hz_flags --policy-stop-lines" gail "stop-lines+" none "design|" \
+  "obs-rewards+warm50+weak-d|$obs --warm-start-epochs 50 --warm-start-lr 0.0001 $weak"
+plan hz-stop-lines-imin.plan "$hz_expert" tune-hz "$hz_flags --policy-stop-lines" imin-gail "stop-lines+" none \
+  "imin-paper|" "imin-stopgrad+warm50|--stop-discrimination-gradient --warm-start-epochs 50 --warm-start-lr 0.0001"
+for seed in 1 2 3; do
+  echo "stop-lines+bc-e50-lr0.0001 tune-hz bc $seed $hz_flags --policy-stop-lines -- --iterations 50 --bc-lr 0.0001" >> hz-stop-lines-gail.plan
+done
+iterations=50
+plan ring-curves.plan "$ring_expert" tune-ring "$ring_flags" gail "curves+" none "design|" "weak-d|$weak"
+plan ring-curves-imin.plan "$ring_expert" tune-ring "$ring_flags" imin-gail "curves+" none "imin-paper|" \
+  "imin-stopgrad+dlr1e-5|--stop-discrimination-gradient --indnet-discriminator-lr 0.00001"

@@ -77,6 +77,18 @@ TEST(ExperimentPlan, EachRunsCommandsCarryItsDatasetMethodAndBudget) {
   EXPECT_NE(joined.find("--seed 2 "), std::string::npos) << joined;
   EXPECT_NE(joined.find("--iterations 7 "), std::string::npos) << joined;
   EXPECT_NE(joined.find("--cameras rate:0.2 "), std::string::npos) << joined;
+  // The strict protocol's traffic rule for the policy, in training and in evaluation alike.
+  EXPECT_NE(joined.find("--policy-stop-lines "), std::string::npos) << joined;
+  const std::vector<std::string> evaluated = eval_arguments(run, "runs/x", "experts/y");
+  EXPECT_NE(std::find(evaluated.begin(), evaluated.end(), "--policy-stop-lines"), evaluated.end());
+  Dataset free_intersection = *find_dataset("intersection");
+  free_intersection.policy_stop_lines = false;
+  GridRun free_run = run;
+  free_run.expert.dataset = &free_intersection;
+  const std::vector<std::string> free_train = train_arguments(free_run, budget, "runs/x", "experts/y");
+  const std::vector<std::string> free_eval = eval_arguments(free_run, "runs/x", "experts/y");
+  EXPECT_EQ(std::find(free_train.begin(), free_train.end(), "--policy-stop-lines"), free_train.end());
+  EXPECT_EQ(std::find(free_eval.begin(), free_eval.end(), "--policy-stop-lines"), free_eval.end());
   run.expert = {find_dataset("hangzhou_4x4"), 0};
   const std::vector<std::string> hz = train_arguments(run, budget, "runs/x", "experts/y");
   EXPECT_NE(std::find(hz.begin(), hz.end(), "2019"), hz.end());
@@ -139,6 +151,31 @@ TEST(ExperimentPlan, AMethodTunedAwayFromDesignGetsADesignSettingsRowThatGivesDe
   EXPECT_EQ(*(std::find(u.begin(), u.end(), "--discriminator-epochs") + 1), "10");
   EXPECT_NE(std::find(u.begin(), u.end(), "--observation-matched=false"), u.end());
   EXPECT_EQ(std::find(u.begin(), u.end(), "--observation-matched"), u.end());
+  // The chosen settings as the experiment prints them: the table's departures from DESIGN, then the dataset's.
+  const learner::MethodKind& tuned_gail = *learner::find_method("gail", table);
+  EXPECT_EQ(tuned_arguments(tuned_gail, tuned_ring),
+            (std::vector<std::string>{"--discriminator-lr 1e-04", "--sighted-rewards", "--discriminator-epochs 1",
+                                      "--observation-matched"}));
+  // The DESIGN row is left out on a dataset where the method trains with DESIGN's settings anyway, and has
+  // design_seeds seeds where it runs.
+  PlanOptions builtin = plan;
+  builtin.table = &learner::builtin_methods();
+  builtin.methods = {"bc", "bc-design-settings", "gail", "gail-design-settings"};
+  builtin.scenarios = {"la_1x4"};
+  builtin.seeds = 5;
+  builtin.design_seeds = 2;
+  const std::vector<GridRun> on_la = plan_runs(builtin);
+  const auto count_of = [&](const std::string& row) {
+    return std::count_if(on_la.begin(), on_la.end(), [&](const GridRun& r) { return row_name(r) == row; });
+  };
+  EXPECT_EQ(count_of("bc"), 5);
+  EXPECT_EQ(count_of("gail"), 5);
+  const Dataset& la = *find_dataset("la_1x4");
+  for (const char* method : {"bc", "gail"}) {
+    const bool departs = la.tuned_flags.count(method) > 0 ||
+                         !learner::design_settings(*learner::find_method(method)).empty();
+    EXPECT_EQ(count_of(std::string(method) + "-design-settings"), departs ? 2 : 0) << method;
+  }
   // The built-in table's defaults are DESIGN's until the tuned ones are frozen into it.
   for (const learner::MethodKind& kind : learner::builtin_methods()) {
     if (learner::design_settings(kind).empty()) continue;

@@ -156,13 +156,21 @@ std::vector<Run> plan_runs(const PlanOptions& options) {
   std::vector<Run> runs;
   const auto add = [&](const std::string& table, const Dataset* d, int rate, const std::string& method,
                        const std::string& variant) {
-    const int seeds = method == "oracle" ? 1 : table == "sparsity" ? options.sparsity_seeds : options.seeds;
+    const learner::MethodKind* kind = learner::find_method(method, *options.table);
+    if (variant == kDesignSettings && kind != nullptr && learner::design_settings(*kind).empty() &&
+        d->tuned_flags.count(method) == 0) {
+      return;  // DESIGN's settings are this row's own on this dataset
+    }
+    const int seeds = method == "oracle"               ? 1
+                      : table == "sparsity"            ? options.sparsity_seeds
+                      : variant == kDesignSettings ? std::min(options.seeds, options.design_seeds)
+                                                       : options.seeds;
     for (int seed = 1; seed <= seeds; ++seed) {
       Run run;
       run.table = table;
       run.expert = {d, rate};
       run.method = method;
-      run.kind = learner::find_method(method, *options.table);
+      run.kind = kind;
       run.variant = variant;
       run.seed = seed;
       run.tracks = table == "table2" && seed == 1 && d->name == options.case_study_scenario;
@@ -230,6 +238,7 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
   if (run.kind->needs_cameras && !run.expert.cameras().empty()) {
     args.insert(args.end(), {"--cameras", run.expert.cameras()});
   }
+  if (d.policy_stop_lines) args.push_back("--policy-stop-lines");
   if (run.variant == "two-step-interpolator") {
     args.insert(args.end(),
                 {"--two-step", "interpolator", "--interpolator-epochs", std::to_string(budget.interpolator_epochs)});
@@ -259,6 +268,32 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
   return args;
 }
 
+std::vector<std::string> tuned_arguments(const learner::MethodKind& kind, const Dataset& dataset) {
+  std::vector<std::string> out;
+  for (const auto& [name, design] : learner::design_settings(kind)) {
+    for (const learner::MethodOption& option : kind.options) {
+      if (option.name != name) continue;
+      if (option.type == learner::MethodOption::Type::flag) {
+        out.push_back("--" + name + (option.fallback != 0.0 ? "" : "=false"));
+      } else {
+        char text[32];
+        *write_shortest_decimal(option.fallback, text) = '\0';
+        out.push_back("--" + name + " " + text);
+      }
+    }
+  }
+  const auto tuned = dataset.tuned_flags.find(kind.name);
+  if (tuned == dataset.tuned_flags.end()) return out;
+  for (const std::string& flag : tuned->second) {
+    if (flag.rfind("--", 0) == 0 || out.empty()) {
+      out.push_back(flag);
+    } else {
+      out.back() += " " + flag;
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> eval_arguments(const Run& run, const std::string& run_folder,
                                         const std::string& expert_folder) {
   const Dataset& d = *run.expert.dataset;
@@ -276,6 +311,7 @@ std::vector<std::string> eval_arguments(const Run& run, const std::string& run_f
     args.insert(args.end(), d.driver_args.begin(), d.driver_args.end());
   } else {
     args.insert(args.end(), {"--model", run_folder + "/" + run.model_file()});
+    if (d.policy_stop_lines) args.push_back("--policy-stop-lines");
   }
   if (d.from_first_step) args.push_back("--expert-from-first-step");
   if (run.tracks) args.insert(args.end(), {"--tracks", run_folder + "/tracks.csv"});

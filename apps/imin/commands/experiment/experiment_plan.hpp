@@ -40,6 +40,10 @@ struct Dataset {
   // `imin train`, beyond the method table's defaults: given to every run of the method on the dataset but its
   // DESIGN-settings row.
   std::map<std::string, std::vector<std::string>> tuned_flags;
+  // The strict protocol's traffic rule for the policy (issue 27, a departure from DESIGN.md section 6, which holds
+  // the policy by the collision guard only): in training and evaluation alike the policy driver keeps to red and
+  // blocked stop lines as the expert's `cityflow` driver and CFM's Krauss do (`--policy-stop-lines`).
+  bool policy_stop_lines = true;
 };
 
 // The four datasets, in the paper's order; nullptr for an unknown name.
@@ -78,6 +82,7 @@ struct PlanOptions {
   std::vector<int> sparsity_rates_percent;      // 2, 20, 40, 60, 80, 100
   int seeds = 5;                                // training seeds 1..seeds
   int sparsity_seeds = 3;                       // the sparsity study's seeds 1..sparsity_seeds
+  int design_seeds = 3;                         // the DESIGN-settings rows' seeds 1..design_seeds (the hour)
   Budget budget;
   std::string case_study_scenario = "ring";                         // the case-study figure's dataset (its seed-1 runs)
   const learner::MethodTable* table = &learner::builtin_methods();  // the methods runs are made of
@@ -105,7 +110,8 @@ struct Run {
   double expected_cost() const;    // a rough relative cost, to start the longest runs first
 };
 
-// The runs of the plan, in a fixed order (tables, datasets, methods, seeds).
+// The runs of the plan, in a fixed order (tables, datasets, methods, seeds). A DESIGN-settings row is left out on a
+// dataset where its method trains with DESIGN.md's settings anyway (its runs would repeat the method's own row).
 std::vector<Run> plan_runs(const PlanOptions& options);
 
 // The experts the runs need, each once.
@@ -115,6 +121,9 @@ std::vector<ExpertSpec> plan_experts(const std::vector<Run>& runs);
 // `run_folder`, the expert's folder relative to the experiment's.
 std::vector<std::string> train_arguments(const Run& run, const Budget& budget, const std::string& run_folder,
                                          const std::string& expert_folder);
+// The flags beyond the budget that a run of `kind` on `dataset` trains with (empty where they are DESIGN.md's),
+// as "--name value" text: what the experiment prints as its chosen settings.
+std::vector<std::string> tuned_arguments(const learner::MethodKind& kind, const Dataset& dataset);
 // The evaluation command of `run`, printing one JSON object.
 std::vector<std::string> eval_arguments(const Run& run, const std::string& run_folder,
                                         const std::string& expert_folder);
