@@ -237,7 +237,12 @@ void write_tables(const fs::path& root, const Tables& t) {
     write_file_or_throw(root / (std::string(name) + ".json"), table->dump(2) + "\n");
     write_file_or_throw(root / (std::string(name) + ".csv"), ex::table_csv(*table));
   }
-  if (!t.t2.empty()) write_file_or_throw(root / "table2.md", ex::table2_markdown(t.t2));
+  if (!t.t2.empty()) {
+    write_file_or_throw(root / "table2.md", ex::table2_markdown(t.t2));
+    const json paired = ex::paired_json(t.t2);
+    write_file_or_throw(root / "paired.json", paired.dump(2) + "\n");
+    write_file_or_throw(root / "paired.md", ex::paired_markdown(paired));
+  }
   if (!t.t3.empty()) write_file_or_throw(root / "table3.md", ex::table3_markdown(t.t3, t.t2));
   if (!t.sparsity.empty()) write_file_or_throw(root / "sparsity.md", ex::sparsity_markdown(t.sparsity));
   write_file_or_throw(root / "timing.md", ex::timing_markdown(t.t2, t.t3, t.sparsity));
@@ -369,7 +374,7 @@ void run_experiment(const ExperimentOptions& o) {
     std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
                 ex::table2_markdown(tables.t2).c_str());
   }
-  std::printf("\nwrote %s/: table1-3, sparsity and timing (.md, .csv, .json), experiment.json; %.0f s\n", root.c_str(),
+  std::printf("\nwrote %s/: table1-3, sparsity, paired and timing (.md, .csv, .json), experiment.json; %.0f s\n", root.c_str(),
               wall);
   for (const std::string& f : figures) std::printf("plot: %s (and .svg)\n", f.c_str());
 }

@@ -209,6 +209,38 @@ TEST(ExperimentTables, SummariesAreMeanSampleStdAndTheSeedsInOrder) {
       << table2_markdown(t);
 }
 
+TEST(ExperimentTables, PairedDifferencesAreOverCommonSeedsWithAStudentTInterval) {
+  nlohmann::json t2;
+  const auto row = [](std::vector<double> seeds) {
+    return nlohmann::json{{"rmse_pos_km", {{"mean", 0.0}, {"std", 0.0}, {"seeds", seeds}}}};
+  };
+  t2["ring"]["imin-gail"] = row({1.0, 2.0, 3.0});
+  t2["ring"]["bc"] = row({0.5, 1.0, 2.5});
+  t2["ring"]["gail"] = row({2.0, 2.0, 2.0, 9.0});  // a fourth seed ImIn-GAIL does not have: left out
+  t2["ring"]["oracle"] = row({0.0});
+  const nlohmann::json p = paired_json(t2);
+  // differences 0.5, 1.0, 0.5: mean 2/3, sample std 0.288675, t(2) 4.303: half width 0.717166
+  const auto find = [&](const std::string& a, const std::string& b) {
+    for (const nlohmann::json& pair : p["ring"]) {
+      if (pair["row"] == a && pair["minus"] == b) return pair;
+    }
+    return nlohmann::json();
+  };
+  const nlohmann::json vs_bc = find("imin-gail", "bc");
+  EXPECT_NEAR(vs_bc["mean"].get<double>(), 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(vs_bc["low"].get<double>(), 2.0 / 3.0 - 4.303 * 0.28867513459481287 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(vs_bc["high"].get<double>(), 2.0 / 3.0 + 4.303 * 0.28867513459481287 / std::sqrt(3.0), 1e-12);
+  ASSERT_TRUE(find("imin-gail", "gail").is_object());
+  EXPECT_EQ(find("imin-gail", "gail")["n"].get<int>(), 3);
+  EXPECT_EQ(find("imin-gail", "gail")["seeds"], nlohmann::json::array({-1.0, 0.0, 1.0}));
+  EXPECT_TRUE(find("gail", "bc").is_object());
+  EXPECT_TRUE(find("gail", "imin-gail").is_null());
+  EXPECT_TRUE(find("imin-gail", "oracle").is_null());
+  EXPECT_EQ(p["ring"].size(), 3u);
+  const std::string md = paired_markdown(p);
+  EXPECT_NE(md.find("| Ring | ImIn-GAIL − BC | 3 | 0.667 | [-0.050, 1.384] | no |"), std::string::npos) << md;
+}
+
 // The committed results (results/, made by one `imin experiment` run) and docs/RESULTS.md, which quotes them.
 TEST(CommittedResults, TheTablesAreTheirJsonAndResultsMdQuotesThem) {
   const std::string docs = read_source_file("docs/RESULTS.md");
@@ -224,6 +256,7 @@ TEST(CommittedResults, TheTablesAreTheirJsonAndResultsMdQuotesThem) {
                                                                    {"table2.md", table2_markdown(t2)},
                                                                    {"table3.md", table3_markdown(t3, t2)},
                                                                    {"sparsity.md", sparsity_markdown(sp)},
+                                                                   {"paired.md", paired_markdown(paired_json(t2))},
                                                                    {"timing.md", timing_markdown(t2, t3, sp)}};
   for (const auto& [name, made] : tables) {
     const std::string committed = read_source_file("results/" + name);

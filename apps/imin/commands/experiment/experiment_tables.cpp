@@ -267,6 +267,72 @@ std::string table2_markdown(const json& table2) {
   return out;
 }
 
+namespace {
+
+double student_t_975(std::size_t degrees) {
+  // The two-sided 95 % quantile of Student's t with `degrees` degrees of freedom (1-30; the normal's beyond).
+  static constexpr double kQuantile[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                         2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                         2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (degrees == 0) return std::nan("");
+  return degrees <= 30 ? kQuantile[degrees - 1] : 1.960;
+}
+
+json paired_difference(const json& a, const json& b) {
+  const json& x = a.at("seeds");
+  const json& y = b.at("seeds");
+  const std::size_t n = std::min(x.size(), y.size());  // seeds 1..n of both (a table's seeds are in order)
+  std::vector<double> d(n);
+  for (std::size_t k = 0; k < n; ++k) d[k] = x[k].get<double>() - y[k].get<double>();
+  json out = summary_of(d);
+  const double half = n > 1 ? student_t_975(n - 1) * out["std"].get<double>() / std::sqrt(static_cast<double>(n))
+                            : std::nan("");
+  out["low"] = out["mean"].get<double>() - half;
+  out["high"] = out["mean"].get<double>() + half;
+  out["n"] = n;
+  return out;
+}
+
+}  // namespace
+
+json paired_json(const json& table2) {
+  json out = json::object();
+  for (const std::string& d : datasets_in_order(table2)) {
+    for (const char* learned : {"imin-gail", "gail"}) {
+      if (!table2[d].contains(learned)) continue;
+      for (const std::string& other : rows_in_plan_order(table2)) {
+        if (other == learned || other == "oracle" || !table2[d].contains(other)) continue;
+        if (other.find(kDesignSettings) != std::string::npos && other.rfind(learned, 0) != 0) continue;
+        if (std::string(learned) == "gail" && other == "imin-gail") continue;  // the other way round above
+        json pair = paired_difference(table2[d][learned]["rmse_pos_km"], table2[d][other]["rmse_pos_km"]);
+        pair["row"] = learned;
+        pair["minus"] = other;
+        out[d].push_back(pair);
+      }
+    }
+  }
+  return out;
+}
+
+std::string paired_markdown(const json& paired) {
+  std::string out =
+      "| dataset | RMSE_pos difference | seeds | mean (km) | 95 % interval (km) | lower in every seed |\n"
+      "|---|---|---:|---:|---|---|\n";
+  for (const std::string& d : datasets_in_order(paired)) {
+    for (const json& s : paired[d]) {
+      const std::string a = s["row"].get<std::string>(), b = s["minus"].get<std::string>();
+      bool every = true;
+      for (const json& v : s["seeds"]) every = every && v.get<double>() < 0.0;
+      out += "| " + dataset_label(d) + " | " + label(a) + " − " + label(b) + " | " + std::to_string(s["n"].get<int>()) +
+             " | " + fixed(s["mean"].get<double>(), 3) + " | " +
+             (s["n"].get<int>() > 1 ? "[" + fixed(s["low"].get<double>(), 3) + ", " + fixed(s["high"].get<double>(), 3) + "]"
+                                    : "-") +
+             " | " + (every ? "yes" : "no") + " |\n";
+    }
+  }
+  return out;
+}
+
 std::string table3_markdown(const json& table3, const json& table2) {
   // The two-step rows beside their one-step rows of Table 2 and ImIn-GAIL's.
   json merged = table3;

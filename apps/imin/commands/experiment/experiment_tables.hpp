@@ -40,6 +40,12 @@ nlohmann::json table1_json(const std::vector<std::pair<const Dataset*, ExpertSta
 
 // Markdown of each table, made from its JSON only.
 std::string table1_markdown(const nlohmann::json& table1);
+// The paired differences of RMSE_pos (km) over training seeds on each dataset of Table 2: ImIn-GAIL minus every
+// other row and GAIL minus every row but ImIn-GAIL (oracle and the other methods' DESIGN rows aside), each pair over
+// the seeds both rows have, as dataset -> [{row, minus, mean, std, seeds (the differences), n, low, high}] in the
+// plan's row order, where [low, high] is the 95 % Student-t interval of the mean difference.
+nlohmann::json paired_json(const nlohmann::json& table2);
+std::string paired_markdown(const nlohmann::json& paired);
 std::string table2_markdown(const nlohmann::json& table2);
 std::string table3_markdown(const nlohmann::json& table3, const nlohmann::json& table2);
 std::string sparsity_markdown(const nlohmann::json& sparsity);
