@@ -195,3 +195,17 @@ iterations=50
 plan ring-curves.plan "$ring_expert" tune-ring "$ring_flags" gail "curves+" none "design|" "weak-d|$weak"
 plan ring-curves-imin.plan "$ring_expert" tune-ring "$ring_flags" imin-gail "curves+" none "imin-paper|" \
   "imin-stopgrad+dlr1e-5|--stop-discrimination-gradient --indnet-discriminator-lr 0.00001"
+
+# BC's whole share of the tuning budget again with the stop lines (epochs 50, 200; rates 1e-4, 1e-3, 3e-3), on the
+# three networks with signals.
+for f in intersection la hz; do
+  expert_var=${f}_expert flags_var=${f}_flags
+  echo "${!expert_var}" > "$f-bc-stop-lines.plan"
+  for seed in 1 2 3; do
+    for epochs in 50 200; do
+      for lr in 0.0001 0.001 0.003; do
+        echo "stop-lines+bc-e$epochs-lr$lr tune-$f bc $seed ${!flags_var} --policy-stop-lines -- --iterations $epochs --bc-lr $lr" >> "$f-bc-stop-lines.plan"
+      done
+    done
+  done
+done
