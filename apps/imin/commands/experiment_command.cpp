@@ -121,11 +121,16 @@ ex::PlanOptions plan_options(const ExperimentOptions& o) {
     plan.budget.cfm_moves = 10;
     plan.budget.interpolator_epochs = 20;
   }
-  if (o.iterations > 0) plan.budget.gail_iterations = plan.budget.large_gail_iterations = o.iterations;
-  if (o.large_iterations > 0) plan.budget.large_gail_iterations = o.large_iterations;
-  if (o.bc_epochs > 0) plan.budget.bc_epochs = o.bc_epochs;
-  if (o.cfm_draws > 0) plan.budget.cfm_draws = o.cfm_draws;
-  if (o.cfm_moves > 0) plan.budget.cfm_moves = o.cfm_moves;
+  // A budget given here is every run's: the datasets' tuned counts (docs/LEARNER.md) do not replace it.
+  using learner::ExperimentBudget;
+  if (o.iterations > 0) {
+    plan.budget.gail_iterations = plan.budget.large_gail_iterations = o.iterations;
+    plan.budget.given.insert(ExperimentBudget::adversarial);
+  }
+  if (o.large_iterations > 0) plan.budget.large_gail_iterations = o.large_iterations, plan.budget.large_given = true;
+  if (o.bc_epochs > 0) plan.budget.bc_epochs = o.bc_epochs, plan.budget.given.insert(ExperimentBudget::bc_epochs);
+  if (o.cfm_draws > 0) plan.budget.cfm_draws = o.cfm_draws, plan.budget.given.insert(ExperimentBudget::random_draws);
+  if (o.cfm_moves > 0) plan.budget.cfm_moves = o.cfm_moves, plan.budget.given.insert(ExperimentBudget::tabu_moves);
   if (o.interpolator_epochs > 0) plan.budget.interpolator_epochs = o.interpolator_epochs;
   return plan;
 }
@@ -279,7 +284,7 @@ std::vector<std::string> tuned_settings_lines(const ex::PlanOptions& plan, json*
     if (d == nullptr) continue;
     for (const learner::MethodKind& kind : *plan.table) {
       if (std::find(plan.methods.begin(), plan.methods.end(), kind.name) == plan.methods.end()) continue;
-      const std::vector<std::string> flags = ex::tuned_arguments(kind, *d);
+      const std::vector<std::string> flags = ex::tuned_arguments(kind, *d, plan.budget);
       if (flags.empty()) continue;
       std::string line = name + " " + kind.name + ":";
       for (const std::string& f : flags) line += " " + f;
@@ -374,8 +379,8 @@ void run_experiment(const ExperimentOptions& o) {
     std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
                 ex::table2_markdown(tables.t2).c_str());
   }
-  std::printf("\nwrote %s/: table1-3, sparsity, paired and timing (.md, .csv, .json), experiment.json; %.0f s\n", root.c_str(),
-              wall);
+  std::printf("\nwrote %s/: table1-3, sparsity, paired and timing (.md, .csv, .json), experiment.json; %.0f s\n",
+              root.c_str(), wall);
   for (const std::string& f : figures) std::printf("plot: %s (and .svg)\n", f.c_str());
 }
 

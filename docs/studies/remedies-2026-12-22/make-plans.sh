@@ -209,3 +209,13 @@ for f in intersection la hz; do
     done
   done
 done
+
+# The calibrations' share of the tuning budget on LA and Hangzhou as on the ring and the intersection.
+for f in la hz; do
+  expert_var=${f}_expert flags_var=${f}_flags
+  echo "${!expert_var}" > "$f-cfm.plan"
+  for seed in 1 2 3; do
+    echo "cfm-rs-d300 tune-$f cfm-rs $seed ${!flags_var} -- --iterations 300" >> "$f-cfm.plan"
+    for moves in 30 100; do echo "cfm-ts-m$moves tune-$f cfm-ts $seed ${!flags_var} -- --iterations $moves" >> "$f-cfm.plan"; done
+  done
+done

@@ -39,12 +39,16 @@ PlanOptions full_plan() {
 
 TEST(ExperimentPlan, TheFullGridHasEveryRunOnceWithItsSeedsAndExperts) {
   const std::vector<GridRun> runs = plan_runs(full_plan());
-  // Table 2: 4 datasets x (5 methods x 5 seeds + the oracle); Table 3: 2 x 3 methods x 2 variants x 5; sparsity:
-  // 2 x 6 rates x 3 seeds.
-  EXPECT_EQ(runs.size(), 4u * 26u + 60u + 36u);
+  // Table 2: 4 datasets x (5 methods x 5 seeds + the oracle) and the DESIGN rows of 3 seeds where a method's
+  // chosen settings depart from DESIGN's (GAIL, ImIn-GAIL and BC on all four, CFM-RS on all but LA: 15 rows);
+  // Table 3: 2 x 3 methods x 2 variants x 5; sparsity: 2 x 6 rates x 3 seeds.
+  EXPECT_EQ(runs.size(), 4u * 26u + 15u * 3u + 60u + 36u);
   std::set<std::string> keys;
   for (const GridRun& r : runs) EXPECT_TRUE(keys.insert(r.key()).second) << r.key();
   EXPECT_TRUE(keys.count("table2-hangzhou_4x4-imin-gail-seed5"));
+  EXPECT_TRUE(keys.count("table2-ring-cfm-rs-design-settings-seed3"));
+  EXPECT_FALSE(keys.count("table2-la_1x4-cfm-rs-design-settings-seed1"));
+  EXPECT_FALSE(keys.count("table2-ring-gail-design-settings-seed4"));
   EXPECT_TRUE(keys.count("table2-la_1x4-oracle"));
   EXPECT_TRUE(keys.count("table3-intersection-gail-two-step-linear-seed1"));
   EXPECT_TRUE(keys.count("sparsity-ring-imin-gail-rate2-seed3"));
@@ -61,6 +65,7 @@ TEST(ExperimentPlan, EachRunsCommandsCarryItsDatasetMethodAndBudget) {
   Budget budget;
   budget.gail_iterations = 7;
   budget.large_gail_iterations = 3;
+  budget.given.insert(learner::ExperimentBudget::adversarial);  // given: the datasets' tuned counts yield to it
   GridRun run;
   run.table = "sparsity";
   run.expert = {find_dataset("intersection"), 20};
@@ -119,16 +124,26 @@ TEST(ExperimentPlan, AMethodTunedAwayFromDesignGetsADesignSettingsRowThatGivesDe
   const auto gail = std::find(rows.begin(), rows.end(), "gail");
   ASSERT_NE(gail, rows.end());
   EXPECT_EQ(*(gail + 1), "gail-design-settings");
-  EXPECT_EQ(std::count_if(rows.begin(), rows.end(),
-                          [](const std::string& r) { return r.find("design-settings") != std::string::npos; }),
-            1);
+  // Every DESIGN row follows its method's row, and a method neither the table nor a dataset moves has none.
+  for (auto r = rows.begin() + 1; r != rows.end(); ++r) {
+    const std::size_t at = r->find("-design-settings");
+    if (at != std::string::npos) {
+      EXPECT_EQ(*(r - 1), r->substr(0, at)) << *r;
+    }
+  }
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), "cfm-ts-design-settings"), 0);
   PlanOptions plan;
   plan.scenarios = {"ring"};
   plan.methods = {"gail", "gail-design-settings"};
   plan.seeds = 2;
   plan.table = &table;
-  const std::vector<GridRun> runs = plan_runs(plan);
+  std::vector<GridRun> runs = plan_runs(plan);
   ASSERT_EQ(runs.size(), 4u);
+  // The ring as it would be without its own chosen settings: only the table's departures count.
+  Dataset plain_ring = *find_dataset("ring");
+  plain_ring.tuned_flags.clear();
+  plain_ring.tuned_iterations.clear();
+  for (GridRun& r : runs) r.expert.dataset = &plain_ring;
   EXPECT_EQ(runs[2].key(), "table2-ring-gail-design-settings-seed1");
   EXPECT_EQ(row_name(runs[2]), "gail-design-settings");
   const std::vector<std::string> tuned = train_arguments(runs[0], Budget{}, "runs/x", "experts/y");
@@ -140,7 +155,7 @@ TEST(ExperimentPlan, AMethodTunedAwayFromDesignGetsADesignSettingsRowThatGivesDe
   EXPECT_NE(std::find(design.begin(), design.end(), "--sighted-rewards=false"), design.end());
   EXPECT_EQ(std::find(design.begin(), design.end(), "--discriminator-epochs"), design.end());
   // A dataset's own tuned flags go to every run of the method on it but the DESIGN row, which undoes them.
-  Dataset tuned_ring = *find_dataset("ring");
+  Dataset tuned_ring = plain_ring;
   tuned_ring.tuned_flags["gail"] = {"--discriminator-epochs", "1", "--observation-matched"};
   GridRun on_tuned = runs[0], design_on_tuned = runs[2];
   on_tuned.expert.dataset = design_on_tuned.expert.dataset = &tuned_ring;
@@ -153,9 +168,26 @@ TEST(ExperimentPlan, AMethodTunedAwayFromDesignGetsADesignSettingsRowThatGivesDe
   EXPECT_EQ(std::find(u.begin(), u.end(), "--observation-matched"), u.end());
   // The chosen settings as the experiment prints them: the table's departures from DESIGN, then the dataset's.
   const learner::MethodKind& tuned_gail = *learner::find_method("gail", table);
-  EXPECT_EQ(tuned_arguments(tuned_gail, tuned_ring),
+  EXPECT_EQ(tuned_arguments(tuned_gail, tuned_ring, Budget{}),
             (std::vector<std::string>{"--discriminator-lr 1e-04", "--sighted-rewards", "--discriminator-epochs 1",
                                       "--observation-matched"}));
+  // A tuned budget replaces the budget's count but not in the DESIGN row, nor where the budget was given.
+  tuned_ring.tuned_iterations["gail"] = 15;
+  const auto iterations_of = [](const std::vector<std::string>& args) {
+    return *(std::find(args.begin(), args.end(), "--iterations") + 1);
+  };
+  EXPECT_EQ(iterations_of(train_arguments(on_tuned, Budget{}, "runs/x", "experts/y")), "15");
+  EXPECT_EQ(iterations_of(train_arguments(design_on_tuned, Budget{}, "runs/x", "experts/y")), "50");
+  EXPECT_EQ(tuned_arguments(tuned_gail, tuned_ring, Budget{}).front(), "--iterations 15");
+  Budget given;
+  given.gail_iterations = 7;
+  given.given.insert(learner::ExperimentBudget::adversarial);
+  EXPECT_EQ(iterations_of(train_arguments(on_tuned, given, "runs/x", "experts/y")), "7");
+  EXPECT_NE(tuned_arguments(tuned_gail, tuned_ring, given).front(), "--iterations 15");
+  Budget large_given;
+  large_given.large_given = true;
+  EXPECT_EQ(iterations_of(train_arguments(on_tuned, large_given, "runs/x", "experts/y")), "15")
+      << "--large-iterations is Hangzhou's only";
   // The DESIGN row is left out on a dataset where the method trains with DESIGN's settings anyway, and has
   // design_seeds seeds where it runs.
   PlanOptions builtin = plan;
@@ -172,7 +204,7 @@ TEST(ExperimentPlan, AMethodTunedAwayFromDesignGetsADesignSettingsRowThatGivesDe
   EXPECT_EQ(count_of("gail"), 5);
   const Dataset& la = *find_dataset("la_1x4");
   for (const char* method : {"bc", "gail"}) {
-    const bool departs = la.tuned_flags.count(method) > 0 ||
+    const bool departs = la.tuned_flags.count(method) > 0 || la.tuned_iterations.count(method) > 0 ||
                          !learner::design_settings(*learner::find_method(method)).empty();
     EXPECT_EQ(count_of(std::string(method) + "-design-settings"), departs ? 2 : 0) << method;
   }

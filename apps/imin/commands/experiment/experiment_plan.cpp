@@ -26,6 +26,12 @@ std::vector<Dataset> make_datasets() {
                        {"bc", {201.273, 0.020}},
                        {"gail", {42.061, 0.023}},
                        {"imin-gail", {16.970, 0.018}}};
+  // Issue 27's choices on the ring's tuning realisation (scenario seed 2; docs/LEARNER.md, "The choice"): GAIL's
+  // weak discriminator, 15 iterations; ImIn-GAIL's paper settings, 10 iterations; BC 200 epochs at 1e-4; CFM-RS
+  // 300 draws.
+  ring.tuned_flags = {{"gail", {"--discriminator-epochs", "1", "--discriminator-lr", "0.0001"}},
+                      {"bc", {"--bc-lr", "0.0001"}}};
+  ring.tuned_iterations = {{"gail", 15}, {"imin-gail", 10}, {"bc", 200}, {"cfm-rs", 300}};
   out.push_back(ring);
 
   Dataset intersection;
@@ -42,6 +48,11 @@ std::vector<Dataset> make_datasets() {
                                {"bc", {58.580, 0.342}},
                                {"gail", {14.405, 0.032}},
                                {"imin-gail", {4.550, 0.024}}};
+  // On its realisation 1: GAIL's DESIGN settings, 5 iterations; ImIn-GAIL's stopped gradient with the symmetric
+  // generated class, 5 iterations; BC at 1e-4; CFM-RS 300 draws.
+  intersection.tuned_flags = {{"imin-gail", {"--stop-discrimination-gradient", "--symmetric-generated"}},
+                              {"bc", {"--bc-lr", "0.0001"}}};
+  intersection.tuned_iterations = {{"gail", 5}, {"imin-gail", 5}, {"cfm-rs", 300}};
   out.push_back(intersection);
 
   Dataset la;
@@ -59,6 +70,9 @@ std::vector<Dataset> make_datasets() {
                      {"bc", {55.251, 0.698}},
                      {"gail", {30.475, 0.445}},
                      {"imin-gail", {19.671, 0.405}}};
+  // On its realisation 1: GAIL's DESIGN settings, 20 iterations; ImIn-GAIL's paper settings, 35; BC 200 epochs
+  // at DESIGN's rate; CFM-RS as DESIGN (100 draws: 0.116417 km against 300 draws' 0.116440).
+  la.tuned_iterations = {{"gail", 20}, {"imin-gail", 35}, {"bc", 200}};
   out.push_back(la);
 
   Dataset hz;
@@ -75,6 +89,10 @@ std::vector<Dataset> make_datasets() {
                      {"bc", {148.629, 0.297}},
                      {"gail", {14.973, 0.196}},
                      {"imin-gail", {5.254, 0.130}}};
+  // On its realisation 1: GAIL's DESIGN settings, 5 iterations; ImIn-GAIL's paper settings, 5; BC at 1e-4;
+  // CFM-RS 300 draws.
+  hz.tuned_flags = {{"bc", {"--bc-lr", "0.0001"}}};
+  hz.tuned_iterations = {{"gail", 5}, {"imin-gail", 5}, {"cfm-rs", 300}};
   out.push_back(hz);
   return out;
 }
@@ -105,7 +123,9 @@ std::vector<std::string> table2_methods(const learner::MethodTable& table) {
   for (const learner::MethodKind& kind : table) {
     rows.push_back(kind.name);
     bool tuned = !learner::design_settings(kind).empty();
-    for (const Dataset& d : datasets()) tuned = tuned || d.tuned_flags.count(kind.name) > 0;
+    for (const Dataset& d : datasets()) {
+      tuned = tuned || d.tuned_flags.count(kind.name) > 0 || d.tuned_iterations.count(kind.name) > 0;
+    }
     if (tuned) rows.push_back(kind.name + "-" + kDesignSettings);
   }
   rows.push_back("oracle");
@@ -117,7 +137,11 @@ const std::vector<std::string>& table3_methods() {
   return methods;
 }
 
-int Budget::iterations(const learner::MethodKind& kind, const Dataset& dataset) const {
+int Budget::iterations(const learner::MethodKind& kind, const Dataset& dataset, bool design) const {
+  const auto tuned = dataset.tuned_iterations.find(kind.name);
+  const bool large = kind.budget == learner::ExperimentBudget::adversarial && dataset.name == "hangzhou_4x4";
+  const bool fixed = given.count(kind.budget) > 0 || (large && large_given);
+  if (!design && tuned != dataset.tuned_iterations.end() && !fixed) return tuned->second;
   switch (kind.budget) {
     case learner::ExperimentBudget::adversarial:
       return dataset.name == "hangzhou_4x4" ? large_gail_iterations : gail_iterations;
@@ -158,13 +182,13 @@ std::vector<Run> plan_runs(const PlanOptions& options) {
                        const std::string& variant) {
     const learner::MethodKind* kind = learner::find_method(method, *options.table);
     if (variant == kDesignSettings && kind != nullptr && learner::design_settings(*kind).empty() &&
-        d->tuned_flags.count(method) == 0) {
+        d->tuned_flags.count(method) == 0 && d->tuned_iterations.count(method) == 0) {
       return;  // DESIGN's settings are this row's own on this dataset
     }
-    const int seeds = method == "oracle"               ? 1
-                      : table == "sparsity"            ? options.sparsity_seeds
+    const int seeds = method == "oracle"           ? 1
+                      : table == "sparsity"        ? options.sparsity_seeds
                       : variant == kDesignSettings ? std::min(options.seeds, options.design_seeds)
-                                                       : options.seeds;
+                                                   : options.seeds;
     for (int seed = 1; seed <= seeds; ++seed) {
       Run run;
       run.table = table;
@@ -234,7 +258,8 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
                                    std::to_string(run.seed),
                                    "--threads",
                                    "1"};
-  args.insert(args.end(), {"--iterations", std::to_string(budget.iterations(*run.kind, d))});
+  args.insert(args.end(),
+              {"--iterations", std::to_string(budget.iterations(*run.kind, d, run.variant == kDesignSettings))});
   if (run.kind->needs_cameras && !run.expert.cameras().empty()) {
     args.insert(args.end(), {"--cameras", run.expert.cameras()});
   }
@@ -268,8 +293,13 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
   return args;
 }
 
-std::vector<std::string> tuned_arguments(const learner::MethodKind& kind, const Dataset& dataset) {
+std::vector<std::string> tuned_arguments(const learner::MethodKind& kind, const Dataset& dataset,
+                                         const Budget& budget) {
   std::vector<std::string> out;
+  const auto count = dataset.tuned_iterations.find(kind.name);
+  if (count != dataset.tuned_iterations.end() && budget.iterations(kind, dataset) == count->second) {
+    out.push_back("--iterations " + std::to_string(count->second));
+  }
   for (const auto& [name, design] : learner::design_settings(kind)) {
     for (const learner::MethodOption& option : kind.options) {
       if (option.name != name) continue;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct Dataset {
   // the policy by the collision guard only): in training and evaluation alike the policy driver keeps to red and
   // blocked stop lines as the expert's `cityflow` driver and CFM's Krauss do (`--policy-stop-lines`).
   bool policy_stop_lines = true;
+  // The budget chosen for a method on this dataset's tuning realisation (its iterations, epochs, draws or moves;
+  // issue 27's amended protocol), in place of Budget's; not for its DESIGN-settings row.
+  std::map<std::string, int> tuned_iterations;
 };
 
 // The four datasets, in the paper's order; nullptr for an unknown name.
@@ -69,8 +73,12 @@ struct Budget {
   int cfm_draws = 100;           // CFM-RS random draws (the paper's 100)
   int cfm_moves = 30;            // CFM-TS tabu moves (the paper's 30)
   int interpolator_epochs = 50;  // two-step: pretraining epochs of the interpolator
-  // The iterations of a run of `kind` on `dataset`, by the row's budget.
-  int iterations(const learner::MethodKind& kind, const Dataset& dataset) const;
+  // Budgets given on the command line: the datasets' tuned counts do not replace these.
+  std::set<learner::ExperimentBudget> given;
+  bool large_given = false;  // --large-iterations: hangzhou_4x4's adversarial budget was given
+  // The iterations of a run of `kind` on `dataset`: the dataset's tuned count unless `design` (a DESIGN-settings
+  // row) or the budget was given, else the budget's.
+  int iterations(const learner::MethodKind& kind, const Dataset& dataset, bool design = false) const;
 };
 
 // What to run.
@@ -121,9 +129,10 @@ std::vector<ExpertSpec> plan_experts(const std::vector<Run>& runs);
 // `run_folder`, the expert's folder relative to the experiment's.
 std::vector<std::string> train_arguments(const Run& run, const Budget& budget, const std::string& run_folder,
                                          const std::string& expert_folder);
-// The flags beyond the budget that a run of `kind` on `dataset` trains with (empty where they are DESIGN.md's),
-// as "--name value" text: what the experiment prints as its chosen settings.
-std::vector<std::string> tuned_arguments(const learner::MethodKind& kind, const Dataset& dataset);
+// The settings a run of `kind` on `dataset` trains with where they are not DESIGN.md's (empty where they all are),
+// as "--name value" text: the tuned budget (unless `budget` fixes it), the table's departures, the dataset's flags.
+// What the experiment prints as its chosen settings.
+std::vector<std::string> tuned_arguments(const learner::MethodKind& kind, const Dataset& dataset, const Budget& budget);
 // The evaluation command of `run`, printing one JSON object.
 std::vector<std::string> eval_arguments(const Run& run, const std::string& run_folder,
                                         const std::string& expert_folder);

@@ -285,8 +285,8 @@ json paired_difference(const json& a, const json& b) {
   std::vector<double> d(n);
   for (std::size_t k = 0; k < n; ++k) d[k] = x[k].get<double>() - y[k].get<double>();
   json out = summary_of(d);
-  const double half = n > 1 ? student_t_975(n - 1) * out["std"].get<double>() / std::sqrt(static_cast<double>(n))
-                            : std::nan("");
+  const double half =
+      n > 1 ? student_t_975(n - 1) * out["std"].get<double>() / std::sqrt(static_cast<double>(n)) : std::nan("");
   out["low"] = out["mean"].get<double>() - half;
   out["high"] = out["mean"].get<double>() + half;
   out["n"] = n;
@@ -325,8 +325,9 @@ std::string paired_markdown(const json& paired) {
       for (const json& v : s["seeds"]) every = every && v.get<double>() < 0.0;
       out += "| " + dataset_label(d) + " | " + label(a) + " − " + label(b) + " | " + std::to_string(s["n"].get<int>()) +
              " | " + fixed(s["mean"].get<double>(), 3) + " | " +
-             (s["n"].get<int>() > 1 ? "[" + fixed(s["low"].get<double>(), 3) + ", " + fixed(s["high"].get<double>(), 3) + "]"
-                                    : "-") +
+             (s["n"].get<int>() > 1
+                  ? "[" + fixed(s["low"].get<double>(), 3) + ", " + fixed(s["high"].get<double>(), 3) + "]"
+                  : "-") +
              " | " + (every ? "yes" : "no") + " |\n";
     }
   }
