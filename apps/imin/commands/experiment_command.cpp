@@ -78,12 +78,18 @@ ex::PlanOptions plan_options(const ExperimentOptions& o) {
     return names;
   };
   plan.scenarios = datasets_of("--scenarios", o.scenarios);
-  plan.methods = split(o.methods);
-  for (const std::string& m : plan.methods) {
-    const std::vector<std::string> known = ex::table2_methods();
+  // Each method listed brings its DESIGN-settings row where it has one (unless --design-seeds 0).
+  const std::vector<std::string> known = ex::table2_methods();
+  for (const std::string& m : split(o.methods)) {
     if (std::find(known.begin(), known.end(), m) == known.end()) {
       throw std::runtime_error("--methods " + o.methods + ": unknown method '" + m + "'; expected " +
                                learner::method_names(learner::builtin_methods(), ", ") + " or oracle");
+    }
+    if (std::find(plan.methods.begin(), plan.methods.end(), m) == plan.methods.end()) plan.methods.push_back(m);
+    const std::string design = m + "-" + ex::kDesignSettings;
+    if (o.design_seeds > 0 && std::find(known.begin(), known.end(), design) != known.end() &&
+        std::find(plan.methods.begin(), plan.methods.end(), design) == plan.methods.end()) {
+      plan.methods.push_back(design);
     }
   }
   // Table 3 and the sparsity study are on Ring and Intersection, as in the paper (of those that are run).
@@ -414,8 +420,8 @@ void add_experiment_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--design-seeds", o->design_seeds,
-                   "Seeds of the DESIGN-settings rows of Table 2 (at most --seeds; default 3, for the hour)")
-      ->check(CLI::Range(1, 100))
+                   "Seeds of the DESIGN-settings rows of Table 2 (at most --seeds; default 3, for the hour; 0: none)")
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
   command->add_option("--rates", o->rates, "The sparsity study's sampling rates, percent")->capture_default_str();
   command->add_option("--iterations", o->iterations, "GAIL and ImIn-GAIL iterations (default 50; --quick 20)")

@@ -182,7 +182,8 @@ std::vector<Run> plan_runs(const PlanOptions& options) {
                        const std::string& variant) {
     const learner::MethodKind* kind = learner::find_method(method, *options.table);
     if (variant == kDesignSettings && kind != nullptr && learner::design_settings(*kind).empty() &&
-        d->tuned_flags.count(method) == 0 && d->tuned_iterations.count(method) == 0) {
+        d->tuned_flags.count(method) == 0 &&
+        options.budget.iterations(*kind, *d) == options.budget.iterations(*kind, *d, true)) {
       return;  // DESIGN's settings are this row's own on this dataset
     }
     const int seeds = method == "oracle"           ? 1
