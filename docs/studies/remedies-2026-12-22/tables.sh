@@ -51,3 +51,18 @@ for d in la hz; do
   echo
   ../../../tools/study-table $d-results.csv
 done
+echo
+echo "**The learning curves' best iterations** (\`best-iteration.sh curves-*.dat\`: every 5 iterations, mean over"
+echo "seeds 1-3 on the tuning realisation; the curves with the stop lines on the networks with signals):"
+echo
+echo "| curves | setting | best iteration | its mean RMSE_pos km | at the last iteration |"
+echo "|---|---|---:|---:|---:|"
+./best-iteration.sh curves-*.dat | sed 's/^/| /; s/$/ |/'
+echo
+echo "**What the policy class can do with full supervision** (\`dense-bc.sh\`: BC on the tuning realisation's dense"
+echo "points, 50 epochs, with the stop lines; not a method of the tables):"
+echo
+echo "| dataset | BC rate | RMSE_pos km by seed 1, 2, 3 | mean |"
+echo "|---|---|---|---:|"
+awk -F, 'NR > 1 { k = $1 " | " $2; if (!(k in n)) order[++m] = k; v[k] = v[k] (n[k]++ ? ", " : "") sprintf("%.3f", $4); s[k] += $4 }
+  END { for (i = 1; i <= m; i++) { k = order[i]; printf "| %s | %s | %.3f |\n", k, v[k], s[k] / n[k] } }' dense-bc-results.csv
