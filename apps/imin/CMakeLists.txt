@@ -60,6 +60,7 @@ add_library(imin_app STATIC
   commands/interpolate_command.cpp
   commands/method_options.cpp
   commands/run_options.cpp
+  commands/stop_lines_note.cpp
   commands/simulate_command.cpp
   commands/train_command.cpp
   commands/two_step_expert.cpp

@@ -27,6 +27,23 @@ run_imin(1 eval --model "${WORK_DIR}/policy.imn" --scenario intersection --exper
 if(NOT output MATCHES "expert/dense.csv: row 2, column vehicle_id: 'placed_0' is not a vehicle the scenario spawns")
   message(FATAL_ERROR "an expert of another scenario: ${output}")
 endif()
+# A model trained with the policy stop lines (its train.log says so), driven without them, gets one note on
+# stderr, in eval and in simulate; driven with them, none.
+run_imin(0 simulate --scenario intersection --driver cityflow --duration 40 --out "${WORK_DIR}/x_expert")
+run_imin(0 train --method gail --scenario intersection --expert "${WORK_DIR}/x_expert" --iterations 1
+         --policy-stop-lines --out "${WORK_DIR}/x.imn")
+set(note "note: [^
+]*x.imn was trained with --policy-stop-lines \\([^
+]*x.imn.train.log\\); this run is without it
+")
+expect_imin(0 "${note}" eval --model "${WORK_DIR}/x.imn" --scenario intersection --expert "${WORK_DIR}/x_expert")
+expect_imin(0 "${note}" simulate --scenario intersection --driver policy --model "${WORK_DIR}/x.imn" --duration 5
+            --out "${WORK_DIR}/x_run")
+run_imin(0 eval --model "${WORK_DIR}/x.imn" --scenario intersection --expert "${WORK_DIR}/x_expert"
+         --policy-stop-lines)
+if(output MATCHES "note:")
+  message(FATAL_ERROR "a model driven under its own training's rule: ${output}")
+endif()
 # The oracle: the expert's own driver model re-simulated scores 0; --tracks writes every expert, sighted and
 # generated point; --model or --driver, one of them.
 run_imin(0 eval --driver idm --idm-spread 0.1 --scenario ring --expert "${WORK_DIR}/expert" --json

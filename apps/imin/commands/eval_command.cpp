@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "commands/run_options.hpp"
+#include "commands/stop_lines_note.hpp"
 #include "formats/expert_csv.hpp"
 #include "formats/krauss_model_file.hpp"
 #include "formats/trajectory_csv.hpp"
@@ -86,6 +87,7 @@ void add_eval_command(CLI::App& app) {
       spec.driver = value_or_throw(read_krauss_model_file(spec.model)).driver;
       krauss = true;
     }
+    if (!krauss) note_if_stop_lines_differ_from_training(spec.model, spec.policy_stop_lines, "eval");
     spec.policy_sample = false;
     spec.cameras = "none";
     const std::string dense = (std::filesystem::path(options->expert) / "dense.csv").string();

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "commands/run_options.hpp"
+#include "commands/stop_lines_note.hpp"
 #include "formats/program_version.hpp"
 #include "formats/run_log.hpp"
 #include "formats/simulation_outputs.hpp"
@@ -108,6 +109,7 @@ void simulate(RunSpec spec, const std::string& out, const std::string& outputs, 
     spec.scenario = std::filesystem::absolute(spec.scenario).lexically_normal().string();
   }
   if (!spec.model.empty()) spec.model = std::filesystem::absolute(spec.model).lexically_normal().string();
+  if (spec.driver == "policy") note_if_stop_lines_differ_from_training(spec.model, spec.policy_stop_lines, "simulate");
   const PreparedRun run = value_or_throw(prepare_run(spec));
   std::error_code error;
   std::filesystem::create_directories(out, error);
