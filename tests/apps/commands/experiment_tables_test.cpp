@@ -55,9 +55,11 @@ TEST(ExperimentPlan, TheFullGridHasEveryRunOnceWithItsSeedsAndExperts) {
   EXPECT_FALSE(keys.count("sparsity-ring-imin-gail-rate2-seed4"));
   // Experts: the four datasets and the twelve sampled ones.
   EXPECT_EQ(plan_experts(runs).size(), 16u);
-  // Only the seed-1 runs of the case study's dataset write tracks.
+  // Only the seed-1 runs of the case study's dataset write tracks, and not those of a DESIGN row (whose method is
+  // the same: the figure keeps one track per method).
   for (const GridRun& r : runs) {
-    EXPECT_EQ(r.tracks, r.table == "table2" && r.seed == 1 && r.expert.dataset->name == "ring") << r.key();
+    EXPECT_EQ(r.tracks, r.table == "table2" && r.seed == 1 && r.expert.dataset->name == "ring" && r.variant.empty())
+        << r.key();
   }
 }
 

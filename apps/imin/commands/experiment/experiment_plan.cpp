@@ -198,7 +198,8 @@ std::vector<Run> plan_runs(const PlanOptions& options) {
       run.kind = kind;
       run.variant = variant;
       run.seed = seed;
-      run.tracks = table == "table2" && seed == 1 && d->name == options.case_study_scenario;
+      // The case study: the seed-1 runs of each method's own row (not its DESIGN row) on its dataset.
+      run.tracks = table == "table2" && seed == 1 && d->name == options.case_study_scenario && variant.empty();
       runs.push_back(run);
     }
   };
