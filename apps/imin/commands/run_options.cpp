@@ -26,6 +26,9 @@ void add_scenario_options(CLI::App& command, RunSpec& spec, ScenarioRole role) {
   command.add_flag("--policy-stop-lines", spec.policy_stop_lines,
                    "The policy driver keeps to red and blocked stop lines and yields as every other driver does "
                    "(default: it drives freely, only the collision guard holding it)");
+  command.add_flag("--policy-cityflow-cap", spec.policy_cityflow_cap,
+                   "The paper's released test: the policy's speed is capped by the cityflow driver's (CityFlow's "
+                   "next_speed_est under --cityflow-version); not the strict protocol");
   command
       .add_option("--cityflow-version", spec.cityflow_version,
                   "CityFlow's rules for the cityflow driver and CityFlow scenarios: current (CityFlow 81ee0f4) "

@@ -135,6 +135,9 @@ void train(const CLI::App& command, TrainOptions o) {
                      {"duration_s", std::to_string(spec.duration_s)},
                      {"cityflow_version", o.spec.cityflow_version},
                      {"cameras", prepared.cameras}};
+  // The paper's test cap in training (its released training executes CityFlow's speed instead, issue 28): recorded
+  // only when set, so that the logs of runs without it keep their bytes.
+  if (o.spec.policy_cityflow_cap) header.identity.emplace_back("policy_cityflow_cap", "yes");
   learner::MethodSetup setup;
   setup.expert = value_or_throw(read_expert_csv(expert_path, prepared.model));
   kernel::Model model = prepared.model;

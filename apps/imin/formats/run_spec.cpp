@@ -112,6 +112,7 @@ Expected<PreparedRun> prepare_run(const RunSpec& spec) {
   options.substeps = spec.substeps;
   options.use_signal_plan = spec.signal_plan;
   options.policy_stop_lines = spec.policy_stop_lines;
+  options.policy_cityflow_cap = spec.policy_cityflow_cap;
   options.krauss_sigma = spec.krauss_sigma;
   options.idm_spread = spec.idm_spread;
   options.idm_accel_noise_mps2 = spec.idm_noise_mps2;
@@ -156,23 +157,27 @@ Expected<PreparedRun> prepare_run(const RunSpec& spec) {
 }
 
 std::vector<std::pair<std::string, std::string>> run_spec_fields(const RunSpec& spec) {
-  return {{"scenario", spec.scenario},
-          {"driver", spec.driver},
-          {"seed", std::to_string(spec.seed)},
-          {"realisation", std::to_string(spec.realisation)},
-          {"duration_s", format_double(spec.duration_s)},
-          {"cameras", spec.cameras.empty() ? "default" : spec.cameras},
-          {"dynamics", spec.dynamics},
-          {"cityflow_version", spec.cityflow_version},
-          {"substeps", std::to_string(spec.substeps)},
-          {"idm_spread", format_double(spec.idm_spread)},
-          {"idm_noise_mps2", format_double(spec.idm_noise_mps2)},
-          {"krauss_sigma", format_double(spec.krauss_sigma)},
-          {"signal_plan", spec.signal_plan ? "yes" : "no"},
-          {"policy_stop_lines", spec.policy_stop_lines ? "yes" : "no"},
-          {"max_vehicles", std::to_string(spec.max_vehicles)},
-          {"model", spec.model.empty() ? "none" : spec.model},
-          {"policy_sample", spec.policy_sample ? "yes" : "no"}};
+  std::vector<std::pair<std::string, std::string>> fields = {
+      {"scenario", spec.scenario},
+      {"driver", spec.driver},
+      {"seed", std::to_string(spec.seed)},
+      {"realisation", std::to_string(spec.realisation)},
+      {"duration_s", format_double(spec.duration_s)},
+      {"cameras", spec.cameras.empty() ? "default" : spec.cameras},
+      {"dynamics", spec.dynamics},
+      {"cityflow_version", spec.cityflow_version},
+      {"substeps", std::to_string(spec.substeps)},
+      {"idm_spread", format_double(spec.idm_spread)},
+      {"idm_noise_mps2", format_double(spec.idm_noise_mps2)},
+      {"krauss_sigma", format_double(spec.krauss_sigma)},
+      {"signal_plan", spec.signal_plan ? "yes" : "no"},
+      {"policy_stop_lines", spec.policy_stop_lines ? "yes" : "no"},
+      {"max_vehicles", std::to_string(spec.max_vehicles)},
+      {"model", spec.model.empty() ? "none" : spec.model},
+      {"policy_sample", spec.policy_sample ? "yes" : "no"}};
+  // Written only when set, so that the records of runs without it keep their bytes.
+  if (spec.policy_cityflow_cap) fields.emplace_back("policy_cityflow_cap", "yes");
+  return fields;
 }
 
 bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string& value) {
@@ -203,6 +208,9 @@ bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string
   else if (key == "policy_stop_lines") {
     if (value != "yes" && value != "no") return false;
     spec.policy_stop_lines = value == "yes";
+  } else if (key == "policy_cityflow_cap") {
+    if (value != "yes" && value != "no") return false;
+    spec.policy_cityflow_cap = value == "yes";
   } else if (key == "signal_plan") {
     if (value != "yes" && value != "no") return false;
     spec.signal_plan = value == "yes";

@@ -126,6 +126,10 @@ struct Model {
   // that would carry a vehicle past one becomes the stop before it (issue 27; off: the policy drives freely, only
   // the collision guard holding it).
   bool policy_stop_lines = false;
+  // The paper's released test (issue 28): the speed the policy driver executes is the smaller of the policy's and
+  // the `cityflow` driver's (under this model's CityFlow rules), as `imitation/base/policy_test.py` caps every
+  // method by CityFlow's `next_speed_est`. Off: the policy's speed.
+  bool policy_cityflow_cap = false;
 
   std::vector<std::string> road_ids;
   std::vector<Drivable> drivables;       // lanes first (road by road), then lane links

@@ -100,6 +100,7 @@ class Simulator {
   std::vector<float> policy_floats_;
   std::vector<float> policy_weights_by_input_;  // a float32 network's weights by input (nn::with_weights_by_input)
   std::vector<std::int16_t> policy_fixed_;
+  std::vector<double> policy_cap_;  // PolicyWorkspace::cap_mps
   PolicyWorkspace policy_;
   std::vector<DensePoint> points_;
   std::uint32_t points_count_ = 0;

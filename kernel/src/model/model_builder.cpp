@@ -35,6 +35,7 @@ Expected<Model> Builder::build() {
   model_.dynamics = options_.dynamics;
   model_.external_signal_control = scenario_.external_signal_control;
   model_.policy_stop_lines = options_.policy_stop_lines;
+  model_.policy_cityflow_cap = options_.policy_cityflow_cap;
   if (options_.substeps > 0) {
     model_.substeps = options_.substeps;
   } else {

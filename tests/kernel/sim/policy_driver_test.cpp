@@ -302,5 +302,43 @@ TEST(PolicyDriver, WithThePolicyStopLinesATopSpeedPolicyNeverEntersALinkLongOnRe
   EXPECT_GT(without, 10u) << "without them the policy drives through red lights";
 }
 
+// The paper's released test cap (issue 28): a policy under Model::policy_cityflow_cap, over 300 s of the intersection
+// and of the 2019 rules' Hangzhou 4x4, digested after every step; and the same run driven by the cityflow driver.
+std::vector<std::uint64_t> capped_run(const char* scenario, float bias, bool cap, DriverKind driver, int seconds) {
+  learner::FloatMlp constant = learner::initial_mlp({11, 8, 2}, nn::Activation::tanh, 3, 1);
+  for (std::vector<float>& w : constant.weights) std::fill(w.begin(), w.end(), 0.0f);
+  constant.biases.back() = {bias, -bias};  // bias 4: a Beta mean near 1 (top speed); -4: near 0
+  ModelOptions options;
+  options.policy_cityflow_cap = cap;
+  if (std::string(scenario) == "hangzhou_4x4") options.cityflow_version = CityflowVersion::v2019;
+  const Model model = imin_test::model_of(scenario, driver, seconds, options);
+  Simulator simulator(model);
+  if (driver == DriverKind::policy) {
+    EXPECT_TRUE(simulator.set_policy({learner::float_model(constant, 20.0f), false, 0}).ok());
+  }
+  State state(model);
+  std::vector<std::uint64_t> digests;
+  for (int k = 0; k < seconds; ++k) {
+    simulator.step(state, nullptr);
+    digests.push_back(digest_state(state).total);
+  }
+  if (bias >= 0.0f) {
+    EXPECT_GT(state.counters().finished, 10u) << scenario << ": the vehicles must drive";
+  }
+  return digests;
+}
+
+TEST(PolicyDriver, UnderTheCityflowCapATopSpeedPolicyDrivesExactlyAsTheCityflowDriver) {
+  for (const char* scenario : {"intersection", "hangzhou_4x4"}) {
+    const int seconds = 300;
+    const std::vector<std::uint64_t> cityflow = capped_run(scenario, 0.0f, false, DriverKind::cityflow, seconds);
+    EXPECT_EQ(capped_run(scenario, 4.0f, true, DriverKind::policy, seconds), cityflow)
+        << scenario << ": min(top speed, cityflow's speed) is cityflow's speed at every step";
+    EXPECT_NE(capped_run(scenario, 4.0f, false, DriverKind::policy, seconds), cityflow) << scenario;
+    // A slow policy (about 1 m/s) is slower than CityFlow's model nearly everywhere: capped, it is not CityFlow.
+    EXPECT_NE(capped_run(scenario, -4.0f, true, DriverKind::policy, seconds), cityflow) << scenario;
+  }
+}
+
 }  // namespace
 }  // namespace kernel
