@@ -54,6 +54,18 @@ if(NOT capped_log MATCHES "\npolicy_cityflow_cap yes\n" OR free_log MATCHES "pol
   message(FATAL_ERROR "run.log and the cap: ${capped_log}")
 endif()
 expect_imin(0 "^identical: 20 steps" replay "${WORK_DIR}/x_capped/run.log")
+# Teacher forcing (--policy-teacher-forced): the policy's run is the cityflow driver's, to the state hash.
+run_imin(0 simulate --scenario intersection --driver policy --model "${WORK_DIR}/x.imn" --duration 20
+         --policy-teacher-forced --out "${WORK_DIR}/x_forced")
+run_imin(0 simulate --scenario intersection --driver cityflow --duration 20 --out "${WORK_DIR}/x_cityflow")
+file(READ "${WORK_DIR}/x_forced/summary.json" forced_summary)
+file(READ "${WORK_DIR}/x_cityflow/summary.json" cityflow_summary)
+string(JSON forced_hash GET "${forced_summary}" state_hash)
+string(JSON cityflow_hash GET "${cityflow_summary}" state_hash)
+file(READ "${WORK_DIR}/x_forced/run.log" forced_log)
+if(NOT forced_hash STREQUAL cityflow_hash OR NOT forced_log MATCHES "\npolicy_teacher_forced yes\n")
+  message(FATAL_ERROR "teacher forcing: ${forced_hash} against cityflow's ${cityflow_hash}")
+endif()
 # The oracle: the expert's own driver model re-simulated scores 0; --tracks writes every expert, sighted and
 # generated point; --model or --driver, one of them.
 run_imin(0 eval --driver idm --idm-spread 0.1 --scenario ring --expert "${WORK_DIR}/expert" --json

@@ -29,6 +29,9 @@ void add_scenario_options(CLI::App& command, RunSpec& spec, ScenarioRole role) {
   command.add_flag("--policy-cityflow-cap", spec.policy_cityflow_cap,
                    "The paper's released test: the policy's speed is capped by the cityflow driver's (CityFlow's "
                    "next_speed_est under --cityflow-version); not the strict protocol");
+  command.add_flag("--policy-teacher-forced", spec.policy_teacher_forced,
+                   "The paper's released training: the policy driver executes the cityflow driver's speed and records "
+                   "the policy's own action (rollouts are the expert's trajectories); not the strict protocol");
   command
       .add_option("--cityflow-version", spec.cityflow_version,
                   "CityFlow's rules for the cityflow driver and CityFlow scenarios: current (CityFlow 81ee0f4) "

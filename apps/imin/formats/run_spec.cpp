@@ -113,6 +113,7 @@ Expected<PreparedRun> prepare_run(const RunSpec& spec) {
   options.use_signal_plan = spec.signal_plan;
   options.policy_stop_lines = spec.policy_stop_lines;
   options.policy_cityflow_cap = spec.policy_cityflow_cap;
+  options.policy_teacher_forced = spec.policy_teacher_forced;
   options.krauss_sigma = spec.krauss_sigma;
   options.idm_spread = spec.idm_spread;
   options.idm_accel_noise_mps2 = spec.idm_noise_mps2;
@@ -177,6 +178,7 @@ std::vector<std::pair<std::string, std::string>> run_spec_fields(const RunSpec& 
       {"policy_sample", spec.policy_sample ? "yes" : "no"}};
   // Written only when set, so that the records of runs without it keep their bytes.
   if (spec.policy_cityflow_cap) fields.emplace_back("policy_cityflow_cap", "yes");
+  if (spec.policy_teacher_forced) fields.emplace_back("policy_teacher_forced", "yes");
   return fields;
 }
 
@@ -211,6 +213,9 @@ bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string
   } else if (key == "policy_cityflow_cap") {
     if (value != "yes" && value != "no") return false;
     spec.policy_cityflow_cap = value == "yes";
+  } else if (key == "policy_teacher_forced") {
+    if (value != "yes" && value != "no") return false;
+    spec.policy_teacher_forced = value == "yes";
   } else if (key == "signal_plan") {
     if (value != "yes" && value != "no") return false;
     spec.signal_plan = value == "yes";

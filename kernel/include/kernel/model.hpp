@@ -130,6 +130,9 @@ struct Model {
   // the `cityflow` driver's (under this model's CityFlow rules), as `imitation/base/policy_test.py` caps every
   // method by CityFlow's `next_speed_est`. Off: the policy's speed.
   bool policy_cityflow_cap = false;
+  // The paper's released training (issue 28): the policy driver executes the `cityflow` driver's speed and records
+  // the policy's own action (teacher forcing: the rollouts are the expert's trajectories). Off: the policy drives.
+  bool policy_teacher_forced = false;
 
   std::vector<std::string> road_ids;
   std::vector<Drivable> drivables;       // lanes first (road by road), then lane links

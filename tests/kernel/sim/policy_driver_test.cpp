@@ -340,5 +340,38 @@ TEST(PolicyDriver, UnderTheCityflowCapATopSpeedPolicyDrivesExactlyAsTheCityflowD
   }
 }
 
+// The paper's released training (issue 28): under teacher forcing any policy's rollout is the cityflow driver's
+// run step by step, and the points still carry the policy's own actions.
+TEST(PolicyDriver, TeacherForcedAnyPolicyExecutesTheCityflowDriversSpeedAndRecordsItsOwnAction) {
+  const learner::FloatMlp policy = float_policy();
+  for (const bool forced : {true, false}) {
+    ModelOptions options;
+    options.policy_teacher_forced = forced;
+    const Model model = imin_test::model_of("intersection", DriverKind::policy, 120, options);
+    const Model expert = imin_test::model_of("intersection", DriverKind::cityflow, 120);
+    Simulator simulator(model), reference(expert);
+    ASSERT_TRUE(simulator.set_policy({learner::float_model(policy, 20.0f), true, 7}).ok());
+    State state(model), expert_state(expert);
+    Recorder recorder;
+    bool same = true;
+    for (int k = 0; k < 120; ++k) {
+      simulator.step(state, &recorder);
+      reference.step(expert_state, nullptr);
+      same = same && digest_state(state).total == digest_state(expert_state).total;
+    }
+    EXPECT_EQ(same, forced) << (forced ? "teacher forced: the expert's run" : "free: the policy's own run");
+    ASSERT_FALSE(recorder.points.empty());
+    std::size_t differing = 0;  // recorded actions that are not the executed speed over the network's scale
+    for (const Recorder::Recorded& r : recorder.points) {
+      const DensePoint& p = r.point;
+      EXPECT_TRUE(std::isfinite(p.action) && p.action > 0.0 && p.action < 1.0) << "a Beta sample in (0, 1)";
+      differing += std::abs(p.action * 20.0 - p.next_speed_mps) > 1e-6 ? 1 : 0;
+    }
+    if (forced) {
+      EXPECT_GT(differing, recorder.points.size() / 2) << "the policy's own samples, not CityFlow's speed";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace kernel
