@@ -46,6 +46,13 @@ bool parse_double(const std::string& text, double* value) {
   return result.ec == std::errc() && result.ptr == text.data() + text.size() && std::isfinite(*value);
 }
 
+// "yes" or "no", as run_spec_fields writes a switch.
+bool parse_yes_no(const std::string& text, bool* value) {
+  if (text != "yes" && text != "no") return false;
+  *value = text == "yes";
+  return true;
+}
+
 template <class T>
 bool parse_unsigned(const std::string& text, T* value) {
   const auto result = std::from_chars(text.data(), text.data() + text.size(), *value);
@@ -207,26 +214,21 @@ bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string
     return parse_double(value, &spec.idm_noise_mps2);
   else if (key == "krauss_sigma")
     return parse_double(value, &spec.krauss_sigma);
-  else if (key == "policy_stop_lines") {
-    if (value != "yes" && value != "no") return false;
-    spec.policy_stop_lines = value == "yes";
-  } else if (key == "policy_cityflow_cap") {
-    if (value != "yes" && value != "no") return false;
-    spec.policy_cityflow_cap = value == "yes";
-  } else if (key == "policy_teacher_forced") {
-    if (value != "yes" && value != "no") return false;
-    spec.policy_teacher_forced = value == "yes";
-  } else if (key == "signal_plan") {
-    if (value != "yes" && value != "no") return false;
-    spec.signal_plan = value == "yes";
-  } else if (key == "max_vehicles")
+  else if (key == "policy_stop_lines")
+    return parse_yes_no(value, &spec.policy_stop_lines);
+  else if (key == "policy_cityflow_cap")
+    return parse_yes_no(value, &spec.policy_cityflow_cap);
+  else if (key == "policy_teacher_forced")
+    return parse_yes_no(value, &spec.policy_teacher_forced);
+  else if (key == "signal_plan")
+    return parse_yes_no(value, &spec.signal_plan);
+  else if (key == "max_vehicles")
     return parse_unsigned(value, &spec.max_vehicles);
   else if (key == "model")
     spec.model = value == "none" ? "" : value;
-  else if (key == "policy_sample") {
-    if (value != "yes" && value != "no") return false;
-    spec.policy_sample = value == "yes";
-  } else
+  else if (key == "policy_sample")
+    return parse_yes_no(value, &spec.policy_sample);
+  else
     return false;
   return true;
 }
