@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <set>
 
-#include "formats/shortest_decimal.hpp"
+#include "commands/method_options.hpp"
 #include "hal/fatal.hpp"
 
 namespace imin_app::experiment {
@@ -118,14 +118,17 @@ const Dataset* find_dataset(const std::string& name) {
   return nullptr;
 }
 
+bool departs_from_design(const learner::MethodKind& kind, const Dataset& dataset, const Budget& budget) {
+  return !learner::design_settings(kind).empty() || dataset.tuned_flags.count(kind.name) > 0 ||
+         budget.iterations(kind, dataset) != budget.iterations(kind, dataset, true);
+}
+
 std::vector<std::string> table2_methods(const learner::MethodTable& table) {
   std::vector<std::string> rows;
   for (const learner::MethodKind& kind : table) {
     rows.push_back(kind.name);
-    bool tuned = !learner::design_settings(kind).empty();
-    for (const Dataset& d : datasets()) {
-      tuned = tuned || d.tuned_flags.count(kind.name) > 0 || d.tuned_iterations.count(kind.name) > 0;
-    }
+    bool tuned = false;
+    for (const Dataset& d : datasets()) tuned = tuned || departs_from_design(kind, d, Budget{});
     if (tuned) rows.push_back(kind.name + "-" + kDesignSettings);
   }
   rows.push_back("oracle");
@@ -181,9 +184,7 @@ std::vector<Run> plan_runs(const PlanOptions& options) {
   const auto add = [&](const std::string& table, const Dataset* d, int rate, const std::string& method,
                        const std::string& variant) {
     const learner::MethodKind* kind = learner::find_method(method, *options.table);
-    if (variant == kDesignSettings && kind != nullptr && learner::design_settings(*kind).empty() &&
-        d->tuned_flags.count(method) == 0 &&
-        options.budget.iterations(*kind, *d) == options.budget.iterations(*kind, *d, true)) {
+    if (variant == kDesignSettings && kind != nullptr && !departs_from_design(*kind, *d, options.budget)) {
       return;  // DESIGN's settings are this row's own on this dataset
     }
     const int seeds = method == "oracle"           ? 1
@@ -283,9 +284,7 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
       if (option.type == learner::MethodOption::Type::flag) {
         args.push_back("--" + option.name + (design != 0.0 ? "=true" : "=false"));
       } else {
-        char text[32];
-        *write_shortest_decimal(design, text) = '\0';
-        args.insert(args.end(), {"--" + option.name, text});
+        args.insert(args.end(), {"--" + option.name, setting_text(option, design)});
       }
     }
   } else if (tuned != d.tuned_flags.end()) {
@@ -308,9 +307,7 @@ std::vector<std::string> tuned_arguments(const learner::MethodKind& kind, const 
       if (option.type == learner::MethodOption::Type::flag) {
         out.push_back("--" + name + (option.fallback != 0.0 ? "" : "=false"));
       } else {
-        char text[32];
-        *write_shortest_decimal(option.fallback, text) = '\0';
-        out.push_back("--" + name + " " + text);
+        out.push_back("--" + name + " " + setting_text(option, option.fallback));
       }
     }
   }

@@ -118,6 +118,11 @@ struct Run {
   double expected_cost() const;    // a rough relative cost, to start the longest runs first
 };
 
+// Whether a run of `kind` on `dataset` trains with other settings than DESIGN.md's under `budget` (the method
+// table's defaults, the dataset's chosen flags, or a chosen count the budget does not fix): where its DESIGN row
+// is a row of its own.
+bool departs_from_design(const learner::MethodKind& kind, const Dataset& dataset, const Budget& budget);
+
 // The runs of the plan, in a fixed order (tables, datasets, methods, seeds). A DESIGN-settings row is left out on a
 // dataset where its method trains with DESIGN.md's settings anyway (its runs would repeat the method's own row).
 std::vector<Run> plan_runs(const PlanOptions& options);
