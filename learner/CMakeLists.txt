@@ -9,6 +9,7 @@ add_library(imin_learner STATIC
   src/distributions/beta_policy.cpp
   src/eval/evaluation.cpp
   src/eval/metrics.cpp
+  src/eval/released_metrics.cpp
   src/export/quantization_check.cpp
   src/export/quantizer.cpp
   src/math/special_functions.cpp

@@ -58,6 +58,7 @@ imin_add_gtest(learner_tests PRECOMPILED LABELS learner LIBRARIES imin::learner 
           learner/distributions/beta_policy_test.cpp
           learner/eval/evaluation_test.cpp
           learner/eval/metrics_test.cpp
+          learner/eval/released_metrics_test.cpp
           learner/export/quantizer_bound_test.cpp
           learner/export/quantizer_test.cpp
           learner/math/special_functions_test.cpp

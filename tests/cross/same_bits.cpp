@@ -108,7 +108,8 @@ learner::ExpertTrajectories ring_sightings(int seconds) {
     Sink(const kernel::Model& m, learner::ExpertTrajectories* o) : model(m), out(o) {}
     void on_point(const kernel::DensePoint& p) override {
       if (!p.sighted) return;
-      learner::ExpertPoint e{p.ordinal, p.time_ms, p.drivable, p.route_m, p.speed_mps, p.next_speed_mps, {}};
+      learner::ExpertPoint e{p.ordinal,   p.time_ms,        p.drivable, p.route_m,
+                             p.speed_mps, p.next_speed_mps, {},         p.position_m};
       kernel::observation_features(model, p, e.features);
       out->points.push_back(e);
     }

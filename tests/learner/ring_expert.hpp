@@ -31,7 +31,8 @@ inline RingExpert simulate_ring_expert(int seconds) {
     RingExpert* out;
     Sink(const kernel::Model& m, RingExpert* o) : model(m), out(o) {}
     void on_point(const kernel::DensePoint& p) override {
-      learner::ExpertPoint e{p.ordinal, p.time_ms, p.drivable, p.route_m, p.speed_mps, p.next_speed_mps, {}};
+      learner::ExpertPoint e{p.ordinal,   p.time_ms,        p.drivable, p.route_m,
+                             p.speed_mps, p.next_speed_mps, {},         p.position_m};
       kernel::observation_features(model, p, e.features);
       out->dense.points.push_back(e);
       if (p.sighted) out->sparse.points.push_back(e);

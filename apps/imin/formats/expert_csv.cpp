@@ -99,6 +99,7 @@ learner::ExpertPoint expert_point(const kernel::Model& model, std::uint32_t ordi
   point.route_m = p.laps_m + model.path_start_m[route.first + p.cursor] + number[5];
   point.speed_mps = number[4];
   point.next_speed_mps = number[13];
+  point.position_m = number[5];
   kernel::DensePoint dense;
   dense.drivable = d;
   dense.speed_mps = number[4];

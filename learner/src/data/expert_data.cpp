@@ -28,7 +28,7 @@ std::vector<VehicleTrack> ExpertTrajectories::tracks(const std::vector<std::uint
       out.push_back({});
       out.back().vehicle = p.ordinal;
     }
-    out.back().samples.push_back({p.time_ms, p.route_m, p.speed_mps});
+    out.back().samples.push_back({p.time_ms, p.route_m, p.speed_mps, p.drivable, p.position_m});
   }
   for (VehicleTrack& t : out) {
     if (t.vehicle < completed_ordinals.size() && completed_ordinals[t.vehicle] != 0 && !t.samples.empty()) {

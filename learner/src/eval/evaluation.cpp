@@ -27,7 +27,7 @@ class TrackSink final : public kernel::ObservationSink {
       seen_[p.ordinal] = 1;
       if (first && recorded_->from_first_step) return;
     }
-    tracks_[p.ordinal].samples.push_back({p.time_ms, p.route_m, p.speed_mps});
+    tracks_[p.ordinal].samples.push_back({p.time_ms, p.route_m, p.speed_mps, p.drivable, p.position_m});
   }
   void on_exit(std::uint32_t ordinal, std::int64_t entry_ms, std::int64_t exit_ms) override {
     entry_ms_[ordinal] = entry_ms;

@@ -21,6 +21,7 @@ struct ExpertPoint {
   double speed_mps = 0.0;
   double next_speed_mps = 0.0;  // the action, m/s
   float features[11] = {};      // as the policy sees them
+  double position_m = 0.0;      // on the drivable, from its start (the paper's pos_in_lane; 0 on a filled point)
 };
 
 // The points of a set of vehicles, vehicle by vehicle (spawn ordinal), each in time order.

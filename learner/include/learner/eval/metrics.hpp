@@ -20,6 +20,8 @@ struct TrajectorySample {
   std::int64_t time_ms = 0;
   double route_m = 0.0;
   double speed_mps = 0.0;
+  std::uint32_t drivable = 0;  // the lane it is on (the paper's metrics group by it)
+  double position_m = 0.0;     // on that lane, from its start
 };
 
 // One vehicle's trajectory: its samples in time order, and its travel time when it completed the trip.
