@@ -44,13 +44,13 @@ run_imin(0 eval --model "${WORK_DIR}/x.imn" --scenario intersection --expert "${
 if(output MATCHES "note:")
   message(FATAL_ERROR "a model driven under its own training's rule: ${output}")
 endif()
-# The paper's test cap (--policy-cityflow-cap) is part of the run: run.log records it (only when set) and the
+# The paper's test cap (--cityflow-cap) is part of the run: run.log records it (only when set) and the
 # replay repeats it; a run without it records nothing of it.
 run_imin(0 simulate --scenario intersection --driver policy --model "${WORK_DIR}/x.imn" --duration 20
-         --policy-stop-lines --policy-cityflow-cap --out "${WORK_DIR}/x_capped")
+         --policy-stop-lines --cityflow-cap --out "${WORK_DIR}/x_capped")
 file(READ "${WORK_DIR}/x_capped/run.log" capped_log)
 file(READ "${WORK_DIR}/x_run/run.log" free_log)
-if(NOT capped_log MATCHES "\npolicy_cityflow_cap yes\n" OR free_log MATCHES "policy_cityflow_cap")
+if(NOT capped_log MATCHES "\ncityflow_cap yes\n" OR free_log MATCHES "cityflow_cap")
   message(FATAL_ERROR "run.log and the cap: ${capped_log}")
 endif()
 expect_imin(0 "^identical: 20 steps" replay "${WORK_DIR}/x_capped/run.log")

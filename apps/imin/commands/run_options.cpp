@@ -26,8 +26,9 @@ void add_scenario_options(CLI::App& command, RunSpec& spec, ScenarioRole role) {
   command.add_flag("--policy-stop-lines", spec.policy_stop_lines,
                    "The policy driver keeps to red and blocked stop lines and yields as every other driver does "
                    "(default: it drives freely, only the collision guard holding it)");
-  command.add_flag("--policy-cityflow-cap", spec.policy_cityflow_cap,
-                   "The paper's released test: the policy's speed is capped by the cityflow driver's (CityFlow's "
+  command.add_flag("--cityflow-cap", spec.cityflow_cap,
+                   "The paper's released test: every driver's speed (the policy's, a calibrated Krauss model's) is "
+                   "capped by the cityflow driver's (CityFlow's "
                    "next_speed_est under --cityflow-version); not the strict protocol");
   command.add_flag("--policy-teacher-forced", spec.policy_teacher_forced,
                    "The paper's released training: the policy driver executes the cityflow driver's speed and records "

@@ -137,7 +137,7 @@ void train(const CLI::App& command, TrainOptions o) {
                      {"cameras", prepared.cameras}};
   // The paper's test cap in training (its released training executes CityFlow's speed instead, issue 28): recorded
   // only when set, so that the logs of runs without it keep their bytes.
-  if (o.spec.policy_cityflow_cap) header.identity.emplace_back("policy_cityflow_cap", "yes");
+  if (o.spec.cityflow_cap) header.identity.emplace_back("cityflow_cap", "yes");
   if (o.spec.policy_teacher_forced) header.identity.emplace_back("policy_teacher_forced", "yes");
   learner::MethodSetup setup;
   setup.expert = value_or_throw(read_expert_csv(expert_path, prepared.model));

@@ -119,7 +119,7 @@ Expected<PreparedRun> prepare_run(const RunSpec& spec) {
   options.substeps = spec.substeps;
   options.use_signal_plan = spec.signal_plan;
   options.policy_stop_lines = spec.policy_stop_lines;
-  options.policy_cityflow_cap = spec.policy_cityflow_cap;
+  options.cityflow_cap = spec.cityflow_cap;
   options.policy_teacher_forced = spec.policy_teacher_forced;
   options.krauss_sigma = spec.krauss_sigma;
   options.idm_spread = spec.idm_spread;
@@ -184,7 +184,7 @@ std::vector<std::pair<std::string, std::string>> run_spec_fields(const RunSpec& 
       {"model", spec.model.empty() ? "none" : spec.model},
       {"policy_sample", spec.policy_sample ? "yes" : "no"}};
   // Written only when set, so that the records of runs without it keep their bytes.
-  if (spec.policy_cityflow_cap) fields.emplace_back("policy_cityflow_cap", "yes");
+  if (spec.cityflow_cap) fields.emplace_back("cityflow_cap", "yes");
   if (spec.policy_teacher_forced) fields.emplace_back("policy_teacher_forced", "yes");
   return fields;
 }
@@ -216,8 +216,8 @@ bool set_run_spec_field(RunSpec& spec, const std::string& key, const std::string
     return parse_double(value, &spec.krauss_sigma);
   else if (key == "policy_stop_lines")
     return parse_yes_no(value, &spec.policy_stop_lines);
-  else if (key == "policy_cityflow_cap")
-    return parse_yes_no(value, &spec.policy_cityflow_cap);
+  else if (key == "cityflow_cap")
+    return parse_yes_no(value, &spec.cityflow_cap);
   else if (key == "policy_teacher_forced")
     return parse_yes_no(value, &spec.policy_teacher_forced);
   else if (key == "signal_plan")

@@ -31,7 +31,7 @@ struct RunSpec {
   double krauss_sigma = 0.5;
   bool signal_plan = true;
   bool policy_stop_lines = false;  // the policy driver keeps to stop lines and yields (kernel::Model)
-  bool policy_cityflow_cap = false;
+  bool cityflow_cap = false;
   bool policy_teacher_forced = false;  // the cityflow driver's speed executed, the policy's recorded (issue 28)  // the
                                        // policy's speed capped by the cityflow driver's (kernel::Model; issue 28)
   std::uint32_t max_vehicles = 1u << 22;

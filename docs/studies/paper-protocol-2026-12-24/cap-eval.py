@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # Issue 28, a first measurement: the Table 2 models of an `imin experiment` folder (its runs/*/model.imn, seeds 1-5
 # of BC, GAIL and ImIn-GAIL on every dataset) evaluated again, exactly as the run evaluated them, but with the
-# paper's released test cap (--policy-cityflow-cap); prints the strict mean beside the capped mean ± sd (RMSE_pos km).
+# paper's released test cap (--cityflow-cap); prints the strict mean beside the capped mean ± sd (RMSE_pos km).
 #   usage: cap-eval.py <experiment folder with its runs' models> <imin binary>
 import json, statistics, subprocess, sys
 
@@ -17,7 +17,7 @@ for d in ["ring", "intersection", "la_1x4", "hangzhou_4x4"]:
             if "--tracks" in command:
                 k = command.index("--tracks")
                 del command[k:k + 2]
-            out = subprocess.run([imin] + command + ["--policy-cityflow-cap"], capture_output=True, text=True,
+            out = subprocess.run([imin] + command + ["--cityflow-cap"], capture_output=True, text=True,
                                  cwd=folder, check=True)
             values.append(json.loads(out.stdout)["rmse_pos_km"])
         strict = table2[d][m]["rmse_pos_km"]["mean"]

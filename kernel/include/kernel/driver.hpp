@@ -39,7 +39,6 @@ struct PolicyWorkspace {
   std::int16_t* features_q12 = nullptr;
   std::int16_t* outputs_q12 = nullptr;
   std::int16_t* scratch_q12 = nullptr;
-  double* cap_mps = nullptr;  // running: the cityflow driver's speeds, for Model::policy_cityflow_cap
 };
 
 // Everything a driver may read.

@@ -126,10 +126,10 @@ struct Model {
   // that would carry a vehicle past one becomes the stop before it (issue 27; off: the policy drives freely, only
   // the collision guard holding it).
   bool policy_stop_lines = false;
-  // The paper's released test (issue 28): the speed the policy driver executes is the smaller of the policy's and
-  // the `cityflow` driver's (under this model's CityFlow rules), as `imitation/base/policy_test.py` caps every
-  // method by CityFlow's `next_speed_est`. Off: the policy's speed.
-  bool policy_cityflow_cap = false;
+  // The paper's released test (issue 28): the speed every driver executes is the smaller of its own and the
+  // `cityflow` driver's (under this model's CityFlow rules), as `imitation/base/policy_test.py` caps every method
+  // (the policy, BC, the calibrated Krauss model) by CityFlow's `next_speed_est`. Off: the driver's speed.
+  bool cityflow_cap = false;
   // The paper's released training (issue 28): the policy driver executes the `cityflow` driver's speed and records
   // the policy's own action (teacher forcing: the rollouts are the expert's trajectories). Off: the policy drives.
   bool policy_teacher_forced = false;

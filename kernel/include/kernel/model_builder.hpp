@@ -36,7 +36,7 @@ struct ModelOptions {
   CameraOptions cameras;
   bool use_signal_plan = true;            // drive signals by the scenario's signal plan when it has one
   bool policy_stop_lines = false;         // the policy driver keeps to stop lines as the other drivers do (model.hpp)
-  bool policy_cityflow_cap = false;       // the policy's speed capped by the cityflow driver's (model.hpp)
+  bool cityflow_cap = false;              // every driver's speed capped by the cityflow driver's (model.hpp)
   bool policy_teacher_forced = false;     // the cityflow driver's speed executed, the policy's recorded (model.hpp)
   double krauss_sigma = 0.5;              // Krauss driver imperfection
   double idm_spread = 0.0;                // relative standard deviation of each vehicle's IDM a, b, T, v0

@@ -72,6 +72,7 @@ class Simulator {
   std::vector<std::uint8_t> holds_at_line_;
   std::vector<std::uint8_t> green_;
   std::vector<double> next_speed_;
+  std::vector<double> cityflow_speed_;  // the cityflow driver's decisions, for Model::cityflow_cap and teacher forcing
   std::vector<double> control_;
   std::vector<std::uint32_t> new_blocker_;
   std::vector<double> start_route_;
@@ -100,7 +101,6 @@ class Simulator {
   std::vector<float> policy_floats_;
   std::vector<float> policy_weights_by_input_;  // a float32 network's weights by input (nn::with_weights_by_input)
   std::vector<std::int16_t> policy_fixed_;
-  std::vector<double> policy_cap_;  // PolicyWorkspace::cap_mps
   PolicyWorkspace policy_;
   std::vector<DensePoint> points_;
   std::uint32_t points_count_ = 0;

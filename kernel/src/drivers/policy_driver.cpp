@@ -68,17 +68,6 @@ class PolicyDriver final : public Driver {
         }
       }
     }
-    if (model.policy_cityflow_cap || model.policy_teacher_forced) {
-      // The paper's released test: no faster than CityFlow's own model would drive from here (its stop within the
-      // step, -1, included). Its released training: CityFlow's speed, whatever the policy asked (the points keep
-      // the policy's action).
-      const DecideContext plain{model, context.state, context.sensed, context.interval_s, nullptr};
-      cityflow_driver().decide(plain, std::span<double>(w.cap_mps, n));
-      for (std::uint32_t i = 0; i < n; ++i) {
-        if (std::isnan(next_speed[i])) continue;  // a diverged network is refused either way
-        next_speed[i] = model.policy_teacher_forced ? w.cap_mps[i] : std::min(next_speed[i], w.cap_mps[i]);
-      }
-    }
   }
 };
 

@@ -35,7 +35,7 @@ Expected<Model> Builder::build() {
   model_.dynamics = options_.dynamics;
   model_.external_signal_control = scenario_.external_signal_control;
   model_.policy_stop_lines = options_.policy_stop_lines;
-  model_.policy_cityflow_cap = options_.policy_cityflow_cap;
+  model_.cityflow_cap = options_.cityflow_cap;
   model_.policy_teacher_forced = options_.policy_teacher_forced;
   if (options_.substeps > 0) {
     model_.substeps = options_.substeps;

@@ -2,10 +2,12 @@
 // motion over the interval: CityFlow's (speed linear in time, or braking to rest inside it) in closed form, or, for
 // the lagged dynamics, SUNDIALS's integration of the engine's response. The dense points of the step are assembled
 // here, while the start-of-step state is at hand.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
+#include "drivers/drivers.hpp"
 #include "dynamics/integrator.hpp"
 #include "kernel/random/samplers.hpp"
 #include "kernel/random/vehicle_stream.hpp"
@@ -27,6 +29,17 @@ void Simulator::decide(State& state) {
   policy_.points = std::span<DensePoint>(points_.data(), n);
   const DecideContext context{model_, state, sensed, static_cast<double>(model_.interval_ms) / 1000.0, &policy_};
   driver_for(model_.driver).decide(context, std::span<double>(next_speed_.data(), n));
+  if (model_.cityflow_cap || model_.policy_teacher_forced) {
+    // The paper's released test: no faster than CityFlow's own model would drive from here (its stop within the
+    // step, -1, included). Its released training: CityFlow's speed, whatever the driver decided (the points keep the
+    // policy's action).
+    const DecideContext plain{model_, state, sensed, context.interval_s, nullptr};
+    cityflow_driver().decide(plain, std::span<double>(cityflow_speed_.data(), n));
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (std::isnan(next_speed_[i])) continue;  // a diverged network is refused either way
+      next_speed_[i] = model_.policy_teacher_forced ? cityflow_speed_[i] : std::min(next_speed_[i], cityflow_speed_[i]);
+    }
+  }
   // A diverged network's NaN must not reach the integrator: the vehicle stops and the run is marked unusable.
   StateCounters& counters = state.counters();
   for (std::uint32_t i = 0; i < n; ++i) {

@@ -25,6 +25,7 @@ Simulator::Simulator(const Model& model)
   holds_at_line_.assign(n, 0);
   green_.assign(n, 0);
   next_speed_.assign(n, 0.0);
+  if (model.cityflow_cap || model.policy_teacher_forced) cityflow_speed_.assign(n, 0.0);
   control_.assign(n, 0.0);
   new_blocker_.assign(n, kNone);
   start_route_.assign(n, 0.0);
@@ -61,7 +62,6 @@ Expected<void> Simulator::set_policy(const PolicyInput& policy) {
     policy_floats_.assign(elements, 0.0f);
     policy_fixed_.assign(elements, 0);
   }
-  if (policy_cap_.size() < n) policy_cap_.assign(n, 0.0);
   policy_.input = policy;
   if (policy.network.format == nn::NumberFormat::float32) {
     // The weights by input let the network take a lone vehicle with its outputs in SIMD lanes (same results).
@@ -75,7 +75,6 @@ Expected<void> Simulator::set_policy(const PolicyInput& policy) {
   policy_.features_q12 = policy_fixed_.data();
   policy_.outputs_q12 = policy_.features_q12 + static_cast<std::size_t>(n) * kFeatureCount;
   policy_.scratch_q12 = policy_.outputs_q12 + 2 * static_cast<std::size_t>(n);
-  policy_.cap_mps = policy_cap_.data();
   return {};
 }
 

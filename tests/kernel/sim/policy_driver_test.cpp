@@ -302,14 +302,14 @@ TEST(PolicyDriver, WithThePolicyStopLinesATopSpeedPolicyNeverEntersALinkLongOnRe
   EXPECT_GT(without, 10u) << "without them the policy drives through red lights";
 }
 
-// The paper's released test cap (issue 28): a policy under Model::policy_cityflow_cap, over 300 s of the intersection
+// The paper's released test cap (issue 28): a policy under Model::cityflow_cap, over 300 s of the intersection
 // and of the 2019 rules' Hangzhou 4x4, digested after every step; and the same run driven by the cityflow driver.
 std::vector<std::uint64_t> capped_run(const char* scenario, float bias, bool cap, DriverKind driver, int seconds) {
   learner::FloatMlp constant = learner::initial_mlp({11, 8, 2}, nn::Activation::tanh, 3, 1);
   for (std::vector<float>& w : constant.weights) std::fill(w.begin(), w.end(), 0.0f);
   constant.biases.back() = {bias, -bias};  // bias 4: a Beta mean near 1 (top speed); -4: near 0
   ModelOptions options;
-  options.policy_cityflow_cap = cap;
+  options.cityflow_cap = cap;
   if (std::string(scenario) == "hangzhou_4x4") options.cityflow_version = CityflowVersion::v2019;
   const Model model = imin_test::model_of(scenario, driver, seconds, options);
   Simulator simulator(model);
@@ -337,6 +337,41 @@ TEST(PolicyDriver, UnderTheCityflowCapATopSpeedPolicyDrivesExactlyAsTheCityflowD
     EXPECT_NE(capped_run(scenario, 4.0f, false, DriverKind::policy, seconds), cityflow) << scenario;
     // A slow policy (about 1 m/s) is slower than CityFlow's model nearly everywhere: capped, it is not CityFlow.
     EXPECT_NE(capped_run(scenario, -4.0f, true, DriverKind::policy, seconds), cityflow) << scenario;
+  }
+}
+
+// The cap binds every driver (the paper caps BC and CFM as well): from the same state, no vehicle of a capped
+// Krauss or top-speed policy run ends a step faster than the cityflow driver would have it from there.
+TEST(PolicyDriver, UnderTheCityflowCapNoDriverEndsAStepFasterThanTheCityflowDriverFromTheSameState) {
+  learner::FloatMlp top = learner::initial_mlp({11, 8, 2}, nn::Activation::tanh, 3, 1);
+  for (std::vector<float>& w : top.weights) std::fill(w.begin(), w.end(), 0.0f);
+  top.biases.back() = {4.0f, -4.0f};
+  for (const DriverKind driver : {DriverKind::krauss, DriverKind::policy}) {
+    ModelOptions options;
+    options.cityflow_cap = true;
+    const Model model = imin_test::model_of("intersection", driver, 200, options);
+    const Model cityflow = imin_test::model_of("intersection", DriverKind::cityflow, 200);
+    Simulator simulator(model);
+    if (driver == DriverKind::policy) {
+      ASSERT_TRUE(simulator.set_policy({learner::float_model(top, 20.0f), false, 0}).ok());
+    }
+    State state(model);
+    std::size_t compared = 0, faster = 0;
+    for (int k = 0; k < 200; ++k) {
+      State probe = state;
+      Simulator(cityflow).step(probe, nullptr);
+      simulator.step(state, nullptr);
+      std::map<std::uint32_t, double> bound;
+      for (std::uint32_t i = 0; i < probe.counters().running; ++i) bound[probe.ordinal()[i]] = probe.speed_mps()[i];
+      for (std::uint32_t i = 0; i < state.counters().running; ++i) {
+        const auto b = bound.find(state.ordinal()[i]);
+        if (b == bound.end()) continue;
+        ++compared;
+        faster += state.speed_mps()[i] > b->second ? 1 : 0;
+      }
+    }
+    EXPECT_GT(compared, 1000u);
+    EXPECT_EQ(faster, 0u) << (driver == DriverKind::krauss ? "krauss" : "policy") << " ran faster than the cap";
   }
 }
 
