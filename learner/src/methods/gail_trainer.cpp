@@ -46,8 +46,10 @@ Eigen::MatrixXd GailTrainer::generated_pool(const Eigen::MatrixXd& generated) {
 void GailTrainer::reward(RolloutBatch& batch) {
   const Eigen::MatrixXd inputs = state_action_inputs(batch.observations, batch.actions);
   const Eigen::MatrixXd pool = generated_pool(generated_class(inputs, batch, options_.adversarial));
-  bool frozen = false;
-  if (options_.freeze_accuracy <= 1.0) {
+  // Learning only in the first discriminator_rounds iterations (the released code's pretrained, then frozen, D).
+  bool frozen = options_.discriminator_rounds > 0 &&
+                generator_->iteration() >= static_cast<std::uint64_t>(options_.discriminator_rounds);
+  if (!frozen && options_.freeze_accuracy <= 1.0) {
     double e = 0.0, g = 0.0;
     discriminator_accuracies(discriminator_, expert_, pool, &e, &g);
     frozen = e >= options_.freeze_accuracy && g >= options_.freeze_accuracy;
@@ -189,6 +191,7 @@ TrainerOptions trainer_options(const MethodSetup& setup) {
   options.speed_scale_mps = setup.speed_scale_mps;
   options.trpo.policy_steps = setup.settings.integer("policy-steps");
   options.trpo.bootstrap_exits = setup.settings.flag("bootstrap-exits");
+  options.trpo.gamma = setup.settings.number("gamma");
   return options;
 }
 
@@ -223,6 +226,7 @@ kernel::Expected<std::unique_ptr<Method>> make_gail(const MethodSetup& setup) {
   options.discriminator_adam.learning_rate = s.number("discriminator-lr");
   options.replay_rounds = s.integer("discriminator-replay");
   options.freeze_accuracy = s.number("discriminator-freeze");
+  options.discriminator_rounds = s.integer("discriminator-rounds");
   auto method = std::make_unique<GailTrainer>(
       *setup.model, options,
       state_action_inputs(setup.expert.observations(), setup.expert.actions(setup.speed_scale_mps)));

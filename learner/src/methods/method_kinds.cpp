@@ -24,6 +24,8 @@ const MethodOption kRollouts = {"rollouts", "Rollouts per iteration", Type::inte
 std::vector<MethodOption> adversarial_options() {
   return {{"policy-steps", "TRPO steps per rollout batch, each within the KL bound (DESIGN.md: 1)", Type::integer, 1, 1,
            100, "1"},
+          {"gamma", "TRPO's discount (DESIGN.md: 0.99; the paper's released code: 0, a per-state action matcher)",
+           Type::number, 0.99, 0.0, 1.0, "0.99"},
           {"bootstrap-exits",
            "value an exit as the value at the trajectory's last point, not 0 (a fix of the survival bias)", Type::flag,
            0, 0, 1, ""},
@@ -50,6 +52,10 @@ std::vector<MethodOption> discriminator_options() {
        Type::integer, 32, 1, 1000000, "32"},
       {"discriminator-replay", "GAIL: the discriminator learns from the generated points of this many last rounds",
        Type::integer, 1, 1, 64, "1"},
+      {"discriminator-rounds",
+       "GAIL: the discriminator learns in the first this-many iterations only, then is frozen (0: every iteration; "
+       "the paper's released code: 1, with 500 full-batch steps)",
+       Type::integer, 0, 0, 1000000, "0"},
       {"discriminator-freeze", "GAIL: skip the discriminator's round when it starts with both accuracies at least this",
        Type::number, 2.0, 0.5, 1.0, "off"},
       {"discriminator-entropy", "GAIL: minus this times the mean entropy of D in its loss (baselines: 0.001)",

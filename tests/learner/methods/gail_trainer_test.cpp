@@ -149,4 +149,32 @@ TEST(GailTrainer, TheDiscriminatorScheduleOptionsTakeTheStepsTheySay) {
   EXPECT_EQ(still.discriminator().parameters(), before);
 }
 
+// The paper's released schedule (issue 28): D pretrained once, 500 full-batch steps after the first rollout, then
+// frozen: its weights and Adam moments move in round 1 and never after, while the policy keeps learning.
+TEST(GailTrainer, ADiscriminatorOfOneRoundLearnsInTheFirstIterationOnlyAndIsFrozenAfter) {
+  learner::GailOptions o = options(8);
+  o.trainer.rollouts_per_iteration = 1;
+  o.discriminator.steps = 500;
+  o.discriminator.minibatch = 1000000;  // the whole generated batch per step
+  o.discriminator_rounds = 1;
+  o.trainer.trpo.gamma = 0.0;
+  learner::GailTrainer trainer(short_ring(), o, ring_expert().inputs);
+  const Eigen::VectorXd initial = trainer.discriminator().parameters();
+  EXPECT_EQ(trainer.step().discriminator.steps, 500u);
+  const Eigen::VectorXd pretrained = trainer.discriminator().parameters();
+  EXPECT_NE(pretrained, initial);
+  const std::uint64_t policy_after_one = trainer.generator().weight_hash();
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(trainer.step().discriminator.steps, 0u) << "round " << k + 2;
+  EXPECT_EQ(trainer.discriminator().parameters(), pretrained);
+  EXPECT_NE(trainer.generator().weight_hash(), policy_after_one) << "the policy still learns";
+  // Every round otherwise.
+  learner::GailOptions every = o;
+  every.discriminator_rounds = 0;
+  learner::GailTrainer moving(short_ring(), every, ring_expert().inputs);
+  moving.step();
+  const Eigen::VectorXd first = moving.discriminator().parameters();
+  EXPECT_EQ(moving.step().discriminator.steps, 500u);
+  EXPECT_NE(moving.discriminator().parameters(), first);
+}
+
 }  // namespace

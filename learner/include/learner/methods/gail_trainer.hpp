@@ -30,6 +30,7 @@ struct GailOptions {
   std::vector<std::uint32_t> discriminator_hidden = {32, 32};
   int replay_rounds = 1;         // D's generated class: the points of the last this-many rounds (1: this round's)
   double freeze_accuracy = 2.0;  // no D training in a round that starts with both accuracies at least this (>1: off)
+  int discriminator_rounds = 0;  // D learns in the first this-many iterations only, then is frozen (0: every one)
   AdversarialOptions adversarial;
 };
 
