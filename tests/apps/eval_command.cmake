@@ -70,7 +70,7 @@ endif()
 # generated point; --model or --driver, one of them.
 run_imin(0 eval --driver idm --idm-spread 0.1 --scenario ring --expert "${WORK_DIR}/expert" --json
          --tracks "${WORK_DIR}/tracks.csv")
-if(NOT output MATCHES "\"rmse_pos_km\":0\.0," OR NOT output MATCHES "\"rmse_time_s\":0\.0,")
+if(NOT output MATCHES "\"rmse_pos_km\":0\\.0," OR NOT output MATCHES "\"rmse_time_s\":0\\.0,")
   message(FATAL_ERROR "the oracle against its own expert: ${output}")
 endif()
 file(STRINGS "${WORK_DIR}/tracks.csv" rows)
@@ -80,9 +80,39 @@ if(NOT header STREQUAL "source,vehicle_id,t_s,route_m,speed_mps" OR NOT rows)
   message(FATAL_ERROR "tracks.csv: ${header}")
 endif()
 run_imin(0 eval --driver idm --scenario ring --expert "${WORK_DIR}/expert" --json)
-if(output MATCHES "\"rmse_pos_km\":0\.0,")
+if(output MATCHES "\"rmse_pos_km\":0\\.0,")
   message(FATAL_ERROR "an IDM without the expert's spread scores 0: ${output}")
 endif()
-expect_imin(1 "^imin: error: eval: expected --model or --driver\n$" eval --scenario ring --expert "${WORK_DIR}/expert")
+expect_imin(1 "^imin: error: eval: expected --model, --driver or --top-speed\n$" eval --scenario ring --expert "${WORK_DIR}/expert")
 expect_imin(2 "excludes" eval --model "${WORK_DIR}/policy.imn" --driver idm --scenario ring --expert "${WORK_DIR}/expert")
 message(STATUS "ok: eval scores a policy against itself 0 and against the expert more; bad experts refused")
+# The paper's protocol (issue 28): under --protocol paper (the cap, a Beta draw, the released metrics) the sanity
+# policy asking for top speed everywhere is the cityflow expert exactly over the expert's 300 s ... and over the
+# released default episode of 500 s only its travel times of the vehicles the expert's recording cut differ;
+# without the cap it is far off. The JSON says which protocol, metrics and action made it.
+run_imin(0 simulate --scenario intersection --driver cityflow --duration 120 --out "${WORK_DIR}/p_expert")
+run_imin(0 eval --top-speed --scenario intersection --expert "${WORK_DIR}/p_expert" --protocol paper --episode 120
+         --json)
+if(NOT output MATCHES "\"rmse_pos_km\":0\\.0," OR NOT output MATCHES "\"rmse_time_s\":0\\.0," OR
+   NOT output MATCHES "\"rmse_time_sparse_s\":0\\.0," OR NOT output MATCHES "\"protocol\":\"paper\"" OR
+   NOT output MATCHES "\"metrics\":\"released\"" OR NOT output MATCHES "\"action\":\"sample\"" OR
+   NOT output MATCHES "\"cityflow_cap\":true")
+  message(FATAL_ERROR "the top-speed policy under the cap: ${output}")
+endif()
+run_imin(0 eval --top-speed --scenario intersection --expert "${WORK_DIR}/p_expert" --protocol paper --json)
+string(JSON released_time GET "${output}" rmse_time_s)
+string(JSON strict_time GET "${output}" strict rmse_time_s)
+if(NOT output MATCHES "\"rmse_pos_km\":0\\.0," OR NOT released_time GREATER 1 OR NOT strict_time EQUAL 0 OR
+   NOT output MATCHES "\"episode_s\":500")
+  message(FATAL_ERROR "the top-speed policy over the released 500 s: ${output}")
+endif()
+run_imin(0 eval --top-speed --scenario intersection --expert "${WORK_DIR}/p_expert" --metrics released --episode 120
+         --json)
+if(output MATCHES "\"rmse_pos_km\":0\\.0," OR NOT output MATCHES "\"cityflow_cap\":false")
+  message(FATAL_ERROR "the top-speed policy without the cap: ${output}")
+endif()
+# The strict protocol's output is unchanged by it: no protocol fields.
+run_imin(0 eval --model "${WORK_DIR}/policy.imn" --scenario ring --expert "${WORK_DIR}/self" --json)
+if(output MATCHES "protocol")
+  message(FATAL_ERROR "the strict protocol's JSON: ${output}")
+endif()

@@ -46,8 +46,12 @@ void add_method_options(CLI::App& command, MethodOptionValues& values, const lea
 }
 
 learner::MethodSettings method_settings(const CLI::App& command, const MethodOptionValues& values,
-                                        const learner::MethodKind& kind) {
+                                        const learner::MethodKind& kind,
+                                        const std::vector<std::pair<std::string, double>>& preset) {
   std::vector<std::pair<std::string, double>> given;
+  for (const auto& [name, value] : preset) {
+    if (learner::has_option(kind, name) && command.count("--" + name) == 0) given.emplace_back(name, value);
+  }
   for (std::size_t k = 0; k < values.options.size(); ++k) {
     const learner::MethodOption& o = values.options[k];
     if (command.count("--" + o.name) == 0) continue;

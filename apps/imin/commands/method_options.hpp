@@ -29,8 +29,10 @@ void add_method_options(CLI::App& command, MethodOptionValues& values,
 
 // The settings of `kind` from what `command` was given; throws "--lambda: an option of imin-gail; --method gail
 // takes --rollouts, ..." for a given option that `kind` does not have.
+// `preset` gives settings of a protocol where the command line does not (names `kind` lacks are skipped).
 learner::MethodSettings method_settings(const CLI::App& command, const MethodOptionValues& values,
-                                        const learner::MethodKind& kind);
+                                        const learner::MethodKind& kind,
+                                        const std::vector<std::pair<std::string, double>>& preset = {});
 
 // The text train.log records for `value` of `option`: a whole number for an integer or a flag, the shortest
 // decimal that reads back the same for a number, the option's default text ("pooled") for a default outside its

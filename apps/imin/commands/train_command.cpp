@@ -40,7 +40,21 @@ struct TrainOptions {
   bool expert_from_first_step = false;
   std::string out;
   MethodOptionValues method_options;
+  std::string protocol = "strict";  // paper: the released training of the adversarial methods (paper_training)
 };
+
+// The paper's released training (imitation/gail/main.py, issue 28) for a method of `kind`, as settings given
+// unless the command line gives them: the cityflow speed executed and the policy's sample recorded, gamma 0, D
+// pretrained once by 500 whole-batch Adam steps and then frozen, 30 episodes. TRPO stands in for the released PPO,
+// one update per episode for its update every 50 steps (docs/RESULTS.md says what that changes). BC and the
+// calibrations train as they always do (the released test caps them, not their training).
+std::vector<std::pair<std::string, double>> paper_training(const learner::MethodKind& kind, TrainOptions& o,
+                                                           bool iterations_given) {
+  if (o.protocol != "paper" || !learner::has_option(kind, "gamma")) return {};
+  o.spec.policy_teacher_forced = true;
+  if (!iterations_given) o.iterations = 30;
+  return {{"gamma", 0.0}, {"discriminator-rounds", 1.0}, {"discriminator-steps", 500.0}, {"discriminator-batch", 1e6}};
+}
 
 // The run's method, checked against the other options.
 const learner::MethodKind& checked_kind(const TrainOptions& o) {
@@ -114,6 +128,7 @@ learner::RunnerHooks hooks() {
 
 void train(const CLI::App& command, TrainOptions o) {
   const learner::MethodKind& kind = checked_kind(o);
+  const std::vector<std::pair<std::string, double>> preset = paper_training(kind, o, command.count("--iterations") > 0);
   install_interruption_handlers();
   const std::string expert_path = (std::filesystem::path(o.expert) / (o.expert_points + ".csv")).string();
   // The policy's model: the scenario with the policy driver (the network is given per run); the model covers the
@@ -139,6 +154,7 @@ void train(const CLI::App& command, TrainOptions o) {
   // only when set, so that the logs of runs without it keep their bytes.
   if (o.spec.cityflow_cap) header.identity.emplace_back("cityflow_cap", "yes");
   if (o.spec.policy_teacher_forced) header.identity.emplace_back("policy_teacher_forced", "yes");
+  if (o.protocol != "strict") header.identity.emplace_back("protocol", o.protocol);
   learner::MethodSetup setup;
   setup.expert = value_or_throw(read_expert_csv(expert_path, prepared.model));
   kernel::Model model = prepared.model;
@@ -167,10 +183,10 @@ void train(const CLI::App& command, TrainOptions o) {
   }
   setup.model = &model;
   setup.seed = o.seed;
-  setup.iterations = command.count("--iterations") > 0 ? o.iterations : kind.default_iterations;
+  setup.iterations = o.iterations > 0 ? o.iterations : kind.default_iterations;  // given, or the protocol's
   setup.threads = o.threads;
   setup.speed_scale_mps = o.speed_scale_mps;
-  setup.settings = method_settings(command, o.method_options, kind);
+  setup.settings = method_settings(command, o.method_options, kind, preset);
   for (const learner::MethodOption& option : kind.options) {
     header.identity.emplace_back(option.name, setting_text(option, setup.settings.number(option.name)));
   }
@@ -235,6 +251,13 @@ void add_train_command(CLI::App& app) {
       ->default_str("1")
       ->check(CLI::Range(1, 256));
   add_method_options(*command, o->method_options);
+  command
+      ->add_option("--protocol", o->protocol,
+                   "strict (DESIGN.md's training) or paper: GAIL and ImIn-GAIL as the paper's released code trains "
+                   "them (--policy-teacher-forced, --gamma 0, D pretrained once by 500 whole-batch steps then frozen "
+                   "(GAIL), 30 iterations unless given); BC and the calibrations as always")
+      ->check(CLI::IsMember({"strict", "paper"}))
+      ->default_str("strict");
   add_two_step_options(*command, o->two_step, o->interpolator);
   add_cameras_option(*command, o->spec,
                      "imin-gail: the cameras that observed the expert, for the downsampler (default: the scenario's)");

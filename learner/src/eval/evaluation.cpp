@@ -70,11 +70,11 @@ class TrackSink final : public kernel::ObservationSink {
 namespace {
 
 std::vector<VehicleTrack> run_tracks(const kernel::Model& model, const nn::Model* network, std::int64_t* end_ms,
-                                     const RecordingRule* recorded = nullptr,
-                                     kernel::StateCounters* counters = nullptr) {
+                                     const RecordingRule* recorded = nullptr, kernel::StateCounters* counters = nullptr,
+                                     const PolicyAction& action = {}) {
   kernel::Simulator simulator(model);
   if (network != nullptr) {
-    const kernel::Expected<void> set = simulator.set_policy({*network, false, 0});
+    const kernel::Expected<void> set = simulator.set_policy({*network, action.sample, action.sample_seed});
     IMIN_ASSERT(set.ok(), "the policy network has the policy driver's shape");
   }
   kernel::State state(model);
@@ -99,10 +99,10 @@ std::vector<VehicleTrack> driver_tracks(const kernel::Model& model, std::int64_t
 
 std::vector<VehicleTrack> recorded_tracks(const kernel::Model& model, const nn::Model* network,
                                           const RecordingRule& rule, std::int64_t* end_ms,
-                                          kernel::StateCounters* counters) {
+                                          kernel::StateCounters* counters, const PolicyAction& action) {
   IMIN_ASSERT((network != nullptr) == (model.driver == kernel::DriverKind::policy),
               "a network exactly when the driver is the policy");
-  return run_tracks(model, network, end_ms, &rule, counters);
+  return run_tracks(model, network, end_ms, &rule, counters, action);
 }
 
 std::vector<VehicleTrack> expert_tracks(const ExpertTrajectories& expert) {
@@ -142,11 +142,12 @@ double lap_length_m(const kernel::Model& model) {
 }
 
 kernel::Expected<ExpertComparison> compare_with_expert(const kernel::Model& model, const nn::Model* network,
-                                                       const ExpertTrajectories& dense, const RecordingRule& rule) {
+                                                       const ExpertTrajectories& dense, const RecordingRule& rule,
+                                                       const PolicyAction& action) {
   ExpertComparison out;
   std::int64_t end_ms = 0;
   kernel::StateCounters counters;
-  out.generated = recorded_tracks(model, network, rule, &end_ms, &counters);
+  out.generated = recorded_tracks(model, network, rule, &end_ms, &counters, action);
   if (kernel::Expected<void> finite = kernel::check_finite_speeds(model, counters); !finite.ok()) return finite.error();
   out.expert = expert_tracks(dense);
   const double lap = lap_length_m(model);

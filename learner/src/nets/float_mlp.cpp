@@ -1,7 +1,9 @@
 #include "learner/nets/float_mlp.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "kernel/observation_features.hpp"
 #include "kernel/random/random_stream.hpp"
 #include "kernel/random/samplers.hpp"
 
@@ -25,6 +27,13 @@ FloatMlp initial_mlp(const std::vector<std::uint32_t>& widths, nn::Activation hi
                           k + 1 == layers ? nn::Activation::identity : hidden});
   }
   return net;
+}
+
+FloatMlp top_speed_mlp() {
+  FloatMlp mlp = initial_mlp({kernel::kFeatureCount, 2}, nn::Activation::tanh, 0, 0);
+  for (std::vector<float>& w : mlp.weights) std::fill(w.begin(), w.end(), 0.0f);
+  mlp.biases.back() = {1000.0f, -1000.0f};
+  return mlp;
 }
 
 nn::Model float_model(const FloatMlp& mlp, float output_scale) {

@@ -22,6 +22,13 @@ std::vector<VehicleTrack> policy_tracks(const kernel::Model& model, const nn::Mo
 // The same for a model whose driver needs no policy (cityflow, krauss, idm, ...).
 std::vector<VehicleTrack> driver_tracks(const kernel::Model& model, std::int64_t* end_ms);
 
+// How an evaluated policy picks its action: the Beta mean (DESIGN.md), or a draw from the head with its own seed
+// (the paper's released test samples, with torch seed 500).
+struct PolicyAction {
+  bool sample = false;
+  std::uint64_t sample_seed = 0;
+};
+
 // How an expert's dense.csv recorded its vehicles, so that generated tracks can be read the same way.
 struct RecordingRule {
   bool from_first_step = false;  // each vehicle first recorded after its first step (the paper's environment)
@@ -33,7 +40,7 @@ struct RecordingRule {
 // `counters` (may be null) receives the run's final counters (kernel::check_finite_speeds takes them).
 std::vector<VehicleTrack> recorded_tracks(const kernel::Model& model, const nn::Model* network,
                                           const RecordingRule& rule, std::int64_t* end_ms,
-                                          kernel::StateCounters* counters = nullptr);
+                                          kernel::StateCounters* counters = nullptr, const PolicyAction& action = {});
 
 // The expert's tracks, a vehicle counted as having completed its trip when its last point comes before the last
 // second of the data (it left the network; the others were still driving when the recording stopped).
@@ -59,10 +66,11 @@ struct ExpertComparison {
   bool first_lap = false;  // travel times are the first lap's (a ring)
 };
 
-// The protocol: `model` (with `network` for the policy driver, else nullptr) driven once, its tracks read by
-// `rule` as the expert's `dense` trajectories were recorded, and compared with them; refuses a run whose speeds
+// The protocol: `model` (with `network` for the policy driver, else nullptr, taking `action`) driven once, its tracks
+// read by `rule` as the expert's `dense` trajectories were recorded, and compared with them; refuses a run whose speeds
 // stopped being finite (kernel::check_finite_speeds' message).
 kernel::Expected<ExpertComparison> compare_with_expert(const kernel::Model& model, const nn::Model* network,
-                                                       const ExpertTrajectories& dense, const RecordingRule& rule);
+                                                       const ExpertTrajectories& dense, const RecordingRule& rule,
+                                                       const PolicyAction& action = {});
 
 }  // namespace learner
