@@ -45,15 +45,24 @@ struct TrainOptions {
 
 // The paper's released training (imitation/gail/main.py, issue 28) for a method of `kind`, as settings given
 // unless the command line gives them: the cityflow speed executed and the policy's sample recorded, gamma 0, D
-// pretrained once by 500 whole-batch Adam steps and then frozen, 30 episodes. TRPO stands in for the released PPO,
-// one update per episode for its update every 50 steps (docs/RESULTS.md says what that changes). BC and the
-// calibrations train as they always do (the released test caps them, not their training).
+// (GAIL's, or ImIn-GAIL's InDNet) pretrained once by 500 whole-batch Adam steps and then frozen, 30 episodes. TRPO
+// stands in for the released PPO, one update per episode for its update every 50 steps (docs/RESULTS.md says what that
+// changes). BC and the calibrations train as they always do (the released test caps them, not their training).
 std::vector<std::pair<std::string, double>> paper_training(const learner::MethodKind& kind, TrainOptions& o,
                                                            bool iterations_given) {
   if (o.protocol != "paper" || !learner::has_option(kind, "gamma")) return {};
   o.spec.policy_teacher_forced = true;
   if (!iterations_given) o.iterations = 30;
-  return {{"gamma", 0.0}, {"discriminator-rounds", 1.0}, {"discriminator-steps", 500.0}, {"discriminator-batch", 1e6}};
+  // Names a method lacks are skipped: GAIL takes the discriminator-*, ImIn-GAIL the indnet-* (its InDNet
+  // pretrained and frozen the same way; the released ImIn variant's autoencoder on [s, a, s, a, dt] rows is not
+  // built, docs/RESULTS.md).
+  return {{"gamma", 0.0},
+          {"discriminator-rounds", 1.0},
+          {"discriminator-steps", 500.0},
+          {"discriminator-batch", 1e6},
+          {"indnet-rounds", 1.0},
+          {"indnet-steps", 500.0},
+          {"indnet-batch", 1e6}};
 }
 
 // The run's method, checked against the other options.

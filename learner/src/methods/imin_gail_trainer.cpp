@@ -73,8 +73,14 @@ ImInGailReport ImInGailTrainer::step() {
   const Eigen::MatrixXd generated = options_.symmetric_generated
                                         ? symmetric_generated_class(net_, last_points_, last_batch_, examples)
                                         : generated_class(last_points_, last_batch_, options_.adversarial);
+  // InDNet learns in the first indnet_rounds iterations only when that is set (the released code's pretrained, then
+  // frozen, discriminator); a frozen round takes no step but still reports its accuracies.
+  InDNetOptions indnet = options_.indnet;
+  if (options_.indnet_rounds > 0 && generator_->iteration() > static_cast<std::uint64_t>(options_.indnet_rounds)) {
+    indnet.epochs = indnet.steps = 0;
+  }
   report.indnet = train_indnet(net_, interpolator_adam_, discriminator_adam_, generated, examples, gaps_.queries.inputs,
-                               expert_points_, options_.indnet, shuffle_);
+                               expert_points_, indnet, shuffle_);
   report.seconds_indnet = static_cast<double>(hal::monotonic_ns() - start) * 1e-9;
   last_batch_ = RolloutBatch{};
   last_points_.resize(0, 0);
@@ -170,6 +176,7 @@ kernel::Expected<std::unique_ptr<Method>> make_imin_gail(const MethodSetup& setu
   options.indnet.minibatch = s.integer("indnet-batch");
   options.adversarial = adversarial_options(setup);
   options.symmetric_generated = s.flag("symmetric-generated");
+  options.indnet_rounds = s.integer("indnet-rounds");
   auto method = std::make_unique<ImInGailTrainer>(*setup.model, options, setup.expert);
   if (kernel::Expected<void> started = warm_start(*method, setup); !started.ok()) return started.error();
   if (setup.start_interpolator != nullptr) {

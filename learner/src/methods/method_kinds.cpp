@@ -153,6 +153,10 @@ MethodTable make_builtin_methods() {
                {"indnet-steps", "imin-gail: exactly this many InDNet Adam steps per iteration (0: by the epochs)",
                 Type::integer, 0, 0, 1000000, "0"},
                {"indnet-batch", "imin-gail: generated points per InDNet step", Type::integer, 32, 1, 1000000, "32"},
+               {"indnet-rounds",
+                "imin-gail: InDNet learns in the first this-many iterations only, then is frozen (0: every "
+                "iteration; the paper's released code: 1)",
+                Type::integer, 0, 0, 1000000, "0"},
                {"indnet-discriminator-lr",
                 "imin-gail: the discriminator module's own Adam learning rate (default: --indnet-lr's)", Type::number,
                 -1.0, kPositive, kNoLimit, "indnet-lr"},

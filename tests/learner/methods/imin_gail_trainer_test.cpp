@@ -163,4 +163,31 @@ TEST(ImInGailTrainer, TheDiscriminatorModuleTakesItsOwnLearningRate) {
   EXPECT_NE(shared.indnet().discriminator().parameters(), start.discriminator().parameters());
 }
 
+// The paper's released schedule (issue 28) for InDNet: it learns in the first iteration only, then both its modules
+// stay as they were while the policy keeps learning.
+TEST(ImInGailTrainer, AnInDNetOfOneRoundLearnsInTheFirstIterationOnlyAndIsFrozenAfter) {
+  learner::ImInGailOptions o = options(10);
+  o.trainer.rollouts_per_iteration = 1;
+  o.trainer.trpo.gamma = 0.0;
+  o.indnet.steps = 20;
+  o.indnet_rounds = 1;
+  learner::ImInGailTrainer trainer(ring_model(30), o, ring_expert().sparse);
+  const learner::InDNet start(o.indnet, 10);
+  EXPECT_EQ(trainer.step().indnet.steps, 20u);
+  const Eigen::VectorXd d = trainer.indnet().discriminator().parameters();
+  const Eigen::VectorXd i = trainer.indnet().interpolator().parameters();
+  EXPECT_NE(d, start.discriminator().parameters());
+  const std::uint64_t policy = trainer.generator().weight_hash();
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(trainer.step().indnet.steps, 0u) << "round " << k + 2;
+  EXPECT_EQ(trainer.indnet().discriminator().parameters(), d);
+  EXPECT_EQ(trainer.indnet().interpolator().parameters(), i);
+  EXPECT_NE(trainer.generator().weight_hash(), policy) << "the policy still learns";
+  o.indnet_rounds = 0;  // every round otherwise
+  learner::ImInGailTrainer moving(ring_model(30), o, ring_expert().sparse);
+  moving.step();
+  const Eigen::VectorXd first = moving.indnet().discriminator().parameters();
+  EXPECT_EQ(moving.step().indnet.steps, 20u);
+  EXPECT_NE(moving.indnet().discriminator().parameters(), first);
+}
+
 }  // namespace

@@ -27,6 +27,7 @@ struct ImInGailOptions {
   // between sightings re-interpolated by the current interpolator from the rollouts' own sightings (so that
   // interpolation artefacts are no cue); DESIGN.md: every generated point as driven.
   bool symmetric_generated = false;
+  int indnet_rounds = 0;  // InDNet learns in the first this-many iterations only, then is frozen (0: every one)
 };
 
 // D's generated class with `symmetric_generated`: the sighted columns of `points` (one per sample of `batch`), then
