@@ -158,6 +158,43 @@ else()
   endforeach()
 endif()
 
+# The paper's protocol in the same folder (issue 28): its table beside the strict ones, which keep their bytes; the
+# sanity rows; GAIL trained and every run evaluated as released; experiment.json says which protocol ran.
+foreach(name table2.md table2.json paired.md timing.md table3.md)
+  file(READ "${w}/a/${name}" "strict_${name}")
+endforeach()
+run_imin(0 ${tiny} --protocol paper --jobs 2 --out "${w}/a")
+if(NOT output MATCHES "imin experiment: 12 runs on 1 experts" OR
+   NOT output MATCHES "\\| top speed \\(a constant policy\\) \\|" OR
+   NOT output MATCHES "\\| Ring \\| ImIn-GAIL \\| 0.018 \\| [0-9.]+ \\| [0-9.]+ \\|")
+  message(FATAL_ERROR "imin experiment --protocol paper: ${output}")
+endif()
+foreach(name table2.md table2.json paired.md timing.md table3.md)
+  file(READ "${w}/a/${name}" now)
+  if(NOT now STREQUAL "${strict_${name}}")
+    message(FATAL_ERROR "--protocol paper changed the strict ${name}")
+  endif()
+endforeach()
+foreach(name table2-paper.json table2-paper.csv table2-paper.md)
+  if(NOT EXISTS "${w}/a/${name}")
+    message(FATAL_ERROR "imin experiment --protocol paper did not write ${name}")
+  endif()
+endforeach()
+file(READ "${w}/a/runs/paper-ring-gail-seed1/result.json" paper_result)
+string(JSON paper_protocol GET "${paper_result}" protocol)
+string(JSON paper_train GET "${paper_result}" train_command)
+string(JSON paper_eval GET "${paper_result}" eval_command)
+string(JSON sparse_time GET "${paper_result}" rmse_time_sparse_s)
+if(NOT paper_protocol MATCHES "^paper$" OR NOT paper_train MATCHES "\"--protocol\",[ \n]*\"paper\"" OR
+   NOT paper_eval MATCHES "\"--episode\",[ \n]*\"500\"" OR NOT sparse_time GREATER_EQUAL 0)
+  message(FATAL_ERROR "a paper run's result.json: ${paper_result}")
+endif()
+file(READ "${w}/a/experiment.json" record)
+string(JSON recorded GET "${record}" protocol)
+if(NOT recorded MATCHES "^paper$")
+  message(FATAL_ERROR "experiment.json: protocol ${recorded}")
+endif()
+
 # Bad options, one line each.
 expect_imin(1 "^imin: error: --methods gail,nope: unknown method 'nope'; expected cfm-rs, cfm-ts, bc, gail, imin-gail or oracle\n$"
   experiment --methods gail,nope --out "${w}/c")

@@ -163,8 +163,9 @@ void add_eval_command(CLI::App& app) {
     const std::string dense = (std::filesystem::path(options->expert) / "dense.csv").string();
     // The expert's span decides the default duration; read it against a first build of the scenario. The released
     // test runs its whole episode.
+    const double expert_span_s = std::max(1.0, expert_last_time_s(dense) + 1.0);
     if (spec.duration_s <= 0.0) {
-      spec.duration_s = std::max(1.0, expert_last_time_s(dense) + 1.0);
+      spec.duration_s = expert_span_s;
       if (metrics == "released") spec.duration_s = std::max(spec.duration_s, static_cast<double>(options->episode_s));
     }
     PreparedRun run = value_or_throw(prepare_run(spec));
@@ -195,8 +196,22 @@ void add_eval_command(CLI::App& app) {
       released.episode_s = options->episode_s;
       released.interval_ms = run.model.interval_ms;
       released.units.road_length_per_m = options->road_length_unit == "m" ? 1.0 : 1e-3;
-      const learner::ReleasedMetrics r =
-          learner::released_metrics(c.expert, c.generated, lane_lengths_m(run.model), released);
+      const std::vector<double> lanes = lane_lengths_m(run.model);
+      const learner::ReleasedMetrics r = learner::released_metrics(c.expert, c.generated, lanes, released);
+      // Beside them: RMSE_pos with road lengths in metres (LA's roadnet_len.json, as released), and the released
+      // metrics over the expert's own span, from the run cut there (the same as a run of that length: the first
+      // seconds of a run do not depend on its end).
+      learner::ReleasedMetricOptions in_metres = released;
+      in_metres.units.road_length_per_m = 1.0;
+      const double metres = learner::released_metrics(c.expert, c.generated, lanes, in_metres).rmse_pos;
+      learner::ReleasedMetricOptions span = released;
+      span.episode_s = static_cast<std::int64_t>(expert_span_s);
+      std::vector<learner::VehicleTrack> cut = c.generated;
+      for (learner::VehicleTrack& t : cut) {
+        std::erase_if(t.samples,
+                      [&](const learner::TrajectorySample& s) { return s.time_ms >= span.episode_s * 1000; });
+      }
+      const learner::ReleasedMetrics within = learner::released_metrics(c.expert, cut, lanes, span);
       // The same names as the strict metrics for the tables (RMSE_time: the dense one, per vehicle and lane), the
       // run's protocol beside them, and the strict metrics of the same run.
       const nlohmann::json out = {{"protocol", options->protocol},
@@ -212,6 +227,12 @@ void add_eval_command(CLI::App& app) {
                                   {"rmse_pos_sparse_km", r.rmse_pos_sparse},
                                   {"expert_vehicles", r.expert_vehicles},
                                   {"lane_groups", r.lane_groups},
+                                  {"rmse_pos_roads_in_m", metres},
+                                  {"span_s", span.episode_s},
+                                  {"span",
+                                   {{"rmse_pos_km", within.rmse_pos},
+                                    {"rmse_time_s", within.rmse_time_dense_s},
+                                    {"rmse_time_sparse_s", within.rmse_time_sparse_s}}},
                                   {"strict", strict_json(c)}};
       if (options->json) {
         std::printf("%s\n", out.dump().c_str());

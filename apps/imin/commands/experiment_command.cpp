@@ -43,6 +43,7 @@ struct ExperimentOptions {
   int design_seeds = 3;
   int jobs = 0;
   bool quick = false;
+  std::string protocol = "strict";  // strict, paper or both
   std::string out;
   int iterations = 0, large_iterations = 0, bc_epochs = 0, cfm_draws = 0, cfm_moves = 0, interpolator_epochs = 0;
 };
@@ -117,6 +118,8 @@ ex::PlanOptions plan_options(const ExperimentOptions& o) {
     }
     plan.sparsity_rates_percent.push_back(rate);
   }
+  plan.strict = o.protocol != "paper";
+  plan.paper = o.protocol != "strict";
   plan.seeds = o.seeds;
   plan.sparsity_seeds = std::min(o.seeds, o.sparsity_seeds);
   plan.design_seeds = std::min(o.seeds, o.design_seeds);
@@ -126,11 +129,12 @@ ex::PlanOptions plan_options(const ExperimentOptions& o) {
     plan.budget.cfm_draws = 30;
     plan.budget.cfm_moves = 10;
     plan.budget.interpolator_epochs = 20;
+    plan.budget.paper_iterations = 20;
   }
   // A budget given here is every run's: the datasets' tuned counts (docs/LEARNER.md) do not replace it.
   using learner::ExperimentBudget;
   if (o.iterations > 0) {
-    plan.budget.gail_iterations = plan.budget.large_gail_iterations = o.iterations;
+    plan.budget.gail_iterations = plan.budget.large_gail_iterations = plan.budget.paper_iterations = o.iterations;
     plan.budget.given.insert(ExperimentBudget::adversarial);
   }
   if (o.large_iterations > 0) plan.budget.large_gail_iterations = o.large_iterations, plan.budget.large_given = true;
@@ -188,6 +192,7 @@ ex::RunResult run_one(const ex::Run& run, const ex::Budget& budget, const fs::pa
   const json metrics = json::parse(read_text(root / folder / "eval.json"), nullptr, false);
   if (metrics.is_discarded()) throw std::runtime_error((root / folder / "eval.json").string() + ": not JSON");
   json record = metrics;
+  if (run.table == ex::kPaperTable) ex::add_paper_metrics(metrics, (root / folder / "eval.json").string(), &record);
   record["train_seconds"] = result.train_seconds;
   record["eval_seconds"] = result.eval_seconds;
   result = ex::result_from_json(record, run, (root / folder / "eval.json").string());
@@ -235,8 +240,16 @@ std::vector<ex::RunResult> run_grid(const std::vector<ex::Run>& runs, const ex::
 
 // The tables of the grid's results.
 struct Tables {
-  json t1, t2, t3, sparsity;
+  json t1, t2, t3, sparsity, paper;
 };
+
+// The strict Table 2 the paper's protocol is set beside: this invocation's, or the folder's table2.json when only
+// the paper's protocol ran (it leaves the strict tables as they are); empty when there is none.
+json strict_table2(const fs::path& root, const json& t2) {
+  if (!t2.empty() || !fs::exists(root / "table2.json")) return t2;
+  const json strict = json::parse(read_text(root / "table2.json"), nullptr, false);
+  return strict.is_object() ? strict : json::object();
+}
 
 // Writes every table as .json, .csv and .md, and the timing table.
 void write_tables(const fs::path& root, const Tables& t) {
@@ -256,7 +269,12 @@ void write_tables(const fs::path& root, const Tables& t) {
   }
   if (!t.t3.empty()) write_file_or_throw(root / "table3.md", ex::table3_markdown(t.t3, t.t2));
   if (!t.sparsity.empty()) write_file_or_throw(root / "sparsity.md", ex::sparsity_markdown(t.sparsity));
-  write_file_or_throw(root / "timing.md", ex::timing_markdown(t.t2, t.t3, t.sparsity));
+  if (!t.t2.empty()) write_file_or_throw(root / "timing.md", ex::timing_markdown(t.t2, t.t3, t.sparsity));
+  if (!t.paper.empty()) {
+    write_file_or_throw(root / "table2-paper.json", t.paper.dump(2) + "\n");
+    write_file_or_throw(root / "table2-paper.csv", ex::table_csv(t.paper));
+    write_file_or_throw(root / "table2-paper.md", ex::paper_protocol_markdown(t.paper, strict_table2(root, t.t2)));
+  }
 }
 
 // Draws the case-study figure (from the runs that wrote tracks) and the sparsity figure; returns their paths.
@@ -311,7 +329,7 @@ json experiment_record(const fs::path& root, const ExperimentOptions& o, const e
       invocations = previous["invocations"];
     }
   }
-  invocations.push_back({{"wall_seconds", wall}, {"runs_made", runs - kept}, {"jobs", jobs}});
+  invocations.push_back({{"wall_seconds", wall}, {"runs_made", runs - kept}, {"jobs", jobs}, {"protocol", o.protocol}});
   double run_seconds = 0.0;
   for (const ex::RunResult& r : results) run_seconds += r.train_seconds + r.eval_seconds;
   json tuned;
@@ -321,6 +339,7 @@ json experiment_record(const fs::path& root, const ExperimentOptions& o, const e
     if (const ex::Dataset* d = ex::find_dataset(name)) stop_lines[name] = d->policy_stop_lines;
   }
   return {{"runs", runs},
+          {"protocol", o.protocol},
           {"runs_kept_from_earlier", kept},
           {"experts", experts},
           {"jobs", jobs},
@@ -374,7 +393,7 @@ void run_experiment(const ExperimentOptions& o) {
   std::size_t kept = 0;
   const std::vector<ex::RunResult> results = run_grid(runs, plan.budget, root, program, jobs, &kept);
   const Tables tables{ex::table1_json(table1), ex::table_json(results, "table2"), ex::table_json(results, "table3"),
-                      ex::table_json(results, "sparsity")};
+                      ex::table_json(results, "sparsity"), ex::table_json(results, ex::kPaperTable)};
   write_tables(root, tables);
   const std::vector<std::string> figures = draw_figures(root, runs, tables.sparsity);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -385,8 +404,15 @@ void run_experiment(const ExperimentOptions& o) {
     std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
                 ex::table2_markdown(tables.t2).c_str());
   }
-  std::printf("\nwrote %s/: table1-3, sparsity, paired and timing (.md, .csv, .json), experiment.json; %.0f s\n",
-              root.c_str(), wall);
+  if (!tables.paper.empty()) {
+    std::printf("\nTable 2 under the paper's protocol (docs/RESULTS.md):\n\n%s",
+                ex::paper_protocol_markdown(tables.paper, strict_table2(root, tables.t2)).c_str());
+  }
+  std::printf("\nwrote %s/: %s (.md, .csv, .json), experiment.json; %.0f s\n", root.c_str(),
+              plan.strict && plan.paper ? "table1-3, sparsity, paired, timing and table2-paper"
+              : plan.paper              ? "table1 and table2-paper"
+                                        : "table1-3, sparsity, paired and timing",
+              wall);
   for (const std::string& f : figures) std::printf("plot: %s (and .svg)\n", f.c_str());
 }
 
@@ -439,6 +465,12 @@ void add_experiment_command(CLI::App& app) {
       ->add_option("--interpolator-epochs", o->interpolator_epochs,
                    "Two-step: the interpolator's pretraining epochs (default 50; --quick 20)")
       ->check(CLI::Range(1, 100000));
+  command
+      ->add_option("--protocol", o->protocol,
+                   "strict (DESIGN.md's: Table 2, Table 3, the sparsity study), paper (Table 2 under the paper's "
+                   "released protocol, with its sanity rows: table2-paper) or both")
+      ->check(CLI::IsMember({"strict", "paper", "both"}))
+      ->capture_default_str();
   command->add_option("--out", o->out, "The experiment's folder")->required();
   command->callback([o, seeds] {
     ExperimentOptions options = *o;

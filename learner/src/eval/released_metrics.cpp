@@ -26,7 +26,8 @@ std::vector<Row> released_rows(const std::vector<VehicleTrack>& tracks, const st
     std::int64_t order = 0;
     for (std::size_t k = 0; k < t.samples.size(); ++k) {
       const TrajectorySample& s = t.samples[k];
-      if (k > 0 && s.drivable != t.samples[k - 1].drivable) ++order;
+      // A new lane, or the same lane again after a lap of a one-lane ring (the position falls).
+      if (k > 0 && (s.drivable != t.samples[k - 1].drivable || s.position_m < t.samples[k - 1].position_m)) ++order;
       if (s.time_ms % 1000 != 0) continue;
       const double road = lane_length_m[s.drivable] * units.road_length_per_m;
       rows.push_back({s.time_ms / 1000, t.vehicle, order, s.drivable,

@@ -110,6 +110,61 @@ TEST(ExperimentPlan, EachRunsCommandsCarryItsDatasetMethodAndBudget) {
   EXPECT_EQ(*(std::find(eval.begin(), eval.end(), "--driver") + 1), "cityflow");
 }
 
+// The paper's protocol (issue 28): its table has each method's row, the oracle and the top-speed policy; GAIL and
+// ImIn-GAIL train as released (--protocol paper, no tuned settings, no stop-line rule), BC and CFM exactly as in
+// Table 2; every evaluation is --protocol paper over the dataset's released episode; and the strict grid is the same
+// runs as without it.
+TEST(ExperimentPlan, ThePaperProtocolAddsItsTableAndKeepsTheStrictRunsAsTheyAre) {
+  PlanOptions strict = full_plan();
+  PlanOptions both = strict;
+  both.paper = true;
+  PlanOptions paper_only = both;
+  paper_only.strict = false;
+  const std::vector<GridRun> s = plan_runs(strict), b = plan_runs(both), p = plan_runs(paper_only);
+  std::vector<std::string> strict_keys, both_strict_keys;
+  for (const GridRun& r : s) strict_keys.push_back(r.key());
+  for (const GridRun& r : b) {
+    if (r.table != kPaperTable) both_strict_keys.push_back(r.key());
+  }
+  EXPECT_EQ(both_strict_keys, strict_keys);
+  // 4 datasets x (5 methods x 5 seeds + the oracle + top speed).
+  ASSERT_EQ(p.size(), 4u * (5u * 5u + 2u));
+  Budget budget;
+  const auto joined = [](const std::vector<std::string>& args) {
+    std::string out;
+    for (const std::string& a : args) out += a + " ";
+    return out;
+  };
+  std::size_t top = 0;
+  for (const GridRun& r : p) {
+    EXPECT_EQ(r.table, kPaperTable);
+    const std::string folder = "runs/" + r.key();
+    const std::string train = joined(train_arguments(r, budget, folder, r.expert.folder()));
+    const std::string eval = joined(eval_arguments(r, folder, r.expert.folder()));
+    EXPECT_NE(eval.find("--protocol paper --episode " + std::to_string(r.expert.dataset->released_episode_s) + " "),
+              std::string::npos)
+        << eval;
+    EXPECT_EQ(eval.find("--policy-stop-lines"), std::string::npos) << eval;
+    if (r.method == kTopSpeed) {
+      ++top;
+      EXPECT_TRUE(train.empty());
+      EXPECT_NE(eval.find("--top-speed"), std::string::npos);
+    } else if (r.method == "gail" || r.method == "imin-gail") {
+      EXPECT_NE(train.find("--iterations 30 --protocol paper --out " + folder + "/model.imn"), std::string::npos)
+          << train;
+      EXPECT_EQ(train.find("--discriminator-epochs"), std::string::npos) << train;
+      EXPECT_EQ(train.find("--policy-stop-lines"), std::string::npos) << train;
+    } else if (r.method != "oracle") {
+      GridRun same = r;
+      same.table = "table2";
+      EXPECT_EQ(train, joined(train_arguments(same, budget, folder, r.expert.folder())));
+    }
+  }
+  EXPECT_EQ(top, 4u);
+  EXPECT_EQ(find_dataset("la_1x4")->released_episode_s, 300);
+  EXPECT_EQ(find_dataset("ring")->released_episode_s, 500);
+}
+
 TEST(ExperimentPlan, AMethodTunedAwayFromDesignGetsADesignSettingsRowThatGivesDesignsValues) {
   // A table in which GAIL's defaults were tuned: its learning rate (DESIGN 1e-3) and a flag (DESIGN off).
   learner::MethodTable table = learner::builtin_methods();

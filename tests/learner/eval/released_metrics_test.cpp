@@ -80,6 +80,14 @@ TEST(ReleasedMetrics, AMissingSideIsReadAtItsNextLaneOrderTimesThePresentRoadOrA
   EXPECT_NEAR(learner::released_metrics(second_expert, long_generated, kLanes, episode(3)).rmse_pos, 0.02 / 3, 1e-15);
 }
 
+TEST(ReleasedMetrics, ALapOfAOneLaneRingCountsAsALaneChangeSoThePositionIsTheDistanceTravelled) {
+  // Round drivable 0 (300 m) from 250 m: 10 m into it again, 1 x 0.3 + 0.010 = 0.310 km, against a generated
+  // vehicle 40 m behind, at 270 m on its first lap (0.270 km).
+  const std::vector<VehicleTrack> expert = {track(0, {at(0, 0, 250), at(1, 0, 10)})};
+  const std::vector<VehicleTrack> generated = {track(0, {at(0, 0, 250), at(1, 0, 270)})};
+  EXPECT_NEAR(learner::released_metrics(expert, generated, kLanes, episode(2)).rmse_pos, 0.04 / 2, 1e-15);
+}
+
 TEST(ReleasedMetrics, OnlyRowsAtWholeSecondsEnterThePositionMean) {
   VehicleTrack e = track(0, {at(0, 0, 0)}), g = track(0, {at(0, 0, 0)});
   e.samples.push_back({1500, 0.0, 10.0, 0, 15.0});

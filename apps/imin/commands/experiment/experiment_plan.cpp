@@ -32,6 +32,7 @@ std::vector<Dataset> make_datasets() {
   ring.tuned_flags = {{"gail", {"--discriminator-epochs", "1", "--discriminator-lr", "0.0001"}},
                       {"bc", {"--bc-lr", "0.0001"}}};
   ring.tuned_iterations = {{"gail", 15}, {"imin-gail", 10}, {"bc", 200}, {"cfm-rs", 300}};
+  ring.released_episode_s = 500;  // runexp_gail.sh's default; our expert's 300 s is reported beside it
   out.push_back(ring);
 
   Dataset intersection;
@@ -73,6 +74,7 @@ std::vector<Dataset> make_datasets() {
   // On its realisation 1: GAIL's DESIGN settings, 20 iterations; ImIn-GAIL's paper settings, 35; BC 200 epochs
   // at DESIGN's rate; CFM-RS as DESIGN (100 draws: 0.116417 km against 300 draws' 0.116440).
   la.tuned_iterations = {{"gail", 20}, {"imin-gail", 35}, {"bc", 200}};
+  la.released_episode_s = 300;  // runexp_gail_la.sh
   out.push_back(la);
 
   Dataset hz;
@@ -168,7 +170,7 @@ std::string Run::key() const {
   std::string key = table + "-" + expert.dataset->name + "-" + method;
   if (!variant.empty()) key += "-" + variant;
   if (expert.rate_percent > 0) key += "-rate" + std::to_string(expert.rate_percent);
-  return key + (method == "oracle" ? "" : "-seed" + std::to_string(seed));
+  return key + (method == "oracle" || method == kTopSpeed ? "" : "-seed" + std::to_string(seed));
 }
 
 std::string Run::model_file() const {
@@ -187,10 +189,10 @@ std::vector<Run> plan_runs(const PlanOptions& options) {
     if (variant == kDesignSettings && kind != nullptr && !departs_from_design(*kind, *d, options.budget)) {
       return;  // DESIGN's settings are this row's own on this dataset
     }
-    const int seeds = method == "oracle"           ? 1
-                      : table == "sparsity"        ? options.sparsity_seeds
-                      : variant == kDesignSettings ? std::min(options.seeds, options.design_seeds)
-                                                   : options.seeds;
+    const int seeds = method == "oracle" || method == kTopSpeed ? 1
+                      : table == "sparsity"                     ? options.sparsity_seeds
+                      : variant == kDesignSettings              ? std::min(options.seeds, options.design_seeds)
+                                                                : options.seeds;
     for (int seed = 1; seed <= seeds; ++seed) {
       Run run;
       run.table = table;
@@ -205,6 +207,16 @@ std::vector<Run> plan_runs(const PlanOptions& options) {
     }
   };
   const std::string design_suffix = std::string("-") + kDesignSettings;
+  if (options.paper) {  // the paper's protocol: each method's row (not its DESIGN row), the oracle and top speed
+    for (const std::string& name : options.scenarios) {
+      for (const std::string& row : options.methods) {
+        if (row.find(design_suffix) != std::string::npos) continue;
+        add(kPaperTable, find_dataset(name), 0, row, "");
+        if (row == "oracle") add(kPaperTable, find_dataset(name), 0, kTopSpeed, "");
+      }
+    }
+  }
+  if (!options.strict) return runs;
   for (const std::string& name : options.scenarios) {
     for (const std::string& row : options.methods) {
       const bool design = row.size() > design_suffix.size() &&
@@ -243,9 +255,15 @@ std::vector<ExpertSpec> plan_experts(const std::vector<Run>& runs) {
 
 std::vector<std::string> train_arguments(const Run& run, const Budget& budget, const std::string& run_folder,
                                          const std::string& expert_folder) {
-  if (run.method == "oracle") return {};
+  if (run.method == "oracle" || run.method == kTopSpeed) return {};
   IMIN_ASSERT(run.kind != nullptr && run.kind->name == run.method, "a method's run carries its row");
   const Dataset& d = *run.expert.dataset;
+  if (run.table == kPaperTable && !learner::has_option(*run.kind, "gamma")) {
+    // BC and the calibrations train as they do in Table 2 (the released code caps them at test time only).
+    Run strict = run;
+    strict.table = "table2";
+    return train_arguments(strict, budget, run_folder, expert_folder);
+  }
   std::vector<std::string> args = {"train",
                                    "--method",
                                    run.method,
@@ -261,6 +279,11 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
                                    std::to_string(run.seed),
                                    "--threads",
                                    "1"};
+  if (run.table == kPaperTable) {  // GAIL and ImIn-GAIL as the released code trains them (train_command.cpp)
+    args.insert(args.end(), {"--iterations", std::to_string(budget.paper_iterations), "--protocol", "paper", "--out",
+                             run_folder + "/" + run.model_file()});
+    return args;
+  }
   args.insert(args.end(),
               {"--iterations", std::to_string(budget.iterations(*run.kind, d, run.variant == kDesignSettings))});
   if (run.kind->needs_cameras && !run.expert.cameras().empty()) {
@@ -336,7 +359,18 @@ std::vector<std::string> eval_arguments(const Run& run, const std::string& run_f
                                    "--expert",
                                    expert_folder,
                                    "--json"};
-  if (run.method == "oracle") {
+  if (run.table == kPaperTable) {
+    // The released test: the cap, a Beta draw of seed 500, the released metrics over its episode (the stop-line rule
+    // is the cap's: CityFlow's own speed keeps to them).
+    args.insert(args.end(), {"--protocol", "paper", "--episode", std::to_string(d.released_episode_s)});
+    if (run.method == "oracle") {
+      args.insert(args.end(), d.driver_args.begin(), d.driver_args.end());
+    } else if (run.method == kTopSpeed) {
+      args.push_back("--top-speed");
+    } else {
+      args.insert(args.end(), {"--model", run_folder + "/" + run.model_file()});
+    }
+  } else if (run.method == "oracle") {
     args.insert(args.end(), d.driver_args.begin(), d.driver_args.end());
   } else {
     args.insert(args.end(), {"--model", run_folder + "/" + run.model_file()});

@@ -48,6 +48,9 @@ struct Dataset {
   // The budget chosen for a method on this dataset's tuning realisation (its iterations, epochs, draws or moves;
   // issue 27's amended protocol), in place of Budget's; not for its DESIGN-settings row.
   std::map<std::string, int> tuned_iterations;
+  // The paper's protocol (issue 28): the episode its released test runs and averages RMSE_pos over
+  // (max_episode_len: 500 s by default in runexp_gail.sh, 300 s in the LA scripts).
+  std::int64_t released_episode_s = 500;
 };
 
 // The four datasets, in the paper's order; nullptr for an unknown name.
@@ -57,6 +60,11 @@ const std::vector<Dataset>& datasets();
 // The variant of a method's row with DESIGN.md's settings (the paper's for ImIn-GAIL), where issue 27's tuning
 // moved its defaults away from them: Table 2's row "<method>-design-settings".
 inline constexpr const char* kDesignSettings = "design-settings";
+
+// The table of the paper's protocol (issue 28), and its sanity row: a policy asking for top speed everywhere, which
+// the test cap turns into CityFlow's own model.
+inline constexpr const char* kPaperTable = "paper";
+inline constexpr const char* kTopSpeed = "top-speed";
 
 // The rows of Table 2: the methods of `table`, in its order, each followed by its DESIGN-settings row when its
 // defaults or a dataset's tuned flags differ from DESIGN.md, then the oracle (the expert's own model re-simulated).
@@ -73,6 +81,7 @@ struct Budget {
   int cfm_draws = 100;           // CFM-RS random draws (the paper's 100)
   int cfm_moves = 30;            // CFM-TS tabu moves (the paper's 30)
   int interpolator_epochs = 50;  // two-step: pretraining epochs of the interpolator
+  int paper_iterations = 30;     // the paper's protocol: GAIL and ImIn-GAIL episodes (the released max_iter_num)
   // Budgets given on the command line: the datasets' tuned counts do not replace these.
   std::set<learner::ExperimentBudget> given;
   bool large_given = false;  // --large-iterations: hangzhou_4x4's adversarial budget was given
@@ -91,6 +100,8 @@ struct PlanOptions {
   int seeds = 5;                                // training seeds 1..seeds
   int sparsity_seeds = 3;                       // the sparsity study's seeds 1..sparsity_seeds
   int design_seeds = 3;                         // the DESIGN-settings rows' seeds 1..design_seeds (the hour)
+  bool strict = true;                           // Table 2, Table 3 and the sparsity study (DESIGN.md's protocol)
+  bool paper = false;                           // Table 2 under the paper's released protocol (issue 28)
   Budget budget;
   std::string case_study_scenario = "ring";                         // the case-study figure's dataset (its seed-1 runs)
   const learner::MethodTable* table = &learner::builtin_methods();  // the methods runs are made of

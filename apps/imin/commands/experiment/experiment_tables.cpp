@@ -41,6 +41,7 @@ json summary_of(const std::vector<double>& values) {
 // A row's name in the tables: the method's title (the oracle's description), with its two-step variant.
 std::string label(const std::string& row) {
   if (row == "oracle") return "oracle (the expert's own model)";
+  if (row == kTopSpeed) return "top speed (a constant policy)";
   for (const learner::MethodKind& kind : learner::builtin_methods()) {
     if (row == kind.name) return kind.title;
     if (row == kind.name + "-" + kDesignSettings) {
@@ -90,8 +91,53 @@ std::string row_name(const Run& run) {
   return run.variant.empty() ? run.method : run.method + "-" + run.variant;
 }
 
+const std::vector<std::string>& paper_metrics() {
+  static const std::vector<std::string> names = {"rmse_time_sparse_s", "rmse_pos_sparse_km", "rmse_pos_roads_in_m",
+                                                 "span_rmse_pos_km",   "span_rmse_time_s",   "span_rmse_time_sparse_s",
+                                                 "strict_rmse_pos_km", "strict_rmse_time_s", "strict_rmse_speed_mps"};
+  return names;
+}
+
+void add_paper_metrics(const json& eval, const std::string& path, json* record) {
+  const auto number = [&](const json& object, const std::string& field, const std::string& name) {
+    if (!object.is_object() || !object.contains(field) || !object[field].is_number()) {
+      throw std::runtime_error(path + ": field " + name + ": expected a number");
+    }
+    return object[field].get<double>();
+  };
+  const json none = json::object();
+  for (const std::string& name : paper_metrics()) {
+    for (const char* prefix : {"span_", "strict_"}) {
+      const std::string p = prefix;
+      if (name.rfind(p, 0) == 0) {
+        const std::string nested = p.substr(0, p.size() - 1);
+        (*record)[name] = number(eval.contains(nested) ? eval[nested] : none, name.substr(p.size()),
+                                 nested + "." + name.substr(p.size()));
+      }
+    }
+    if (!record->contains(name)) (*record)[name] = number(eval, name, name);
+  }
+}
+
 json result_json(const RunResult& r, const std::vector<std::string>& train_command,
                  const std::vector<std::string>& eval_command) {
+  if (r.run.table == kPaperTable) {
+    json out = {{"key", r.run.key()},
+                {"table", r.run.table},
+                {"protocol", "paper"},
+                {"dataset", r.run.expert.dataset->name},
+                {"method", r.run.method},
+                {"seed", r.run.seed},
+                {"rmse_time_s", r.rmse_time_s},
+                {"rmse_pos_km", r.rmse_pos_km},
+                {"rmse_speed_mps", r.rmse_speed_mps},
+                {"train_seconds", r.train_seconds},
+                {"eval_seconds", r.eval_seconds},
+                {"train_command", train_command},
+                {"eval_command", eval_command}};
+    for (const auto& [name, value] : r.paper) out[name] = value;
+    return out;
+  }
   return {{"key", r.run.key()},
           {"table", r.run.table},
           {"dataset", r.run.expert.dataset->name},
@@ -122,6 +168,9 @@ RunResult result_from_json(const json& j, const Run& run, const std::string& pat
   r.rmse_speed_mps = get("rmse_speed_mps");
   r.train_seconds = get("train_seconds");
   r.eval_seconds = get("eval_seconds");
+  if (run.table == kPaperTable) {
+    for (const std::string& name : paper_metrics()) r.paper[name] = get(name.c_str());
+  }
   return r;
 }
 
@@ -149,6 +198,13 @@ json table_json(const std::vector<RunResult>& results, const std::string& table)
                                                  : r->rmse_speed_mps);
       }
       row[metric] = summary_of(values);
+    }
+    if (table == kPaperTable) {
+      for (const std::string& metric : paper_metrics()) {
+        std::vector<double> values;
+        for (const RunResult* r : runs) values.push_back(r->paper.at(metric));
+        row[metric] = summary_of(values);
+      }
     }
     for (const RunResult* r : runs) wall += r->train_seconds + r->eval_seconds;
     row["wall_seconds"] = wall;
@@ -424,6 +480,83 @@ std::string table_csv(const json& table) {
         out +=
             d + "," + row + "," + metric + "," + number + "," + std::to_string(s["seeds"].size()) + "," + seeds + "\n";
       }
+    }
+  }
+  return out;
+}
+
+}  // namespace imin_app::experiment
+
+namespace imin_app::experiment {
+namespace {
+
+// "0.123 ± 0.045", or "" where the table has no such cell.
+std::string paper_cell_text(const json& table, const std::string& dataset, const std::string& row,
+                            const std::string& metric) {
+  if (!table.contains(dataset) || !table[dataset].contains(row) || !table[dataset][row].contains(metric)) return "";
+  return mean_std_text(table[dataset][row][metric]);
+}
+
+std::string ratio_text(double a, double b) { return b > 0.0 ? fixed(a / b, 2) : "–"; }
+
+}  // namespace
+
+std::string paper_protocol_markdown(const json& paper, const json& table2) {
+  const std::vector<std::string> names = datasets_in_order(paper);
+  std::string out = header_for(names, {"time (s)", "pos (km)"}, "method (paper's protocol)");
+  for (const std::string& row : rows_in_plan_order(paper)) {
+    out += "| " + label(row) + " |";
+    for (const std::string& d : names) {
+      out += " " + paper_cell_text(paper, d, row, "rmse_time_s") + " | " +
+             paper_cell_text(paper, d, row, "rmse_pos_km") + " |";
+    }
+    out += "\n";
+    bool any = false;
+    for (const std::string& d : names) any = any || paper_cell(find_dataset(d)->paper_table2, row) != nullptr;
+    if (!any) continue;
+    out += "| " + label(row) + ", paper |";
+    for (const std::string& d : names) {
+      const PaperCell* p = paper_cell(find_dataset(d)->paper_table2, row);
+      out += p != nullptr ? " " + fixed(p->time_s, 3) + " | " + fixed(p->pos_km, 3) + " |" : " | |";
+    }
+    out += "\n";
+  }
+  out +=
+      "\nThe released metrics beside them: RMSE_time per vehicle on the released sparse rows (s); RMSE_pos with the "
+      "road lengths in metres, as LA's roadnet_len.json has them; RMSE_pos and RMSE_time (per vehicle and lane) over "
+      "the expert's own span (the ring's 300 s):\n\n" +
+      header_for(names, {"sparse time (s)", "pos, roads in m", "span pos (km)", "span time (s)"}, "method");
+  for (const std::string& row : rows_in_plan_order(paper)) {
+    out += "| " + label(row) + " |";
+    for (const std::string& d : names) {
+      for (const char* metric : {"rmse_time_sparse_s", "rmse_pos_roads_in_m", "span_rmse_pos_km", "span_rmse_time_s"})
+        out += " " + paper_cell_text(paper, d, row, metric) + " |";
+    }
+    out += "\n";
+  }
+  out += "\nThe same capped runs under DESIGN.md's metrics (strict RMSE_pos, km; RMSE_time of whole trips, s):\n\n" +
+         header_for(names, {"time (s)", "pos (km)"}, "method");
+  for (const std::string& row : rows_in_plan_order(paper)) {
+    out += "| " + label(row) + " |";
+    for (const std::string& d : names) {
+      out += " " + paper_cell_text(paper, d, row, "strict_rmse_time_s") + " | " +
+             paper_cell_text(paper, d, row, "strict_rmse_pos_km") + " |";
+    }
+    out += "\n";
+  }
+  out +=
+      "\nRMSE_pos (km) cell by cell: the paper's Table 2, ours under its protocol, ours under the strict one "
+      "(Table 2), and their ratios:\n\n| dataset | method | paper | ours, paper's protocol | ours, strict | paper / "
+      "ours-paper | strict / ours-paper |\n|---|---|---:|---:|---:|---:|---:|\n";
+  for (const std::string& d : names) {
+    for (const std::string& row : rows_in_plan_order(paper)) {
+      const PaperCell* p = paper_cell(find_dataset(d)->paper_table2, row);
+      const double ours = paper[d][row]["rmse_pos_km"]["mean"].get<double>();
+      const bool strict = table2.contains(d) && table2[d].contains(row);
+      const double s = strict ? table2[d][row]["rmse_pos_km"]["mean"].get<double>() : 0.0;
+      out += "| " + dataset_label(d) + " | " + label(row) + " | " + (p != nullptr ? fixed(p->pos_km, 3) : "") + " | " +
+             fixed(ours, 3) + " | " + (strict ? fixed(s, 3) : "") + " | " +
+             (p != nullptr ? ratio_text(p->pos_km, ours) : "") + " | " + (strict ? ratio_text(s, ours) : "") + " |\n";
     }
   }
   return out;

@@ -19,7 +19,17 @@ struct RunResult {
   Run run;
   double rmse_time_s = 0.0, rmse_pos_km = 0.0, rmse_speed_mps = 0.0;
   double train_seconds = 0.0, eval_seconds = 0.0;
+  std::map<std::string, double> paper;  // a run of the paper's protocol: the figures of paper_metrics()
 };
+
+// The figures a run of the paper's protocol reports beyond the three of every run: RMSE_time on sparse rows, RMSE_pos
+// with road lengths in metres (as LA's roadnet_len.json), the released metrics over the expert's own span (the ring's
+// 300 s), and the strict metrics of the same capped run.
+const std::vector<std::string>& paper_metrics();
+
+// The paper metrics of an `imin eval --protocol paper --json` object (its nested "span" and "strict" flattened to
+// "span_..." and "strict_..."), into `record`; a missing field is refused naming it and `path`.
+void add_paper_metrics(const nlohmann::json& eval, const std::string& path, nlohmann::json* record);
 
 // result.json of a run, and back; from_json refuses a file whose fields are missing, naming the field.
 nlohmann::json result_json(const RunResult& result, const std::vector<std::string>& train_command,
@@ -50,6 +60,10 @@ std::string table2_markdown(const nlohmann::json& table2);
 std::string table3_markdown(const nlohmann::json& table3, const nlohmann::json& table2);
 std::string sparsity_markdown(const nlohmann::json& sparsity);
 std::string timing_markdown(const nlohmann::json& table2, const nlohmann::json& table3, const nlohmann::json& sparsity);
+// Table 2 under the paper's protocol: its cells beside the paper's, the figures of paper_metrics(), and, cell by cell
+// for RMSE_pos, the paper's number, ours under its protocol, ours under the strict one (from `table2`, when given)
+// and their ratios.
+std::string paper_protocol_markdown(const nlohmann::json& paper, const nlohmann::json& table2);
 
 // One CSV of a table's JSON: dataset,row,metric,mean,std,n,seeds (seeds separated by ';').
 std::string table_csv(const nlohmann::json& table);

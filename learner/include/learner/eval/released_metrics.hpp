@@ -2,7 +2,10 @@
 // ../shared/reference/paper-protocol-notes.md Part 1), beside DESIGN.md's strict ones (learner/eval/metrics.hpp):
 //   position   = lane order x length of the current lane's road + position in lane, where the lane order of a point
 //                counts the lane changes of its vehicle so far (0 on its first lane); positions in km, road lengths
-//                in the unit of the dataset's roadnet_len.json (km, except LA's, which is in metres);
+//                in the unit of the dataset's roadnet_len.json (km, except LA's, which is in metres). Coming round a
+//                one-lane ring onto the same lane counts as a lane change: the paper's ring is four roads of 57.5 m,
+//                whose lane order makes the position the distance travelled, and ours is one lane of 230 m, on which
+//                the same rule gives the same distance;
 //   RMSE_pos   = the mean over every second t of [0, episode) of sqrt(sum over the rows at t of err^2 / m), m the
 //                expert vehicles at t, and 0 when m is 0. The rows at t are the outer join of both sides on the
 //                vehicle: a generated-only row counts in the sum; the missing side is read as speed 0 and position
