@@ -51,13 +51,6 @@ nlohmann::json strict_json(const learner::ExpertComparison& c) {
           {"travel_time", c.first_lap ? "first lap" : "trip"}};
 }
 
-// Every drivable's road length, metres (a lane is as long as its road).
-std::vector<double> lane_lengths_m(const kernel::Model& model) {
-  std::vector<double> out;
-  out.reserve(model.drivables.size());
-  for (const kernel::Drivable& d : model.drivables) out.push_back(d.length_m);
-  return out;
-}
 
 // The route distance and speed of every point of `expert`, `observed` (its sightings) and `generated`, one CSV
 // row each with its source; the case-study figure reads these.
@@ -196,7 +189,7 @@ void add_eval_command(CLI::App& app) {
       released.episode_s = options->episode_s;
       released.interval_ms = run.model.interval_ms;
       released.units.road_length_per_m = options->road_length_unit == "m" ? 1.0 : 1e-3;
-      const std::vector<double> lanes = lane_lengths_m(run.model);
+      const std::vector<double> lanes = learner::road_lengths_m(run.model);
       const learner::ReleasedMetrics r = learner::released_metrics(c.expert, c.generated, lanes, released);
       // Beside them: RMSE_pos with road lengths in metres (LA's roadnet_len.json, as released), and the released
       // metrics over the expert's own span, from the run cut there (the same as a run of that length: the first

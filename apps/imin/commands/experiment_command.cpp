@@ -188,11 +188,17 @@ ex::RunResult run_one(const ex::Run& run, const ex::Budget& budget, const fs::pa
     return outcome.seconds;
   };
   if (!train.empty()) result.train_seconds = child(train, "train.stdout", "train.stderr");
+  json selection = json::object();
+  if (run.table == ex::kPaperTable && !train.empty()) {
+    const fs::path log = root / folder / (run.model_file() + ".train.log");
+    if (fs::exists(log)) ex::add_released_selection(read_text(log), &selection);
+  }
   result.eval_seconds = child(eval, "eval.json", "eval.stderr");
   const json metrics = json::parse(read_text(root / folder / "eval.json"), nullptr, false);
   if (metrics.is_discarded()) throw std::runtime_error((root / folder / "eval.json").string() + ": not JSON");
   json record = metrics;
   if (run.table == ex::kPaperTable) ex::add_paper_metrics(metrics, (root / folder / "eval.json").string(), &record);
+  for (const auto& [name, value] : selection.items()) record[name] = value;
   record["train_seconds"] = result.train_seconds;
   record["eval_seconds"] = result.eval_seconds;
   result = ex::result_from_json(record, run, (root / folder / "eval.json").string());

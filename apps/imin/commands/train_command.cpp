@@ -16,6 +16,7 @@
 #include "io/progress_line.hpp"
 #include "io/value_or_throw.hpp"
 #include "learner/eval/evaluation.hpp"
+#include "learner/eval/released_metrics.hpp"
 #include "learner/methods/krauss_calibration.hpp"
 #include "learner/nets/float_mlp.hpp"
 #include "learner/training/runner.hpp"
@@ -36,7 +37,8 @@ struct TrainOptions {
   std::string interpolator;
   bool resume = false;
   bool fresh = false;
-  int curve_every = 0;  // 0: no learning curve
+  int curve_every = 0;                 // 0: no learning curve
+  std::int64_t curve_episode_s = 500;  // --protocol paper: the released test's episode the curve measures over
   bool expert_from_first_step = false;
   std::string out;
   MethodOptionValues method_options;
@@ -101,6 +103,10 @@ struct LearningCurve {
   learner::ExpertTrajectories dense;
   learner::RecordingRule rule;
   int every = 0;
+  // The paper's protocol: the released test (the model capped, a draw of seed 500, the released metrics).
+  bool released = false;
+  learner::PolicyAction action;
+  learner::ReleasedMetricOptions released_options;
 };
 
 std::vector<learner::Figure> curve_figures(const LearningCurve& curve, const learner::Method& method,
@@ -117,10 +123,19 @@ std::vector<learner::Figure> curve_figures(const LearningCurve& curve, const lea
   } else {
     const learner::FloatMlp policy = learner::to_float_mlp(result.networks.front().network);
     const nn::Model network = learner::float_model(policy, static_cast<float>(result.networks.front().output_scale));
-    compared = learner::compare_with_expert(*curve.model, &network, curve.dense, curve.rule);
+    compared = learner::compare_with_expert(*curve.model, &network, curve.dense, curve.rule, curve.action);
   }
   if (!compared.ok()) return {{"curve_failed", 1.0, 0}};
   const learner::TrajectoryMetrics& m = compared.value().metrics;
+  if (curve.released) {
+    const learner::ExpertComparison& c = compared.value();
+    const learner::ReleasedMetrics r =
+        learner::released_metrics(c.expert, c.generated, learner::road_lengths_m(*curve.model), curve.released_options);
+    return {{"curve_rmse_pos_km", r.rmse_pos, 4},
+            {"curve_rmse_time_s", r.rmse_time_dense_s, 3},
+            {"curve_rmse_speed_mps", r.rmse_speed_mps, 3},
+            {"curve_strict_rmse_pos_km", m.rmse_pos_km, 4}};
+  }
   return {{"curve_rmse_pos_km", m.rmse_pos_km, 4},
           {"curve_rmse_time_s", m.rmse_time_s, 3},
           {"curve_rmse_speed_mps", m.rmse_speed_mps, 3}};
@@ -223,6 +238,20 @@ void train(const CLI::App& command, TrainOptions o) {
     curve.dense = value_or_throw(read_expert_csv(dense, prepared.model));
     curve.rule.from_first_step = o.expert_from_first_step;
     curve.every = o.curve_every;
+    if (o.protocol == "paper" && kind.trains == learner::Trains::policy) {
+      // The released test of each checkpoint (what the released code's test_all_iters does, on the test expert
+      // in its practice): capped, not teacher forced, a draw of seed 500, over its episode.
+      RunSpec tested = spec;
+      tested.policy_teacher_forced = false;
+      tested.cityflow_cap = true;
+      tested.duration_s = std::max(spec.duration_s, static_cast<double>(o.curve_episode_s));
+      curve_model = value_or_throw(prepare_run(tested)).model;
+      curve_model.driver = kernel::DriverKind::policy;
+      curve.released = true;
+      curve.action = {true, 500};
+      curve.released_options.episode_s = o.curve_episode_s;
+      curve.released_options.interval_ms = curve_model.interval_ms;
+    }
     h.measure = [&curve](const learner::Method& m, std::uint64_t k) { return curve_figures(curve, m, k); };
   }
   const learner::TrainingOutcome outcome =
@@ -281,6 +310,12 @@ void add_train_command(CLI::App& app) {
                    "curve_rmse_time_s and curve_rmse_speed_mps (for tuning realisations; never select by it on "
                    "the evaluated expert)")
       ->check(CLI::Range(1, 1000000));
+  command
+      ->add_option("--curve-episode", o->curve_episode_s,
+                   "--protocol paper: the curve is the released test of each checkpoint (capped, a Beta draw of seed "
+                   "500, the released metrics over this many seconds); curve_strict_rmse_pos_km beside it")
+      ->check(CLI::Range(1, 1000000))
+      ->default_str("500");
   command->add_flag("--expert-from-first-step", o->expert_from_first_step,
                     "The curve's dense.csv records a vehicle first after its first step (the paper's LA data)");
   command->add_option("--out", o->out, "The trained model (.imn; CFM-RS and CFM-TS: a Krauss parameter file)")

@@ -158,6 +158,13 @@ double released_sparse_time_error(const std::vector<VehicleTrack>& expert, const
 
 }  // namespace
 
+std::vector<double> road_lengths_m(const kernel::Model& model) {
+  std::vector<double> out;
+  out.reserve(model.drivables.size());
+  for (const kernel::Drivable& d : model.drivables) out.push_back(d.length_m);
+  return out;
+}
+
 std::vector<VehicleTrack> released_sparse(const std::vector<VehicleTrack>& tracks, std::int64_t interval_ms) {
   std::vector<VehicleTrack> out;
   out.reserve(tracks.size());

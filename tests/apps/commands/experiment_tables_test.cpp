@@ -150,8 +150,11 @@ TEST(ExperimentPlan, ThePaperProtocolAddsItsTableAndKeepsTheStrictRunsAsTheyAre)
       EXPECT_TRUE(train.empty());
       EXPECT_NE(eval.find("--top-speed"), std::string::npos);
     } else if (r.method == "gail" || r.method == "imin-gail") {
-      EXPECT_NE(train.find("--iterations 30 --protocol paper --out " + folder + "/model.imn"), std::string::npos)
+      EXPECT_NE(train.find("--iterations 30 --protocol paper --curve-every 1 --curve-episode " +
+                           std::to_string(r.expert.dataset->released_episode_s) + " "),
+                std::string::npos)
           << train;
+      EXPECT_NE(train.find("--out " + folder + "/model.imn"), std::string::npos) << train;
       EXPECT_EQ(train.find("--discriminator-epochs"), std::string::npos) << train;
       EXPECT_EQ(train.find("--policy-stop-lines"), std::string::npos) << train;
     } else if (r.method != "oracle") {
@@ -331,6 +334,32 @@ TEST(ExperimentTables, PairedDifferencesAreOverCommonSeedsWithAStudentTInterval)
 }
 
 // The committed results (results/, made by one `imin experiment` run) and docs/RESULTS.md, which quotes them.
+TEST(ExperimentTables, TheReleasedSelectionIsTheSmallestCurveOfTheLogAndPaperMetricsAreRequired) {
+  nlohmann::json record = nlohmann::json::object();
+  add_released_selection(
+      "method gail\niteration 1 return 2 curve_rmse_pos_km 0.3 curve_rmse_time_s 9\n"
+      "iteration 2 return 3 curve_rmse_pos_km 0.1 curve_rmse_time_s 9\n"
+      "iteration 3 return 4 curve_rmse_pos_km 0.2\n",
+      &record);
+  EXPECT_EQ(record["selected_rmse_pos_km"].get<double>(), 0.1);
+  EXPECT_EQ(record["selected_iteration"].get<double>(), 2.0);
+  nlohmann::json none = nlohmann::json::object();
+  add_released_selection("method bc\nepoch 1 loss 0.5\n", &none);
+  EXPECT_TRUE(none.empty());
+  // An eval.json of the paper's protocol without its nested strict metrics is refused by name.
+  nlohmann::json eval = {{"rmse_time_sparse_s", 1.0},
+                         {"rmse_pos_sparse_km", 1.0},
+                         {"rmse_pos_roads_in_m", 1.0},
+                         {"span", {{"rmse_pos_km", 1.0}, {"rmse_time_s", 1.0}, {"rmse_time_sparse_s", 1.0}}}};
+  nlohmann::json out;
+  try {
+    add_paper_metrics(eval, "runs/x/eval.json", &out);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "runs/x/eval.json: field strict.rmse_pos_km: expected a number");
+  }
+}
+
 TEST(CommittedResults, TheTablesAreTheirJsonAndResultsMdQuotesThem) {
   const std::string docs = read_source_file("docs/RESULTS.md");
   ASSERT_FALSE(docs.empty()) << "docs/RESULTS.md";

@@ -280,8 +280,12 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
                                    "--threads",
                                    "1"};
   if (run.table == kPaperTable) {  // GAIL and ImIn-GAIL as the released code trains them (train_command.cpp)
-    args.insert(args.end(), {"--iterations", std::to_string(budget.paper_iterations), "--protocol", "paper", "--out",
-                             run_folder + "/" + run.model_file()});
+    // Every checkpoint is tested as released (the curve), for the released selection that Table 2 under the paper's
+    // protocol reports beside the last iterate, flagged.
+    args.insert(args.end(), {"--iterations", std::to_string(budget.paper_iterations), "--protocol", "paper",
+                             "--curve-every", "1", "--curve-episode", std::to_string(d.released_episode_s)});
+    if (d.from_first_step) args.push_back("--expert-from-first-step");
+    args.insert(args.end(), {"--out", run_folder + "/" + run.model_file()});
     return args;
   }
   args.insert(args.end(),

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 namespace imin_app::experiment {
@@ -119,6 +120,26 @@ void add_paper_metrics(const json& eval, const std::string& path, json* record) 
   }
 }
 
+void add_released_selection(const std::string& train_log, json* record) {
+  std::istringstream in(train_log);
+  double best = 0.0, best_iteration = 0.0;
+  bool any = false;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string unit, name;
+    double iteration = 0.0;
+    if (!(words >> unit >> iteration)) continue;
+    for (std::string value; words >> name >> value;) {
+      if (name != "curve_rmse_pos_km") continue;
+      const double v = std::strtod(value.c_str(), nullptr);
+      if (!any || v < best) best = v, best_iteration = iteration, any = true;
+    }
+  }
+  if (!any) return;
+  (*record)["selected_rmse_pos_km"] = best;
+  (*record)["selected_iteration"] = best_iteration;
+}
+
 json result_json(const RunResult& r, const std::vector<std::string>& train_command,
                  const std::vector<std::string>& eval_command) {
   if (r.run.table == kPaperTable) {
@@ -170,6 +191,9 @@ RunResult result_from_json(const json& j, const Run& run, const std::string& pat
   r.eval_seconds = get("eval_seconds");
   if (run.table == kPaperTable) {
     for (const std::string& name : paper_metrics()) r.paper[name] = get(name.c_str());
+    for (const char* name : {"selected_rmse_pos_km", "selected_iteration"}) {
+      if (j.contains(name)) r.paper[name] = get(name);
+    }
   }
   return r;
 }
@@ -200,7 +224,11 @@ json table_json(const std::vector<RunResult>& results, const std::string& table)
       row[metric] = summary_of(values);
     }
     if (table == kPaperTable) {
-      for (const std::string& metric : paper_metrics()) {
+      std::vector<std::string> metrics = paper_metrics();
+      bool selected = true;  // the released selection, where every run of the row has one
+      for (const RunResult* r : runs) selected = selected && r->paper.count("selected_rmse_pos_km") > 0;
+      if (selected) metrics.insert(metrics.end(), {"selected_rmse_pos_km", "selected_iteration"});
+      for (const std::string& metric : metrics) {
         std::vector<double> values;
         for (const RunResult* r : runs) values.push_back(r->paper.at(metric));
         row[metric] = summary_of(values);
@@ -533,6 +561,23 @@ std::string paper_protocol_markdown(const json& paper, const json& table2) {
         out += " " + paper_cell_text(paper, d, row, metric) + " |";
     }
     out += "\n";
+  }
+  std::string selected;
+  for (const std::string& d : names) {
+    for (const std::string& row : rows_in_plan_order(paper)) {
+      if (!paper[d][row].contains("selected_rmse_pos_km")) continue;
+      selected += "| " + dataset_label(d) + " | " + label(row) + " | " + paper_cell_text(paper, d, row, "rmse_pos_km") +
+                  " | " + paper_cell_text(paper, d, row, "selected_rmse_pos_km") + " | " +
+                  paper_cell_text(paper, d, row, "selected_iteration") + " |\n";
+    }
+  }
+  if (!selected.empty()) {
+    out +=
+        "\n**Selected on the test expert** (the released practice: every checkpoint tested against the test "
+        "expert, the best kept; flagged, never a result): RMSE_pos (km) of the last iterate and of the best "
+        "checkpoint, and its iteration:\n\n| dataset | method | last iterate | best checkpoint (test-selected) | "
+        "iteration |\n|---|---|---:|---:|---:|\n" +
+        selected;
   }
   out += "\nThe same capped runs under DESIGN.md's metrics (strict RMSE_pos, km; RMSE_time of whole trips, s):\n\n" +
          header_for(names, {"time (s)", "pos (km)"}, "method");

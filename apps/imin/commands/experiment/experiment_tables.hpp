@@ -27,6 +27,11 @@ struct RunResult {
 // 300 s), and the strict metrics of the same capped run.
 const std::vector<std::string>& paper_metrics();
 
+// The released selection of a run of the paper's protocol (its train.log's curve: every checkpoint tested as the
+// released code tests it, on the test expert): "selected_rmse_pos_km", the smallest curve_rmse_pos_km, and
+// "selected_iteration", into `record`; nothing when the log has no curve.
+void add_released_selection(const std::string& train_log, nlohmann::json* record);
+
 // The paper metrics of an `imin eval --protocol paper --json` object (its nested "span" and "strict" flattened to
 // "span_..." and "strict_..."), into `record`; a missing field is refused naming it and `path`.
 void add_paper_metrics(const nlohmann::json& eval, const std::string& path, nlohmann::json* record);

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kernel/model.hpp"
 #include "learner/eval/metrics.hpp"
 
 namespace learner {
@@ -48,6 +49,9 @@ struct ReleasedMetrics {
   std::size_t expert_vehicles = 0;
   std::size_t lane_groups = 0;  // expert (vehicle, lane) groups RMSE_time dense covers
 };
+
+// Every drivable's road length, metres (a lane is as long as its road): released_metrics' `lane_length_m`.
+std::vector<double> road_lengths_m(const kernel::Model& model);
 
 // The released sparse rows of `tracks` (each in time order): every vehicle's first and last row and each row
 // whose next row is not `interval_ms` later (the row before a gap only, as extract_sparse_from_dense keeps).
