@@ -380,10 +380,17 @@ void run_experiment(const ExperimentOptions& o) {
   std::printf("imin experiment: %zu runs on %zu experts, %d at a time, in %s\n", runs.size(), experts.size(), jobs,
               root.c_str());
   json tuned;
-  for (const std::string& line : tuned_settings_lines(plan, &tuned)) {
+  // The strict protocol's choices (the paper's trains GAIL and ImIn-GAIL as released, without them).
+  for (const std::string& line : plan.strict ? tuned_settings_lines(plan, &tuned) : std::vector<std::string>{}) {
     std::printf("  chosen settings (docs/LEARNER.md) %s\n", line.c_str());
   }
-  for (const std::string& name : plan.scenarios) {
+  if (plan.paper) {
+    std::printf(
+        "  the paper's protocol: GAIL and ImIn-GAIL trained as released (train --protocol paper, %d "
+        "episodes), BC and CFM as in Table 2, every run tested as released (eval --protocol paper)\n",
+        plan.budget.paper_iterations);
+  }
+  for (const std::string& name : plan.strict ? plan.scenarios : std::vector<std::string>{}) {
     const ex::Dataset* d = ex::find_dataset(name);
     if (d != nullptr && d->policy_stop_lines) {
       std::printf("  %s: the policy keeps to stop lines in training and evaluation (--policy-stop-lines)\n",

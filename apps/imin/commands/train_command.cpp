@@ -47,7 +47,9 @@ struct TrainOptions {
 
 // The paper's released training (imitation/gail/main.py, issue 28) for a method of `kind`, as settings given
 // unless the command line gives them: the cityflow speed executed and the policy's sample recorded, gamma 0, D
-// (GAIL's, or ImIn-GAIL's InDNet) pretrained once by 500 whole-batch Adam steps and then frozen, 30 episodes. TRPO
+// (GAIL's, or ImIn-GAIL's InDNet) pretrained once by 500 Adam steps and then frozen, 30 episodes. The released steps
+// are whole-batch; here each takes 2,048 generated points (a departure: whole batches of Hangzhou's 88,164 points cost
+// 44 M sample passes, about 25 min for InDNet's 500 steps, against 1 M for these). TRPO
 // stands in for the released PPO, one update per episode for its update every 50 steps (docs/RESULTS.md says what that
 // changes). BC and the calibrations train as they always do (the released test caps them, not their training).
 std::vector<std::pair<std::string, double>> paper_training(const learner::MethodKind& kind, TrainOptions& o,
@@ -61,10 +63,10 @@ std::vector<std::pair<std::string, double>> paper_training(const learner::Method
   return {{"gamma", 0.0},
           {"discriminator-rounds", 1.0},
           {"discriminator-steps", 500.0},
-          {"discriminator-batch", 1e6},
+          {"discriminator-batch", 2048.0},
           {"indnet-rounds", 1.0},
           {"indnet-steps", 500.0},
-          {"indnet-batch", 1e6}};
+          {"indnet-batch", 2048.0}};
 }
 
 // The run's method, checked against the other options.
@@ -292,8 +294,8 @@ void add_train_command(CLI::App& app) {
   command
       ->add_option("--protocol", o->protocol,
                    "strict (DESIGN.md's training) or paper: GAIL and ImIn-GAIL as the paper's released code trains "
-                   "them (--policy-teacher-forced, --gamma 0, D pretrained once by 500 whole-batch steps then frozen "
-                   "(GAIL), 30 iterations unless given); BC and the calibrations as always")
+                   "them (--policy-teacher-forced, --gamma 0, D pretrained once by 500 steps of 2,048 points, then "
+                   "frozen, 30 iterations unless given); BC and the calibrations as always")
       ->check(CLI::IsMember({"strict", "paper"}))
       ->default_str("strict");
   add_two_step_options(*command, o->two_step, o->interpolator);
