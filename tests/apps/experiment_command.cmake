@@ -190,9 +190,10 @@ if(NOT paper_protocol MATCHES "^paper$" OR NOT paper_train MATCHES "\"--protocol
   message(FATAL_ERROR "a paper run's result.json: ${paper_result}")
 endif()
 file(READ "${w}/a/experiment.json" record)
-string(JSON recorded GET "${record}" protocol)
-if(NOT recorded MATCHES "^paper$")
-  message(FATAL_ERROR "experiment.json: protocol ${recorded}")
+string(JSON recorded GET "${record}" paper protocol)
+string(JSON strict_runs GET "${record}" runs)
+if(NOT recorded MATCHES "^paper$" OR NOT strict_runs EQUAL 31)
+  message(FATAL_ERROR "experiment.json: the paper's record ${recorded} beside the strict one's ${strict_runs} runs")
 endif()
 
 # Bad options, one line each.

@@ -410,9 +410,19 @@ void run_experiment(const ExperimentOptions& o) {
   write_tables(root, tables);
   const std::vector<std::string> figures = draw_figures(root, runs, tables.sparsity);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  write_file_or_throw(
-      root / "experiment.json",
-      experiment_record(root, o, plan, runs.size(), experts.size(), kept, jobs, results, wall).dump(2) + "\n");
+  json record = experiment_record(root, o, plan, runs.size(), experts.size(), kept, jobs, results, wall);
+  if (!plan.strict && fs::exists(root / "experiment.json")) {
+    // The paper's protocol alone in a folder of the strict grid: the strict record stays, this one beside it.
+    json previous = json::parse(read_text(root / "experiment.json"), nullptr, false);
+    if (previous.is_object() && previous.contains("runs") && previous.value("protocol", "strict") != "paper") {
+      const json invocations = record["invocations"];
+      record.erase("invocations");
+      previous["paper"] = record;
+      previous["invocations"] = invocations;
+      record = previous;
+    }
+  }
+  write_file_or_throw(root / "experiment.json", record.dump(2) + "\n");
   if (!tables.t2.empty()) {
     std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
                 ex::table2_markdown(tables.t2).c_str());

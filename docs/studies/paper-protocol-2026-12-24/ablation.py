@@ -12,10 +12,13 @@
 #   paper-train the paper-trained model (GAIL, ImIn-GAIL: teacher forced, gamma 0, frozen D, 30 episodes) under the
 #               strict evaluation: what the released training alone changes
 #   paper       the paper-trained model under the paper's test: the cell of table2-paper
+#   paper-mean  the same with the Beta mean instead of the draw (--action mean, the option the issue asks for)
 # BC and CFM train the same in both protocols, so their paper-train and paper steps repeat strict and paper-test.
 # Prints one CSV row per (dataset, method, step, seed) with RMSE_pos (km; the released one where the step uses the
 # released metrics) and RMSE_time (s), then the mean ± sd per step as Markdown.
 #   usage: ablation.py <experiment folder> <imin binary> [datasets, default ring,la_1x4] [jobs, default 2]
+# The committed ablation-results.csv and ablation.md: `ablation.py <folder> <imin> ring,intersection,la_1x4,hangzhou_4x4`
+# on the folder of results/ (the full run with --protocol paper after it), printed CSV then Markdown.
 import concurrent.futures, json, statistics, subprocess, sys
 
 folder, imin = sys.argv[1], sys.argv[2]
@@ -23,7 +26,8 @@ datasets = (sys.argv[3] if len(sys.argv) > 3 else "ring,la_1x4").split(",")
 jobs = int(sys.argv[4]) if len(sys.argv) > 4 else 2
 episode = {"ring": "500", "intersection": "500", "la_1x4": "300", "hangzhou_4x4": "500"}
 methods = ["cfm-rs", "cfm-ts", "bc", "gail", "imin-gail"]
-steps = ["strict", "metric", "cap", "cap+sample", "cap+sample+metric", "paper-test", "paper-train", "paper"]
+steps = ["strict", "metric", "cap", "cap+sample", "cap+sample+metric", "paper-test", "paper-train", "paper",
+         "paper-mean"]
 
 
 def own_command(key):
@@ -54,6 +58,8 @@ def command_of(d, m, step, seed):
     if step == "paper-train":  # the paper-trained model under the strict run's own evaluation command
         k = strict.index("--model")
         return strict[:k + 1] + [paper[paper.index("--model") + 1]] + strict[k + 2:]
+    if step == "paper-mean":
+        return paper + ["--action", "mean"]
     return paper
 
 

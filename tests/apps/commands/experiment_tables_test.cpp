@@ -370,12 +370,15 @@ TEST(CommittedResults, TheTablesAreTheirJsonAndResultsMdQuotesThem) {
   };
   const nlohmann::json t1 = json_of("table1.json"), t2 = json_of("table2.json"), t3 = json_of("table3.json"),
                        sp = json_of("sparsity.json");
-  const std::vector<std::pair<std::string, std::string>> tables = {{"table1.md", table1_markdown(t1)},
-                                                                   {"table2.md", table2_markdown(t2)},
-                                                                   {"table3.md", table3_markdown(t3, t2)},
-                                                                   {"sparsity.md", sparsity_markdown(sp)},
-                                                                   {"paired.md", paired_markdown(paired_json(t2))},
-                                                                   {"timing.md", timing_markdown(t2, t3, sp)}};
+  const std::vector<std::pair<std::string, std::string>> tables = {
+      {"table1.md", table1_markdown(t1)},
+      {"table2.md", table2_markdown(t2)},
+      {"table3.md", table3_markdown(t3, t2)},
+      {"sparsity.md", sparsity_markdown(sp)},
+      {"paired.md", paired_markdown(paired_json(t2))},
+      {"timing.md", timing_markdown(t2, t3, sp)},
+      // Table 2 under the paper's protocol (issue 28), beside the strict Table 2.
+      {"table2-paper.md", paper_protocol_markdown(json_of("table2-paper.json"), t2)}};
   for (const auto& [name, made] : tables) {
     const std::string committed = read_source_file("results/" + name);
     EXPECT_EQ(committed, made) << "results/" << name << " is not what its JSON makes";
