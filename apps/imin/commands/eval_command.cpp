@@ -51,7 +51,6 @@ nlohmann::json strict_json(const learner::ExpertComparison& c) {
           {"travel_time", c.first_lap ? "first lap" : "trip"}};
 }
 
-
 // The route distance and speed of every point of `expert`, `observed` (its sightings) and `generated`, one CSV
 // row each with its source; the case-study figure reads these.
 std::string tracks_csv(const std::vector<learner::VehicleTrack>& expert,
