@@ -1,6 +1,7 @@
 #include "commands/train_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -45,13 +46,21 @@ struct TrainOptions {
   std::string protocol = "strict";  // paper: the released training of the adversarial methods (paper_training)
 };
 
+// The TRPO iterations of `episodes` episodes of `duration_s` seconds on the released schedule: the first episode
+// whole, each later one in windows of `window_s` seconds (one iteration each).
+int paper_iterations(int episodes, double duration_s, int window_s) {
+  const auto windows = static_cast<int>(std::ceil(duration_s / static_cast<double>(window_s)));
+  return 1 + (episodes - 1) * windows;
+}
+
 // The paper's released training (imitation/gail/main.py, issue 28) for a method of `kind`, as settings given
 // unless the command line gives them: the cityflow speed executed and the policy's sample recorded, gamma 0, D
 // (GAIL's, or ImIn-GAIL's InDNet) pretrained once by 500 Adam steps and then frozen, 30 episodes. The released steps
 // are whole-batch; here each takes 2,048 generated points (a departure: whole batches of Hangzhou's 88,164 points cost
-// 44 M sample passes, about 25 min for InDNet's 500 steps, against 1 M for these). TRPO
-// stands in for the released PPO, one update per episode for its update every 50 steps (docs/RESULTS.md says what that
-// changes). BC and the calibrations train as they always do (the released test caps them, not their training).
+// 44 M sample passes, about 25 min for InDNet's 500 steps, against 1 M for these). TRPO stands in for the released
+// PPO, on its schedule: episode 0 without an update, then an update every 50 simulated seconds (--update-window), so
+// that --iterations counts episodes (paper_iterations). BC and the calibrations train as they always do (the
+// released test caps them, not their training).
 std::vector<std::pair<std::string, double>> paper_training(const learner::MethodKind& kind, TrainOptions& o,
                                                            bool iterations_given) {
   if (o.protocol != "paper" || !learner::has_option(kind, "gamma")) return {};
@@ -60,13 +69,10 @@ std::vector<std::pair<std::string, double>> paper_training(const learner::Method
   // Names a method lacks are skipped: GAIL takes the discriminator-*, ImIn-GAIL the indnet-* (its InDNet
   // pretrained and frozen the same way; the released ImIn variant's autoencoder on [s, a, s, a, dt] rows is not
   // built, docs/RESULTS.md).
-  return {{"gamma", 0.0},
-          {"discriminator-rounds", 1.0},
-          {"discriminator-steps", 500.0},
-          {"discriminator-batch", 2048.0},
-          {"indnet-rounds", 1.0},
-          {"indnet-steps", 500.0},
-          {"indnet-batch", 2048.0}};
+  return {{"update-window", 50.0},         {"gamma", 0.0},
+          {"discriminator-rounds", 1.0},   {"discriminator-steps", 500.0},
+          {"discriminator-batch", 2048.0}, {"indnet-rounds", 1.0},
+          {"indnet-steps", 500.0},         {"indnet-batch", 2048.0}};
 }
 
 // The run's method, checked against the other options.
@@ -105,6 +111,9 @@ struct LearningCurve {
   learner::ExpertTrajectories dense;
   learner::RecordingRule rule;
   int every = 0;
+  // > 0: measure at the end of each episode of this many iterations after the first (iterations 1, 1 + n, ...), as
+  // the released code tests the checkpoint it saves after each episode.
+  std::uint64_t episode_iterations = 0;
   // The paper's protocol: the released test (the model capped, a draw of seed 500, the released metrics).
   bool released = false;
   learner::PolicyAction action;
@@ -113,9 +122,11 @@ struct LearningCurve {
 
 std::vector<learner::Figure> curve_figures(const LearningCurve& curve, const learner::Method& method,
                                            std::uint64_t iteration) {
-  if (curve.every <= 0 ||
-      (iteration % static_cast<std::uint64_t>(curve.every) != 0 && iteration != method.planned_iterations()))
-    return {};
+  if (curve.every <= 0) return {};
+  const std::uint64_t period = curve.episode_iterations > 0 ? curve.episode_iterations : 0;
+  const bool due = period > 0 ? (iteration - 1) % (period * static_cast<std::uint64_t>(curve.every)) == 0
+                              : iteration % static_cast<std::uint64_t>(curve.every) == 0;
+  if (!due && iteration != method.planned_iterations()) return {};
   const learner::TrainedResult result = method.result();
   kernel::Expected<learner::ExpertComparison> compared = kernel::Error{"no model"};
   if (result.krauss) {
@@ -213,6 +224,10 @@ void train(const CLI::App& command, TrainOptions o) {
   setup.threads = o.threads;
   setup.speed_scale_mps = o.speed_scale_mps;
   setup.settings = method_settings(command, o.method_options, kind, preset);
+  // On the released schedule --iterations counts episodes: the first whole, each later one window by window.
+  const int window_s = learner::has_option(kind, "update-window") ? setup.settings.integer("update-window") : 0;
+  const bool episodic = o.protocol == "paper" && window_s > 0;
+  if (episodic) setup.iterations = paper_iterations(setup.iterations, spec.duration_s, window_s);
   for (const learner::MethodOption& option : kind.options) {
     header.identity.emplace_back(option.name, setting_text(option, setup.settings.number(option.name)));
   }
@@ -250,6 +265,10 @@ void train(const CLI::App& command, TrainOptions o) {
       curve_model = value_or_throw(prepare_run(tested)).model;
       curve_model.driver = kernel::DriverKind::policy;
       curve.released = true;
+      if (episodic) {
+        curve.episode_iterations = static_cast<std::uint64_t>(paper_iterations(2, spec.duration_s, window_s) -
+                                                              1);  // the windows of one episode
+      }
       curve.action = {true, 500};
       curve.released_options.episode_s = o.curve_episode_s;
       curve.released_options.interval_ms = curve_model.interval_ms;

@@ -192,6 +192,7 @@ TrainerOptions trainer_options(const MethodSetup& setup) {
   options.trpo.policy_steps = setup.settings.integer("policy-steps");
   options.trpo.bootstrap_exits = setup.settings.flag("bootstrap-exits");
   options.trpo.gamma = setup.settings.number("gamma");
+  options.window_ms = static_cast<std::int64_t>(setup.settings.integer("update-window")) * 1000;
   return options;
 }
 

@@ -26,6 +26,10 @@ std::vector<MethodOption> adversarial_options() {
            100, "1"},
           {"gamma", "TRPO's discount (DESIGN.md: 0.99; the paper's released code: 0, a per-state action matcher)",
            Type::number, 0.99, 0.0, 1.0, "0.99"},
+          {"update-window",
+           "seconds: the paper's released schedule, an update every this many simulated seconds after a first whole "
+           "rollout without one (0: one update per whole rollout; the released code: 50)",
+           Type::integer, 0, 0, 100000, "0"},
           {"bootstrap-exits",
            "value an exit as the value at the trajectory's last point, not 0 (a fix of the survival bias)", Type::flag,
            0, 0, 1, ""},

@@ -18,6 +18,7 @@ class RolloutWorker::Recorder final : public kernel::ObservationSink {
       worker_.has_bootstrap_[p.ordinal] = 1;
       return;
     }
+    if (p.time_ms < worker_.record_from_ms_) return;
     Point& q = worker_.points_.emplace_back();
     q.ordinal = p.ordinal;
     q.end = p.end;
@@ -174,7 +175,7 @@ RolloutBatch concatenate(std::vector<RolloutBatch> parts) {
 }
 
 RolloutBatch collect_rollouts(const kernel::Model& model, const nn::Model& network,
-                              const std::vector<std::uint64_t>& seeds, int threads) {
+                              const std::vector<std::uint64_t>& seeds, int threads, std::int64_t record_from_ms) {
   std::vector<RolloutBatch> parts(seeds.size());
   const std::size_t workers =
       std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), seeds.size()));
@@ -182,6 +183,7 @@ RolloutBatch collect_rollouts(const kernel::Model& model, const nn::Model& netwo
   // the order of the seeds whatever the threads do.
   const auto work = [&](std::size_t w) {
     RolloutWorker worker(model);
+    worker.record_from(record_from_ms);
     for (std::size_t k = w; k < seeds.size(); k += workers) {
       parts[k] = worker.run({network, true, seeds[k]}, static_cast<std::uint32_t>(k));
     }

@@ -1,5 +1,7 @@
 #include "learner/rl/trpo_trainer.hpp"
 
+#include <algorithm>
+
 #include "hal/clock.hpp"
 #include "kernel/canonical_hash.hpp"
 #include "kernel/observation_features.hpp"
@@ -36,7 +38,16 @@ TrpoTrainer::TrpoTrainer(const kernel::Model& model, TrainerOptions options, Rew
       value_(initial_trainable_mlp(widths(options_, 1), nn::Activation::tanh, options_.seed, streams::kValueInit)),
       value_adam_(value_.parameter_count(), options_.value_adam),
       rollout_seeds_(options_.seed, streams::kRolloutSeeds),
-      shuffle_(options_.seed, streams::kValueShuffle) {}
+      shuffle_(options_.seed, streams::kValueShuffle) {
+  if (options_.window_ms > 0) {
+    for (std::int64_t end = options_.window_ms;; end += options_.window_ms) {
+      kernel::Model cut = model;
+      cut.duration_ms = std::min(end, model.duration_ms);
+      window_models_.push_back(std::move(cut));
+      if (end >= model.duration_ms) break;
+    }
+  }
+}
 
 TrpoIterationReport TrpoTrainer::iterate() {
   TrpoIterationReport report;
@@ -50,14 +61,21 @@ TrpoIterationReport TrpoTrainer::iterate() {
     clock = now;
     return seconds;
   };
-  RolloutBatch batch = collect_rollouts(model_, float_model(behaviour, static_cast<float>(options_.speed_scale_mps)),
-                                        seeds, options_.threads);
+  // The released schedule: the whole first episode without an update, then window after window.
+  const bool whole = window_models_.empty() || iteration_ == 0;
+  const std::size_t window = whole ? 0 : static_cast<std::size_t>((iteration_ - 1) % window_models_.size());
+  const kernel::Model& model = whole ? model_ : window_models_[window];
+  const std::int64_t from_ms = whole ? 0 : static_cast<std::int64_t>(window) * options_.window_ms;
+  RolloutBatch batch = collect_rollouts(model, float_model(behaviour, static_cast<float>(options_.speed_scale_mps)),
+                                        seeds, options_.threads, from_ms);
   report.seconds_rollout = lap();
   reward_(batch);
   report.seconds_reward = lap();
   report.samples = batch.samples();
   report.mean_return = mean_return(batch);
-  report.update = trpo_update(policy_, value_, value_adam_, batch, options_.trpo, shuffle_, false, &workspace_);
+  if (window_models_.empty() || iteration_ > 0) {
+    report.update = trpo_update(policy_, value_, value_adam_, batch, options_.trpo, shuffle_, false, &workspace_);
+  }
   report.seconds_update = lap();
   report.iteration = ++iteration_;
   return report;

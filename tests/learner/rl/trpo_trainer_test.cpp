@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -143,6 +144,32 @@ TEST(TrpoTrainer, RestoreRefusesACheckpointOfOtherNetworksOrAnotherSeed) {
   const kernel::Expected<void> seed = trainer.restore(seeded.checkpoint());
   ASSERT_FALSE(seed.ok());
   EXPECT_EQ(seed.error().message, "the checkpoint was made with seed 9; expected 7");
+}
+
+// The paper's released schedule (issue 28): the first iteration rolls out the whole run and updates nothing; each
+// later one rolls the run out to the end of its window and updates on that window's points only, the windows in
+// turn (60 s in windows of 25 s: [0, 25), [25, 50), [50, 60), then [0, 25) again).
+TEST(TrpoTrainer, OnTheReleasedScheduleTheFirstRolloutIsWholeWithoutAnUpdateThenWindowByWindow) {
+  std::vector<std::pair<std::int64_t, std::int64_t>> spans;
+  const auto reward = [&spans](learner::RolloutBatch& batch) {
+    target_speed_reward(batch);
+    const auto [low, high] = std::minmax_element(batch.time_ms.begin(), batch.time_ms.end());
+    spans.emplace_back(*low, *high);
+  };
+  learner::TrainerOptions options = small_options(3, 1);
+  options.window_ms = 25000;
+  learner::TrpoTrainer trainer(ring_model(), options, reward);
+  EXPECT_EQ(trainer.windows(), 3u);
+  const std::uint64_t initial = trainer.weight_hash();
+  trainer.iterate();
+  EXPECT_EQ(trainer.weight_hash(), initial) << "no update on the first, whole, rollout";
+  for (int k = 0; k < 4; ++k) trainer.iterate();
+  EXPECT_NE(trainer.weight_hash(), initial);
+  ASSERT_EQ(spans.size(), 5u);
+  EXPECT_EQ(spans[0], std::make_pair(std::int64_t{0}, std::int64_t{kSeconds * 1000 - 1000}));
+  const std::vector<std::pair<std::int64_t, std::int64_t>> windows = {
+      {0, 24000}, {25000, 49000}, {50000, 59000}, {0, 24000}};
+  for (std::size_t k = 0; k < windows.size(); ++k) EXPECT_EQ(spans[k + 1], windows[k]) << "window " << k;
 }
 
 }  // namespace

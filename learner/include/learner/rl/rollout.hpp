@@ -61,6 +61,8 @@ class RolloutWorker {
   void start(const kernel::PolicyInput& policy);
   // Starts a run of a model whose driver is not the policy.
   void start();
+  // Keeps only the points from `ms` on (the run still starts at 0): a window that ends at the model's duration.
+  void record_from(std::int64_t ms) { record_from_ms_ = ms; }
   // Takes one step; false once the run (Model::duration_ms) and the bootstrap step after it are done.
   bool step();
   // The finished rollout as a batch of one rollout, numbered `rollout`.
@@ -86,6 +88,7 @@ class RolloutWorker {
   const kernel::State initial_;
   kernel::State state_;
   std::int64_t steps_ = 0;  // steps of the run, then one bootstrap step
+  std::int64_t record_from_ms_ = 0;
   std::int64_t taken_ = 0;
   std::vector<Point> points_;
   std::vector<float> bootstrap_;  // per spawn ordinal, kFeatureCount features after the run
@@ -93,9 +96,9 @@ class RolloutWorker {
 };
 
 // The rollouts of `network` (sampling) with sampling seeds `seeds` (one rollout each), on `threads` threads, in
-// seed order.
+// seed order; each keeps the points from `record_from_ms` on.
 RolloutBatch collect_rollouts(const kernel::Model& model, const nn::Model& network,
-                              const std::vector<std::uint64_t>& seeds, int threads);
+                              const std::vector<std::uint64_t>& seeds, int threads, std::int64_t record_from_ms = 0);
 
 // Concatenates `parts` in order into one batch.
 RolloutBatch concatenate(std::vector<RolloutBatch> parts);

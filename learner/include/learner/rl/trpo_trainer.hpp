@@ -31,6 +31,11 @@ struct TrainerOptions {
   std::vector<std::uint32_t> hidden = {32, 32};  // both networks, tanh
   TrpoOptions trpo;
   AdamOptions value_adam;  // learning rate 1e-3
+  // 0: each iteration rolls out the whole run and updates once. > 0: the paper's released schedule (an update every
+  // window_ms of simulated time): the first iteration rolls out the whole run and makes no update (its points are
+  // the reward's first, as the released discriminator pretrains on episode 0), and each later one rolls the run out
+  // to the end of its window (the windows in turn) and updates on that window's points.
+  std::int64_t window_ms = 0;
 };
 
 // One TRPO iteration's report.
@@ -59,6 +64,8 @@ class TrpoTrainer {
 
   // Iterations taken so far.
   std::uint64_t iteration() const { return iteration_; }
+  // Windows of the run (1 without window_ms): the iterations of one episode after the first.
+  std::uint64_t windows() const { return window_models_.empty() ? 1 : window_models_.size(); }
   const TrainableMlp& policy() const { return policy_; }
   const TrainableMlp& value() const { return value_; }
   const TrainerOptions& options() const { return options_; }
@@ -87,6 +94,7 @@ class TrpoTrainer {
   kernel::random::RandomStream rollout_seeds_;
   kernel::random::RandomStream shuffle_;
   std::uint64_t iteration_ = 0;
+  std::vector<kernel::Model> window_models_;  // window_ms: the run cut at each window's end
 };
 
 // The mean over trajectories of the summed rewards of `batch`.
