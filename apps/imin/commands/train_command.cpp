@@ -47,9 +47,10 @@ struct TrainOptions {
 };
 
 // The TRPO iterations of `episodes` episodes of `duration_s` seconds on the released schedule: the first episode
-// whole, each later one in windows of `window_s` seconds (one iteration each).
+// whole, each later one in the windows of `window_s` seconds that end before it does (one iteration each).
 int paper_iterations(int episodes, double duration_s, int window_s) {
-  const auto windows = static_cast<int>(std::ceil(duration_s / static_cast<double>(window_s)));
+  // The windows that end before the episode does (learner::TrainerOptions::window_ms), at least one.
+  const auto windows = std::max(1, static_cast<int>(std::ceil(duration_s / static_cast<double>(window_s))) - 1);
   return 1 + (episodes - 1) * windows;
 }
 

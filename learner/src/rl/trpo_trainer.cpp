@@ -40,11 +40,13 @@ TrpoTrainer::TrpoTrainer(const kernel::Model& model, TrainerOptions options, Rew
       rollout_seeds_(options_.seed, streams::kRolloutSeeds),
       shuffle_(options_.seed, streams::kValueShuffle) {
   if (options_.window_ms > 0) {
-    for (std::int64_t end = options_.window_ms;; end += options_.window_ms) {
+    // The windows that end before the run does: the released code updates at t = 50, 100, ... < the episode's
+    // length and drops the points after the last update (a run no longer than one window is one window).
+    for (std::int64_t end = options_.window_ms; end < model.duration_ms || window_models_.empty();
+         end += options_.window_ms) {
       kernel::Model cut = model;
       cut.duration_ms = std::min(end, model.duration_ms);
       window_models_.push_back(std::move(cut));
-      if (end >= model.duration_ms) break;
     }
   }
 }

@@ -148,7 +148,8 @@ TEST(TrpoTrainer, RestoreRefusesACheckpointOfOtherNetworksOrAnotherSeed) {
 
 // The paper's released schedule (issue 28): the first iteration rolls out the whole run and updates nothing; each
 // later one rolls the run out to the end of its window and updates on that window's points only, the windows in
-// turn (60 s in windows of 25 s: [0, 25), [25, 50), [50, 60), then [0, 25) again).
+// turn, those that end before the run does (60 s in windows of 25 s: [0, 25), [25, 50), then [0, 25) again; the
+// last 10 s, after the released code's last update, are never trained on).
 TEST(TrpoTrainer, OnTheReleasedScheduleTheFirstRolloutIsWholeWithoutAnUpdateThenWindowByWindow) {
   std::vector<std::pair<std::int64_t, std::int64_t>> spans;
   const auto reward = [&spans](learner::RolloutBatch& batch) {
@@ -159,7 +160,7 @@ TEST(TrpoTrainer, OnTheReleasedScheduleTheFirstRolloutIsWholeWithoutAnUpdateThen
   learner::TrainerOptions options = small_options(3, 1);
   options.window_ms = 25000;
   learner::TrpoTrainer trainer(ring_model(), options, reward);
-  EXPECT_EQ(trainer.windows(), 3u);
+  EXPECT_EQ(trainer.windows(), 2u);
   const std::uint64_t initial = trainer.weight_hash();
   trainer.iterate();
   EXPECT_EQ(trainer.weight_hash(), initial) << "no update on the first, whole, rollout";
@@ -168,7 +169,7 @@ TEST(TrpoTrainer, OnTheReleasedScheduleTheFirstRolloutIsWholeWithoutAnUpdateThen
   ASSERT_EQ(spans.size(), 5u);
   EXPECT_EQ(spans[0], std::make_pair(std::int64_t{0}, std::int64_t{kSeconds * 1000 - 1000}));
   const std::vector<std::pair<std::int64_t, std::int64_t>> windows = {
-      {0, 24000}, {25000, 49000}, {50000, 59000}, {0, 24000}};
+      {0, 24000}, {25000, 49000}, {0, 24000}, {25000, 49000}};
   for (std::size_t k = 0; k < windows.size(); ++k) EXPECT_EQ(spans[k + 1], windows[k]) << "window " << k;
 }
 

@@ -34,7 +34,8 @@ struct TrainerOptions {
   // 0: each iteration rolls out the whole run and updates once. > 0: the paper's released schedule (an update every
   // window_ms of simulated time): the first iteration rolls out the whole run and makes no update (its points are
   // the reward's first, as the released discriminator pretrains on episode 0), and each later one rolls the run out
-  // to the end of its window (the windows in turn) and updates on that window's points.
+  // to the end of its window (the windows in turn) and updates on that window's points. Only windows that end before
+  // the run does are used, as the released code updates at t = 50, 100, ... below the episode's length.
   std::int64_t window_ms = 0;
 };
 
