@@ -17,10 +17,12 @@ add_library(imin_learner STATIC
   src/methods/behavioural_cloning.cpp
   src/methods/gail_trainer.cpp
   src/methods/imin_gail_trainer.cpp
+  src/methods/released_imin_gail.cpp
   src/methods/krauss_calibration.cpp
   src/methods/method.cpp
   src/methods/method_kinds.cpp
   src/nets/discriminator.cpp
+  src/nets/reconstruction_discriminator.cpp
   src/nets/float_mlp.cpp
   src/nets/gradient_penalty.cpp
   src/nets/indnet.cpp

@@ -65,11 +65,13 @@ imin_add_gtest(learner_tests PRECOMPILED LABELS learner LIBRARIES imin::learner 
           learner/methods/adversarial_options_test.cpp
           learner/methods/behavioural_cloning_test.cpp
           learner/methods/gail_trainer_test.cpp
+          learner/methods/released_imin_gail_test.cpp
           learner/methods/imin_gail_trainer_test.cpp
           learner/methods/krauss_calibration_test.cpp
           learner/methods/method_kind_test.cpp
           learner/methods/method_test.cpp
           learner/nets/discriminator_test.cpp
+          learner/nets/reconstruction_discriminator_test.cpp
           learner/nets/gradient_penalty_test.cpp
           learner/nets/indnet_test.cpp
           learner/nets/trainable_mlp_test.cpp

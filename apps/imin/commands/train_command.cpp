@@ -70,10 +70,16 @@ std::vector<std::pair<std::string, double>> paper_training(const learner::Method
   // Names a method lacks are skipped: GAIL takes the discriminator-*, ImIn-GAIL the indnet-* (its InDNet
   // pretrained and frozen the same way; the released ImIn variant's autoencoder on [s, a, s, a, dt] rows is not
   // built, docs/RESULTS.md).
-  return {{"update-window", 50.0},         {"gamma", 0.0},
-          {"discriminator-rounds", 1.0},   {"discriminator-steps", 500.0},
-          {"discriminator-batch", 2048.0}, {"indnet-rounds", 1.0},
-          {"indnet-steps", 500.0},         {"indnet-batch", 2048.0}};
+  return {{"update-window", 50.0},
+          {"gamma", 0.0},
+          {"discriminator-rounds", 1.0},
+          {"discriminator-steps", 500.0},
+          {"discriminator-batch", 2048.0},
+          {"indnet-rounds", 1.0},
+          {"indnet-steps", 500.0},
+          {"indnet-batch", 2048.0},
+          {"indnet-lr", 0.001},
+          {"released-variant", 1.0}};
 }
 
 // The run's method, checked against the other options.

@@ -30,6 +30,12 @@ inline constexpr std::uint64_t kInDNetDiscriminatorInit = 0x696e'646e'6574'0002u
 inline constexpr std::uint64_t kInDNetShuffle = 0x696e'646e'6574'0003ull;            // "indnet", 3
 inline constexpr std::uint64_t kPretrainingShuffle = 0x696e'646e'6574'0004ull;       // "indnet", 4
 
+// The paper's released ImIn-GAIL discriminator (nets/reconstruction_discriminator.cpp): its reconstruction
+// network's and its discriminator's initial weights, and its minibatch order.
+inline constexpr std::uint64_t kReconstructionInit = 0x7265'6c65'6173'0001ull;               // "releas", 1
+inline constexpr std::uint64_t kReconstructionDiscriminatorInit = 0x7265'6c65'6173'0002ull;  // "releas", 2
+inline constexpr std::uint64_t kReconstructionShuffle = 0x7265'6c65'6173'0003ull;            // "releas", 3
+
 // Behavioural cloning (methods/behavioural_cloning.cpp): the policy's initial weights and the minibatch order.
 inline constexpr std::uint64_t kBcPolicyInit = 1;
 inline constexpr std::uint64_t kBcShuffle = 2;

@@ -4,6 +4,7 @@
 #include "kernel/canonical_hash.hpp"
 #include "learner/data/gap_filling.hpp"
 #include "learner/methods/gail_trainer.hpp"
+#include "learner/methods/released_imin_gail.hpp"
 #include "learner/nets/discriminator.hpp"
 #include "learner/streams.hpp"
 
@@ -162,6 +163,18 @@ std::uint64_t ImInGailTrainer::weight_hash() const {
 // start when there is one.
 kernel::Expected<std::unique_ptr<Method>> make_imin_gail(const MethodSetup& setup) {
   const MethodSettings& s = setup.settings;
+  if (s.flag("released-variant")) {  // the paper's released ImIn-GAIL (methods/released_imin_gail.hpp)
+    ReleasedImInGailOptions released;
+    released.trainer = trainer_options(setup);
+    released.steps = s.integer("indnet-steps") > 0 ? s.integer("indnet-steps") : 500;
+    released.minibatch = s.integer("indnet-batch");
+    released.rounds = s.integer("indnet-rounds");
+    released.adam.learning_rate = s.number("indnet-lr");
+    auto method = std::make_unique<ReleasedImInGail>(*setup.model, released,
+                                                     released_interpolation_rows(setup.expert, setup.speed_scale_mps));
+    if (kernel::Expected<void> started = warm_start(*method, setup); !started.ok()) return started.error();
+    return std::unique_ptr<Method>(std::move(method));
+  }
   ImInGailOptions options;
   options.trainer = trainer_options(setup);
   options.indnet.lambda = s.number("lambda");

@@ -157,6 +157,10 @@ MethodTable make_builtin_methods() {
                {"indnet-steps", "imin-gail: exactly this many InDNet Adam steps per iteration (0: by the epochs)",
                 Type::integer, 0, 0, 1000000, "0"},
                {"indnet-batch", "imin-gail: generated points per InDNet step", Type::integer, 32, 1, 1000000, "32"},
+               {"released-variant",
+                "imin-gail: the paper's released ImIn-GAIL instead of InDNet: a reconstruction network and a "
+                "discriminator over [x_s, x_e, dt] rows (--indnet-steps, -batch, -rounds and -lr set its schedule)",
+                Type::flag, 0, 0, 1, ""},
                {"indnet-rounds",
                 "imin-gail: InDNet learns in the first this-many iterations only, then is frozen (0: every "
                 "iteration; the paper's released code: 1)",

@@ -79,6 +79,26 @@ struct ImInGailEveryRemedy {
   }
 };
 
+// The paper's released training (issue 28): the update schedule, gamma 0, the discriminator once then frozen; and the
+// released ImIn-GAIL (its reconstruction discriminator over [x_s, x_e, dt] rows).
+Given released_schedule() { return {{"update-window", 10}, {"gamma", 0.0}}; }
+struct GailReleased {
+  static constexpr const char* kName = "gail";
+  static Given given() {
+    Given g = released_schedule();
+    g.insert(g.end(), {{"discriminator-rounds", 1}, {"discriminator-steps", 5}, {"discriminator-batch", 64}});
+    return g;
+  }
+};
+struct ImInGailReleased {
+  static constexpr const char* kName = "imin-gail";
+  static Given given() {
+    Given g = released_schedule();
+    g.insert(g.end(), {{"released-variant", 1}, {"indnet-rounds", 1}, {"indnet-steps", 5}, {"indnet-batch", 64}});
+    return g;
+  }
+};
+
 template <class Row>
 class EveryMethod : public ::testing::Test {
  protected:
@@ -115,8 +135,8 @@ class EveryMethod : public ::testing::Test {
   }
 };
 
-using Rows =
-    ::testing::Types<CfmRs, CfmTs, Bc, Gail, ImInGail, GailEveryRemedy, GailWassersteinCritic, ImInGailEveryRemedy>;
+using Rows = ::testing::Types<CfmRs, CfmTs, Bc, Gail, ImInGail, GailEveryRemedy, GailWassersteinCritic,
+                              ImInGailEveryRemedy, GailReleased, ImInGailReleased>;
 TYPED_TEST_SUITE(EveryMethod, Rows);
 
 TYPED_TEST(EveryMethod, TheSameSeedGivesTheSameBytesAndAnotherSeedOthers) {
