@@ -111,6 +111,29 @@ run_imin(0 eval --top-speed --scenario intersection --expert "${WORK_DIR}/p_expe
 if(output MATCHES "\"rmse_pos_km\":0\\.0," OR NOT output MATCHES "\"cityflow_cap\":false")
   message(FATAL_ERROR "the top-speed policy without the cap: ${output}")
 endif()
+# The paper's training (train --protocol paper): teacher forced, gamma 0, D once then frozen, an update per 50 s
+# window after a whole first episode, --iterations counting episodes (2 episodes of 120 s: 1 + 2 windows), each
+# episode's last checkpoint tested as released; ImIn-GAIL as the released variant. train.log records all of it.
+run_imin(0 train --method gail --scenario intersection --expert "${WORK_DIR}/p_expert" --protocol paper --iterations 2
+         --curve-every 1 --out "${WORK_DIR}/p_gail.imn")
+file(READ "${WORK_DIR}/p_gail.imn.train.log" log)
+foreach(line "protocol paper" "policy_teacher_forced yes" "gamma 0" "discriminator-rounds 1" "discriminator-steps 500"
+             "update-window 50" "iterations 3")
+  if(NOT log MATCHES "\n${line}\n")
+    message(FATAL_ERROR "train --protocol paper: train.log lacks '${line}': ${log}")
+  endif()
+endforeach()
+string(REGEX MATCHALL "\niteration [0-9]+ [^\n]*curve_rmse_pos_km" curves "${log}")
+list(LENGTH curves curve_count)
+if(NOT curve_count EQUAL 2 OR NOT log MATCHES "\niteration 1 [^\n]*kl 0 ")
+  message(FATAL_ERROR "train --protocol paper: ${curve_count} curve points (expected the two episodes' ends), or an update in episode 0: ${log}")
+endif()
+run_imin(0 train --method imin-gail --scenario intersection --expert "${WORK_DIR}/p_expert" --protocol paper
+         --iterations 2 --out "${WORK_DIR}/p_imin.imn")
+file(READ "${WORK_DIR}/p_imin.imn.train.log" log)
+if(NOT log MATCHES "\nreleased-variant 1\n" OR NOT log MATCHES "\nindnet-rounds 1\n")
+  message(FATAL_ERROR "train --protocol paper, imin-gail: ${log}")
+endif()
 # The strict protocol's output is unchanged by it: no protocol fields.
 run_imin(0 eval --model "${WORK_DIR}/policy.imn" --scenario ring --expert "${WORK_DIR}/self" --json)
 if(output MATCHES "protocol")
