@@ -262,15 +262,17 @@ void train(const CLI::App& command, TrainOptions o) {
     curve.dense = value_or_throw(read_expert_csv(dense, prepared.model));
     curve.rule.from_first_step = o.expert_from_first_step;
     curve.every = o.curve_every;
-    if (o.protocol == "paper" && kind.trains == learner::Trains::policy) {
-      // The released test of each checkpoint (what the released code's test_all_iters does, on the test expert
-      // in its practice): capped, not teacher forced, a draw of seed 500, over its episode.
+    if (o.protocol == "paper") {
+      // The released test of each checkpoint (what the released code's test_all_iters does, and CFM-RS's choice of
+      // its draw, on the test expert in its practice): capped, not teacher forced, a draw of seed 500, over its
+      // episode; the policy driver, or the calibration's Krauss model.
       RunSpec tested = spec;
       tested.policy_teacher_forced = false;
       tested.cityflow_cap = true;
       tested.duration_s = std::max(spec.duration_s, static_cast<double>(o.curve_episode_s));
+      if (kind.trains == learner::Trains::krauss) tested.driver = "krauss1998";
       curve_model = value_or_throw(prepare_run(tested)).model;
-      curve_model.driver = kernel::DriverKind::policy;
+      if (kind.trains == learner::Trains::policy) curve_model.driver = kernel::DriverKind::policy;
       curve.released = true;
       if (episodic) {
         curve.episode_iterations = static_cast<std::uint64_t>(paper_iterations(2, spec.duration_s, window_s) -
@@ -340,8 +342,9 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   command
       ->add_option("--curve-episode", o->curve_episode_s,
-                   "--protocol paper: the curve is the released test of each checkpoint (capped, a Beta draw of seed "
-                   "500, the released metrics over this many seconds); curve_strict_rmse_pos_km beside it")
+                   "--protocol paper: the curve is the released test of each checkpoint, or of each calibration draw "
+                   "(capped, a Beta draw of seed 500, the released metrics over this many seconds); "
+                   "curve_strict_rmse_pos_km beside it")
       ->check(CLI::Range(1, 1000000))
       ->default_str("500");
   command->add_flag("--expert-from-first-step", o->expert_from_first_step,

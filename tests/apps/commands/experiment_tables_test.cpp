@@ -157,10 +157,15 @@ TEST(ExperimentPlan, ThePaperProtocolAddsItsTableAndKeepsTheStrictRunsAsTheyAre)
       EXPECT_NE(train.find("--out " + folder + "/model.imn"), std::string::npos) << train;
       EXPECT_EQ(train.find("--discriminator-epochs"), std::string::npos) << train;
       EXPECT_EQ(train.find("--policy-stop-lines"), std::string::npos) << train;
-    } else if (r.method != "oracle") {
+    } else if (r.method != "oracle") {  // Table 2's training, with the released test of each epoch or draw
       GridRun same = r;
       same.table = "table2";
-      EXPECT_EQ(train, joined(train_arguments(same, budget, folder, r.expert.folder())));
+      std::string expected = joined(train_arguments(same, budget, folder, r.expert.folder()));
+      const std::string curve = "--protocol paper --curve-every 1 --curve-episode " +
+                                std::to_string(r.expert.dataset->released_episode_s) + " " +
+                                (r.expert.dataset->from_first_step ? "--expert-from-first-step " : "");
+      expected.insert(expected.find("--out "), curve);
+      EXPECT_EQ(train, expected);
     }
   }
   EXPECT_EQ(top, 4u);

@@ -259,10 +259,16 @@ std::vector<std::string> train_arguments(const Run& run, const Budget& budget, c
   IMIN_ASSERT(run.kind != nullptr && run.kind->name == run.method, "a method's run carries its row");
   const Dataset& d = *run.expert.dataset;
   if (run.table == kPaperTable && !learner::has_option(*run.kind, "gamma")) {
-    // BC and the calibrations train as they do in Table 2 (the released code caps them at test time only).
+    // BC and the calibrations train as they do in Table 2 (the released code caps them at test time only), each
+    // epoch or draw tested as released for the released selection (--protocol paper changes only that curve).
     Run strict = run;
     strict.table = "table2";
-    return train_arguments(strict, budget, run_folder, expert_folder);
+    std::vector<std::string> args = train_arguments(strict, budget, run_folder, expert_folder);
+    const auto out = std::find(args.begin(), args.end(), "--out");
+    args.insert(out,
+                {"--protocol", "paper", "--curve-every", "1", "--curve-episode", std::to_string(d.released_episode_s)});
+    if (d.from_first_step) args.insert(std::find(args.begin(), args.end(), "--out"), "--expert-from-first-step");
+    return args;
   }
   std::vector<std::string> args = {"train",
                                    "--method",
