@@ -128,6 +128,13 @@ list(LENGTH curves curve_count)
 if(NOT curve_count EQUAL 2 OR NOT log MATCHES "\niteration 1 [^\n]*kl 0 ")
   message(FATAL_ERROR "train --protocol paper: ${curve_count} curve points (expected the two episodes' ends), or an update in episode 0: ${log}")
 endif()
+# Each element can be taken out: --policy-teacher-forced=false lets the policy drive in the paper's training.
+run_imin(0 train --method gail --scenario intersection --expert "${WORK_DIR}/p_expert" --protocol paper --iterations 2
+         --policy-teacher-forced=false --out "${WORK_DIR}/p_free.imn")
+file(READ "${WORK_DIR}/p_free.imn.train.log" log)
+if(log MATCHES "policy_teacher_forced" OR NOT log MATCHES "\nprotocol paper\n")
+  message(FATAL_ERROR "train --protocol paper --policy-teacher-forced=false: ${log}")
+endif()
 run_imin(0 train --method imin-gail --scenario intersection --expert "${WORK_DIR}/p_expert" --protocol paper
          --iterations 2 --out "${WORK_DIR}/p_imin.imn")
 file(READ "${WORK_DIR}/p_imin.imn.train.log" log)

@@ -63,9 +63,9 @@ int paper_iterations(int episodes, double duration_s, int window_s) {
 // that --iterations counts episodes (paper_iterations). BC and the calibrations train as they always do (the
 // released test caps them, not their training).
 std::vector<std::pair<std::string, double>> paper_training(const learner::MethodKind& kind, TrainOptions& o,
-                                                           bool iterations_given) {
+                                                           bool iterations_given, bool teacher_forcing_given) {
   if (o.protocol != "paper" || !learner::has_option(kind, "gamma")) return {};
-  o.spec.policy_teacher_forced = true;
+  if (!teacher_forcing_given) o.spec.policy_teacher_forced = true;  // --policy-teacher-forced=false keeps it off
   if (!iterations_given) o.iterations = 30;
   // Names a method lacks are skipped: GAIL takes the discriminator-*, ImIn-GAIL the indnet-* (its InDNet
   // pretrained and frozen the same way; the released ImIn variant's autoencoder on [s, a, s, a, dt] rows is not
@@ -172,7 +172,8 @@ learner::RunnerHooks hooks() {
 
 void train(const CLI::App& command, TrainOptions o) {
   const learner::MethodKind& kind = checked_kind(o);
-  const std::vector<std::pair<std::string, double>> preset = paper_training(kind, o, command.count("--iterations") > 0);
+  const std::vector<std::pair<std::string, double>> preset =
+      paper_training(kind, o, command.count("--iterations") > 0, command.count("--policy-teacher-forced") > 0);
   install_interruption_handlers();
   const std::string expert_path = (std::filesystem::path(o.expert) / (o.expert_points + ".csv")).string();
   // The policy's model: the scenario with the policy driver (the network is given per run); the model covers the
