@@ -287,6 +287,11 @@ add_test(NAME cli.export_and_policy_driver
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_and_policy
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/export_and_policy.cmake)
 set_tests_properties(cli.export_and_policy_driver PROPERTIES LABELS cli)
+add_test(NAME cli.committed_models_evaluate_to_their_results
+         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/committed_models
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/committed_models.cmake)
+set_tests_properties(cli.committed_models_evaluate_to_their_results PROPERTIES LABELS cli)
 add_test(NAME cli.eval_scores_a_policy_against_an_expert
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_POLICY=$<TARGET_FILE:make_test_policy>
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/eval_command
