@@ -76,8 +76,8 @@ std::vector<std::string> rows_in_order(const json& table) {
   return rows;
 }
 
-std::string cell(const json& table, const std::string& dataset, const std::string& row, const char* metric) {
-  if (!table.contains(dataset) || !table[dataset].contains(row)) return "";
+std::string cell(const json& table, const std::string& dataset, const std::string& row, const std::string& metric) {
+  if (!table.contains(dataset) || !table[dataset].contains(row) || !table[dataset][row].contains(metric)) return "";
   return mean_std_text(table[dataset][row][metric]);
 }
 
@@ -323,13 +323,17 @@ std::string table1_markdown(const json& table1) {
   return out;
 }
 
-std::string table2_markdown(const json& table2) {
-  const std::vector<std::string> names = datasets_in_order(table2);
-  std::string out = header_for(names, {"time (s)", "pos (km)"}, "method");
-  for (const std::string& row : rows_in_plan_order(table2)) {
+namespace {
+
+// Each row's RMSE_time and RMSE_pos per dataset, followed by the paper's Table 2 cells of the row where it has any:
+// Table 2's layout, under either protocol.
+std::string rows_beside_paper(const json& table, const std::string& first) {
+  const std::vector<std::string> names = datasets_in_order(table);
+  std::string out = header_for(names, {"time (s)", "pos (km)"}, first);
+  for (const std::string& row : rows_in_plan_order(table)) {
     out += "| " + label(row) + " |";
     for (const std::string& d : names) {
-      out += " " + cell(table2, d, row, "rmse_time_s") + " | " + cell(table2, d, row, "rmse_pos_km") + " |";
+      out += " " + cell(table, d, row, "rmse_time_s") + " | " + cell(table, d, row, "rmse_pos_km") + " |";
     }
     out += "\n";
     bool any = false;
@@ -342,6 +346,14 @@ std::string table2_markdown(const json& table2) {
     }
     out += "\n";
   }
+  return out;
+}
+
+}  // namespace
+
+std::string table2_markdown(const json& table2) {
+  const std::vector<std::string> names = datasets_in_order(table2);
+  std::string out = rows_beside_paper(table2, "method");
   out += "\nRMSE of speed (m/s):\n\n" + header_for(names, {"speed (m/s)"}, "method");
   for (const std::string& row : rows_in_plan_order(table2)) {
     out += "| " + label(row) + " |";
@@ -518,37 +530,13 @@ std::string table_csv(const json& table) {
 namespace imin_app::experiment {
 namespace {
 
-// "0.123 ± 0.045", or "" where the table has no such cell.
-std::string paper_cell_text(const json& table, const std::string& dataset, const std::string& row,
-                            const std::string& metric) {
-  if (!table.contains(dataset) || !table[dataset].contains(row) || !table[dataset][row].contains(metric)) return "";
-  return mean_std_text(table[dataset][row][metric]);
-}
-
 std::string ratio_text(double a, double b) { return b > 0.0 ? fixed(a / b, 2) : "–"; }
 
 }  // namespace
 
 std::string paper_protocol_markdown(const json& paper, const json& table2) {
   const std::vector<std::string> names = datasets_in_order(paper);
-  std::string out = header_for(names, {"time (s)", "pos (km)"}, "method (paper's protocol)");
-  for (const std::string& row : rows_in_plan_order(paper)) {
-    out += "| " + label(row) + " |";
-    for (const std::string& d : names) {
-      out += " " + paper_cell_text(paper, d, row, "rmse_time_s") + " | " +
-             paper_cell_text(paper, d, row, "rmse_pos_km") + " |";
-    }
-    out += "\n";
-    bool any = false;
-    for (const std::string& d : names) any = any || paper_cell(find_dataset(d)->paper_table2, row) != nullptr;
-    if (!any) continue;
-    out += "| " + label(row) + ", paper |";
-    for (const std::string& d : names) {
-      const PaperCell* p = paper_cell(find_dataset(d)->paper_table2, row);
-      out += p != nullptr ? " " + fixed(p->time_s, 3) + " | " + fixed(p->pos_km, 3) + " |" : " | |";
-    }
-    out += "\n";
-  }
+  std::string out = rows_beside_paper(paper, "method (paper's protocol)");
   out +=
       "\nThe released metrics beside them: RMSE_time per vehicle on the released sparse rows (s); RMSE_pos with the "
       "road lengths in metres, as LA's roadnet_len.json has them; RMSE_pos and RMSE_time (per vehicle and lane) over "
@@ -558,7 +546,7 @@ std::string paper_protocol_markdown(const json& paper, const json& table2) {
     out += "| " + label(row) + " |";
     for (const std::string& d : names) {
       for (const char* metric : {"rmse_time_sparse_s", "rmse_pos_roads_in_m", "span_rmse_pos_km", "span_rmse_time_s"})
-        out += " " + paper_cell_text(paper, d, row, metric) + " |";
+        out += " " + cell(paper, d, row, metric) + " |";
     }
     out += "\n";
   }
@@ -566,9 +554,9 @@ std::string paper_protocol_markdown(const json& paper, const json& table2) {
   for (const std::string& d : names) {
     for (const std::string& row : rows_in_plan_order(paper)) {
       if (!paper[d][row].contains("selected_rmse_pos_km")) continue;
-      selected += "| " + dataset_label(d) + " | " + label(row) + " | " + paper_cell_text(paper, d, row, "rmse_pos_km") +
-                  " | " + paper_cell_text(paper, d, row, "selected_rmse_pos_km") + " | " +
-                  paper_cell_text(paper, d, row, "selected_iteration") + " |\n";
+      selected += "| " + dataset_label(d) + " | " + label(row) + " | " + cell(paper, d, row, "rmse_pos_km") + " | " +
+                  cell(paper, d, row, "selected_rmse_pos_km") + " | " + cell(paper, d, row, "selected_iteration") +
+                  " |\n";
     }
   }
   if (!selected.empty()) {
@@ -584,8 +572,7 @@ std::string paper_protocol_markdown(const json& paper, const json& table2) {
   for (const std::string& row : rows_in_plan_order(paper)) {
     out += "| " + label(row) + " |";
     for (const std::string& d : names) {
-      out += " " + paper_cell_text(paper, d, row, "strict_rmse_time_s") + " | " +
-             paper_cell_text(paper, d, row, "strict_rmse_pos_km") + " |";
+      out += " " + cell(paper, d, row, "strict_rmse_time_s") + " | " + cell(paper, d, row, "strict_rmse_pos_km") + " |";
     }
     out += "\n";
   }
