@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "learner/export/quantizer.hpp"
+#include "learner/export/quantization_check.hpp"
 #include "learner/nets/float_mlp.hpp"
 #include "nn/mlp.hpp"
 
@@ -72,7 +72,7 @@ BENCHMARK(BM_PolicyFloat32ReluHidden)->Arg(1000);
 
 void BM_PolicyInt16(benchmark::State& bench) {
   const auto batch = static_cast<std::uint32_t>(bench.range(0));
-  static const learner::QuantizedMlp q = learner::quantize(policy().mlp()).value();
+  static const learner::QuantizedMlp q = learner::quantize_over_its_box(policy().mlp()).value();
   const nn::MlpQ16 mlp = q.mlp();
   std::vector<std::int16_t> in(11u * batch), out(2u * batch), scratch(nn::scratch_elements(mlp, batch));
   for (std::size_t i = 0; i < in.size(); ++i) in[i] = static_cast<std::int16_t>(4 * (i % 997));

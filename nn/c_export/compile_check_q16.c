@@ -1,5 +1,5 @@
 /* Compiles the int16 kernel (imin_policy_q16.c) as itself, C99 with every warning an error, in every build (the
-   host's and the Cortex-M4's), with the softplus tables its Beta mean reads. tests/nn/c_export_test.cpp checks
+   host's and the embedded cores'), with the softplus tables its Beta mean reads. tests/nn/c_export_test.cpp checks
    what it computes against nn/. */
 #include <stdint.h>
 
@@ -12,7 +12,8 @@ static const int16_t imin_policy_step_softplus[256] = {0};
 int32_t imin_c_export_check_q16(const int16_t* x) {
   const int16_t w[2] = {1, 2};
   const int32_t b[1] = {0};
+  const int32_t m[1] = {1 << 30};
   int16_t y[1];
-  imin_policy_dense(w, b, 2, 1, 12, 0, 0, 1, x, y);
-  return imin_policy_beta_mean_q15(y[0], x[1]);
+  imin_policy_dense(w, b, m, 42, 2, 1, 1, 0, 0, 12, x, y);
+  return imin_policy_beta_mean_q15(y[0], x[1], 12);
 }

@@ -72,8 +72,10 @@ const std::int16_t* activation_table_q12(Activation kind) {
   return nullptr;
 }
 
-std::int16_t to_q12(float x) {
-  const float scaled = std::floor(x * 4096.0f + 0.5f);
+std::int16_t to_q12(float x) { return to_fixed(x, kActivationFracBits); }
+
+std::int16_t to_fixed(float x, int frac_bits) {
+  const float scaled = std::floor(x * static_cast<float>(std::int32_t{1} << frac_bits) + 0.5f);
   if (!(scaled < 32767.0f)) return 32767;
   if (!(scaled > -32768.0f)) return -32768;
   return static_cast<std::int16_t>(scaled);
@@ -93,6 +95,21 @@ std::int16_t activate_q12(Activation kind, std::int16_t x) {
       return interpolate(kSoftplusQ12, x);
   }
   return x;
+}
+
+std::int32_t activation_output_bound(Activation kind) {
+  return kind == Activation::tanh || kind == Activation::sigmoid ? 4096 : 32768;
+}
+
+std::int16_t activate_fixed(Activation kind, std::int16_t x, int frac_bits) {
+  if (kind != Activation::softplus || frac_bits == kActivationFracBits) return activate_q12(kind, x);
+  // softplus with p < 12 fractional bits: the table's domain [-8, 8) is [-2^(p+3), 2^(p+3)) here.
+  const std::int32_t eight = std::int32_t{8} << frac_bits;
+  if (x >= eight) return x;
+  if (x < -eight) return 0;
+  const int up = kActivationFracBits - frac_bits;
+  const std::int32_t t = interpolate(kSoftplusQ12, static_cast<std::int16_t>(static_cast<std::int32_t>(x) << up));
+  return static_cast<std::int16_t>((t + (std::int32_t{1} << (up - 1))) >> up);
 }
 
 }  // namespace nn

@@ -12,9 +12,10 @@ BetaParams beta_head(float z0, float z1) {
   return p;
 }
 
-std::int32_t beta_mean_q15(std::int16_t z0, std::int16_t z1) {
-  const std::int32_t alpha = 4096 + activate_q12(Activation::softplus, z0);
-  const std::int32_t beta = 4096 + activate_q12(Activation::softplus, z1);
+std::int32_t beta_mean_q15(std::int16_t z0, std::int16_t z1, int frac_bits) {
+  const std::int32_t one = std::int32_t{1} << frac_bits;
+  const std::int32_t alpha = one + activate_fixed(Activation::softplus, z0, frac_bits);
+  const std::int32_t beta = one + activate_fixed(Activation::softplus, z1, frac_bits);
   return static_cast<std::int32_t>((static_cast<std::int64_t>(alpha) << 15) / (alpha + beta));
 }
 

@@ -38,7 +38,6 @@ void dense(const DenseF32& layer, const float* in, std::uint32_t batch, float* o
 }
 
 void dense(const DenseQ16& layer, const std::int16_t* in, std::uint32_t batch, std::int16_t* out) {
-  const std::int32_t half = layer.weight_frac_bits == 0 ? 0 : (std::int32_t{1} << (layer.weight_frac_bits - 1));
   for (std::uint32_t r = 0; r < batch; ++r) {
     const std::int16_t* x = in + static_cast<std::size_t>(r) * layer.inputs;
     std::int16_t* y = out + static_cast<std::size_t>(r) * layer.outputs;
@@ -46,10 +45,8 @@ void dense(const DenseQ16& layer, const std::int16_t* in, std::uint32_t batch, s
       const std::int16_t* w = layer.weights + static_cast<std::size_t>(o) * layer.inputs;
       std::int32_t acc = layer.bias[o];
       for (std::uint32_t i = 0; i < layer.inputs; ++i) acc += static_cast<std::int32_t>(w[i]) * x[i];
-      std::int32_t scaled = (acc + half) >> layer.weight_frac_bits;  // arithmetic shift (C++20)
-      if (scaled > 32767) scaled = 32767;
-      if (scaled < -32768) scaled = -32768;
-      y[o] = activate_q12(layer.activation, static_cast<std::int16_t>(scaled));
+      const std::int16_t pre = requantize(acc, layer.multiplier[o], layer.shift);
+      y[o] = activate_fixed(layer.activation, pre, layer.output_frac_bits);
     }
   }
 }
@@ -80,10 +77,14 @@ void forward_reference(const MlpF32& mlp, const float* input, std::uint32_t batc
 
 bool simd_level_available(SimdLevel level) {
   switch (level) {
-    case SimdLevel::scalar: return true;
-    case SimdLevel::sse2: return detail::kHasX86Kernels;
-    case SimdLevel::avx2: return detail::kHasX86Kernels && detail::processor_has_avx2();
-    case SimdLevel::avx512: return detail::kHasX86Kernels && detail::processor_has_avx512f();
+    case SimdLevel::scalar:
+      return true;
+    case SimdLevel::sse2:
+      return detail::kHasX86Kernels;
+    case SimdLevel::avx2:
+      return detail::kHasX86Kernels && detail::processor_has_avx2();
+    case SimdLevel::avx512:
+      return detail::kHasX86Kernels && detail::processor_has_avx512f();
   }
   return false;
 }
@@ -92,7 +93,7 @@ SimdLevel best_simd_level() {
   static const SimdLevel best = simd_level_available(SimdLevel::avx512) ? SimdLevel::avx512
                                 : simd_level_available(SimdLevel::avx2) ? SimdLevel::avx2
                                 : simd_level_available(SimdLevel::sse2) ? SimdLevel::sse2
-                                                                         : SimdLevel::scalar;
+                                                                        : SimdLevel::scalar;
   return best;
 }
 
@@ -101,10 +102,17 @@ void forward_at(SimdLevel level, const MlpF32& mlp, const float* input, std::uin
   if (batch == 0 || mlp.layer_count == 0) return;
   if (!simd_level_available(level)) level = SimdLevel::scalar;
   switch (level) {
-    case SimdLevel::sse2: detail::forward_sse2(mlp, input, batch, output, scratch); return;
-    case SimdLevel::avx2: detail::forward_avx2(mlp, input, batch, output, scratch); return;
-    case SimdLevel::avx512: detail::forward_avx512(mlp, input, batch, output, scratch); return;
-    case SimdLevel::scalar: break;
+    case SimdLevel::sse2:
+      detail::forward_sse2(mlp, input, batch, output, scratch);
+      return;
+    case SimdLevel::avx2:
+      detail::forward_avx2(mlp, input, batch, output, scratch);
+      return;
+    case SimdLevel::avx512:
+      detail::forward_avx512(mlp, input, batch, output, scratch);
+      return;
+    case SimdLevel::scalar:
+      break;
   }
   forward_reference(mlp, input, batch, output, scratch);
 }
@@ -127,7 +135,8 @@ MlpF32 with_weights_by_input(const MlpF32& mlp, float* storage, DenseF32* layers
     const DenseF32& from = mlp.layers[k];
     for (std::uint32_t o = 0; o < from.outputs; ++o) {
       for (std::uint32_t i = 0; i < from.inputs; ++i) {
-        next[static_cast<std::size_t>(i) * from.outputs + o] = from.weights[static_cast<std::size_t>(o) * from.inputs + i];
+        next[static_cast<std::size_t>(i) * from.outputs + o] =
+            from.weights[static_cast<std::size_t>(o) * from.inputs + i];
       }
     }
     layers[k] = from;
@@ -142,15 +151,22 @@ void forward(const MlpQ16& mlp, const std::int16_t* input, std::uint32_t batch, 
   run(mlp, input, batch, output, scratch);
 }
 
-std::int64_t worst_case_accumulator(const DenseQ16& layer) {
+std::int16_t requantize(std::int32_t acc, std::int32_t multiplier, int shift) {
+  const std::int64_t product = static_cast<std::int64_t>(acc) * multiplier + (std::int64_t{1} << (shift - 1));
+  const std::int64_t scaled = product >> shift;  // arithmetic shift (C++20): the floor
+  if (scaled > 32767) return 32767;
+  if (scaled < -32768) return -32768;
+  return static_cast<std::int16_t>(scaled);
+}
+
+std::int64_t worst_case_accumulator(const DenseQ16& layer, std::int32_t input_bound) {
   std::int64_t worst = 0;
   for (std::uint32_t o = 0; o < layer.outputs; ++o) {
     std::int64_t sum = layer.bias[o] < 0 ? -static_cast<std::int64_t>(layer.bias[o]) : layer.bias[o];
     for (std::uint32_t i = 0; i < layer.inputs; ++i) {
       const std::int64_t w = layer.weights[static_cast<std::size_t>(o) * layer.inputs + i];
-      sum += (w < 0 ? -w : w) * 32768;
+      sum += (w < 0 ? -w : w) * input_bound;
     }
-    sum += layer.weight_frac_bits == 0 ? 0 : (std::int64_t{1} << (layer.weight_frac_bits - 1));
     if (sum > worst) worst = sum;
   }
   return worst;

@@ -37,40 +37,52 @@ std::size_t weight_bytes(NumberFormat format, std::uint32_t inputs, std::uint32_
   const std::size_t element = format == NumberFormat::float32 ? 4 : 2;
   return padded(element * inputs * outputs);
 }
-std::size_t bias_bytes(std::uint32_t outputs) { return 4u * outputs; }  // f32 or i32
+// Biases (f32 or i32), and for int16 the requantisation multipliers (i32).
+std::size_t bias_bytes(NumberFormat format, std::uint32_t outputs) {
+  return (format == NumberFormat::float32 ? 4u : 8u) * outputs;
+}
+std::uint16_t version_of(NumberFormat format) {
+  return format == NumberFormat::float32 ? kModelFormatVersion : kModelFormatVersionQ16;
+}
 
 template <class Layer>
 std::size_t file_bytes(NumberFormat format, const Layer* layers, std::uint32_t count) {
   std::size_t bytes = kHeaderBytes + kLayerBytes * count + kCrcBytes;
   for (std::uint32_t k = 0; k < count; ++k) {
-    bytes += weight_bytes(format, layers[k].inputs, layers[k].outputs) + bias_bytes(layers[k].outputs);
+    bytes += weight_bytes(format, layers[k].inputs, layers[k].outputs) + bias_bytes(format, layers[k].outputs);
   }
   return bytes;
 }
 
 void write_header(std::uint8_t* out, NumberFormat format, std::uint32_t count, float scale) {
   std::memcpy(out, kMagic, 4);
-  out[4] = static_cast<std::uint8_t>(kModelFormatVersion & 0xFF);
-  out[5] = static_cast<std::uint8_t>(kModelFormatVersion >> 8);
+  out[4] = static_cast<std::uint8_t>(version_of(format) & 0xFF);
+  out[5] = static_cast<std::uint8_t>(version_of(format) >> 8);
   out[6] = static_cast<std::uint8_t>(format);
   out[7] = static_cast<std::uint8_t>(count);
   put_u32(out + 8, float_bits(scale));
 }
 
-void write_layer_record(std::uint8_t* p, std::uint32_t inputs, std::uint32_t outputs, Activation activation,
-                        std::uint8_t frac_bits) {
-  put_u32(p, inputs);
-  put_u32(p + 4, outputs);
-  p[8] = static_cast<std::uint8_t>(activation);
-  p[9] = frac_bits;
-  p[10] = 0;
-  p[11] = 0;
+// A layer record: shape and activation, then 3 zero bytes (float32) or the input and output fractional bits and
+// the requantising shift (int16).
+void write_layer_record(std::uint8_t* p, const DenseF32& layer) {
+  put_u32(p, layer.inputs);
+  put_u32(p + 4, layer.outputs);
+  p[8] = static_cast<std::uint8_t>(layer.activation);
+  p[9] = p[10] = p[11] = 0;
+}
+void write_layer_record(std::uint8_t* p, const DenseQ16& layer) {
+  put_u32(p, layer.inputs);
+  put_u32(p + 4, layer.outputs);
+  p[8] = static_cast<std::uint8_t>(layer.activation);
+  p[9] = layer.input_frac_bits;
+  p[10] = layer.output_frac_bits;
+  p[11] = layer.shift;
 }
 
 // Writes `format` with up to three numbers into error->message, truncating at its size. Only the two
 // conversions the reasons use, "%lu" and "%08lx": the C library's snprintf would link a heap on newlib-nano.
-void refuse(ModelError* error, const char* format, unsigned long a = 0, unsigned long b = 0,
-            unsigned long c = 0) {
+void refuse(ModelError* error, const char* format, unsigned long a = 0, unsigned long b = 0, unsigned long c = 0) {
   if (error == nullptr) return;
   const unsigned long values[3] = {a, b, c};
   int next = 0;
@@ -105,7 +117,9 @@ std::uint32_t crc32(const std::uint8_t* bytes, std::size_t size) {
   return crc ^ 0xFFFFFFFFu;
 }
 
-std::size_t model_file_bytes(const MlpF32& mlp) { return file_bytes(NumberFormat::float32, mlp.layers, mlp.layer_count); }
+std::size_t model_file_bytes(const MlpF32& mlp) {
+  return file_bytes(NumberFormat::float32, mlp.layers, mlp.layer_count);
+}
 std::size_t model_file_bytes(const MlpQ16& mlp) { return file_bytes(NumberFormat::q16, mlp.layers, mlp.layer_count); }
 
 namespace {
@@ -118,8 +132,10 @@ void put_weight(std::uint8_t* p, std::int16_t w) {
 }
 void put_bias(std::uint8_t* p, float b) { put_u32(p, float_bits(b)); }
 void put_bias(std::uint8_t* p, std::int32_t b) { put_u32(p, static_cast<std::uint32_t>(b)); }
-std::uint8_t frac_bits_of(const DenseF32&) { return 0; }
-std::uint8_t frac_bits_of(const DenseQ16& layer) { return layer.weight_frac_bits; }
+void put_multipliers(std::uint8_t*, const DenseF32&) {}
+void put_multipliers(std::uint8_t* p, const DenseQ16& layer) {
+  for (std::uint32_t o = 0; o < layer.outputs; ++o) put_u32(p + 4 * o, static_cast<std::uint32_t>(layer.multiplier[o]));
+}
 
 // Both number formats: header, layer records, each layer's weights then biases (padded), CRC.
 template <class Mlp>
@@ -131,8 +147,7 @@ std::size_t write_any(NumberFormat format, const Mlp& mlp, float output_scale, s
   write_header(out, format, mlp.layer_count, output_scale);
   std::uint8_t* p = out + kHeaderBytes;
   for (std::uint32_t k = 0; k < mlp.layer_count; ++k, p += kLayerBytes) {
-    write_layer_record(p, mlp.layers[k].inputs, mlp.layers[k].outputs, mlp.layers[k].activation,
-                       frac_bits_of(mlp.layers[k]));
+    write_layer_record(p, mlp.layers[k]);
   }
   const std::size_t element = format == NumberFormat::float32 ? 4 : 2;
   for (std::uint32_t k = 0; k < mlp.layer_count; ++k) {
@@ -142,7 +157,8 @@ std::size_t write_any(NumberFormat format, const Mlp& mlp, float output_scale, s
     }
     p += weight_bytes(format, layer.inputs, layer.outputs);
     for (std::uint32_t o = 0; o < layer.outputs; ++o) put_bias(p + 4 * o, layer.bias[o]);
-    p += bias_bytes(layer.outputs);
+    put_multipliers(p + 4 * layer.outputs, layer);
+    p += bias_bytes(format, layer.outputs);
   }
   put_u32(p, crc32(out, static_cast<std::size_t>(p - out)));
   return total;
@@ -160,6 +176,35 @@ std::size_t write_model(const MlpQ16& mlp, float output_scale, std::uint8_t* out
 
 namespace {
 
+// Checks an int16 layer record's formats: fractional bits 0..15 that chain from the layer before, the tables'
+// formats (tanh and sigmoid 12, softplus at most 12) and a shift of kMinRequantShift..kMaxRequantShift.
+bool check_q16_record(const std::uint8_t* r, std::uint32_t k, ModelError* error) {
+  const auto activation = static_cast<Activation>(r[8]);
+  if (r[9] > 15 || r[10] > 15) {
+    refuse(error, "layer %lu: %lu input and %lu output fractional bits, expected 0 to 15", k, r[9], r[10]);
+    return false;
+  }
+  if (k > 0 && r[9] != (r - kLayerBytes)[10]) {
+    refuse(error, "layer %lu: %lu input fractional bits, expected %lu (the output format of the layer before)", k, r[9],
+           (r - kLayerBytes)[10]);
+    return false;
+  }
+  const bool tabled = activation == Activation::tanh || activation == Activation::sigmoid;
+  if ((tabled && r[10] != kActivationFracBits) || (activation == Activation::softplus && r[10] > kActivationFracBits)) {
+    refuse(error,
+           "layer %lu: %lu output fractional bits for activation %lu, expected 12 (tanh 2, sigmoid 3) or at "
+           "most 12 (softplus 4)",
+           k, r[10], r[8]);
+    return false;
+  }
+  static_assert(kMinRequantShift == 33 && kMaxRequantShift == 62, "the message below names the range");
+  if (r[11] < kMinRequantShift || r[11] > kMaxRequantShift) {
+    refuse(error, "layer %lu: requantising shift %lu, expected 33 to 62", k, r[11]);
+    return false;
+  }
+  return true;
+}
+
 // Checks the header and the layer records; on success stores the expected total file size.
 bool check_structure(const std::uint8_t* bytes, std::size_t size, std::size_t* total, ModelError* error) {
   if (size < kHeaderBytes + kCrcBytes) {
@@ -171,8 +216,9 @@ bool check_structure(const std::uint8_t* bytes, std::size_t size, std::size_t* t
     return false;
   }
   const unsigned version = static_cast<unsigned>(bytes[4]) | (static_cast<unsigned>(bytes[5]) << 8);
-  if (version != kModelFormatVersion) {
-    refuse(error, "format version %lu, expected %lu", version, kModelFormatVersion);
+  if (version != kModelFormatVersion && version != kModelFormatVersionQ16) {
+    refuse(error, "format version %lu, expected %lu (float32) or %lu (int16)", version, kModelFormatVersion,
+           kModelFormatVersionQ16);
     return false;
   }
   if (bytes[6] > 1) {
@@ -180,6 +226,15 @@ bool check_structure(const std::uint8_t* bytes, std::size_t size, std::size_t* t
     return false;
   }
   const auto format = static_cast<NumberFormat>(bytes[6]);
+  if (version != version_of(format)) {
+    refuse(error,
+           format == NumberFormat::q16
+               ? "an int16 model of format version %lu (Q3.12 everywhere, before per-layer formats), expected %lu: "
+                 "export it again from its float32 model"
+               : "a float32 model of format version %lu, expected %lu",
+           version, version_of(format));
+    return false;
+  }
   const std::uint32_t count = bytes[7];
   if (count == 0 || count > kMaxLayers) {
     refuse(error, "%lu layers, expected 1 to %lu", count, kMaxLayers);
@@ -208,15 +263,12 @@ bool check_structure(const std::uint8_t* bytes, std::size_t size, std::size_t* t
       refuse(error, "layer %lu: activation %lu, expected 0 to 4", k, r[8]);
       return false;
     }
-    if (r[9] > 15 || (format == NumberFormat::float32 && r[9] != 0)) {
-      refuse(error, "layer %lu: %lu weight fractional bits, expected 0 to 15 (0 for float32)", k, r[9]);
-      return false;
-    }
-    if (r[10] != 0 || r[11] != 0) {
+    if (format == NumberFormat::float32 && (r[9] != 0 || r[10] != 0 || r[11] != 0)) {
       refuse(error, "layer %lu: reserved bytes are not zero", k);
       return false;
     }
-    expected += weight_bytes(format, inputs, outputs) + bias_bytes(outputs);
+    if (format == NumberFormat::q16 && !check_q16_record(r, k, error)) return false;
+    expected += weight_bytes(format, inputs, outputs) + bias_bytes(format, outputs);
   }
   if (size != expected) {
     refuse(error, size < expected ? "truncated: %lu bytes, expected %lu" : "%lu bytes, expected %lu (trailing bytes)",
@@ -264,18 +316,36 @@ bool read_model(const std::uint8_t* bytes, std::size_t size, void* storage, std:
     const auto activation = static_cast<Activation>(r[8]);
     const std::size_t wbytes = weight_bytes(format, inputs, outputs);
     if (format == NumberFormat::float32) {
-      model->f32[k] = {inputs, outputs, reinterpret_cast<const float*>(out), reinterpret_cast<const float*>(out + wbytes),
-                       activation};
+      model->f32[k] = {inputs, outputs, reinterpret_cast<const float*>(out),
+                       reinterpret_cast<const float*>(out + wbytes), activation};
     } else {
-      model->q16[k] = {inputs, outputs, reinterpret_cast<const std::int16_t*>(out),
-                       reinterpret_cast<const std::int32_t*>(out + wbytes), r[9], activation};
-      if (worst_case_accumulator(model->q16[k]) >= (std::int64_t{1} << 31)) {
+      const auto* multiplier = reinterpret_cast<const std::int32_t*>(out + wbytes + 4u * outputs);
+      model->q16[k] = {inputs,
+                       outputs,
+                       reinterpret_cast<const std::int16_t*>(out),
+                       reinterpret_cast<const std::int32_t*>(out + wbytes),
+                       multiplier,
+                       r[11],
+                       r[9],
+                       r[10],
+                       activation};
+      for (std::uint32_t o = 0; o < outputs; ++o) {
+        if (multiplier[o] <= 0) {
+          refuse(error, "layer %lu: output %lu has requantisation multiplier %lu, expected 1 to 2^31 - 1", k, o,
+                 static_cast<unsigned long>(static_cast<std::uint32_t>(multiplier[o])));
+          return false;
+        }
+      }
+      // Inputs of the first layer can be any int16; later ones are bounded by the activation before.
+      const std::int32_t bound = k == 0 ? 32768 : activation_output_bound(model->q16[k - 1].activation);
+      const std::int64_t worst = worst_case_accumulator(model->q16[k], bound);
+      if (worst >= (std::int64_t{1} << 31)) {
         refuse(error, "layer %lu: its int32 accumulator can overflow (worst case %lu), expected below 2^31", k,
-               static_cast<unsigned long>(worst_case_accumulator(model->q16[k])));
+               static_cast<unsigned long>(worst));
         return false;
       }
     }
-    out += wbytes + bias_bytes(outputs);
+    out += wbytes + bias_bytes(format, outputs);
   }
   return true;
 }

@@ -1,7 +1,7 @@
 # A policy or checkpoint whose network takes another number of inputs than the scenario's 11 policy features is
 # refused with one line naming the file: by `simulate --driver policy`, by `eval`, and by `train --resume` (GAIL and
-# BC checkpoints). A policy whose heads saturate Q3.12 is refused by `export --quantize int16` unless the user
-# raises --max-action-error.
+# BC checkpoints). A policy whose action int16 cannot hold within 0.01 is refused by `export --quantize int16`
+# unless the user raises --max-action-error.
 # Usage: cmake -DIMIN=... -DMAKE_PROBLEM_MODELS=... -DWORK_DIR=... -P problem_models.cmake
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -35,15 +35,22 @@ run_imin(1 train --method gail --scenario ring --expert "${w}/expert" --seed 1 -
 if(NOT output MATCHES "cross.imn.ckpt: the checkpoint is from bc training, not gail\n$")
   message(FATAL_ERROR "train --resume gail from a bc checkpoint: ${output}")
 endif()
-# A confident policy (heads beyond +-8) would lose its action in int16: refused, naming the error and the range.
-run_imin(1 export --model "${w}/confident.imn" --quantize int16 --format imn --out "${w}/confident_q16.imn")
-if(NOT output MATCHES "confident.imn: --quantize int16: the int16 action differs from the float32 action by up to 0\.0[0-9]+ \(of 1\) on the feature box, above --max-action-error 0.01; the output layer's pre-activations are bounded by [0-9.]+ there \(Q3.12 saturates at 8\)")
-  message(FATAL_ERROR "export of a saturating policy: ${output}")
+# A confident policy (heads beyond +-8) lost its action in Q3.12; with per-layer formats its heads get Q4.11 and it
+# exports within the default limit.
+run_imin(0 export --model "${w}/confident.imn" --quantize int16 --format imn --out "${w}/confident_q16.imn")
+if(NOT output MATCHES "layer 2: Q3.12 inputs, Q4.11 outputs" OR NOT output MATCHES "feature box: worst [0-9.]+e-0[5-9],")
+  message(FATAL_ERROR "export of a confident policy: ${output}")
 endif()
-if(EXISTS "${w}/confident_q16.imn")
+# A steep policy (heads reaching hundreds) would move its action by more than 0.01: refused, naming the error and
+# the format, and nothing is written.
+run_imin(1 export --model "${w}/steep.imn" --quantize int16 --format imn --out "${w}/steep_q16.imn")
+if(NOT output MATCHES "steep.imn: --quantize int16: the int16 action differs from the float32 action by up to 0\.0[0-9]+ \(of 1\) on the feature box, above --max-action-error 0.01; the output layer's pre-activations are bounded by [0-9.]+ there \(its format Q10.5\)")
+  message(FATAL_ERROR "export of a steep policy: ${output}")
+endif()
+if(EXISTS "${w}/steep_q16.imn")
   message(FATAL_ERROR "a refused export wrote its output")
 endif()
-run_imin(0 export --model "${w}/confident.imn" --quantize int16 --format imn --max-action-error 1 --out "${w}/confident_q16.imn")
+run_imin(0 export --model "${w}/steep.imn" --quantize int16 --format imn --max-action-error 1 --out "${w}/steep_q16.imn")
 if(NOT output MATCHES "action error of int16 against float32 over 2002 points of the feature box: worst ")
   message(FATAL_ERROR "export with a raised --max-action-error: ${output}")
 endif()

@@ -20,7 +20,7 @@
 #include "kernel/spec/scenario_catalog.hpp"
 #include "kernel/state_hash.hpp"
 #include "learner/data/expert_data.hpp"
-#include "learner/export/quantizer.hpp"
+#include "learner/export/quantization_check.hpp"
 #include "learner/methods/method_kind.hpp"
 #include "learner/nets/float_mlp.hpp"
 #include "learner/nets/trainable_mlp.hpp"
@@ -149,7 +149,7 @@ void policy_runs() {
   const kernel::PolicyInput sampled_f32{f32.model, true, 5};
   print("ring_policy_f32_sampled_300s", run(model, 300, nullptr, &sampled_f32));
   PolicyFile q16;
-  const learner::QuantizedMlp quantized = take(learner::quantize(policy.mlp()), "quantize");
+  const learner::QuantizedMlp quantized = take(learner::quantize_over_its_box(policy.mlp()), "quantize");
   read_policy(quantized.mlp(), &q16);
   const kernel::PolicyInput sampled_q16{q16.model, true, 5};
   print("ring_policy_q16_sampled_300s", run(model, 300, nullptr, &sampled_q16));
@@ -179,7 +179,7 @@ void gail_run() {
     print((name + "_weights").c_str(), method->weight_hash());
   }
   const learner::FloatMlp trained = learner::to_float_mlp(*method->policy());
-  const learner::QuantizedMlp quantized = take(learner::quantize(trained.mlp()), "quantize");
+  const learner::QuantizedMlp quantized = take(learner::quantize_over_its_box(trained.mlp()), "quantize");
   std::vector<std::uint8_t> bytes(nn::model_file_bytes(quantized.mlp()));
   nn::write_model(quantized.mlp(), 20.0f, bytes.data(), bytes.size());
   kernel::CanonicalHasher hasher;

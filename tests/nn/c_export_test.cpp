@@ -66,24 +66,38 @@ TEST(CExportQ16, TheDenseLayerIsNnsBitForBit) {
   Uniform r{11};
   constexpr std::uint32_t kIn = 11, kOut = 7;
   std::vector<std::int16_t> w(kIn * kOut), x(kIn);
-  std::vector<std::int32_t> bias(kOut), rounded(kOut);
+  std::vector<std::int32_t> bias(kOut), m(kOut);
   for (std::int16_t& v : w) v = static_cast<std::int16_t>(r() * 16000.0 - 8000.0);
   for (std::int32_t& v : bias) v = static_cast<std::int32_t>(r() * 4e6 - 2e6);
-  const std::uint8_t frac = 13;
-  for (std::uint32_t o = 0; o < kOut; ++o) rounded[o] = bias[o] + (1 << (frac - 1));
-  for (const nn::Activation kind : {nn::Activation::identity, nn::Activation::relu, nn::Activation::tanh}) {
-    const nn::DenseQ16 layer{kIn, kOut, w.data(), bias.data(), frac, kind};
-    const nn::MlpQ16 mlp{&layer, 1};
-    const Tables t(nn::Activation::tanh);
-    for (int trial = 0; trial < 200; ++trial) {
-      for (std::int16_t& v : x) v = static_cast<std::int16_t>(r() * 65535.0 - 32768.0);
-      std::int16_t expected[kOut], got[kOut];
-      std::vector<std::int16_t> scratch(nn::scratch_elements(mlp, 1) + 1);
-      nn::forward(mlp, x.data(), 1, expected, scratch.data());
-      const bool tabled = kind == nn::Activation::tanh;
-      q16::imin_policy_dense(w.data(), rounded.data(), kIn, kOut, frac, tabled ? t.base : nullptr,
-                             tabled ? t.step : nullptr, kind == nn::Activation::relu ? 1 : 0, x.data(), got);
-      for (std::uint32_t o = 0; o < kOut; ++o) ASSERT_EQ(got[o], expected[o]) << "trial " << trial << ", output " << o;
+  for (std::int32_t& v : m) v = static_cast<std::int32_t>(r() * 2147483000.0) + 1;
+  const Tables tanh_tables(nn::Activation::tanh), softplus(nn::Activation::softplus);
+  for (const int shift : {33, 45, 62}) {
+    for (const nn::Activation kind :
+         {nn::Activation::identity, nn::Activation::relu, nn::Activation::tanh, nn::Activation::softplus}) {
+      for (const int frac : {9, 12}) {
+        if (kind == nn::Activation::tanh && frac != 12) continue;
+        const nn::DenseQ16 layer{kIn,      kOut,
+                                 w.data(), bias.data(),
+                                 m.data(), static_cast<std::uint8_t>(shift),
+                                 12,       static_cast<std::uint8_t>(frac),
+                                 kind};
+        const nn::MlpQ16 mlp{&layer, 1};
+        const Tables& t = kind == nn::Activation::tanh ? tanh_tables : softplus;
+        const bool tabled = kind == nn::Activation::tanh || kind == nn::Activation::softplus;
+        const int code = kind == nn::Activation::relu ? 1 : kind == nn::Activation::tanh ? 2 : tabled ? 4 : 0;
+        for (int trial = 0; trial < 200; ++trial) {
+          for (std::int16_t& v : x) v = static_cast<std::int16_t>(r() * 65535.0 - 32768.0);
+          std::int16_t expected[kOut], got[kOut];
+          std::vector<std::int16_t> scratch(nn::scratch_elements(mlp, 1) + 1);
+          nn::forward(mlp, x.data(), 1, expected, scratch.data());
+          q16::imin_policy_dense(w.data(), bias.data(), m.data(), shift, kIn, kOut, code, tabled ? t.base : nullptr,
+                                 tabled ? t.step : nullptr, frac, x.data(), got);
+          for (std::uint32_t o = 0; o < kOut; ++o) {
+            ASSERT_EQ(got[o], expected[o]) << "shift " << shift << ", activation " << code << ", frac " << frac
+                                           << ", trial " << trial << ", output " << o;
+          }
+        }
+      }
     }
   }
 }
@@ -92,10 +106,13 @@ TEST(CExportQ16, TheBetaMeanIsNnsBetaMeanQ15) {
   const Tables t(nn::Activation::softplus);
   std::memcpy(q16::imin_policy_base_softplus, t.base, sizeof t.base);
   std::memcpy(q16::imin_policy_step_softplus, t.step, sizeof t.step);
-  for (int z0 = -32768; z0 <= 32767; z0 += 97) {
-    for (int z1 = -32768; z1 <= 32767; z1 += 89) {
-      const auto a = static_cast<std::int16_t>(z0), b = static_cast<std::int16_t>(z1);
-      ASSERT_EQ(q16::imin_policy_beta_mean_q15(a, b), nn::beta_mean_q15(a, b)) << z0 << ", " << z1;
+  for (const int frac : {6, 10, 12}) {
+    for (int z0 = -32768; z0 <= 32767; z0 += 97) {
+      for (int z1 = -32768; z1 <= 32767; z1 += 89) {
+        const auto a = static_cast<std::int16_t>(z0), b = static_cast<std::int16_t>(z1);
+        ASSERT_EQ(q16::imin_policy_beta_mean_q15(a, b, frac), nn::beta_mean_q15(a, b, frac))
+            << z0 << ", " << z1 << ", frac " << frac;
+      }
     }
   }
 }

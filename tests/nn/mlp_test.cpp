@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "nn/beta_head.hpp"
@@ -54,18 +54,24 @@ FloatNet policy_net(std::uint64_t seed) {
 
 double act_double(nn::Activation kind, double x) {
   switch (kind) {
-    case nn::Activation::identity: return x;
-    case nn::Activation::relu: return x > 0 ? x : 0;
-    case nn::Activation::tanh: return std::tanh(x);
-    case nn::Activation::sigmoid: return 1 / (1 + std::exp(-x));
-    case nn::Activation::softplus: return std::log1p(std::exp(-std::fabs(x))) + std::fmax(x, 0.0);
+    case nn::Activation::identity:
+      return x;
+    case nn::Activation::relu:
+      return x > 0 ? x : 0;
+    case nn::Activation::tanh:
+      return std::tanh(x);
+    case nn::Activation::sigmoid:
+      return 1 / (1 + std::exp(-x));
+    case nn::Activation::softplus:
+      return std::log1p(std::exp(-std::fabs(x))) + std::fmax(x, 0.0);
   }
   return x;
 }
 
 // The naive double evaluation of `net`; `magnitude` receives, per output, |b| + sum |w h| of the last layer (the
 // size of the terms whose sum the output is).
-std::vector<double> naive_double(const FloatNet& net, const std::vector<double>& input, std::vector<double>* magnitude) {
+std::vector<double> naive_double(const FloatNet& net, const std::vector<double>& input,
+                                 std::vector<double>* magnitude) {
   std::vector<double> x = input;
   for (const nn::DenseF32& layer : net.layers) {
     std::vector<double> y(layer.outputs);
@@ -108,8 +114,8 @@ TEST(MlpF32, MatchesANaiveDoubleEvaluation) {
       worst_plain = std::max(worst_plain, error / std::fabs(expected[o]));
     }
   }
-  std::printf("float32 vs double: worst error %.2e relative to the terms summed, %.2e relative to the output\n",
-              worst, worst_plain);
+  std::printf("float32 vs double: worst error %.2e relative to the terms summed, %.2e relative to the output\n", worst,
+              worst_plain);
   EXPECT_LT(worst, 1e-6);
 }
 
@@ -214,7 +220,8 @@ TEST(MlpF32, EverySimdLevelGivesTheReferenceBits) {
 // every binade, NaN, infinities and signed zeros, on every level.
 TEST(MlpF32, ActivationsInLanesAreTheScalarOnes) {
   std::vector<float> in;
-  for (std::uint64_t b = 0; b < 0x100000000ull; b += 4099) in.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(b)));
+  for (std::uint64_t b = 0; b < 0x100000000ull; b += 4099)
+    in.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(b)));
   for (const float v : {0.0f, -0.0f, std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
                         std::numeric_limits<float>::quiet_NaN(), 0.75f, std::nextafter(0.75f, 0.0f), 10.0f, 9.0f}) {
     in.push_back(v);
@@ -252,18 +259,30 @@ TEST(MlpF32, TheBestLevelIsAvailable) {
 #endif
 }
 
+// floor(p / 2^shift) by integer division, rounded towards minus infinity by hand (not by a shift).
+std::int64_t floor_divide(std::int64_t p, int shift) {
+  const std::int64_t d = std::int64_t{1} << shift;
+  std::int64_t q = p / d;
+  if (p % d != 0 && p < 0) q -= 1;
+  return q;
+}
+
 TEST(MlpQ16, MatchesAnIndependentReferenceOfTheDocumentedArithmetic) {
   Lcg lcg{11};
   const std::uint32_t in = 11, hidden = 32, out = 2;
   std::vector<std::int16_t> w0(in * hidden), w1(hidden * out);
-  std::vector<std::int32_t> b0(hidden), b1(out);
+  std::vector<std::int32_t> b0(hidden), b1(out), m0(hidden), m1(out);
   // |w| < 0.25 (Q14) and inputs over the whole int16 range: the accumulators stay within int32.
   for (auto& v : w0) v = static_cast<std::int16_t>(lcg.uniform() * 4096);
   for (auto& v : w1) v = static_cast<std::int16_t>(lcg.uniform() * 1024);
   for (auto& v : b0) v = static_cast<std::int32_t>(lcg.uniform() * (1 << 24));
   for (auto& v : b1) v = static_cast<std::int32_t>(lcg.uniform() * (1 << 24));
-  const nn::DenseQ16 layers[] = {{in, hidden, w0.data(), b0.data(), 14, nn::Activation::relu},
-                                 {hidden, out, w1.data(), b1.data(), 14, nn::Activation::identity}};
+  // Multipliers of every size in [2^29, 2^31), so that every output has its own scale.
+  for (auto& v : m0) v = static_cast<std::int32_t>((1u << 30) + static_cast<std::int32_t>(lcg.uniform() * (1 << 29)));
+  for (auto& v : m1) v = static_cast<std::int32_t>((1u << 30) + static_cast<std::int32_t>(lcg.uniform() * (1 << 29)));
+  const int s0 = 44, s1 = 45;  // about 2^-14 and 2^-15
+  const nn::DenseQ16 layers[] = {{in, hidden, w0.data(), b0.data(), m0.data(), s0, 14, 12, nn::Activation::relu},
+                                 {hidden, out, w1.data(), b1.data(), m1.data(), s1, 12, 10, nn::Activation::identity}};
   const nn::MlpQ16 mlp{layers, 2};
   for (const nn::DenseQ16& layer : layers) EXPECT_LT(nn::worst_case_accumulator(layer), std::int64_t{1} << 31);
   std::vector<std::int16_t> scratch(nn::scratch_elements(mlp, 1));
@@ -272,23 +291,39 @@ TEST(MlpQ16, MatchesAnIndependentReferenceOfTheDocumentedArithmetic) {
     for (auto& v : x) v = static_cast<std::int16_t>(lcg.uniform() * 32767);
     std::int16_t y[2];
     nn::forward(mlp, x, 1, y, scratch.data());
-    // Reference: int64 sums, round half up by adding 2^13 and flooring the division by 2^14, saturate.
+    // Reference: int64 sums, the product by the multiplier plus 2^(shift - 1), floored division, saturation.
     std::int64_t h[32];
     for (std::uint32_t o = 0; o < hidden; ++o) {
       std::int64_t acc = b0[o];
       for (std::uint32_t i = 0; i < in; ++i) acc += static_cast<std::int64_t>(w0[o * in + i]) * x[i];
-      std::int64_t q = static_cast<std::int64_t>(std::floor((acc + 8192) / 16384.0));
+      std::int64_t q = floor_divide(acc * m0[o] + (std::int64_t{1} << (s0 - 1)), s0);
       q = std::min<std::int64_t>(32767, std::max<std::int64_t>(-32768, q));
       h[o] = q > 0 ? q : 0;
     }
     for (std::uint32_t o = 0; o < out; ++o) {
       std::int64_t acc = b1[o];
       for (std::uint32_t i = 0; i < hidden; ++i) acc += static_cast<std::int64_t>(w1[o * hidden + i]) * h[i];
-      std::int64_t q = static_cast<std::int64_t>(std::floor((acc + 8192) / 16384.0));
+      std::int64_t q = floor_divide(acc * m1[o] + (std::int64_t{1} << (s1 - 1)), s1);
       q = std::min<std::int64_t>(32767, std::max<std::int64_t>(-32768, q));
       ASSERT_EQ(y[o], q) << "trial " << trial << " output " << o;
     }
   }
+}
+
+TEST(ActivationFixed, SoftplusOutsideQ12IsItsTableInsideAndTheLineOutside) {
+  // With 10 fractional bits: the Q3.12 table inside [-8, 8), rounded half up to Q10; x above, 0 below.
+  for (int raw = -32768; raw <= 32767; ++raw) {
+    const auto x = static_cast<std::int16_t>(raw);
+    std::int32_t expected = 0;
+    if (raw >= 8 * 1024) {
+      expected = raw;
+    } else if (raw >= -8 * 1024) {
+      const std::int32_t t = nn::activate_q12(nn::Activation::softplus, static_cast<std::int16_t>(raw * 4));
+      expected = (t + 2) / 4;  // t >= 0
+    }
+    ASSERT_EQ(nn::activate_fixed(nn::Activation::softplus, x, 10), expected) << raw;
+  }
+  EXPECT_EQ(nn::activate_fixed(nn::Activation::tanh, 4096, 12), nn::activate_q12(nn::Activation::tanh, 4096));
 }
 
 TEST(BetaHead, ParametersExceedOneAndTheMeanIsTheirRatio) {
@@ -330,9 +365,10 @@ TEST(NnAllocation, InferenceAndModelFilesAllocateNothing) {
   const nn::MlpF32 f = net.mlp();
   std::vector<std::int16_t> wq0(11 * 32, 300), wq1(32 * 32, -200), wq2(32 * 2, 100);
   std::vector<std::int32_t> bq0(32, 1 << 12), bq1(32, -(1 << 11)), bq2(2, 0);
-  const nn::DenseQ16 fixed_layers[] = {{11, 32, wq0.data(), bq0.data(), 12, nn::Activation::relu},
-                                       {32, 32, wq1.data(), bq1.data(), 12, nn::Activation::softplus},
-                                       {32, 2, wq2.data(), bq2.data(), 12, nn::Activation::tanh}};
+  std::vector<std::int32_t> m(32, 1 << 30);
+  const nn::DenseQ16 fixed_layers[] = {{11, 32, wq0.data(), bq0.data(), m.data(), 42, 12, 12, nn::Activation::relu},
+                                       {32, 32, wq1.data(), bq1.data(), m.data(), 42, 12, 12, nn::Activation::softplus},
+                                       {32, 2, wq2.data(), bq2.data(), m.data(), 42, 12, 12, nn::Activation::tanh}};
   const nn::MlpQ16 q{fixed_layers, 3};
   constexpr std::uint32_t kBatch = 1000;
   std::vector<float> in(11 * kBatch, 0.25f), out(2 * kBatch), scratch(nn::scratch_elements(f, kBatch));

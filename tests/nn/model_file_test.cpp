@@ -14,14 +14,15 @@ namespace {
 struct SmallQ16 {
   std::vector<std::int16_t> w0 = std::vector<std::int16_t>(3 * 4), w1 = std::vector<std::int16_t>(4 * 2);
   std::vector<std::int32_t> b0 = std::vector<std::int32_t>(4), b1 = std::vector<std::int32_t>(2);
+  std::vector<std::int32_t> m0 = {1 << 30, 3 << 28, 1, 2147483647}, m1 = {5 << 27, 1 << 29};
   nn::DenseQ16 layers[2];
   SmallQ16() {
     for (std::size_t i = 0; i < w0.size(); ++i) w0[i] = static_cast<std::int16_t>(100 * i - 500);
     for (std::size_t i = 0; i < w1.size(); ++i) w1[i] = static_cast<std::int16_t>(-300 * i + 900);
     b0 = {1, -2, 300, -4000};
     b1 = {12345, -54321};
-    layers[0] = {3, 4, w0.data(), b0.data(), 13, nn::Activation::tanh};
-    layers[1] = {4, 2, w1.data(), b1.data(), 12, nn::Activation::identity};
+    layers[0] = {3, 4, w0.data(), b0.data(), m0.data(), 43, 14, 12, nn::Activation::tanh};
+    layers[1] = {4, 2, w1.data(), b1.data(), m1.data(), 44, 12, 10, nn::Activation::identity};
   }
   nn::MlpQ16 mlp() const { return {layers, 2}; }
 };
@@ -67,7 +68,10 @@ TEST(ModelFile, Q16RoundTripIsExact) {
     const nn::DenseQ16& b = net.layers[k];
     EXPECT_EQ(a.inputs, b.inputs);
     EXPECT_EQ(a.outputs, b.outputs);
-    EXPECT_EQ(a.weight_frac_bits, b.weight_frac_bits);
+    EXPECT_EQ(a.input_frac_bits, b.input_frac_bits);
+    EXPECT_EQ(a.output_frac_bits, b.output_frac_bits);
+    EXPECT_EQ(a.shift, b.shift);
+    EXPECT_EQ(std::memcmp(a.multiplier, b.multiplier, 4u * a.outputs), 0);
     EXPECT_EQ(a.activation, b.activation);
     EXPECT_EQ(std::memcmp(a.weights, b.weights, 2u * a.inputs * a.outputs), 0);
     EXPECT_EQ(std::memcmp(a.bias, b.bias, 4u * a.outputs), 0);
@@ -95,9 +99,13 @@ TEST(ModelFile, RefusesAWrongMagicOrVersion) {
   magic[0] = 'X';
   EXPECT_EQ(refusal(magic), "not an imin model: the file does not start with the magic IMN1");
   std::vector<std::uint8_t> version = bytes;
-  version[4] = 2;
+  version[4] = 3;
   reseal(version);
-  EXPECT_EQ(refusal(version), "format version 2, expected 1");
+  EXPECT_EQ(refusal(version), "format version 3, expected 1 (float32) or 2 (int16)");
+  // An int16 file of version 1 is from before per-layer formats: its layout differs, and it must be exported again.
+  version[4] = 1;
+  reseal(version);
+  EXPECT_EQ(refusal(version).rfind("an int16 model of format version 1 (Q3.12 everywhere", 0), 0u) << refusal(version);
 }
 
 constexpr std::size_t ModelErrorBytes() { return sizeof(nn::ModelError::message); }
@@ -116,11 +124,11 @@ TEST(ModelFile, RefusesEverySingleFlippedBit) {
   EXPECT_EQ(refusal(payload).rfind("CRC-32 mismatch (stored ", 0), 0u) << refusal(payload);
   // The message names both checksums as eight hex digits (nn/ formats it itself, without printf).
   char expected[ModelErrorBytes()];
-  const std::uint32_t stored = static_cast<std::uint32_t>(payload[100]) | (static_cast<std::uint32_t>(payload[101]) << 8) |
-                               (static_cast<std::uint32_t>(payload[102]) << 16) |
-                               (static_cast<std::uint32_t>(payload[103]) << 24);
+  const std::uint32_t stored =
+      static_cast<std::uint32_t>(payload[124]) | (static_cast<std::uint32_t>(payload[125]) << 8) |
+      (static_cast<std::uint32_t>(payload[126]) << 16) | (static_cast<std::uint32_t>(payload[127]) << 24);
   std::snprintf(expected, sizeof expected, "CRC-32 mismatch (stored %08x, computed %08x): the file is damaged",
-                static_cast<unsigned>(stored), static_cast<unsigned>(nn::crc32(payload.data(), 100)));
+                static_cast<unsigned>(stored), static_cast<unsigned>(nn::crc32(payload.data(), 124)));
   EXPECT_EQ(refusal(payload), expected);
 }
 
@@ -132,7 +140,7 @@ TEST(ModelFile, RefusesEveryTruncationAndTrailingBytes) {
   }
   std::vector<std::uint8_t> longer = bytes;
   longer.push_back(0);
-  EXPECT_EQ(refusal(longer), "105 bytes, expected 104 (trailing bytes)");
+  EXPECT_EQ(refusal(longer), "129 bytes, expected 128 (trailing bytes)");
 }
 
 TEST(ModelFile, RefusesImpossibleShapes) {
@@ -156,15 +164,51 @@ TEST(ModelFile, RefusesImpossibleShapes) {
   std::vector<std::uint8_t> frac = bytes;
   frac[21] = 16;
   reseal(frac);
-  EXPECT_EQ(refusal(frac), "layer 0: 16 weight fractional bits, expected 0 to 15 (0 for float32)");
+  EXPECT_EQ(refusal(frac), "layer 0: 16 input and 12 output fractional bits, expected 0 to 15");
+}
+
+TEST(ModelFile, RefusesInt16FormatsThatDoNotChainOrFitTheirActivation) {
+  const std::vector<std::uint8_t> bytes = file_of(SmallQ16().mlp());
+  std::vector<std::uint8_t> unchained = bytes;
+  unchained[33] = 11;  // layer 1 input fractional bits, after layer 0's Q3.12 outputs
+  reseal(unchained);
+  EXPECT_EQ(refusal(unchained),
+            "layer 1: 11 input fractional bits, expected 12 (the output format of the layer before)");
+  std::vector<std::uint8_t> tanh_format = bytes;
+  tanh_format[22] = 13;  // layer 0 (tanh) output fractional bits
+  tanh_format[33] = 13;
+  reseal(tanh_format);
+  EXPECT_EQ(refusal(tanh_format),
+            "layer 0: 13 output fractional bits for activation 2, expected 12 (tanh 2, sigmoid 3) or at most 12 "
+            "(softplus 4)");
+  for (const std::uint8_t shift : {std::uint8_t{32}, std::uint8_t{63}}) {
+    std::vector<std::uint8_t> shifted = bytes;
+    shifted[23] = shift;
+    reseal(shifted);
+    EXPECT_EQ(refusal(shifted), "layer 0: requantising shift " + std::to_string(shift) + ", expected 33 to 62");
+  }
+  std::vector<std::uint8_t> multiplier = bytes;
+  for (int k = 0; k < 4; ++k) multiplier[12 + 24 + 24 + 16 + 8 + k] = 0;  // layer 0, output 2's multiplier
+  reseal(multiplier);
+  EXPECT_EQ(refusal(multiplier), "layer 0: output 2 has requantisation multiplier 0, expected 1 to 2^31 - 1");
 }
 
 TEST(ModelFile, RefusesALayerWhoseAccumulatorCanOverflow) {
   std::vector<std::int16_t> w(64 * 2, 32767);
   std::vector<std::int32_t> b(2, 0);
-  const nn::DenseQ16 layer{64, 2, w.data(), b.data(), 12, nn::Activation::identity};
+  std::vector<std::int32_t> m(2, 1 << 30);
+  const nn::DenseQ16 layer{64, 2, w.data(), b.data(), m.data(), 40, 12, 12, nn::Activation::identity};
   const std::vector<std::uint8_t> bytes = file_of({&layer, 1});
   EXPECT_EQ(refusal(bytes).rfind("layer 0: its int32 accumulator can overflow", 0), 0u) << refusal(bytes);
+  // After a tanh layer the inputs are at most 4096 (1.0 in Q3.12): the same weights over 16 inputs fit there
+  // (16 x 32767 x 4096 < 2^31) but not as a first layer, whose inputs can be any int16.
+  std::vector<std::int16_t> w0(16, 1), w1(16 * 2, 32767);
+  std::vector<std::int32_t> b0(16, 0), m0(16, 1 << 30);
+  const nn::DenseQ16 two[2] = {{1, 16, w0.data(), b0.data(), m0.data(), 40, 12, 12, nn::Activation::tanh},
+                               {16, 2, w1.data(), b.data(), m.data(), 40, 12, 12, nn::Activation::identity}};
+  EXPECT_EQ(refusal(file_of({two, 2})), "");
+  const nn::DenseQ16 first{16, 2, w1.data(), b.data(), m.data(), 40, 12, 12, nn::Activation::identity};
+  EXPECT_EQ(refusal(file_of({&first, 1})).rfind("layer 0: its int32 accumulator can overflow", 0), 0u);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "commands/export_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -28,7 +29,8 @@ void add_export_command(CLI::App& app) {
   auto options = std::make_shared<ExportOptions>();
   CLI::App* command = app.add_subcommand("export", "Export a model as a C header of const arrays (float or quantized)");
   command->add_option("--model", options->model, "The .imn model")->required();
-  command->add_option("--quantize", options->quantize, "none, or int16 (Q3.12); int8 is not a format of imin")
+  command
+      ->add_option("--quantize", options->quantize, "none, or int16 (per-layer formats); int8 is not a format of imin")
       ->default_str("none");
   command->add_option("--format", options->format, "c-header or imn")->default_str("c-header");
   command->add_option("--prefix", options->prefix, "Prefix of every C identifier")->default_str("imin_policy");
@@ -42,7 +44,7 @@ void add_export_command(CLI::App& app) {
   command->callback([options] {
     if (options->quantize != "none" && options->quantize != "int16") {
       throw std::runtime_error("--quantize " + options->quantize +
-                               ": expected none or int16 (imin's fixed-point format is int16 with Q3.12 activations; "
+                               ": expected none or int16 (imin's fixed-point format is int16 with per-layer formats; "
                                "there is no int8 format)");
     }
     if (options->format != "c-header" && options->format != "imn") {
@@ -55,13 +57,22 @@ void add_export_command(CLI::App& app) {
     nn::Model chosen = model;
     std::vector<std::uint8_t> bytes = loaded.bytes;
     if (options->quantize == "int16" && model.format == nn::NumberFormat::float32) {
-      quantized = value_or_throw(learner::quantize(model.mlp_f32()), options->model);
+      const nn::MlpF32 mlp = model.mlp_f32();
+      quantized = value_or_throw(learner::quantize_over_its_box(mlp), options->model);
       chosen.format = nn::NumberFormat::q16;
+      const std::vector<float> box = learner::input_box_points(mlp);
+      const std::vector<double> reach = learner::pre_activation_reach(mlp, box);
+      const std::vector<double> bound = learner::pre_activation_bound(mlp, box);
       for (std::uint32_t k = 0; k < model.layer_count; ++k) {
-        chosen.q16[k] = quantized.layers[k];
-        std::printf("layer %u: weights x 2^-%u, worst-case accumulator %lld of 2^31\n", k,
-                    quantized.layers[k].weight_frac_bits,
-                    static_cast<long long>(nn::worst_case_accumulator(quantized.layers[k])));
+        const nn::DenseQ16& layer = quantized.layers[k];
+        chosen.q16[k] = layer;
+        const std::int32_t input_bound =
+            k == 0 ? 32768 : nn::activation_output_bound(quantized.layers[k - 1].activation);
+        std::printf(
+            "layer %u: Q%d.%d inputs, Q%d.%d outputs (pre-activations reach %.3g on the box's points, "
+            "bounded by %.3g on the box), requantising shift %u, worst-case accumulator %lld of 2^31\n",
+            k, 15 - layer.input_frac_bits, layer.input_frac_bits, 15 - layer.output_frac_bits, layer.output_frac_bits,
+            reach[k], bound[k], layer.shift, static_cast<long long>(nn::worst_case_accumulator(layer, input_bound)));
       }
       // Whether the int16 network still decides as the float one (learner/export/quantization_check.hpp).
       const learner::QuantizationCheck check = learner::check_quantization(model, chosen, quantized);
@@ -69,9 +80,10 @@ void add_export_command(CLI::App& app) {
         const learner::QuantizationReport& report = check.report;
         std::printf(
             "action error of int16 against float32 over %zu points of the feature box: worst %.2e, mean "
-            "%.2e; guaranteed bound %.2e; output pre-activations up to %.2f (Q3.12 holds 8)\n",
+            "%.2e; guaranteed bound %.2e; output pre-activations up to %.2f (Q%d.%d holds %.0f)\n",
             check.points, report.worst_action_error, report.mean_action_error, report.action_error_bound,
-            report.layers.back().pre_activation_bound);
+            report.layers.back().pre_activation_bound, 15 - report.layers.back().output_frac_bits,
+            report.layers.back().output_frac_bits, std::ldexp(1.0, 15 - report.layers.back().output_frac_bits));
       }
       if (check.interpolator) {
         std::printf(

@@ -2,7 +2,8 @@
 // all running vehicles (kernel/observation_features.hpp) go through the network as one batch; its two outputs
 // become the Beta head; the action is the head's mean (evaluation) or a sample drawn from (sample seed, vehicle,
 // tick) (training), and the next speed is the action times the network's output scale. A fixed-point model runs in
-// Q3.12 and its mean in Q1.15. Each point records the features, the action and the head's alpha and beta.
+// its own formats (nn/mlp.hpp) and its mean in Q1.15. Each point records the features, the action and the head's alpha
+// and beta.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,14 +29,17 @@ class PolicyDriver final : public Driver {
     for (std::uint32_t i = 0; i < n; ++i) observation_features(model, w.points[i], w.features + i * kFeatureCount);
     const bool fixed = network.format == nn::NumberFormat::q16;
     if (fixed) {
-      for (std::uint32_t k = 0; k < n * kFeatureCount; ++k) w.features_q12[k] = nn::to_q12(w.features[k]);
+      const int in_frac = network.mlp_q16().input_frac_bits();
+      for (std::uint32_t k = 0; k < n * kFeatureCount; ++k) w.features_q12[k] = nn::to_fixed(w.features[k], in_frac);
       nn::forward(network.mlp_q16(), w.features_q12, n, w.outputs_q12, w.scratch_q12);
     } else {
       nn::forward(network.mlp_f32(), w.features, n, w.outputs, w.scratch);
     }
+    const int out_frac = fixed ? network.mlp_q16().output_frac_bits() : 0;
+    const float unit = 1.0f / static_cast<float>(std::int32_t{1} << out_frac);  // exact: a power of two
     for (std::uint32_t i = 0; i < n; ++i) {
-      const float z0 = fixed ? static_cast<float>(w.outputs_q12[2 * i]) / 4096.0f : w.outputs[2 * i];
-      const float z1 = fixed ? static_cast<float>(w.outputs_q12[2 * i + 1]) / 4096.0f : w.outputs[2 * i + 1];
+      const float z0 = fixed ? static_cast<float>(w.outputs_q12[2 * i]) * unit : w.outputs[2 * i];
+      const float z1 = fixed ? static_cast<float>(w.outputs_q12[2 * i + 1]) * unit : w.outputs[2 * i + 1];
       const nn::BetaParams head = nn::beta_head(z0, z1);
       double action = head.mean;
       if (!std::isfinite(head.alpha) || !std::isfinite(head.beta)) {
@@ -45,7 +49,8 @@ class PolicyDriver final : public Driver {
                                                              w.points[i].ordinal, context.state.counters().tick);
         action = random::beta_variate(stream, head.alpha, head.beta);
       } else if (fixed) {
-        action = static_cast<double>(nn::beta_mean_q15(w.outputs_q12[2 * i], w.outputs_q12[2 * i + 1])) / 32768.0;
+        action =
+            static_cast<double>(nn::beta_mean_q15(w.outputs_q12[2 * i], w.outputs_q12[2 * i + 1], out_frac)) / 32768.0;
       }
       DensePoint& point = w.points[i];
       point.features = w.features + i * kFeatureCount;

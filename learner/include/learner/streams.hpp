@@ -46,9 +46,13 @@ inline constexpr std::uint64_t kCalibrationDraws = 3;
 inline constexpr std::uint64_t kCalibrationRunSeed = 4;
 
 // The quantizer's acceptance check (export/quantization_check.cpp), under the fixed seed kExportSeed ("export"):
-// the points of the policy's feature box and of the interpolator's input box.
+// the points of the policy's feature box and of the interpolator's input box; and, independent of those, the
+// points the quantizer chooses its formats from (so that the check measures points the formats never saw).
 inline constexpr std::uint64_t kExportSeed = 0x6578706f7274ull;
 inline constexpr std::uint64_t kFeatureBoxPoints = 1;
 inline constexpr std::uint64_t kInterpolatorBoxPoints = 2;
+inline constexpr std::uint64_t kFeatureBoxCalibration = 3;
+inline constexpr std::uint64_t kInterpolatorBoxCalibration = 4;
+inline constexpr std::uint64_t kOtherBoxCalibration = 5;
 
 }  // namespace learner::streams

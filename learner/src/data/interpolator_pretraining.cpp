@@ -1,5 +1,6 @@
 #include "learner/data/interpolator_pretraining.hpp"
 
+#include <cmath>
 #include <vector>
 
 #include "learner/distributions/beta_distribution.hpp"
@@ -51,9 +52,13 @@ Eigen::MatrixXd run_interpolator(const nn::Model& network, const Eigen::MatrixXd
     std::vector<std::int16_t> in(static_cast<std::size_t>(rows) * n),
         y(static_cast<std::size_t>(kDrivingPointSize) * n);
     std::vector<std::int16_t> scratch(nn::scratch_elements(network.mlp_q16(), n));
-    for (std::size_t k = 0; k < in.size(); ++k) in[k] = nn::to_q12(static_cast<float>(inputs.data()[k]));
-    nn::forward(network.mlp_q16(), in.data(), n, y.data(), scratch.data());
-    for (std::size_t k = 0; k < y.size(); ++k) out.data()[k] = static_cast<double>(y[k]) / 4096.0;
+    const nn::MlpQ16 mlp = network.mlp_q16();
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      in[k] = nn::to_fixed(static_cast<float>(inputs.data()[k]), mlp.input_frac_bits());
+    }
+    nn::forward(mlp, in.data(), n, y.data(), scratch.data());
+    const double unit = std::ldexp(1.0, -mlp.output_frac_bits());
+    for (std::size_t k = 0; k < y.size(); ++k) out.data()[k] = static_cast<double>(y[k]) * unit;
   } else {
     std::vector<float> in(static_cast<std::size_t>(rows) * n), y(static_cast<std::size_t>(kDrivingPointSize) * n);
     std::vector<float> scratch(nn::scratch_elements(network.mlp_f32(), n));

@@ -22,13 +22,13 @@ bool is_interpolator_shape(std::uint32_t inputs, std::uint32_t outputs) {
 
 }  // namespace
 
-std::vector<float> feature_box_points(std::size_t count) {
+std::vector<float> feature_box_points(std::size_t count, std::uint64_t stream) {
   constexpr int n = kernel::kFeatureCount;
   const float lo[n] = {0.1f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
   const float hi[n] = {1.0f, 1.5f, 1, 1.5f, 1, 1, 1, 1, 1, 1.5f, 1};
   std::vector<float> rows(lo, lo + n);
   rows.insert(rows.end(), hi, hi + n);
-  kernel::random::RandomStream random(streams::kExportSeed, streams::kFeatureBoxPoints);
+  kernel::random::RandomStream random(streams::kExportSeed, stream);
   for (std::size_t r = 0; r < count; ++r) {
     for (int i = 0; i < n; ++i) {
       rows.push_back(lo[i] + static_cast<float>(kernel::random::uniform01(random)) * (hi[i] - lo[i]));
@@ -37,10 +37,10 @@ std::vector<float> feature_box_points(std::size_t count) {
   return rows;
 }
 
-Eigen::MatrixXd interpolator_box_points(std::uint32_t inputs, std::size_t count) {
+Eigen::MatrixXd interpolator_box_points(std::uint32_t inputs, std::size_t count, std::uint64_t stream) {
   constexpr int k = kDrivingPointSize;
   Eigen::MatrixXd x(inputs, static_cast<Eigen::Index>(count));
-  kernel::random::RandomStream random(streams::kExportSeed, streams::kInterpolatorBoxPoints);
+  kernel::random::RandomStream random(streams::kExportSeed, stream);
   for (Eigen::Index c = 0; c < x.cols(); ++c) {
     for (int i = 0; i < 2 * k; ++i) x(i, c) = -1.0 + 2.0 * kernel::random::uniform01(random);
     x(2 * k, c) = kernel::random::uniform01(random);
@@ -49,13 +49,37 @@ Eigen::MatrixXd interpolator_box_points(std::uint32_t inputs, std::size_t count)
   return x;
 }
 
+std::vector<float> input_box_points(const nn::MlpF32& mlp, std::size_t count) {
+  const std::uint32_t inputs = mlp.layers[0].inputs;
+  const std::uint32_t outputs = mlp.layers[mlp.layer_count - 1].outputs;
+  if (inputs == static_cast<std::uint32_t>(kernel::kFeatureCount)) {
+    return feature_box_points(count, streams::kFeatureBoxCalibration);
+  }
+  std::vector<float> rows;
+  if (is_interpolator_shape(inputs, outputs)) {
+    const Eigen::MatrixXd x = interpolator_box_points(inputs, count, streams::kInterpolatorBoxCalibration);
+    rows.assign(x.data(), x.data() + x.size());  // column-major: one column per point is one row per point
+    return rows;
+  }
+  kernel::random::RandomStream random(streams::kExportSeed, streams::kOtherBoxCalibration);
+  for (std::size_t k = 0; k < count * inputs; ++k) {
+    rows.push_back(static_cast<float>(-1.0 + 2.0 * kernel::random::uniform01(random)));
+  }
+  return rows;
+}
+
+kernel::Expected<QuantizedMlp> quantize_over_its_box(const nn::MlpF32& mlp, const std::vector<float>& calibration) {
+  const bool policy = mlp.layers[0].inputs == static_cast<std::uint32_t>(kernel::kFeatureCount) &&
+                      mlp.layers[mlp.layer_count - 1].outputs == 2;
+  return quantize(mlp, input_box_points(mlp), calibration, policy);
+}
+
 QuantizationCheck check_quantization(const nn::Model& original, const nn::Model& fixed, const QuantizedMlp& quantized) {
   QuantizationCheck check;
   const nn::MlpF32 mlp = original.mlp_f32();
   const std::uint32_t inputs = mlp.layers[0].inputs;
   const std::uint32_t outputs = mlp.layers[original.layer_count - 1].outputs;
-  // A policy: Q3.12 saturates at +-8, so a trained policy whose Beta heads reach beyond it loses its action (both
-  // heads clip, the mean goes to 0.5).
+  // A policy: its action over the feature box, with the guaranteed bound.
   if (inputs == static_cast<std::uint32_t>(kernel::kFeatureCount)) {
     check.policy = true;
     check.points = kPoints + 2;
@@ -80,9 +104,10 @@ kernel::Expected<void> accept_quantization(const QuantizationCheck& check, doubl
     std::snprintf(why, sizeof why,
                   "%s: --quantize int16: the int16 action differs from the float32 action by up to %.3f (of 1) "
                   "on the feature box, above --max-action-error %g; the output layer's pre-activations are bounded by "
-                  "%.2f there (Q3.12 saturates at 8); keep float32 (--quantize none) or raise --max-action-error",
+                  "%.2f there (its format Q%d.%d); keep float32 (--quantize none) or raise --max-action-error",
                   model_path.c_str(), check.report.worst_action_error, max_error,
-                  check.report.layers.back().pre_activation_bound);
+                  check.report.layers.back().pre_activation_bound, 15 - check.report.layers.back().output_frac_bits,
+                  check.report.layers.back().output_frac_bits);
     return kernel::Error{why};
   }
   if (check.interpolator && !(check.worst_output_error <= max_error)) {

@@ -47,4 +47,16 @@ const std::int16_t* activation_table_q12(Activation kind);
 // units of 2^-12 (7.3e-4, 4.9e-4, 7.3e-4).
 std::int16_t activate_q12(Activation kind, std::int16_t x);
 
+// The largest |output| of a layer's activation in its own format: 4096 (1.0 in Q3.12) for tanh and sigmoid, the
+// whole int16 range (32768) for the others; the next layer's accumulator bound uses it.
+std::int32_t activation_output_bound(Activation kind);
+
+// The activation of `x` with `frac_bits` fractional bits, in the same format: relu and identity exactly; tanh and
+// sigmoid by activate_q12 (frac_bits 12); softplus by its Q3.12 table inside [-8, 8), x itself above and 0 below
+// (softplus differs from those by at most e^-8 = 3.4e-4 there), rounded half up to frac_bits (<= 12).
+std::int16_t activate_fixed(Activation kind, std::int16_t x, int frac_bits);
+
+// The value with `frac_bits` fractional bits nearest to float `x` (round half up), saturated to the int16 range.
+std::int16_t to_fixed(float x, int frac_bits);
+
 }  // namespace nn

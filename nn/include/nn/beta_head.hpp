@@ -17,8 +17,9 @@ struct BetaParams {
 // The Beta head of two float outputs.
 BetaParams beta_head(float z0, float z1);
 
-// The Beta mean from Q3.12 pre-activations, as Q1.15 in [0, 32768]: alpha and beta in Q12 int32
-// (4096 + softplus_q12), mean = (alpha << 15) / (alpha + beta), truncated.
-std::int32_t beta_mean_q15(std::int16_t z0, std::int16_t z1);
+// The Beta mean from pre-activations with `frac_bits` (<= 12) fractional bits, as Q1.15 in [0, 32768]: alpha
+// and beta in that format in int32 (2^frac_bits + activate_fixed(softplus)), mean = (alpha << 15) / (alpha +
+// beta), truncated.
+std::int32_t beta_mean_q15(std::int16_t z0, std::int16_t z1, int frac_bits = 12);
 
 }  // namespace nn

@@ -28,23 +28,39 @@ struct MlpF32 {
   std::uint32_t layer_count = 0;
 };
 
-// A fixed-point dense layer. Inputs and outputs are Q3.12 int16; weights are int16 with `weight_frac_bits`
-// fractional bits; biases are int32 in the accumulator's format (12 + weight_frac_bits fractional bits). The
-// int32 accumulator is rounded to Q3.12 by adding 2^(weight_frac_bits - 1) and shifting right arithmetically
-// (round half up), then saturated to int16, then the activation is applied.
+// A fixed-point dense layer, in the convention of TFLite Micro's and CMSIS-NN's int16 kernels: int16 inputs with
+// `input_frac_bits` fractional bits (Q(15-f).f); int16 weights, each output row with its own real scale; int32
+// biases in that row's accumulator scale (input scale x row scale); products summed in int32; the accumulator
+// requantised to the layer's output format, Q(15-p).p with p = `output_frac_bits`, by one multiply and one shift:
+// pre = saturate16(floor((acc x multiplier[o] + 2^(shift - 1)) / 2^shift)) (64-bit, round half up); then the
+// activation, whose output has the same format (tanh and sigmoid: p = 12, their tables' domain; softplus: p <= 12).
 struct DenseQ16 {
   std::uint32_t inputs = 0;
   std::uint32_t outputs = 0;
-  const std::int16_t* weights = nullptr;  // outputs x inputs, row-major
-  const std::int32_t* bias = nullptr;     // outputs
-  std::uint8_t weight_frac_bits = 0;      // 0 .. 15
+  const std::int16_t* weights = nullptr;     // outputs x inputs, row-major
+  const std::int32_t* bias = nullptr;        // outputs
+  const std::int32_t* multiplier = nullptr;  // outputs, each in [1, 2^31)
+  std::uint8_t shift = 33;                   // kMinRequantShift .. kMaxRequantShift
+  std::uint8_t input_frac_bits = 12;         // 0 .. 15
+  std::uint8_t output_frac_bits = 12;        // 0 .. 15
   Activation activation = Activation::identity;
 };
 
-// A fixed-point network.
+// The range of a requantising shift: at least 33, so that the rounding half and the result both sit in the high
+// word of the 64-bit product (one SMLAL and one shift on a Cortex-M4); at most 62, so nothing overflows int64.
+inline constexpr int kMinRequantShift = 33;
+inline constexpr int kMaxRequantShift = 62;
+
+// The requantisation of an accumulator: saturate16(floor((acc x multiplier + 2^(shift - 1)) / 2^shift)).
+std::int16_t requantize(std::int32_t acc, std::int32_t multiplier, int shift);
+
+// A fixed-point network: layers[k].input_frac_bits == layers[k - 1].output_frac_bits.
 struct MlpQ16 {
   const DenseQ16* layers = nullptr;
   std::uint32_t layer_count = 0;
+  // Fractional bits of the inputs the network takes and of the outputs it gives.
+  int input_frac_bits() const { return layers[0].input_frac_bits; }
+  int output_frac_bits() const { return layers[layer_count - 1].output_frac_bits; }
 };
 
 // Elements of scratch forward() needs for `batch` rows: two buffers of the widest hidden layer per row, and at
@@ -93,9 +109,10 @@ std::size_t weights_by_input_elements(const MlpF32& mlp);
 // Both must outlive the returned network, and stay in step with mlp's weights (make it again after a change).
 MlpF32 with_weights_by_input(const MlpF32& mlp, float* storage, DenseF32* layers);
 
-// The largest |accumulator| a fixed-point layer can reach over all int16 inputs: |bias| + sum |w| * 32768 plus
-// the rounding term; forward() is free of int32 overflow when this is below 2^31 for every output (the quantizer
-// and the model reader check it).
-std::int64_t worst_case_accumulator(const DenseQ16& layer);
+// The largest |accumulator| a fixed-point layer can reach when every |input| is at most `input_bound` (32768, any
+// int16, for a network's first layer; the previous activation's activation_output_bound() for the others):
+// |bias| + sum |w| x input_bound. forward() is free of int32 overflow when this is below 2^31 for every output (the
+// quantizer and the model reader check it).
+std::int64_t worst_case_accumulator(const DenseQ16& layer, std::int32_t input_bound = 32768);
 
 }  // namespace nn

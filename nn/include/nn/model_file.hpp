@@ -3,19 +3,22 @@
 //
 //   offset  size  field
 //   0       4     magic "IMN1"
-//   4       2     format version (1)
+//   4       2     format version: 1 for float32, 2 for int16 (per-layer formats, since 2026-12-24)
 //   6       1     number format: 0 float32, 1 int16 fixed point (DenseQ16)
 //   7       1     layer count, 1..kMaxLayers
 //   8       4     output scale, float32 (the policy's speed scale, m/s: action = Beta mean x scale)
-//   12      12 L  per layer: inputs u32, outputs u32, activation u8, weight fractional bits u8, 2 zero bytes
-//   ...           per layer: weights (outputs x inputs, row-major; f32 or i16), then biases (f32 or i32); each
-//                 array padded with zero bytes to a multiple of 4
+//   12      12 L  per layer: inputs u32, outputs u32, activation u8, then 3 zero bytes (float32) or the input
+//                 fractional bits u8, the output fractional bits u8 and the requantising shift u8 (int16)
+//   ...           per layer: weights (outputs x inputs, row-major; f32 or i16), then biases (f32 or i32), then for
+//                 int16 the requantisation multipliers (i32, one per output); each array padded with zero bytes to a
+//                 multiple of 4
 //   end-4   4     CRC-32 (IEEE 802.3: reflected polynomial 0xEDB88320, initial and final xor 0xFFFFFFFF) of
 //                 every byte before it
 //
 // The reader checks all of it and refuses, with one line, a wrong magic or version, a bad CRC (a flipped bit),
 // a truncated or overlong file, impossible shapes (zero or over kMaxWidth, layers that do not chain, an unknown
-// activation, more than 15 fractional bits) and fixed-point layers whose accumulator could overflow int32.
+// activation), int16 formats that do not chain or that a table cannot take, a shift outside 33..62, a multiplier
+// that is not positive, and fixed-point layers whose accumulator could overflow int32.
 #pragma once
 
 #include <cstddef>
@@ -25,7 +28,8 @@
 
 namespace nn {
 
-inline constexpr std::uint16_t kModelFormatVersion = 1;
+inline constexpr std::uint16_t kModelFormatVersion = 1;     // float32 models
+inline constexpr std::uint16_t kModelFormatVersionQ16 = 2;  // int16 models with per-layer formats
 inline constexpr std::uint32_t kMaxLayers = 8;
 inline constexpr std::uint32_t kMaxWidth = 4096;
 

@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "kernel/canonical_hash.hpp"
-#include "learner/export/quantizer.hpp"
+#include "learner/export/quantization_check.hpp"
 #include "learner/nets/float_mlp.hpp"
 #include "support/golden.hpp"
 
@@ -17,7 +17,7 @@ namespace {
 // The policy of the golden headers: a 11-8-2 tanh network of seed 3 (scale 20 m/s), and its quantized form.
 struct Policy {
   learner::FloatMlp f32 = learner::initial_mlp({11, 8, 2}, nn::Activation::tanh, 3, 1);
-  learner::QuantizedMlp q16 = learner::quantize(f32.mlp()).value();
+  learner::QuantizedMlp q16 = learner::quantize_over_its_box(f32.mlp()).value();
   nn::Model model(bool fixed) const {
     nn::Model m;
     m.layer_count = 2;

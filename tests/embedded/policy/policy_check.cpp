@@ -65,7 +65,8 @@ int main() {
   int16_t in[IMIN_POLICY_INPUTS];
   int16_t out[IMIN_POLICY_OUTPUTS];
   uint32_t state = 2463534242u;
-  for (int i = 0; i < IMIN_POLICY_INPUTS; ++i) in[i] = static_cast<int16_t>(static_cast<int32_t>(xorshift(state) % 12288u) - 6144);
+  for (int i = 0; i < IMIN_POLICY_INPUTS; ++i)
+    in[i] = static_cast<int16_t>(static_cast<int32_t>(xorshift(state) % 12288u) - 6144);
   constexpr int kRuns[2] = {0, 1000};
   uint32_t ticks[2];
   int32_t sink = 0;
@@ -134,9 +135,9 @@ int main() {
                               : static_cast<int16_t>(static_cast<int32_t>(xorshift(state) % 12288u) - 6144);
     }
     imin_policy_infer(in, out);
-    const int32_t mean = imin_policy_beta_mean_q15(out[0], out[1]);
+    const int32_t mean = imin_policy_beta_mean_q15(out[0], out[1], IMIN_POLICY_OUTPUT_FRAC_BITS);
     nn::forward(mlp, in, 1, out_nn, scratch);
-    const int32_t mean_nn = nn::beta_mean_q15(out_nn[0], out_nn[1]);
+    const int32_t mean_nn = nn::beta_mean_q15(out_nn[0], out_nn[1], mlp.output_frac_bits());
     const bool same = out_nn[0] == out[0] && out_nn[1] == out[1] && mean_nn == mean;
     hal::TextWriter text(line, sizeof line);
     text.decimal(trial).text(" ").decimal(out[0]).text(" ").decimal(out[1]).text(" ").decimal(mean);

@@ -13,7 +13,7 @@
 
 #include "kernel/observation_features.hpp"
 #include "kernel/state_hash.hpp"
-#include "learner/export/quantizer.hpp"
+#include "learner/export/quantization_check.hpp"
 #include "learner/nets/float_mlp.hpp"
 #include "nn/beta_head.hpp"
 #include "nn/model_file.hpp"
@@ -43,7 +43,7 @@ PolicyFile policy_file(bool fixed_point) {
     file.bytes.resize(nn::model_file_bytes(policy.mlp()));
     nn::write_model(policy.mlp(), 20.0f, file.bytes.data(), file.bytes.size());
   } else {
-    const learner::QuantizedMlp q = learner::quantize(policy.mlp()).value();
+    const learner::QuantizedMlp q = learner::quantize_over_its_box(policy.mlp()).value();
     file.bytes.resize(nn::model_file_bytes(q.mlp()));
     nn::write_model(q.mlp(), 20.0f, file.bytes.data(), file.bytes.size());
   }

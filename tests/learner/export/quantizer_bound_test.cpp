@@ -1,5 +1,6 @@
 // The quantizer's guaranteed action-error bound, attacked: for a policy and for networks whose large weights
-// saturate the int16 accumulator's Q3.12 range, no input of the box the bound was computed for may give a larger
+// reach far beyond Q3.12's range (and whose formats, chosen from 200 points of the box, may saturate elsewhere in
+// it), no input of the box the bound was computed for may give a larger
 // |fixed-point action - float action|. Inputs tried: every corner of the box, its centre, uniform samples, and a
 // search that climbs the action error from many starts. The activation-table errors the bound uses are measured
 // from nn/'s tables, and must be the ones tests/nn/activation_test.cpp documents.
@@ -31,9 +32,10 @@ class ActionError {
     float out[2];
     std::int16_t out_q[2];
     nn::forward(f_, x.data(), 1, out, scratch_.data());
-    for (std::size_t i = 0; i < x.size(); ++i) in_q_[i] = nn::to_q12(x[i]);
+    for (std::size_t i = 0; i < x.size(); ++i) in_q_[i] = nn::to_fixed(x[i], q_.input_frac_bits());
     nn::forward(q_, in_q_.data(), 1, out_q, scratch_q_.data());
-    return std::fabs(nn::beta_head(out[0], out[1]).mean - nn::beta_mean_q15(out_q[0], out_q[1]) / 32768.0);
+    return std::fabs(nn::beta_head(out[0], out[1]).mean -
+                     nn::beta_mean_q15(out_q[0], out_q[1], q_.output_frac_bits()) / 32768.0);
   }
 
  private:
@@ -52,14 +54,28 @@ struct Attack {
   double worst() const { return std::max({worst_corner, worst_sample, worst_search}); }
 };
 
-// Computes the bound over the box [lo, hi] (its two corners given to the quantizer as the input set) and attacks
-// it; every input tried is checked against the bound.
+// The box's two corners and `count` uniform points of it, as the quantizer's box points.
+std::vector<float> box_points(const std::vector<float>& lo, const std::vector<float>& hi, std::size_t count,
+                              std::uint64_t seed) {
+  std::vector<float> points = lo;
+  points.insert(points.end(), hi.begin(), hi.end());
+  kernel::random::RandomStream stream(seed, 3);
+  for (std::size_t r = 0; r < count; ++r) {
+    for (std::size_t i = 0; i < lo.size(); ++i) {
+      points.push_back(static_cast<float>(lo[i] + (hi[i] - lo[i]) * kernel::random::uniform01(stream)));
+    }
+  }
+  return points;
+}
+
+// Quantizes with formats chosen from 200 points of the box [lo, hi], computes the bound over the box (its two
+// corners given as the input set) and attacks it; every input tried is checked against the bound.
 Attack attack(const learner::FloatMlp& net, const std::vector<float>& lo, const std::vector<float>& hi,
               std::uint64_t seed) {
   const std::size_t width = lo.size();
   std::vector<float> corners = lo;
   corners.insert(corners.end(), hi.begin(), hi.end());
-  const learner::QuantizedMlp fixed = learner::quantize(net.mlp()).value();
+  const learner::QuantizedMlp fixed = learner::quantize(net.mlp(), box_points(lo, hi, 200, seed), {}, true).value();
   EXPECT_EQ(fixed.layers.size(), net.layers.size());
   const learner::QuantizationReport report = learner::report_quantization(net.mlp(), fixed, corners);
   Attack a;
@@ -181,7 +197,7 @@ TEST(QuantizerBound, HoldsForLargeWeightsThatSaturate) {
   hi[3] = 12.0f;
   for (const nn::Activation kind : {nn::Activation::tanh, nn::Activation::sigmoid, nn::Activation::relu}) {
     const learner::FloatMlp net = policy_net(kind, 31 + static_cast<int>(kind), 6.0f, 3.0f);
-    const learner::QuantizedMlp fixed = learner::quantize(net.mlp()).value();
+    const learner::QuantizedMlp fixed = learner::quantize(net.mlp(), box_points(lo, hi, 200, 29), {}, true).value();
     std::vector<float> corners = lo;
     corners.insert(corners.end(), hi.begin(), hi.end());
     const learner::QuantizationReport r = learner::report_quantization(net.mlp(), fixed, corners);
