@@ -282,6 +282,22 @@ add_test(NAME embedded.policy_on_cortex_m4_matches_the_host
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded_policy/run
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_policy_on_cortex_m4.cmake)
 set_tests_properties(embedded.policy_on_cortex_m4_matches_the_host PROPERTIES LABELS "embedded;toolchain" TIMEOUT 600)
+# Trained models of results/ on four cores under QEMU (Cortex-M4, M4F, M0+, RV32) against nn/ on the host, bit for
+# bit (tests/embedded/cores/check_models_on_cores.cmake): make_check_inputs writes each model's rows and nn/'s
+# reference; the check exports each model's header (`imin export`, as a user would) and builds model_check.c for
+# the host and each core.
+add_executable(make_check_inputs embedded/cores/make_check_inputs.cpp)
+target_link_libraries(make_check_inputs PRIVATE imin::learner imin::kernel_spec imin::hal)
+imin_target_defaults(make_check_inputs)
+find_program(IMIN_QEMU_RISCV32 qemu-system-riscv32)
+find_program(IMIN_RISCV_GCC riscv64-unknown-elf-gcc)
+add_test(NAME embedded.trained_models_on_four_cores_match_nn
+         COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_INPUTS=$<TARGET_FILE:make_check_inputs>
+                 -DARM_GXX=${IMIN_ARM_GXX} -DQEMU_ARM=${IMIN_QEMU_ARM} -DQEMU_RISCV32=${IMIN_QEMU_RISCV32}
+                 -DRISCV_GCC=${IMIN_RISCV_GCC} -DHOST_CC=${CMAKE_C_COMPILER} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embedded_cores
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/embedded/cores/check_models_on_cores.cmake)
+set_tests_properties(embedded.trained_models_on_four_cores_match_nn PROPERTIES LABELS "embedded;toolchain" TIMEOUT 900)
 add_test(NAME cli.export_and_policy_driver
          COMMAND ${CMAKE_COMMAND} -DIMIN=$<TARGET_FILE:imin> -DMAKE_POLICY=$<TARGET_FILE:make_test_policy>
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_and_policy
