@@ -6,7 +6,8 @@
    that every header carries exactly this code. It is compiled and tested as itself against nn/
    (tests/nn/c_export_test.cpp on the host; tests/embedded for the Cortex-M4, M4F, M0+ and RV32 cores), given the
    Beta head's softplus table of a network: imin_policy_base_softplus (int32_t[256]) and imin_policy_step_softplus
-   (int16_t[256]), built from nn/'s table t as base[k] = 256 t[k] + 128, step[k] = t[k + 1] - t[k].
+   (int16_t[256]), built from nn/'s table t as base[k] = 256 t[k] + 128, step[k] = t[k + 1] - t[k]; tanh's and
+   sigmoid's 512-interval Q16 tables t as base[k] = 128 t[k] + 256, step[k] = t[k + 1] - t[k].
    The per-core part is the multiply-accumulate loop: two 16-bit products per SMLAD where the core has the DSP
    extension (Cortex-M4), plain C elsewhere (Cortex-M0+, RISC-V, the host); integer sums without overflow, so every
    core gives the same bits. */
@@ -19,19 +20,28 @@
 #endif
 
 /* imin-export: begin */
-/* Linear interpolation in a 256-interval table over [-8, 8) of a Q3.12 input. */
+/* Linear interpolation in softplus's 256-interval Q3.12 table over [-8, 8) of a Q3.12 input. */
 static inline int16_t imin_policy_interpolate(const int32_t* base, const int16_t* step, int16_t x) {
   const int32_t offset = (int32_t)x + 32768;
   const int32_t k = offset >> 8;
   return (int16_t)((base[k] + step[k] * (offset & 0xFF)) >> 8);
 }
 
-/* The activation of `v`, which has `frac` fractional bits, in the same format: kind 0 identity, 1 relu, 2 a Q3.12
-   table (tanh, sigmoid), 4 softplus (its Q3.12 table inside [-8, 8), v itself above, 0 below, rounded to frac). */
+/* Linear interpolation in a 512-interval Q16 table over [-8, 8) (tanh, sigmoid) of a Q3.12 input, to Q1.14. */
+static inline int16_t imin_policy_interpolate_q16(const int32_t* base, const int16_t* step, int16_t x) {
+  const int32_t offset = (int32_t)x + 32768;
+  const int32_t k = offset >> 7;
+  return (int16_t)((base[k] + step[k] * (offset & 0x7F)) >> 9);
+}
+
+/* The activation of `v`, whose layer's outputs have `frac` fractional bits: kind 0 identity, 1 relu, 2 a Q16
+   table (tanh, sigmoid: Q3.12 in, Q1.14 out), 4 softplus (its Q3.12 table inside [-8, 8), v itself above, 0 below,
+   rounded to frac). */
 static inline int16_t imin_policy_activate(int kind, const int32_t* base, const int16_t* step, int frac, int16_t v) {
   if (kind == 1) return v < 0 ? (int16_t)0 : v;
-  if (kind == 2 || (kind == 4 && frac == 12)) return imin_policy_interpolate(base, step, v);
+  if (kind == 2) return imin_policy_interpolate_q16(base, step, v);
   if (kind == 4) {
+    if (frac == 12) return imin_policy_interpolate(base, step, v);
     const int32_t eight = (int32_t)8 << frac;
     const int up = 12 - frac;
     if (v >= eight) return v;

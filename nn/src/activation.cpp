@@ -9,7 +9,7 @@ namespace {
 
 #include "activation_tables.inc"
 
-// Linear interpolation in a 257-knot table with knots every 1/16 (256 Q12 units) from -8.
+// Linear interpolation in a 257-knot Q3.12 table with knots every 1/16 (256 Q12 units) from -8.
 std::int16_t interpolate(const std::int16_t (&table)[257], std::int16_t x) {
   const std::int32_t offset = static_cast<std::int32_t>(x) + 32768;  // 0 .. 65535
   const std::int32_t knot = offset >> 8;                             // 0 .. 255
@@ -19,6 +19,17 @@ std::int16_t interpolate(const std::int16_t (&table)[257], std::int16_t x) {
   // Rounded half up: floor((a * 256 + (b - a) * fraction + 128) / 256).
   const std::int32_t scaled = a * 256 + (b - a) * fraction;
   return static_cast<std::int16_t>((scaled + 128) >> 8);
+}
+
+// Linear interpolation of a Q3.12 input in a 513-knot Q16 table with knots every 1/32 (128 Q12 units) from -8, to
+// Q1.14: floor((a * 128 + (b - a) * fraction + 256) / 512), the Q16 x 128 sum rounded half up to Q14.
+std::int16_t interpolate_q16(const std::int32_t (&table)[513], std::int16_t x) {
+  const std::int32_t offset = static_cast<std::int32_t>(x) + 32768;  // 0 .. 65535
+  const std::int32_t knot = offset >> 7;                             // 0 .. 511
+  const std::int32_t fraction = offset & 0x7F;                       // 0 .. 127 of 128
+  const std::int32_t a = table[knot];
+  const std::int32_t b = table[knot + 1];
+  return static_cast<std::int16_t>((a * 128 + (b - a) * fraction + 256) >> 9);
 }
 
 }  // namespace
@@ -57,20 +68,13 @@ float activate(Activation kind, float x) {
   return x;
 }
 
-const std::int16_t* activation_table_q12(Activation kind) {
-  switch (kind) {
-    case Activation::tanh:
-      return kTanhQ12;
-    case Activation::sigmoid:
-      return kSigmoidQ12;
-    case Activation::softplus:
-      return kSoftplusQ12;
-    case Activation::identity:
-    case Activation::relu:
-      break;
-  }
+const std::int32_t* activation_table_q16(Activation kind) {
+  if (kind == Activation::tanh) return kTanhQ16;
+  if (kind == Activation::sigmoid) return kSigmoidQ16;
   return nullptr;
 }
+
+const std::int16_t* softplus_table_q12() { return kSoftplusQ12; }
 
 std::int16_t to_q12(float x) { return to_fixed(x, kActivationFracBits); }
 
@@ -81,28 +85,22 @@ std::int16_t to_fixed(float x, int frac_bits) {
   return static_cast<std::int16_t>(scaled);
 }
 
-std::int16_t activate_q12(Activation kind, std::int16_t x) {
+std::int32_t activation_output_bound(Activation kind) { return is_q16_table(kind) ? 16384 : 32768; }
+
+std::int16_t activate_fixed(Activation kind, std::int16_t x, int frac_bits) {
   switch (kind) {
     case Activation::identity:
       return x;
     case Activation::relu:
       return x > 0 ? x : std::int16_t{0};
     case Activation::tanh:
-      return interpolate(kTanhQ12, x);
+      return interpolate_q16(kTanhQ16, x);
     case Activation::sigmoid:
-      return interpolate(kSigmoidQ12, x);
+      return interpolate_q16(kSigmoidQ16, x);
     case Activation::softplus:
-      return interpolate(kSoftplusQ12, x);
+      break;
   }
-  return x;
-}
-
-std::int32_t activation_output_bound(Activation kind) {
-  return kind == Activation::tanh || kind == Activation::sigmoid ? 4096 : 32768;
-}
-
-std::int16_t activate_fixed(Activation kind, std::int16_t x, int frac_bits) {
-  if (kind != Activation::softplus || frac_bits == kActivationFracBits) return activate_q12(kind, x);
+  if (frac_bits == kActivationFracBits) return interpolate(kSoftplusQ12, x);
   // softplus with p < 12 fractional bits: the table's domain [-8, 8) is [-2^(p+3), 2^(p+3)) here.
   const std::int32_t eight = std::int32_t{8} << frac_bits;
   if (x >= eight) return x;

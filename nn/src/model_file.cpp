@@ -177,7 +177,7 @@ std::size_t write_model(const MlpQ16& mlp, float output_scale, std::uint8_t* out
 namespace {
 
 // Checks an int16 layer record's formats: fractional bits 0..15 that chain from the layer before, the tables'
-// formats (tanh and sigmoid 12, softplus at most 12) and a shift of kMinRequantShift..kMaxRequantShift.
+// formats (tanh and sigmoid 14, softplus at most 12) and a shift of kMinRequantShift..kMaxRequantShift.
 bool check_q16_record(const std::uint8_t* r, std::uint32_t k, ModelError* error) {
   const auto activation = static_cast<Activation>(r[8]);
   if (r[9] > 15 || r[10] > 15) {
@@ -189,10 +189,10 @@ bool check_q16_record(const std::uint8_t* r, std::uint32_t k, ModelError* error)
            (r - kLayerBytes)[10]);
     return false;
   }
-  const bool tabled = activation == Activation::tanh || activation == Activation::sigmoid;
-  if ((tabled && r[10] != kActivationFracBits) || (activation == Activation::softplus && r[10] > kActivationFracBits)) {
+  if ((is_q16_table(activation) && r[10] != kTableOutputFracBits) ||
+      (activation == Activation::softplus && r[10] > kActivationFracBits)) {
     refuse(error,
-           "layer %lu: %lu output fractional bits for activation %lu, expected 12 (tanh 2, sigmoid 3) or at "
+           "layer %lu: %lu output fractional bits for activation %lu, expected 14 (tanh 2, sigmoid 3) or at "
            "most 12 (softplus 4)",
            k, r[10], r[8]);
     return false;

@@ -5,7 +5,7 @@
 //   <dir>/narrow_gail.ckpt  a GAIL checkpoint (policy, value, discriminator) for 10 features
 //   <dir>/narrow_bc.ckpt    a BC checkpoint for 10 features
 //   <dir>/confident.imn     a policy whose heads saturate Q3.12 (int16 export holds it since per-layer formats)
-//   <dir>/steep.imn         a policy whose heads reach hundreds (int16 export refuses it)
+//   <dir>/steep.imn         a policy whose heads reach thousands (int16 export refuses it)
 //   <dir>/diverged.imn      a policy whose heads overflow to infinity (its actions are NaN)
 //   <dir>/nan_gail.ckpt     a GAIL checkpoint for 11 features whose policy weights are NaN
 // Usage: make_problem_models <dir>
@@ -77,10 +77,10 @@ int main(int argc, char** argv) {
   bytes.assign(nn::model_file_bytes(confident.mlp()), 0);
   nn::write_model(confident.mlp(), 20.0f, bytes.data(), bytes.size());
   if (!write(dir + "/confident.imn", bytes)) return 1;
-  // A steep policy: output weights 400 times the initial ones, so that its heads' pre-activations reach hundreds and
+  // A steep policy: output weights 3,000 times the initial ones, so that its heads' pre-activations reach thousands and
   // their format keeps few fractional bits; the hidden layers' table errors, times those weights, move its action.
   learner::FloatMlp steep = learner::initial_mlp({11, 32, 32, 2}, nn::Activation::tanh, 11, 1);
-  for (float& w : steep.weights[2]) w *= 400.0f;
+  for (float& w : steep.weights[2]) w *= 3000.0f;
   bytes.assign(nn::model_file_bytes(steep.mlp()), 0);
   nn::write_model(steep.mlp(), 20.0f, bytes.data(), bytes.size());
   if (!write(dir + "/steep.imn", bytes)) return 1;

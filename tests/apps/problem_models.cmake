@@ -38,13 +38,13 @@ endif()
 # A confident policy (heads beyond +-8) lost its action in Q3.12; with per-layer formats its heads get Q4.11 and it
 # exports within the default limit.
 run_imin(0 export --model "${w}/confident.imn" --quantize int16 --format imn --out "${w}/confident_q16.imn")
-if(NOT output MATCHES "layer 2: Q3.12 inputs, Q4.11 outputs" OR NOT output MATCHES "feature box: worst [0-9.]+e-0[5-9],")
+if(NOT output MATCHES "layer 2: Q1.14 inputs, Q4.11 outputs" OR NOT output MATCHES "feature box: worst [0-9.]+e-0[5-9],")
   message(FATAL_ERROR "export of a confident policy: ${output}")
 endif()
-# A steep policy (heads reaching hundreds) would move its action by more than 0.01: refused, naming the error and
+# A steep policy (heads reaching thousands) would move its action by more than 0.01: refused, naming the error and
 # the format, and nothing is written.
 run_imin(1 export --model "${w}/steep.imn" --quantize int16 --format imn --out "${w}/steep_q16.imn")
-if(NOT output MATCHES "steep.imn: --quantize int16: the int16 action differs from the float32 action by up to 0\.0[0-9]+ \(of 1\) on the feature box, above --max-action-error 0.01; the output layer's pre-activations are bounded by [0-9.]+ there \(its format Q10.5\)")
+if(NOT output MATCHES "steep.imn: --quantize int16: the int16 action differs from the float32 action by up to 0\.0[0-9]+ \(of 1\) on the feature box, above --max-action-error 0.01; the output layer's pre-activations are bounded by [0-9.]+ there \(its format Q13.2\)")
   message(FATAL_ERROR "export of a steep policy: ${output}")
 endif()
 if(EXISTS "${w}/steep_q16.imn")

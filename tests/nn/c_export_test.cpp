@@ -1,5 +1,5 @@
 // The C kernels of nn/c_export/, which every exported C header carries, tested as themselves against nn/: the int16
-// kernel's table interpolation equals activate_q12 on all 65,536 inputs of each tabled activation, its dense layer
+// kernel's table interpolation equals nn's on all 65,536 inputs of each tabled activation, its dense layer
 // equals nn's forward of the same layer bit for bit (relu, tabled and identity outputs), its Beta mean equals
 // beta_mean_q15; the float32 kernel's tanh gives nn::tanh_f32's bits over a sweep of every binade, its activations
 // nn::activate's, and its dense layer nn's forward.
@@ -18,8 +18,8 @@
 
 namespace q16 {
 // The Beta mean's softplus table, filled from nn/'s before the tests run (Tables below).
-static std::int32_t imin_policy_base_softplus[256];
-static std::int16_t imin_policy_step_softplus[256];
+static std::int32_t imin_policy_base_softplus[512];
+static std::int16_t imin_policy_step_softplus[512];
 #include "imin_policy_q16.c"
 }  // namespace q16
 
@@ -38,25 +38,36 @@ struct Uniform {
   }
 };
 
-// The exporter's base and step tables of `kind` (apps/imin/formats/c_header_export.cpp).
+// The exporter's base and step tables of `kind` (apps/imin/formats/c_header_export.cpp): tanh's and sigmoid's Q16
+// tables (512 intervals), softplus's Q3.12 table (256).
 struct Tables {
-  std::int32_t base[256];
-  std::int16_t step[256];
+  std::int32_t base[512];
+  std::int16_t step[512];
   explicit Tables(nn::Activation kind) {
-    const std::int16_t* t = nn::activation_table_q12(kind);
-    for (int k = 0; k < 256; ++k) {
-      base[k] = 256 * std::int32_t{t[k]} + 128;
-      step[k] = static_cast<std::int16_t>(t[k + 1] - t[k]);
+    if (const std::int32_t* t = nn::activation_table_q16(kind)) {
+      for (int k = 0; k < 512; ++k) {
+        base[k] = 128 * t[k] + 256;
+        step[k] = static_cast<std::int16_t>(t[k + 1] - t[k]);
+      }
+    } else {
+      const std::int16_t* q12 = nn::softplus_table_q12();
+      for (int k = 0; k < 256; ++k) {
+        base[k] = 256 * std::int32_t{q12[k]} + 128;
+        step[k] = static_cast<std::int16_t>(q12[k + 1] - q12[k]);
+      }
     }
   }
 };
 
-TEST(CExportQ16, TheTableInterpolationIsActivateQ12OnEveryInput) {
+TEST(CExportQ16, TheTableInterpolationIsNnsOnEveryInput) {
   for (const nn::Activation kind : {nn::Activation::tanh, nn::Activation::sigmoid, nn::Activation::softplus}) {
     const Tables t(kind);
     for (int x = -32768; x <= 32767; ++x) {
       const auto v = static_cast<std::int16_t>(x);
-      ASSERT_EQ(q16::imin_policy_interpolate(t.base, t.step, v), nn::activate_q12(kind, v))
+      const std::int16_t header = kind == nn::Activation::softplus
+                                      ? q16::imin_policy_interpolate(t.base, t.step, v)
+                                      : q16::imin_policy_interpolate_q16(t.base, t.step, v);
+      ASSERT_EQ(header, nn::activate_fixed(kind, v, kind == nn::Activation::softplus ? 12 : 14))
           << "activation " << static_cast<int>(kind) << ", x " << x;
     }
   }
@@ -74,8 +85,8 @@ TEST(CExportQ16, TheDenseLayerIsNnsBitForBit) {
   for (const int shift : {33, 45, 62}) {
     for (const nn::Activation kind :
          {nn::Activation::identity, nn::Activation::relu, nn::Activation::tanh, nn::Activation::softplus}) {
-      for (const int frac : {9, 12}) {
-        if (kind == nn::Activation::tanh && frac != 12) continue;
+      for (const int frac : {9, 12, 14}) {
+        if ((kind == nn::Activation::tanh) != (frac == 14)) continue;
         const nn::DenseQ16 layer{kIn,      kOut,
                                  w.data(), bias.data(),
                                  m.data(), static_cast<std::uint8_t>(shift),

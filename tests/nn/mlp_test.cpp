@@ -318,12 +318,11 @@ TEST(ActivationFixed, SoftplusOutsideQ12IsItsTableInsideAndTheLineOutside) {
     if (raw >= 8 * 1024) {
       expected = raw;
     } else if (raw >= -8 * 1024) {
-      const std::int32_t t = nn::activate_q12(nn::Activation::softplus, static_cast<std::int16_t>(raw * 4));
+      const std::int32_t t = nn::activate_fixed(nn::Activation::softplus, static_cast<std::int16_t>(raw * 4), 12);
       expected = (t + 2) / 4;  // t >= 0
     }
     ASSERT_EQ(nn::activate_fixed(nn::Activation::softplus, x, 10), expected) << raw;
   }
-  EXPECT_EQ(nn::activate_fixed(nn::Activation::tanh, 4096, 12), nn::activate_q12(nn::Activation::tanh, 4096));
 }
 
 TEST(BetaHead, ParametersExceedOneAndTheMeanIsTheirRatio) {
@@ -368,7 +367,7 @@ TEST(NnAllocation, InferenceAndModelFilesAllocateNothing) {
   std::vector<std::int32_t> m(32, 1 << 30);
   const nn::DenseQ16 fixed_layers[] = {{11, 32, wq0.data(), bq0.data(), m.data(), 42, 12, 12, nn::Activation::relu},
                                        {32, 32, wq1.data(), bq1.data(), m.data(), 42, 12, 12, nn::Activation::softplus},
-                                       {32, 2, wq2.data(), bq2.data(), m.data(), 42, 12, 12, nn::Activation::tanh}};
+                                       {32, 2, wq2.data(), bq2.data(), m.data(), 42, 12, 14, nn::Activation::tanh}};
   const nn::MlpQ16 q{fixed_layers, 3};
   constexpr std::uint32_t kBatch = 1000;
   std::vector<float> in(11 * kBatch, 0.25f), out(2 * kBatch), scratch(nn::scratch_elements(f, kBatch));

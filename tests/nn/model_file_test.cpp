@@ -21,8 +21,8 @@ struct SmallQ16 {
     for (std::size_t i = 0; i < w1.size(); ++i) w1[i] = static_cast<std::int16_t>(-300 * i + 900);
     b0 = {1, -2, 300, -4000};
     b1 = {12345, -54321};
-    layers[0] = {3, 4, w0.data(), b0.data(), m0.data(), 43, 14, 12, nn::Activation::tanh};
-    layers[1] = {4, 2, w1.data(), b1.data(), m1.data(), 44, 12, 10, nn::Activation::identity};
+    layers[0] = {3, 4, w0.data(), b0.data(), m0.data(), 43, 14, 14, nn::Activation::tanh};
+    layers[1] = {4, 2, w1.data(), b1.data(), m1.data(), 44, 14, 10, nn::Activation::identity};
   }
   nn::MlpQ16 mlp() const { return {layers, 2}; }
 };
@@ -164,22 +164,22 @@ TEST(ModelFile, RefusesImpossibleShapes) {
   std::vector<std::uint8_t> frac = bytes;
   frac[21] = 16;
   reseal(frac);
-  EXPECT_EQ(refusal(frac), "layer 0: 16 input and 12 output fractional bits, expected 0 to 15");
+  EXPECT_EQ(refusal(frac), "layer 0: 16 input and 14 output fractional bits, expected 0 to 15");
 }
 
 TEST(ModelFile, RefusesInt16FormatsThatDoNotChainOrFitTheirActivation) {
   const std::vector<std::uint8_t> bytes = file_of(SmallQ16().mlp());
   std::vector<std::uint8_t> unchained = bytes;
-  unchained[33] = 11;  // layer 1 input fractional bits, after layer 0's Q3.12 outputs
+  unchained[33] = 12;  // layer 1 input fractional bits, after layer 0's Q1.14 outputs
   reseal(unchained);
   EXPECT_EQ(refusal(unchained),
-            "layer 1: 11 input fractional bits, expected 12 (the output format of the layer before)");
+            "layer 1: 12 input fractional bits, expected 14 (the output format of the layer before)");
   std::vector<std::uint8_t> tanh_format = bytes;
   tanh_format[22] = 13;  // layer 0 (tanh) output fractional bits
   tanh_format[33] = 13;
   reseal(tanh_format);
   EXPECT_EQ(refusal(tanh_format),
-            "layer 0: 13 output fractional bits for activation 2, expected 12 (tanh 2, sigmoid 3) or at most 12 "
+            "layer 0: 13 output fractional bits for activation 2, expected 14 (tanh 2, sigmoid 3) or at most 12 "
             "(softplus 4)");
   for (const std::uint8_t shift : {std::uint8_t{32}, std::uint8_t{63}}) {
     std::vector<std::uint8_t> shifted = bytes;
@@ -200,14 +200,14 @@ TEST(ModelFile, RefusesALayerWhoseAccumulatorCanOverflow) {
   const nn::DenseQ16 layer{64, 2, w.data(), b.data(), m.data(), 40, 12, 12, nn::Activation::identity};
   const std::vector<std::uint8_t> bytes = file_of({&layer, 1});
   EXPECT_EQ(refusal(bytes).rfind("layer 0: its int32 accumulator can overflow", 0), 0u) << refusal(bytes);
-  // After a tanh layer the inputs are at most 4096 (1.0 in Q3.12): the same weights over 16 inputs fit there
-  // (16 x 32767 x 4096 < 2^31) but not as a first layer, whose inputs can be any int16.
-  std::vector<std::int16_t> w0(16, 1), w1(16 * 2, 32767);
-  std::vector<std::int32_t> b0(16, 0), m0(16, 1 << 30);
-  const nn::DenseQ16 two[2] = {{1, 16, w0.data(), b0.data(), m0.data(), 40, 12, 12, nn::Activation::tanh},
-                               {16, 2, w1.data(), b.data(), m.data(), 40, 12, 12, nn::Activation::identity}};
+  // After a tanh layer the inputs are at most 16384 (1.0 in Q1.14): the same weights over 4 inputs fit there
+  // (4 x 32767 x 16384 < 2^31) but not as a first layer, whose inputs can be any int16.
+  std::vector<std::int16_t> w0(4, 1), w1(4 * 2, 32767);
+  std::vector<std::int32_t> b0(4, 0), m0(4, 1 << 30);
+  const nn::DenseQ16 two[2] = {{1, 4, w0.data(), b0.data(), m0.data(), 40, 12, 14, nn::Activation::tanh},
+                               {4, 2, w1.data(), b.data(), m.data(), 40, 14, 12, nn::Activation::identity}};
   EXPECT_EQ(refusal(file_of({two, 2})), "");
-  const nn::DenseQ16 first{16, 2, w1.data(), b.data(), m.data(), 40, 12, 12, nn::Activation::identity};
+  const nn::DenseQ16 first{4, 2, w1.data(), b.data(), m.data(), 40, 12, 12, nn::Activation::identity};
   EXPECT_EQ(refusal(file_of({&first, 1})).rfind("layer 0: its int32 accumulator can overflow", 0), 0u);
 }
 

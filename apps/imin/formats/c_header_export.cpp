@@ -49,21 +49,29 @@ std::string int32_literal(std::int32_t v) {
   return v == INT32_MIN ? std::string("(-2147483647 - 1)") : std::to_string(v);
 }
 
-// nn/'s 257-entry tables t of `tables`, as the interpolation uses them: base[k] = 256 t[k] + 128 (the rounding
-// half included) and step[k] = t[k + 1] - t[k], so that one multiply-accumulate and one shift interpolate; then the
-// int16 kernel (nn/c_export/imin_policy_q16.c) with the network's infer function.
+// nn/'s tables t of `tables`, as the interpolation uses them: tanh's and sigmoid's 513 Q16 knots as base[k] = 128 t[k]
+// + 256 and step[k] = t[k + 1] - t[k] (a Q3.12 input to Q1.14), softplus's 257 Q3.12 knots as base[k] = 256 t[k] +
+// 128 and the same steps (the rounding half included), so that one multiply-accumulate and one shift interpolate;
+// then the int16 kernel (nn/c_export/imin_policy_q16.c) with the network's infer function.
 void append_q16_code(std::string& out, const nn::Model& model, const std::string& p,
                      const std::set<nn::Activation>& tables, std::uint32_t widest) {
   for (const nn::Activation kind : tables) {
-    const std::int16_t* table = nn::activation_table_q12(kind);
-    std::int32_t base[256];
-    std::int16_t step[256];
-    for (int k = 0; k < 256; ++k) {
-      base[k] = 256 * std::int32_t{table[k]} + 128;
-      step[k] = static_cast<std::int16_t>(table[k + 1] - table[k]);
+    std::vector<std::int32_t> base;
+    std::vector<std::int16_t> step;
+    if (const std::int32_t* t = nn::activation_table_q16(kind)) {
+      for (int k = 0; k < 512; ++k) {
+        base.push_back(128 * t[k] + 256);
+        step.push_back(static_cast<std::int16_t>(t[k + 1] - t[k]));
+      }
+    } else {
+      const std::int16_t* q12 = nn::softplus_table_q12();
+      for (int k = 0; k < 256; ++k) {
+        base.push_back(256 * std::int32_t{q12[k]} + 128);
+        step.push_back(static_cast<std::int16_t>(q12[k + 1] - q12[k]));
+      }
     }
-    array(out, "int32_t", p + "_base_" + nn::activation_name(kind), base, 256, int32_literal);
-    array(out, "int16_t", p + "_step_" + nn::activation_name(kind), step, 256,
+    array(out, "int32_t", p + "_base_" + nn::activation_name(kind), base.data(), base.size(), int32_literal);
+    array(out, "int16_t", p + "_step_" + nn::activation_name(kind), step.data(), step.size(),
           [](std::int16_t v) { return std::to_string(v); });
   }
   out += '\n';
@@ -79,7 +87,8 @@ void append_q16_code(std::string& out, const nn::Model& model, const std::string
     const nn::DenseQ16& l = model.q16[k];
     const std::string src = k == 0 ? "in" : (k % 2 == 1 ? "a" : "b");
     const std::string dst = k + 1 == n ? "out" : (k % 2 == 0 ? "a" : "b");
-    const bool has_table = nn::activation_table_q12(l.activation) != nullptr;
+    const bool has_table =
+        nn::activation_table_q16(l.activation) != nullptr || l.activation == nn::Activation::softplus;
     const int kind = l.activation == nn::Activation::relu       ? 1
                      : l.activation == nn::Activation::softplus ? 4
                      : has_table                                ? 2
@@ -163,7 +172,9 @@ std::string c_header(const nn::Model& model, const std::string& p) {
             [](std::int16_t v) { return std::to_string(v); });
       array(out, "int32_t", p + "_b" + index, l.bias, l.outputs, int32_literal);
       array(out, "int32_t", p + "_m" + index, l.multiplier, l.outputs, int32_literal);
-      if (nn::activation_table_q12(l.activation) != nullptr) tables.insert(l.activation);
+      if (nn::activation_table_q16(l.activation) != nullptr || l.activation == nn::Activation::softplus) {
+        tables.insert(l.activation);
+      }
     } else {
       const nn::DenseF32& l = model.f32[k];
       array(out, "float", p + "_w" + index, l.weights, static_cast<std::size_t>(l.inputs) * l.outputs, float_literal);

@@ -58,10 +58,14 @@ def action_errors(text):
     return float(m.group(1)), float(m.group(2))
 
 
-names = sys.argv[4:] or sorted(d for d in os.listdir(os.path.join(results, "runs"))
+if sys.argv[4:] == ["--no-table--"]:  # imported by ulp-sensitivity.py for its helpers
+    names = []
+else:
+    names = sys.argv[4:] or sorted(d for d in os.listdir(os.path.join(results, "runs"))
                                if os.path.exists(os.path.join(results, "runs", d, "model.imn")))
-print("| run | model | worst / mean error (of the range) | RMSE_pos float32 (km) | int16 (km) | int16 / float32 |")
-print("|---|---|---|---:|---:|---:|")
+if names:
+    print("| run | model | worst / mean error (of the range) | RMSE_pos float32 (km) | int16 (km) | int16 / float32 |")
+    print("|---|---|---|---:|---:|---:|")
 for name in names:
     folder = os.path.join(results, "runs", name)
     result = json.load(open(os.path.join(folder, "result.json")))

@@ -111,12 +111,13 @@ void observed_ranges(const nn::MlpF32& mlp, const std::vector<float>& points, st
 }  // namespace
 
 double activation_table_error(nn::Activation kind, int frac_bits) {
-  const double scale = std::ldexp(1.0, frac_bits);
+  const double in_scale = std::ldexp(1.0, nn::pre_activation_frac_bits(kind, frac_bits));
+  const double out_scale = std::ldexp(1.0, frac_bits);
   double worst = 0.0;
   for (std::int32_t raw = -32768; raw <= 32767; ++raw) {
     const auto x = static_cast<std::int16_t>(raw);
-    const double table = nn::activate_fixed(kind, x, frac_bits) / scale;
-    worst = std::max(worst, std::fabs(table - activate_double(kind, raw / scale)));
+    const double table = nn::activate_fixed(kind, x, frac_bits) / out_scale;
+    worst = std::max(worst, std::fabs(table - activate_double(kind, raw / in_scale)));
   }
   return worst;
 }
@@ -158,8 +159,8 @@ kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp, const std::vector
     const nn::DenseF32& layer = mlp.layers[k];
     const std::string name = "layer " + std::to_string(k);
     // The output format: the tables' for tanh and sigmoid; else what holds the pre-activations' range.
-    int frac_out = nn::kActivationFracBits;
-    if (layer.activation != nn::Activation::tanh && layer.activation != nn::Activation::sigmoid) {
+    int frac_out = nn::kTableOutputFracBits;
+    if (!nn::is_q16_table(layer.activation)) {
       const double range = guaranteed[k] <= kReachMargin * observed[k] ? guaranteed[k] : kReachMargin * observed[k];
       const bool into_softplus =
           layer.activation == nn::Activation::softplus || (beta_head && k + 1 == mlp.layer_count);
@@ -169,7 +170,8 @@ kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp, const std::vector
                              ", beyond int16 at any format; keep float32"};
       }
     }
-    const double s_in = std::ldexp(1.0, -frac_in), s_out = std::ldexp(1.0, -frac_out);
+    const double s_in = std::ldexp(1.0, -frac_in);
+    const double s_out = std::ldexp(1.0, -nn::pre_activation_frac_bits(layer.activation, frac_out));
     const double x_bound = k == 0 ? 32768.0 : nn::activation_output_bound(mlp.layers[k - 1].activation);
     // Each row's weight scale: the finest that holds its largest weight and keeps the accumulator in int32.
     std::vector<double> row_scale(layer.outputs);
@@ -247,7 +249,8 @@ QuantizationReport report_quantization(const nn::MlpF32& mlp, const QuantizedMlp
   for (std::uint32_t k = 0; k < mlp.layer_count; ++k) {
     const nn::DenseF32& layer = mlp.layers[k];
     const nn::DenseQ16& q = fixed.layers[k];
-    const double s_in = std::ldexp(1.0, -q.input_frac_bits), s_out = std::ldexp(1.0, -q.output_frac_bits);
+    const int pre_frac = nn::pre_activation_frac_bits(layer.activation, q.output_frac_bits);
+    const double s_in = std::ldexp(1.0, -q.input_frac_bits), s_out = std::ldexp(1.0, -pre_frac);
     LayerQuantization info;
     info.input_frac_bits = q.input_frac_bits;
     info.output_frac_bits = q.output_frac_bits;
@@ -284,9 +287,9 @@ QuantizationReport report_quantization(const nn::MlpF32& mlp, const QuantizedMlp
       const double n = layer.inputs + 1.0;
       bound += n * u / (1.0 - n * u) * magnitude;
       info.pre_activation_bound = std::max({info.pre_activation_bound, std::fabs(z_lo), std::fabs(z_hi)});
-      const double excess = std::max(std::fabs(z_lo), std::fabs(z_hi)) + bound - format_max(q.output_frac_bits);
+      const double excess = std::max(std::fabs(z_lo), std::fabs(z_hi)) + bound - format_max(pre_frac);
       next_error[o] = lipschitz(layer.activation) * bound + table_error +
-                      saturation_error(layer.activation, excess, q.output_frac_bits) +
+                      saturation_error(layer.activation, excess, pre_frac) +
                       4.0 * u * std::max(1.0, std::fabs(z_lo) + std::fabs(z_hi));
       const double a = activate_float32(layer.activation, z_lo);
       const double b = activate_float32(layer.activation, z_hi);

@@ -32,28 +32,39 @@ float log1p_f32(float x);
 // log1p_f32(exp_f32(-|x|)) + max(x, 0), log(1 + e^x) without overflow. No libm function is called.
 float activate(Activation kind, float x);
 
-// Fractional bits of every fixed-point activation: values are Q3.12 in int16 (range [-8, 8), step 1/4096).
+// The fixed-point tables' formats: tanh and sigmoid take Q3.12 pre-activations (their domain [-8, 8), beyond which
+// they are flat) and give Q1.14 outputs; softplus takes and gives Q3.12 (fewer fractional bits: activate_fixed).
 inline constexpr int kActivationFracBits = 12;
+inline constexpr int kTableOutputFracBits = 14;
 
 // The Q3.12 value nearest to float `x` (round half up), saturated to the int16 range.
 std::int16_t to_q12(float x);
 
-// The 257 Q3.12 knots (x = -8 + k/16) that activate_q12 interpolates for `kind`; nullptr for identity and relu.
-const std::int16_t* activation_table_q12(Activation kind);
+// The 513 Q16 knots (x = -8 + k/32) that tanh and sigmoid interpolate; nullptr for the other activations.
+const std::int32_t* activation_table_q16(Activation kind);
 
-// The Q3.12 activation of Q3.12 `x`: relu exactly; tanh, sigmoid and softplus by linear interpolation in a
-// 257-knot table over [-8, 8] (tools/gen-activation-tables.py), saturated outside it. Worst-case errors against
-// double precision over all 65,536 inputs, held by tests/nn/activation_test.cpp: tanh 3, sigmoid 2 and softplus 3
-// units of 2^-12 (7.3e-4, 4.9e-4, 7.3e-4).
-std::int16_t activate_q12(Activation kind, std::int16_t x);
+// The 257 Q3.12 knots (x = -8 + k/16) of softplus.
+const std::int16_t* softplus_table_q12();
 
-// The largest |output| of a layer's activation in its own format: 4096 (1.0 in Q3.12) for tanh and sigmoid, the
+// Whether `kind` is a tanh or sigmoid table (Q3.12 in, Q1.14 out).
+constexpr bool is_q16_table(Activation kind) { return kind == Activation::tanh || kind == Activation::sigmoid; }
+
+// The fractional bits of a layer's pre-activation when its outputs have `output_frac_bits`: 12 for tanh and
+// sigmoid, the outputs' own for the others.
+constexpr int pre_activation_frac_bits(Activation kind, int output_frac_bits) {
+  return is_q16_table(kind) ? kActivationFracBits : output_frac_bits;
+}
+
+// The largest |output| of a layer's activation in its own format: 16384 (1.0 in Q1.14) for tanh and sigmoid, the
 // whole int16 range (32768) for the others; the next layer's accumulator bound uses it.
 std::int32_t activation_output_bound(Activation kind);
 
-// The activation of `x` with `frac_bits` fractional bits, in the same format: relu and identity exactly; tanh and
-// sigmoid by activate_q12 (frac_bits 12); softplus by its Q3.12 table inside [-8, 8), x itself above and 0 below
-// (softplus differs from those by at most e^-8 = 3.4e-4 there), rounded half up to frac_bits (<= 12).
+// The activation of the pre-activation `x` of a layer whose outputs have `frac_bits` fractional bits:
+// relu and identity exactly (same format); tanh and sigmoid from Q3.12 `x` to Q1.14 (frac_bits 14) by linear
+// interpolation in their 513-knot Q16 tables, rounded half up; softplus by its Q3.12 table (frac_bits 12), or with
+// frac_bits < 12 by that table inside [-8, 8), x itself above and 0 below (they differ from softplus by at most
+// e^-8 = 3.4e-4), rounded half up to frac_bits. Worst errors against double precision over all 65,536 inputs, held
+// by tests/nn/activation_test.cpp: tanh and sigmoid 2 units of 2^-14 (1.2e-4), softplus 3 units of 2^-12 (7.3e-4).
 std::int16_t activate_fixed(Activation kind, std::int16_t x, int frac_bits);
 
 // The value with `frac_bits` fractional bits nearest to float `x` (round half up), saturated to the int16 range.

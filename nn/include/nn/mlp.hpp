@@ -31,9 +31,10 @@ struct MlpF32 {
 // A fixed-point dense layer, in the convention of TFLite Micro's and CMSIS-NN's int16 kernels: int16 inputs with
 // `input_frac_bits` fractional bits (Q(15-f).f); int16 weights, each output row with its own real scale; int32
 // biases in that row's accumulator scale (input scale x row scale); products summed in int32; the accumulator
-// requantised to the layer's output format, Q(15-p).p with p = `output_frac_bits`, by one multiply and one shift:
+// requantised to the layer's pre-activation format by one multiply and one shift:
 // pre = saturate16(floor((acc x multiplier[o] + 2^(shift - 1)) / 2^shift)) (64-bit, round half up); then the
-// activation, whose output has the same format (tanh and sigmoid: p = 12, their tables' domain; softplus: p <= 12).
+// activation, to the layer's output format Q(15-p).p, p = `output_frac_bits`. The pre-activation has the outputs'
+// format, except for tanh and sigmoid, whose tables take Q3.12 and give Q1.14 (p = 14); softplus has p <= 12.
 struct DenseQ16 {
   std::uint32_t inputs = 0;
   std::uint32_t outputs = 0;

@@ -152,10 +152,10 @@ learner::FloatMlp policy_net(nn::Activation hidden, std::uint64_t seed, float we
 }
 
 TEST(QuantizerBound, TableErrorsAreMeasuredFromTheTables) {
-  // The documented worst errors (tests/nn/activation_test.cpp), in units of 2^-12, against double precision
-  // without clamping to int16.
-  EXPECT_NEAR(learner::activation_table_error(nn::Activation::tanh) * 4096.0, 2.5, 0.5);
-  EXPECT_NEAR(learner::activation_table_error(nn::Activation::sigmoid) * 4096.0, 1.5, 0.5);
+  // The documented worst errors (tests/nn/activation_test.cpp), in units of 2^-14 (tanh, sigmoid) and 2^-12
+  // (softplus), against double precision without clamping to int16.
+  EXPECT_NEAR(learner::activation_table_error(nn::Activation::tanh, 14) * 16384.0, 2.5, 0.5);
+  EXPECT_NEAR(learner::activation_table_error(nn::Activation::sigmoid, 14) * 16384.0, 0.75, 0.25);
   EXPECT_NEAR(learner::activation_table_error(nn::Activation::softplus) * 4096.0, 2.5, 0.5);
   EXPECT_EQ(learner::activation_table_error(nn::Activation::relu), 0.0);
   EXPECT_EQ(learner::activation_table_error(nn::Activation::identity), 0.0);
