@@ -15,9 +15,7 @@
 #if defined(__ARM_FEATURE_DSP) || defined(__ARM_FEATURE_SAT)
 #include <arm_acle.h>
 #endif
-#if defined(__ARM_FEATURE_DSP)
 #include <string.h>
-#endif
 
 /* imin-export: begin */
 /* Linear interpolation in softplus's 256-interval Q3.12 table over [-8, 8) of a Q3.12 input. */
@@ -51,37 +49,99 @@ static inline int16_t imin_policy_activate(int kind, const int32_t* base, const 
   return v;
 }
 
-/* saturate16(floor((acc x m + 2^(shift - 1)) / 2^shift)) for shift 33..62: the rounding half and the result sit in
-   the high word of the 64-bit product (one SMLAL on a Cortex-M4), and floor(floor(p / 2^32) / 2^(shift - 32)) is
-   floor(p / 2^shift). */
-static inline int16_t imin_policy_requantize(int32_t acc, int32_t m, int shift) {
-  const int64_t p = (int64_t)((uint64_t)1 << (shift - 1)) + (int64_t)acc * m;
-  const int32_t s = (int32_t)(p >> 32) >> (shift - 32);
-#if defined(__ARM_FEATURE_SAT)
-  return (int16_t)__ssat(s, 16); /* one SSAT */
+/* The requantisation: t = floor((acc x m + 2^31) / 2^32), then saturate16(floor((t + 2^(shift - 33)) / 2^(shift -
+   32))) for shift 33..62; t is SMMULR's result on a Cortex-M4. */
+static inline int32_t imin_policy_requantize(int32_t acc, int32_t m, int shift) {
+#if defined(__ARM_FEATURE_DSP) && defined(__GNUC__)
+  int32_t t;
+  __asm__("smmulr %0, %1, %2" : "=r"(t) : "r"(acc), "r"(m));
 #else
-  return (int16_t)(s > 32767 ? 32767 : (s < -32768 ? -32768 : s));
+  const int32_t t = (int32_t)(((int64_t)acc * m + ((int64_t)1 << 31)) >> 32);
+#endif
+  const int32_t s = (t + ((int32_t)1 << (shift - 33))) >> (shift - 32);
+#if defined(__ARM_FEATURE_SAT)
+  return __ssat(s, 16); /* one SSAT, with the shift */
+#else
+  return s > 32767 ? 32767 : (s < -32768 ? -32768 : s);
 #endif
 }
 
-/* One dense layer: y = activation(requantize(b + W x)). */
-static inline void imin_policy_dense(const int16_t* w, const int32_t* b, const int32_t* m, int shift, int inputs,
+#if defined(__ARM_FEATURE_DSP) && defined(__GNUC__)
+/* A Q16 table's interpolation sum (before its >> 9) straight from the accumulator, for shift <= 46: the offset
+   saturate16(pre) + 32768 is usat16(pre + 32768), and the 32768 joins the rounding constant (|t| < 2^30, so the sum
+   stays within int32). */
+static inline int32_t imin_policy_table_sum(const int32_t* base, const int16_t* step, int32_t acc, int32_t m,
+                                            int shift) {
+  int32_t t;
+  __asm__("smmulr %0, %1, %2" : "=r"(t) : "r"(acc), "r"(m));
+  const int32_t offset =
+      __usat((t + ((int32_t)1 << (shift - 33)) + ((int32_t)32768 << (shift - 32))) >> (shift - 32), 16);
+  const int32_t k = offset >> 7;
+  return base[k] + step[k] * (offset & 0x7F);
+}
+#endif
+
+/* One dense layer: y = activation(requantize(b + W x)). The weights are packed two to a word (w[2j] in the low
+   half, w[2j + 1] in the high), each row padded to an even count with a zero weight; `x` is 4-byte aligned (the
+   infer function's buffers), and its element past an odd count is multiplied by that zero. */
+static inline void imin_policy_dense(const int32_t* w, const int32_t* b, const int32_t* m, int shift, int inputs,
                                      int outputs, int kind, const int32_t* base, const int16_t* step, int frac,
                                      const int16_t* x, int16_t* y) {
-  for (int o = 0; o < outputs; ++o) {
-    int32_t acc = b[o];
-    int i = 0;
-#if defined(__ARM_FEATURE_DSP)
-    /* Two 16-bit products per SMLAD; integer sums without overflow, so the result is the same. */
-    for (; i + 1 < inputs; i += 2) {
-      int32_t wp, xp;
-      memcpy(&wp, w + o * inputs + i, 4);
-      memcpy(&xp, x + i, 4);
-      acc = __smlad(wp, xp, acc);
+  const int pairs = (inputs + 1) / 2;
+  int o = 0;
+#if defined(__ARM_FEATURE_DSP) && defined(__GNUC__)
+  /* Cortex-M4: two outputs a pass; per four inputs one LDRD of x, one of each row and four SMLADs (two 16-bit
+     products each; integer sums without overflow, so the result is the same). */
+  for (; o + 1 < outputs; o += 2) {
+    int32_t acc0 = b[o], acc1 = b[o + 1];
+    const int32_t* w0 = w + o * pairs;
+    const int32_t* w1 = w0 + pairs;
+    const int16_t* xp = x;
+    int j = 0;
+    for (; j + 1 < pairs; j += 2) {
+      int32_t x0, x1, a0, a1, c0, c1;
+      __asm__(
+          "ldrd %[x0], %[x1], [%[xp]], #8\n\t"
+          "ldrd %[a0], %[a1], [%[w0]], #8\n\t"
+          "ldrd %[c0], %[c1], [%[w1]], #8\n\t"
+          "smlad %[acc0], %[a0], %[x0], %[acc0]\n\t"
+          "smlad %[acc1], %[c0], %[x0], %[acc1]\n\t"
+          "smlad %[acc0], %[a1], %[x1], %[acc0]\n\t"
+          "smlad %[acc1], %[c1], %[x1], %[acc1]"
+          : [x0] "=&r"(x0), [x1] "=&r"(x1), [a0] "=&r"(a0), [a1] "=&r"(a1), [c0] "=&r"(c0), [c1] "=&r"(c1),
+            [xp] "+r"(xp), [w0] "+r"(w0), [w1] "+r"(w1), [acc0] "+r"(acc0), [acc1] "+r"(acc1)
+          :
+          : "memory");
     }
+    if (j < pairs) {
+      int32_t xv;
+      memcpy(&xv, xp, 4);
+      acc0 = __smlad(*w0, xv, acc0);
+      acc1 = __smlad(*w1, xv, acc1);
+    }
+    if (kind == 2 && shift <= 46) {
+      /* Both outputs in one word: y0 low, s1 >> 9 high ((s1 << 7) holds its bits 9..24 there); one PKHBT, one STR. */
+      const int32_t y0 = imin_policy_table_sum(base, step, acc0, m[o], shift) >> 9;
+      const int32_t s1 = imin_policy_table_sum(base, step, acc1, m[o + 1], shift);
+      int32_t both;
+      __asm__("pkhbt %0, %1, %2, lsl #7" : "=r"(both) : "r"(y0), "r"(s1));
+      memcpy(y + o, &both, 4);
+    } else {
+      y[o] = imin_policy_activate(kind, base, step, frac, (int16_t)imin_policy_requantize(acc0, m[o], shift));
+      y[o + 1] = imin_policy_activate(kind, base, step, frac, (int16_t)imin_policy_requantize(acc1, m[o + 1], shift));
+    }
+  }
 #endif
-    for (; i < inputs; ++i) acc += (int32_t)w[o * inputs + i] * x[i];
-    y[o] = imin_policy_activate(kind, base, step, frac, imin_policy_requantize(acc, m[o], shift));
+  for (; o < outputs; ++o) {
+    int32_t acc = b[o];
+    const int32_t* row = w + o * pairs;
+    int j = 0;
+    for (; j < inputs / 2; ++j) {
+      const int32_t word = row[j];
+      acc += ((int32_t)((uint32_t)word << 16) >> 16) * x[2 * j] + (word >> 16) * x[2 * j + 1];
+    }
+    if (inputs & 1) acc += ((int32_t)((uint32_t)row[j] << 16) >> 16) * x[2 * j];
+    y[o] = imin_policy_activate(kind, base, step, frac, (int16_t)imin_policy_requantize(acc, m[o], shift));
   }
 }
 

@@ -152,8 +152,10 @@ void forward(const MlpQ16& mlp, const std::int16_t* input, std::uint32_t batch, 
 }
 
 std::int16_t requantize(std::int32_t acc, std::int32_t multiplier, int shift) {
-  const std::int64_t product = static_cast<std::int64_t>(acc) * multiplier + (std::int64_t{1} << (shift - 1));
-  const std::int64_t scaled = product >> shift;  // arithmetic shift (C++20): the floor
+  // The high word of the rounded 64-bit product (SMMULR), then a rounding shift; both shifts are floors (C++20).
+  const auto t =
+      static_cast<std::int32_t>((static_cast<std::int64_t>(acc) * multiplier + (std::int64_t{1} << 31)) >> 32);
+  const std::int32_t scaled = (t + (std::int32_t{1} << (shift - 33))) >> (shift - 32);
   if (scaled > 32767) return 32767;
   if (scaled < -32768) return -32768;
   return static_cast<std::int16_t>(scaled);

@@ -76,9 +76,23 @@ TEST(CExportQ16, TheTableInterpolationIsNnsOnEveryInput) {
 TEST(CExportQ16, TheDenseLayerIsNnsBitForBit) {
   Uniform r{11};
   constexpr std::uint32_t kIn = 11, kOut = 7;
-  std::vector<std::int16_t> w(kIn * kOut), x(kIn);
+  std::vector<std::int16_t> w(kIn * kOut);
+  union {
+    std::int32_t align;
+    std::int16_t v[kIn + 1];
+  } x;  // 4-byte aligned, as the header's buffers are
+  // The header's weights: two a word, each row padded to an even count with a zero (c_header_export.cpp).
+  constexpr std::uint32_t kPairs = (kIn + 1) / 2;
+  std::vector<std::int32_t> packed(kPairs * kOut);
   std::vector<std::int32_t> bias(kOut), m(kOut);
   for (std::int16_t& v : w) v = static_cast<std::int16_t>(r() * 16000.0 - 8000.0);
+  for (std::uint32_t o = 0; o < kOut; ++o) {
+    for (std::uint32_t j = 0; j < kPairs; ++j) {
+      const auto low = static_cast<std::uint16_t>(w[o * kIn + 2 * j]);
+      const auto high = static_cast<std::uint16_t>(2 * j + 1 < kIn ? w[o * kIn + 2 * j + 1] : 0);
+      packed[o * kPairs + j] = static_cast<std::int32_t>(low | (std::uint32_t{high} << 16));
+    }
+  }
   for (std::int32_t& v : bias) v = static_cast<std::int32_t>(r() * 4e6 - 2e6);
   for (std::int32_t& v : m) v = static_cast<std::int32_t>(r() * 2147483000.0) + 1;
   const Tables tanh_tables(nn::Activation::tanh), softplus(nn::Activation::softplus);
@@ -97,12 +111,12 @@ TEST(CExportQ16, TheDenseLayerIsNnsBitForBit) {
         const bool tabled = kind == nn::Activation::tanh || kind == nn::Activation::softplus;
         const int code = kind == nn::Activation::relu ? 1 : kind == nn::Activation::tanh ? 2 : tabled ? 4 : 0;
         for (int trial = 0; trial < 200; ++trial) {
-          for (std::int16_t& v : x) v = static_cast<std::int16_t>(r() * 65535.0 - 32768.0);
+          for (std::int16_t& v : x.v) v = static_cast<std::int16_t>(r() * 65535.0 - 32768.0);
           std::int16_t expected[kOut], got[kOut];
           std::vector<std::int16_t> scratch(nn::scratch_elements(mlp, 1) + 1);
-          nn::forward(mlp, x.data(), 1, expected, scratch.data());
-          q16::imin_policy_dense(w.data(), bias.data(), m.data(), shift, kIn, kOut, code, tabled ? t.base : nullptr,
-                                 tabled ? t.step : nullptr, frac, x.data(), got);
+          nn::forward(mlp, x.v, 1, expected, scratch.data());
+          q16::imin_policy_dense(packed.data(), bias.data(), m.data(), shift, kIn, kOut, code,
+                                 tabled ? t.base : nullptr, tabled ? t.step : nullptr, frac, x.v, got);
           for (std::uint32_t o = 0; o < kOut; ++o) {
             ASSERT_EQ(got[o], expected[o]) << "shift " << shift << ", activation " << code << ", frac " << frac
                                            << ", trial " << trial << ", output " << o;

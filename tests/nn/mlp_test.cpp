@@ -291,19 +291,22 @@ TEST(MlpQ16, MatchesAnIndependentReferenceOfTheDocumentedArithmetic) {
     for (auto& v : x) v = static_cast<std::int16_t>(lcg.uniform() * 32767);
     std::int16_t y[2];
     nn::forward(mlp, x, 1, y, scratch.data());
-    // Reference: int64 sums, the product by the multiplier plus 2^(shift - 1), floored division, saturation.
+    // Reference: int64 sums; the product by the multiplier plus 2^31, floored by 2^32; plus 2^(shift - 33), floored
+    // by 2^(shift - 32); saturation.
     std::int64_t h[32];
     for (std::uint32_t o = 0; o < hidden; ++o) {
       std::int64_t acc = b0[o];
       for (std::uint32_t i = 0; i < in; ++i) acc += static_cast<std::int64_t>(w0[o * in + i]) * x[i];
-      std::int64_t q = floor_divide(acc * m0[o] + (std::int64_t{1} << (s0 - 1)), s0);
+      std::int64_t q =
+          floor_divide(floor_divide(acc * m0[o] + (std::int64_t{1} << 31), 32) + (1 << (s0 - 33)), s0 - 32);
       q = std::min<std::int64_t>(32767, std::max<std::int64_t>(-32768, q));
       h[o] = q > 0 ? q : 0;
     }
     for (std::uint32_t o = 0; o < out; ++o) {
       std::int64_t acc = b1[o];
       for (std::uint32_t i = 0; i < hidden; ++i) acc += static_cast<std::int64_t>(w1[o * hidden + i]) * h[i];
-      std::int64_t q = floor_divide(acc * m1[o] + (std::int64_t{1} << (s1 - 1)), s1);
+      std::int64_t q =
+          floor_divide(floor_divide(acc * m1[o] + (std::int64_t{1} << 31), 32) + (1 << (s1 - 33)), s1 - 32);
       q = std::min<std::int64_t>(32767, std::max<std::int64_t>(-32768, q));
       ASSERT_EQ(y[o], q) << "trial " << trial << " output " << o;
     }

@@ -79,14 +79,19 @@ void append_q16_code(std::string& out, const nn::Model& model, const std::string
   out +=
       "/* Inputs with <PREFIX>_INPUT_FRAC_BITS fractional bits to outputs with <PREFIX>_OUTPUT_FRAC_BITS, bit for bit "
       "as imin's nn/\n   computes them. */\n";
+  // The layers' buffers are unions with an int32_t, so that they are 4-byte aligned for the Cortex-M4's LDRD; the
+  // input is copied into one (its caller's array may have any alignment), padded to an even count.
+  const std::uint32_t inputs = model.q16[0].inputs;
   out += "static inline void " + p + "_infer(const int16_t* in, int16_t* out) {\n";
-  out += "  int16_t a[" + std::to_string(widest) + "], b[" + std::to_string(widest) + "];\n";
+  out += "  union { int32_t align; int16_t v[" + std::to_string(widest + 1) + "]; } a, b;\n";
+  out += "  union { int32_t align; int16_t v[" + std::to_string(inputs + 1) + "]; } x;\n";
+  out += "  memcpy(x.v, in, sizeof(int16_t) * " + std::to_string(inputs) + ");\n";
   out += "  (void)a;\n  (void)b;\n";
   const std::uint32_t n = model.layer_count;
   for (std::uint32_t k = 0; k < n; ++k) {
     const nn::DenseQ16& l = model.q16[k];
-    const std::string src = k == 0 ? "in" : (k % 2 == 1 ? "a" : "b");
-    const std::string dst = k + 1 == n ? "out" : (k % 2 == 0 ? "a" : "b");
+    const std::string src = k == 0 ? "x.v" : (k % 2 == 1 ? "a.v" : "b.v");
+    const std::string dst = k + 1 == n ? "out" : (k % 2 == 0 ? "a.v" : "b.v");
     const bool has_table =
         nn::activation_table_q16(l.activation) != nullptr || l.activation == nn::Activation::softplus;
     const int kind = l.activation == nn::Activation::relu       ? 1
@@ -153,7 +158,7 @@ std::string c_header(const nn::Model& model, const std::string& p) {
   if (fixed) {
     out +=
         "#if defined(__ARM_FEATURE_DSP) || defined(__ARM_FEATURE_SAT)\n#include <arm_acle.h>\n#endif\n"
-        "#if defined(__ARM_FEATURE_DSP)\n#include <string.h>\n#endif\n";
+        "#include <string.h>\n";
   }
   if (!fixed) out += "#include <string.h>\n";  // no <math.h>: the float kernel calls no libm function
   out += "\n#define " + guard + "_INPUTS " + std::to_string(inputs) + "\n#define " + guard + "_OUTPUTS " +
@@ -168,8 +173,18 @@ std::string c_header(const nn::Model& model, const std::string& p) {
     const std::string index = std::to_string(k);
     if (fixed) {
       const nn::DenseQ16& l = model.q16[k];
-      array(out, "int16_t", p + "_w" + index, l.weights, static_cast<std::size_t>(l.inputs) * l.outputs,
-            [](std::int16_t v) { return std::to_string(v); });
+      // Two weights a word (w[2j] low, w[2j + 1] high), each row padded to an even count with a zero weight.
+      const std::uint32_t pairs = (l.inputs + 1) / 2;
+      std::vector<std::int32_t> packed;
+      for (std::uint32_t o = 0; o < l.outputs; ++o) {
+        const std::int16_t* row = l.weights + static_cast<std::size_t>(o) * l.inputs;
+        for (std::uint32_t j = 0; j < pairs; ++j) {
+          const auto low = static_cast<std::uint16_t>(row[2 * j]);
+          const auto high = static_cast<std::uint16_t>(2 * j + 1 < l.inputs ? row[2 * j + 1] : 0);
+          packed.push_back(static_cast<std::int32_t>(static_cast<std::uint32_t>(low) | (std::uint32_t{high} << 16)));
+        }
+      }
+      array(out, "int32_t", p + "_w" + index, packed.data(), packed.size(), int32_literal);
       array(out, "int32_t", p + "_b" + index, l.bias, l.outputs, int32_literal);
       array(out, "int32_t", p + "_m" + index, l.multiplier, l.outputs, int32_literal);
       if (nn::activation_table_q16(l.activation) != nullptr || l.activation == nn::Activation::softplus) {

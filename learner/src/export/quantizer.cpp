@@ -190,7 +190,7 @@ kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp, const std::vector
       row_scale[o] = s * (1.0 + 1e-9);
       widest_ratio = std::max(widest_ratio, s_in * row_scale[o] / s_out);
     }
-    int shift = nn::kMaxRequantShift;
+    int shift = nn::is_q16_table(layer.activation) ? nn::kMaxTableRequantShift : nn::kMaxRequantShift;
     while (shift >= nn::kMinRequantShift && std::ldexp(widest_ratio, shift) + 0.5 > 2147483647.0) --shift;
     if (shift < nn::kMinRequantShift) {
       return kernel::Error{name + ": its requantisation multiplier needs a shift below " +
@@ -278,10 +278,12 @@ QuantizationReport report_quantization(const nn::MlpF32& mlp, const QuantizedMlp
         bound += std::fabs(wq) * error[i] + std::fabs(w - wq) * x_max;
         magnitude += std::fabs(w) * x_max;
       }
-      // Bias rounding and the output's rounding to half a unit of its format. With the scale taken from the
+      // Bias rounding and the output's rounding. With the scale taken from the
       // multiplier, wq and the bias are what the integers compute exactly, so the multiplier's own rounding is
       // inside |w - wq| and |b - bq|.
-      bound += std::fabs(layer.bias[o] - q.bias[o] * s_in * scale) + 0.5 * s_out;
+      // The requantisation rounds twice: the product's high word (half a unit of 2^(32 - shift) outputs), then the
+      // shift (half an output unit).
+      bound += std::fabs(layer.bias[o] - q.bias[o] * s_in * scale) + (0.5 + std::ldexp(0.5, 32 - q.shift)) * s_out;
       // The float network's own rounding: a float32 sum of n + 1 terms is within gamma_(n+1) of the exact sum
       // of their magnitudes, and its activation within a few ulps.
       const double n = layer.inputs + 1.0;

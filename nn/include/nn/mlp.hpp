@@ -31,8 +31,9 @@ struct MlpF32 {
 // A fixed-point dense layer, in the convention of TFLite Micro's and CMSIS-NN's int16 kernels: int16 inputs with
 // `input_frac_bits` fractional bits (Q(15-f).f); int16 weights, each output row with its own real scale; int32
 // biases in that row's accumulator scale (input scale x row scale); products summed in int32; the accumulator
-// requantised to the layer's pre-activation format by one multiply and one shift:
-// pre = saturate16(floor((acc x multiplier[o] + 2^(shift - 1)) / 2^shift)) (64-bit, round half up); then the
+// requantised to the layer's pre-activation format by one multiply and two rounding shifts, as CMSIS-NN and TFLite
+// Micro do it: t = floor((acc x multiplier[o] + 2^31) / 2^32) (the high word of the rounded product, one SMMULR on a
+// Cortex-M4), pre = saturate16(floor((t + 2^(shift - 33)) / 2^(shift - 32))) (round half up, twice); then the
 // activation, to the layer's output format Q(15-p).p, p = `output_frac_bits`. The pre-activation has the outputs'
 // format, except for tanh and sigmoid, whose tables take Q3.12 and give Q1.14 (p = 14); softplus has p <= 12.
 struct DenseQ16 {
@@ -47,12 +48,15 @@ struct DenseQ16 {
   Activation activation = Activation::identity;
 };
 
-// The range of a requantising shift: at least 33, so that the rounding half and the result both sit in the high
-// word of the 64-bit product (one SMLAL and one shift on a Cortex-M4); at most 62, so nothing overflows int64.
+// The range of a requantising shift: at least 33, so that the second shift is at least 1; at most 62. A tanh or
+// sigmoid layer's quantizer keeps it at most kMaxTableRequantShift, where the Cortex-M4 kernel fuses the table's
+// offset into the rounding constant (the C header falls back to the plain path above it).
 inline constexpr int kMinRequantShift = 33;
 inline constexpr int kMaxRequantShift = 62;
+inline constexpr int kMaxTableRequantShift = 46;
 
-// The requantisation of an accumulator: saturate16(floor((acc x multiplier + 2^(shift - 1)) / 2^shift)).
+// The requantisation of an accumulator (DenseQ16): saturate16(floor((floor((acc x multiplier + 2^31) / 2^32) +
+// 2^(shift - 33)) / 2^(shift - 32))).
 std::int16_t requantize(std::int32_t acc, std::int32_t multiplier, int shift);
 
 // A fixed-point network: layers[k].input_frac_bits == layers[k - 1].output_frac_bits.

@@ -3,7 +3,7 @@
 # host and on: a Cortex-M4 (mps2-an386, SMLAD kernel), a Cortex-M0+ build (ARMv6-M, no DSP; QEMU's micro:bit M0,
 # 16 KiB RAM) and an RV32IMAC core (sifive_e); the float32 policy's header on a Cortex-M4F (hard float). Each must
 # print nn/'s FNV-1a of the same rows (make_check_inputs). Negative controls, each required to fail: a weight
-# changed in one image's header only, a requantising shift off by one, and the M4's SMLAD kernel changed (its
+# changed in one image's header only, a requantising shift off by one, and the M4's SMLAD kernel changed (one SMLAD's
 # halves crossed) on that target only. Prints each image's instructions per inference, flash, RAM and stack.
 # Usage: cmake -DIMIN=... -DMAKE_INPUTS=... -DARM_GXX=... -DQEMU_ARM=... -DQEMU_RISCV32=... -DRISCV_GCC=...
 #              -DHOST_CC=... -DSOURCE_DIR=... -DWORK_DIR=... -P check_models_on_cores.cmake
@@ -159,7 +159,8 @@ string(REGEX MATCH "imin_model_dense\\(imin_model_w1, imin_model_b1, imin_model_
 math(EXPR off "${CMAKE_MATCH_1} + 1")
 string(REPLACE "imin_model_m1, ${CMAKE_MATCH_1}," "imin_model_m1, ${off}," altered "${header}")
 expect_differs("a requantising shift off by one" rv32 "${altered}")
-string(REPLACE "acc = __smlad(wp, xp, acc);" "acc = __smladx(wp, xp, acc);" altered "${header}")
+string(REPLACE "\"smlad %[acc1], %[c1], %[x1], %[acc1]\"" "\"smladx %[acc1], %[c1], %[x1], %[acc1]\"" altered
+       "${header}")
 if(altered STREQUAL header)
   message(FATAL_ERROR "the header has no SMLAD kernel to alter")
 endif()

@@ -108,18 +108,18 @@ TEST(Quantizer, ChoosesTheFormatsScalesAndShiftTheDocumentedRulesGive) {
 }
 
 TEST(Quantizer, RequantisesByMultiplyAndShiftAsDocumented) {
-  // pre = saturate16(floor((acc x m + 2^(shift - 1)) / 2^shift)), round half up, against plain arithmetic.
-  // With m = 2^30 and shift 33 the accumulator is divided by 8.
-  EXPECT_EQ(nn::requantize(6, 1 << 30, 33), 1);            // 0.75 -> 1
-  EXPECT_EQ(nn::requantize(4, 1 << 30, 33), 1);            // 0.5 -> 1 (half up)
-  EXPECT_EQ(nn::requantize(-4, 1 << 30, 33), 0);           // -0.5 -> 0 (half up)
-  EXPECT_EQ(nn::requantize(12, 1 << 30, 33), 2);           // 1.5 -> 2
-  EXPECT_EQ(nn::requantize(-12, 1 << 30, 33), -1);         // -1.5 -> -1
-  EXPECT_EQ(nn::requantize(-13, 1 << 30, 33), -2);         // -1.625 -> -2
+  // t = floor((acc x m + 2^31) / 2^32), pre = saturate16(floor((t + 2^(shift - 33)) / 2^(shift - 32))). With
+  // m = 2^30 and shift 33: t = round(acc / 4) and pre = round(t / 2), halves up.
+  EXPECT_EQ(nn::requantize(6, 1 << 30, 33), 1);     // t = 2, pre = 1
+  EXPECT_EQ(nn::requantize(4, 1 << 30, 33), 1);     // t = 1, 0.5 -> 1
+  EXPECT_EQ(nn::requantize(-4, 1 << 30, 33), 0);    // t = -1, -0.5 -> 0
+  EXPECT_EQ(nn::requantize(12, 1 << 30, 33), 2);    // t = 3, 1.5 -> 2
+  EXPECT_EQ(nn::requantize(-12, 1 << 30, 33), -1);  // t = -3 (-2.5 up), -1.5 -> -1
+  EXPECT_EQ(nn::requantize(-13, 1 << 30, 33), -1);  // t = -3 (-3.25), -1.5 -> -1: twice rounded, not -1.625 -> -2
   EXPECT_EQ(nn::requantize(1 << 20, 1 << 30, 33), 32767);  // 131072 saturates
   EXPECT_EQ(nn::requantize(-(1 << 20), 1 << 30, 33), -32768);
   EXPECT_EQ(nn::requantize(123456789, 1518500250, 62), 0);   // 123456789 x 0.7071 / 2^31 rounds to 0
-  EXPECT_EQ(nn::requantize(2147483647, 2147483647, 62), 1);  // (2^31 - 1)^2 / 2^62 = 0.99999... -> 1
+  EXPECT_EQ(nn::requantize(2147483647, 2147483647, 62), 1);  // t = 2^30 - 1, then 1.4999... -> 1
 }
 
 TEST(Quantizer, RefusesALayerNoFormatCanHoldNamingIt) {
