@@ -61,6 +61,7 @@ imin_add_gtest(learner_tests PRECOMPILED LABELS learner LIBRARIES imin::learner 
           learner/eval/released_metrics_test.cpp
           learner/export/quantizer_bound_test.cpp
           learner/export/quantizer_test.cpp
+          learner/export/committed_interpolators_test.cpp
           learner/math/special_functions_test.cpp
           learner/methods/adversarial_options_test.cpp
           learner/methods/behavioural_cloning_test.cpp
