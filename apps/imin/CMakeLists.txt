@@ -56,6 +56,7 @@ add_library(imin_app STATIC
   commands/experiment/experiment_plan.cpp
   commands/experiment/experiment_plots.cpp
   commands/experiment/experiment_tables.cpp
+  commands/export_calibration.cpp
   commands/export_command.cpp
   commands/interpolate_command.cpp
   commands/method_options.cpp

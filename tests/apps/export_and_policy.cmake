@@ -1,5 +1,6 @@
 # `imin export` and `--driver policy` end to end: a test policy is quantized to an int16 .imn and to a C header,
-# the quantized model drives the ring, and replay says identical; int8 and damaged models are refused.
+# the quantized model drives the ring, and replay says identical; --calibrate-on adds a scenario's points; int8 and
+# damaged models are refused.
 # Usage: cmake -DIMIN=... -DMAKE_POLICY=... -DWORK_DIR=... -P export_and_policy.cmake
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -22,6 +23,17 @@ run_imin(0 simulate --scenario ring --driver policy --model "${WORK_DIR}/policy_
 run_imin(0 replay "${WORK_DIR}/run/run.log")
 if(NOT output MATCHES "^identical: 60 steps")
   message(FATAL_ERROR "replay of a policy run: ${output}")
+endif()
+# Calibration on a scenario: the policy's features in a run of the ring with its driver and in its own rollout.
+run_imin(0 export --model "${WORK_DIR}/policy.imn" --quantize int16 --calibrate-on ring --format imn
+         --out "${WORK_DIR}/policy_calibrated.imn")
+if(NOT output MATCHES "calibration: [1-9][0-9]+ points from ring\n" OR NOT output MATCHES "on the box's and calibration points")
+  message(FATAL_ERROR "export --calibrate-on ring: ${output}")
+endif()
+run_imin(1 export --model "${WORK_DIR}/policy.imn" --quantize int16 --calibrate-on nowhere --format imn
+         --out "${WORK_DIR}/policy_nowhere.imn")
+if(NOT output MATCHES "^imin: error: [^\n]*--calibrate-on nowhere: [^\n]+\n$" OR EXISTS "${WORK_DIR}/policy_nowhere.imn")
+  message(FATAL_ERROR "export --calibrate-on a scenario that does not exist: ${output}")
 endif()
 run_imin(1 export --model "${WORK_DIR}/policy.imn" --quantize int8 --out "${WORK_DIR}/x.h")
 file(WRITE "${WORK_DIR}/wrong_magic.imn" "XMN1")

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "commands/export_calibration.hpp"
 #include "formats/c_header_export.hpp"
 #include "formats/model_io.hpp"
 #include "io/atomic_file.hpp"
@@ -21,6 +22,7 @@ struct ExportOptions {
   std::string out;
   std::string prefix = "imin_policy";
   double max_action_error = 0.01;
+  std::string calibrate_on;
 };
 
 }  // namespace
@@ -40,6 +42,12 @@ void add_export_command(CLI::App& app) {
                    "(an interpolator: its outputs, as a fraction of their range)")
       ->default_str("0.01")
       ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--calibrate-on", options->calibrate_on,
+                   "int16: also choose the formats from what the model sees on this scenario (built-in name or file): "
+                   "a policy's features in a run with the scenario's driver and in its own rollout, an interpolator's "
+                   "inputs from a downsampled run")
+      ->default_str("");
   command->add_option("--out", options->out, "Output file")->required();
   command->callback([options] {
     if (options->quantize != "none" && options->quantize != "int16") {
@@ -58,21 +66,29 @@ void add_export_command(CLI::App& app) {
     std::vector<std::uint8_t> bytes = loaded.bytes;
     if (options->quantize == "int16" && model.format == nn::NumberFormat::float32) {
       const nn::MlpF32 mlp = model.mlp_f32();
-      quantized = value_or_throw(learner::quantize_over_its_box(mlp), options->model);
+      std::vector<float> calibration;
+      if (!options->calibrate_on.empty()) {
+        calibration = value_or_throw(calibration_rows(options->calibrate_on, options->model, model), options->model);
+        std::printf("calibration: %zu points from %s\n", calibration.size() / mlp.layers[0].inputs,
+                    options->calibrate_on.c_str());
+      }
+      quantized = value_or_throw(learner::quantize_over_its_box(mlp, calibration), options->model);
       chosen.format = nn::NumberFormat::q16;
-      const std::vector<float> box = learner::input_box_points(mlp);
-      const std::vector<double> reach = learner::pre_activation_reach(mlp, box);
+      std::vector<float> box = learner::input_box_points(mlp);
       const std::vector<double> bound = learner::pre_activation_bound(mlp, box);
+      box.insert(box.end(), calibration.begin(), calibration.end());
+      const std::vector<double> reach = learner::pre_activation_reach(mlp, box);
       for (std::uint32_t k = 0; k < model.layer_count; ++k) {
         const nn::DenseQ16& layer = quantized.layers[k];
         chosen.q16[k] = layer;
         const std::int32_t input_bound =
             k == 0 ? 32768 : nn::activation_output_bound(quantized.layers[k - 1].activation);
         std::printf(
-            "layer %u: Q%d.%d inputs, Q%d.%d outputs (pre-activations reach %.3g on the box's points, "
+            "layer %u: Q%d.%d inputs, Q%d.%d outputs (pre-activations reach %.3g on the box's %spoints, "
             "bounded by %.3g on the box), requantising shift %u, worst-case accumulator %lld of 2^31\n",
             k, 15 - layer.input_frac_bits, layer.input_frac_bits, 15 - layer.output_frac_bits, layer.output_frac_bits,
-            reach[k], bound[k], layer.shift, static_cast<long long>(nn::worst_case_accumulator(layer, input_bound)));
+            reach[k], calibration.empty() ? "" : "and calibration ", bound[k], layer.shift,
+            static_cast<long long>(nn::worst_case_accumulator(layer, input_bound)));
       }
       // Whether the int16 network still decides as the float one (learner/export/quantization_check.hpp).
       const learner::QuantizationCheck check = learner::check_quantization(model, chosen, quantized);

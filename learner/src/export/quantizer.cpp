@@ -141,6 +141,7 @@ kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp, const std::vector
   box_of(box_points, width, lo, hi);
   double input_range = 0.0;
   for (std::uint32_t i = 0; i < width; ++i) input_range = std::max({input_range, std::fabs(lo[i]), std::fabs(hi[i])});
+  for (const float v : calibration) input_range = std::max(input_range, std::fabs(static_cast<double>(v)));
   const int input_frac = frac_bits_for(input_range, 15);
   if (box_points.empty() || input_frac < 0) {
     return kernel::Error{"the input box reaches " + std::to_string(input_range) + ", beyond int16 at any format"};
@@ -161,7 +162,9 @@ kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp, const std::vector
     // The output format: the tables' for tanh and sigmoid; else what holds the pre-activations' range.
     int frac_out = nn::kTableOutputFracBits;
     if (!nn::is_q16_table(layer.activation)) {
-      const double range = guaranteed[k] <= kReachMargin * observed[k] ? guaranteed[k] : kReachMargin * observed[k];
+      // (A calibration row outside the box can reach beyond its interval bound: the format holds it too.)
+      const double range = guaranteed[k] <= kReachMargin * observed[k] ? std::max(guaranteed[k], observed[k])
+                                                                       : kReachMargin * observed[k];
       const bool into_softplus =
           layer.activation == nn::Activation::softplus || (beta_head && k + 1 == mlp.layer_count);
       frac_out = frac_bits_for(range, into_softplus ? nn::kActivationFracBits : 15);

@@ -107,6 +107,15 @@ TEST(Quantizer, ChoosesTheFormatsScalesAndShiftTheDocumentedRulesGive) {
   EXPECT_NEAR(q.multiplier[0], std::ldexp(0.5 * 3.0 / 32767.0, 45), 3.0);  // the scale's 1e-9 margin
 }
 
+TEST(Quantizer, CalibrationRowsWidenAFormatTheyReachBeyond) {
+  std::vector<float> w = {3.0f, -0.5f}, b = {0.0f};
+  const nn::DenseF32 layer{2, 1, w.data(), b.data(), nn::Activation::identity};
+  // Without calibration: Q2.13 (above). A real point at (1.2, -1) reaches 4.1 (outside the box's corners, and the
+  // interval bound 3.5 of the box itself): 1.25 x 4.1 = 5.1 needs Q3.12.
+  const learner::QuantizedMlp wider = learner::quantize({&layer, 1}, {-1.0f, -1.0f, 1.0f, 1.0f}, {1.2f, -1.0f}).value();
+  EXPECT_EQ(wider.layers[0].output_frac_bits, 12);
+}
+
 TEST(Quantizer, RequantisesByMultiplyAndShiftAsDocumented) {
   // t = floor((acc x m + 2^31) / 2^32), pre = saturate16(floor((t + 2^(shift - 33)) / 2^(shift - 32))). With
   // m = 2^30 and shift 33: t = round(acc / 4) and pre = round(t / 2), halves up.

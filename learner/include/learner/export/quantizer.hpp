@@ -53,13 +53,14 @@ struct QuantizationReport {
 double activation_table_error(nn::Activation kind, int frac_bits = 12);
 
 // Quantizes `mlp` for inputs in the box spanned by `box_points` (rows of mlp's input width). The input format is
-// the finest that holds the box. Each layer's format is the finest (at most 15 fractional bits; tanh and sigmoid
-// Q3.12 in and Q1.14 out, their tables'; softplus at most 12) that holds its pre-activations: the interval bound over
-// the box when that is within 1.25 times what the box points and `calibration` rows reach, else 1.25 times their reach
-// (the bound then counts the saturation the box could cause). Each output row's weight scale is the finest that holds
-// its largest weight and keeps the worst-case accumulator below 2^31. Refuses, naming the layer, when a layer's
-// range exceeds int16 or its requantisation has no shift in 33..62. A policy's outputs feed the Beta head's
-// softplus, so with `beta_head` its last layer has at most 12 fractional bits.
+// the finest that holds the box and the calibration rows. Each layer's format is the finest (at most 15 fractional
+// bits; tanh and sigmoid Q3.12 in and Q1.14 out, their tables'; softplus at most 12) that holds its pre-activations:
+// the interval bound over the box when that is within 1.25 times what the box points and `calibration` rows reach
+// (or that reach, if larger), else 1.25 times their reach (the bound then counts the saturation the box could
+// cause). Each output row's weight scale is the finest that holds its largest weight and keeps the worst-case
+// accumulator below 2^31. Refuses, naming the layer, when a layer's range exceeds int16 or its requantisation has no
+// shift in 33..62. A policy's outputs feed the Beta head's softplus, so with `beta_head` its last layer has at most
+// 12 fractional bits.
 kernel::Expected<QuantizedMlp> quantize(const nn::MlpF32& mlp, const std::vector<float>& box_points,
                                         const std::vector<float>& calibration = {}, bool beta_head = false);
 
