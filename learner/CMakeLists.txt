@@ -21,6 +21,7 @@ add_library(imin_learner STATIC
   src/methods/krauss_calibration.cpp
   src/methods/method.cpp
   src/methods/method_kinds.cpp
+  src/nets/dense_products.cpp
   src/nets/discriminator.cpp
   src/nets/reconstruction_discriminator.cpp
   src/nets/float_mlp.cpp
@@ -38,6 +39,14 @@ add_library(imin_learner STATIC
   src/training/runner.cpp
   src/training/train_log.cpp
 )
+# The dense products on SIMD lanes (learner/src/nets/dense_product_lanes.hpp), x86-64 only: each file gets its own
+# instruction set, and dense_forward_product calls a file's kernel only on a processor that has it. No -mfma.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(imin_learner PRIVATE src/nets/dense_product_sse2.cpp src/nets/dense_product_avx2.cpp
+                                      src/nets/dense_product_avx512.cpp)
+  set_source_files_properties(src/nets/dense_product_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(src/nets/dense_product_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+endif()
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)

@@ -71,6 +71,7 @@ imin_add_gtest(learner_tests PRECOMPILED LABELS learner LIBRARIES imin::learner 
           learner/methods/krauss_calibration_test.cpp
           learner/methods/method_kind_test.cpp
           learner/methods/method_test.cpp
+          learner/nets/dense_products_test.cpp
           learner/nets/discriminator_test.cpp
           learner/nets/reconstruction_discriminator_test.cpp
           learner/nets/gradient_penalty_test.cpp

@@ -1,6 +1,7 @@
 #include "learner/nets/trainable_mlp.hpp"
 
 #include "elementary/activations.hpp"
+#include "learner/nets/dense_products.hpp"
 
 #include <cmath>
 
@@ -116,8 +117,17 @@ const Eigen::MatrixXd& TrainableMlp::forward(const Eigen::MatrixXd& input, MlpCa
   cache->inputs[0] = input;
   for (std::size_t k = 0; k < count; ++k) {
     Eigen::MatrixXd& z = cache->pre_activations[k];
-    z.resize(layers_[k].outputs, input.cols());
-    z.noalias() = weights(k).transpose() * cache->inputs[k];
+    const LayerShape& l = layers_[k];
+    z.resize(l.outputs, input.cols());
+    const auto batch = static_cast<std::uint32_t>(input.cols());
+    if (dense_product_applies(l.outputs, l.inputs, batch)) {
+      // Eigen's own order on SIMD lanes: the same bits (learner/nets/dense_products.hpp).
+      cache->product_scratch.resize(static_cast<std::size_t>(l.inputs) * l.outputs);
+      dense_forward_product(nn::best_simd_level(), parameters_.data() + offsets_[k], l.outputs, l.inputs,
+                            cache->inputs[k].data(), batch, z.data(), cache->product_scratch.data());
+    } else {
+      z.noalias() = weights(k).transpose() * cache->inputs[k];
+    }
     z.colwise() += biases(k);
     activate_with_slope(layers_[k].activation, z, k + 1 < count ? cache->inputs[k + 1] : cache->output,
                         cache->slopes[k]);

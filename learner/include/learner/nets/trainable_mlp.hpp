@@ -41,6 +41,8 @@ struct MlpCache {
   mutable std::vector<Eigen::MatrixXd> tangents;
   mutable std::vector<Eigen::MatrixXd> d_pre_activations;
   mutable std::vector<Eigen::MatrixXd> d_inputs;
+  // The SIMD products' scratch (a layer's weights transposed; learner/nets/dense_products.hpp).
+  mutable std::vector<double> product_scratch;
 };
 
 // An MLP whose parameters are one vector.
