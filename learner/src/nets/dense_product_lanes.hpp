@@ -1,13 +1,15 @@
-// The forward product of dense_products.hpp as one template over a lane type V of L doubles (GCC vector
-// extensions; L = 1 is the scalar kernel), lanes across consecutive outputs of one sample: every lane of a vector
-// follows the same order (an element's order depends on its column, the sample), so each lane is Eigen's element.
-// Compiled once per instruction set (dense_product_*.cpp). Internal to learner/src/nets.
+// The products of dense_products.hpp as one template over a lane type V of L doubles (GCC vector extensions;
+// L = 1 is the scalar kernel), lanes across consecutive rows of the result within one column: every lane of a
+// vector follows the same order (an element's order depends on its column and the depth only), so each lane is
+// Eigen's element. Compiled once per instruction set (dense_product_*.cpp). Internal to learner/src/nets.
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+
+#include "learner/nets/dense_products.hpp"
 
 namespace learner::detail {
 
@@ -21,60 +23,88 @@ inline ProductBlocking product_blocking(Eigen::Index rows, Eigen::Index cols, Ei
   return {kc, mc, nc};
 }
 
-template <class V, int L>
+template <class V>
 inline V load_lanes(const double* p) {
   V v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-template <class V, int L>
+template <class V>
 inline void store_lanes(double* p, V v) {
   std::memcpy(p, &v, sizeof v);
 }
 
-// res(o, s) for o in [o0, o0 + L), all s of one column block [j2, j2 + nc') and depth block [k2, k2 + kc').
-template <class V, int L>
-inline void forward_block(const double* wt, std::uint32_t outputs, const double* x, std::uint32_t inputs,
-                          double* res, Eigen::Index o0, Eigen::Index k2, Eigen::Index kcb, Eigen::Index j2,
-                          Eigen::Index ncb) {
+// res(r0 .. r0 + L, c) for the columns [j2, j2 + ncb) of one column block and the depth block [k2, k2 + kcb). The
+// columns of the 4-column panels go four at a time (eight independent sums: Eigen's even and odd accumulators of
+// each), the rest one at a time.
+template <class V>
+inline void gemm_block(const GemmOperands& g, Eigen::Index r0, Eigen::Index k2, Eigen::Index kcb, Eigen::Index j2,
+                       Eigen::Index ncb) {
   const Eigen::Index packet_cols4 = (ncb / 4) * 4, peeled_kc = kcb & ~Eigen::Index(7);
-  for (Eigen::Index c = 0; c < ncb; ++c) {
-    const double* xs = x + static_cast<std::size_t>(j2 + c) * inputs + k2;
-    const double* w = wt + static_cast<std::size_t>(k2) * outputs + o0;
-    V acc = V{} * 0.0;
-    if (c < packet_cols4) {
-      V odd = V{} * 0.0;
-      Eigen::Index k = 0;
-      for (; k < peeled_kc; k += 2) {
-        acc = acc + load_lanes<V, L>(w + static_cast<std::size_t>(k) * outputs) * xs[k];
-        odd = odd + load_lanes<V, L>(w + static_cast<std::size_t>(k + 1) * outputs) * xs[k + 1];
-      }
-      acc = acc + odd;
-      for (; k < kcb; ++k) acc = acc + load_lanes<V, L>(w + static_cast<std::size_t>(k) * outputs) * xs[k];
-    } else {
-      for (Eigen::Index k = 0; k < kcb; ++k) acc = acc + load_lanes<V, L>(w + static_cast<std::size_t>(k) * outputs) * xs[k];
+  const double* a = g.a + static_cast<std::size_t>(k2) * g.lda + r0;
+  const std::size_t kb = g.ldb_k;
+  Eigen::Index c = 0;
+  for (; c < packet_cols4; c += 4) {
+    const double* b0 = g.b + static_cast<std::size_t>(j2 + c) * g.ldb_c + static_cast<std::size_t>(k2) * kb;
+    const double* b1 = b0 + g.ldb_c;
+    const double* b2 = b1 + g.ldb_c;
+    const double* b3 = b2 + g.ldb_c;
+    const V zero = V{} * 0.0;
+    V e0 = zero, e1 = zero, e2 = zero, e3 = zero, o0 = zero, o1 = zero, o2 = zero, o3 = zero;
+    Eigen::Index k = 0;
+    for (; k < peeled_kc; k += 2) {
+      const V ae = load_lanes<V>(a + static_cast<std::size_t>(k) * g.lda);
+      const V ao = load_lanes<V>(a + static_cast<std::size_t>(k + 1) * g.lda);
+      const std::size_t ke = k * kb, ko = (k + 1) * kb;
+      e0 = e0 + ae * b0[ke];
+      e1 = e1 + ae * b1[ke];
+      e2 = e2 + ae * b2[ke];
+      e3 = e3 + ae * b3[ke];
+      o0 = o0 + ao * b0[ko];
+      o1 = o1 + ao * b1[ko];
+      o2 = o2 + ao * b2[ko];
+      o3 = o3 + ao * b3[ko];
     }
-    double* r = res + static_cast<std::size_t>(j2 + c) * outputs + o0;
-    store_lanes<V, L>(r, load_lanes<V, L>(r) + acc);
+    e0 = e0 + o0;
+    e1 = e1 + o1;
+    e2 = e2 + o2;
+    e3 = e3 + o3;
+    for (; k < kcb; ++k) {
+      const V ak = load_lanes<V>(a + static_cast<std::size_t>(k) * g.lda);
+      const std::size_t kk = k * kb;
+      e0 = e0 + ak * b0[kk];
+      e1 = e1 + ak * b1[kk];
+      e2 = e2 + ak * b2[kk];
+      e3 = e3 + ak * b3[kk];
+    }
+    double* r = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
+    store_lanes<V>(r, load_lanes<V>(r) + e0);
+    store_lanes<V>(r + g.rows, load_lanes<V>(r + g.rows) + e1);
+    store_lanes<V>(r + 2 * g.rows, load_lanes<V>(r + 2 * g.rows) + e2);
+    store_lanes<V>(r + 3 * g.rows, load_lanes<V>(r + 3 * g.rows) + e3);
+  }
+  for (; c < ncb; ++c) {
+    const double* b = g.b + static_cast<std::size_t>(j2 + c) * g.ldb_c + static_cast<std::size_t>(k2) * kb;
+    V acc = V{} * 0.0;
+    for (Eigen::Index k = 0; k < kcb; ++k)
+      acc = acc + load_lanes<V>(a + static_cast<std::size_t>(k) * g.lda) * b[k * kb];
+    double* r = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
+    store_lanes<V>(r, load_lanes<V>(r) + acc);
   }
 }
 
 template <class V, int L>
-void dense_forward_lanes(const double* w, std::uint32_t outputs, std::uint32_t inputs, const double* x,
-                         std::uint32_t batch, double* res, double* scratch) {
-  // W transposed (inputs x outputs), so that L consecutive outputs of one input are contiguous.
-  for (std::uint32_t o = 0; o < outputs; ++o)
-    for (std::uint32_t i = 0; i < inputs; ++i) scratch[static_cast<std::size_t>(i) * outputs + o] = w[o * inputs + i];
-  std::fill(res, res + static_cast<std::size_t>(outputs) * batch, 0.0);
-  const ProductBlocking b = product_blocking(outputs, batch, inputs);
-  for (Eigen::Index k2 = 0; k2 < inputs; k2 += b.kc) {
-    const Eigen::Index kcb = std::min<Eigen::Index>(k2 + b.kc, inputs) - k2;
-    for (Eigen::Index j2 = 0; j2 < batch; j2 += b.nc) {
-      const Eigen::Index ncb = std::min<Eigen::Index>(j2 + b.nc, batch) - j2;
-      Eigen::Index o0 = 0;
-      for (; o0 + L <= outputs; o0 += L) forward_block<V, L>(scratch, outputs, x, inputs, res, o0, k2, kcb, j2, ncb);
-      typedef double V1 __attribute__((vector_size(8)));
-      for (; o0 < outputs; ++o0) forward_block<V1, 1>(scratch, outputs, x, inputs, res, o0, k2, kcb, j2, ncb);
+void gemm_lanes(const GemmOperands& g) {
+  if (!g.accumulate) std::fill(g.res, g.res + static_cast<std::size_t>(g.rows) * g.cols, 0.0);
+  const ProductBlocking b = product_blocking(g.rows, g.cols, g.depth);
+  typedef double V1 __attribute__((vector_size(8)));
+  for (Eigen::Index k2 = 0; k2 < g.depth; k2 += b.kc) {
+    const Eigen::Index kcb = std::min<Eigen::Index>(k2 + b.kc, g.depth) - k2;
+    for (Eigen::Index j2 = 0; j2 < g.cols; j2 += b.nc) {
+      const Eigen::Index ncb = std::min<Eigen::Index>(j2 + b.nc, g.cols) - j2;
+      Eigen::Index r0 = 0;
+      for (; r0 + L <= g.rows; r0 += L) gemm_block<V>(g, r0, k2, kcb, j2, ncb);
+      for (; r0 < g.rows; ++r0) gemm_block<V1>(g, r0, k2, kcb, j2, ncb);
     }
   }
 }

@@ -58,6 +58,33 @@ void activate_with_slope(nn::Activation kind, const Eigen::MatrixXd& z, Eigen::M
   }
 }
 
+// `w` (row-major outputs x inputs) transposed into `out` (inputs x outputs), so that consecutive outputs of one input
+// are contiguous for the SIMD products.
+const double* transposed(const double* w, std::uint32_t outputs, std::uint32_t inputs, std::vector<double>& out) {
+  out.resize(static_cast<std::size_t>(inputs) * outputs);
+  for (std::uint32_t o = 0; o < outputs; ++o)
+    for (std::uint32_t i = 0; i < inputs; ++i) out[static_cast<std::size_t>(i) * outputs + o] = w[o * inputs + i];
+  return out.data();
+}
+
+// res (outputs x batch) = or += W x in Eigen's order on SIMD lanes (learner/nets/dense_products.hpp), with W's
+// transpose `wt`, x (inputs x batch).
+void weights_times(const double* wt, std::uint32_t outputs, std::uint32_t inputs, const Eigen::MatrixXd& x,
+                   Eigen::MatrixXd& res, bool accumulate) {
+  GemmOperands g;
+  g.rows = outputs;
+  g.cols = static_cast<std::uint32_t>(x.cols());
+  g.depth = inputs;
+  g.a = wt;
+  g.lda = outputs;
+  g.b = x.data();
+  g.ldb_k = 1;
+  g.ldb_c = inputs;
+  g.res = res.data();
+  g.accumulate = accumulate;
+  eigen_order_gemm(nn::best_simd_level(), g);
+}
+
 // Fixed blocking for Eigen's products (see eigen_blocking), set before main.
 constexpr std::ptrdiff_t kL1 = 32 * 1024, kL2 = 256 * 1024, kL3 = 2 * 1024 * 1024;
 const bool kBlockingFixed = [] {
@@ -119,12 +146,10 @@ const Eigen::MatrixXd& TrainableMlp::forward(const Eigen::MatrixXd& input, MlpCa
     Eigen::MatrixXd& z = cache->pre_activations[k];
     const LayerShape& l = layers_[k];
     z.resize(l.outputs, input.cols());
-    const auto batch = static_cast<std::uint32_t>(input.cols());
-    if (dense_product_applies(l.outputs, l.inputs, batch)) {
+    if (gemm_applies(l.outputs, static_cast<std::uint32_t>(input.cols()), l.inputs)) {
       // Eigen's own order on SIMD lanes: the same bits (learner/nets/dense_products.hpp).
-      cache->product_scratch.resize(static_cast<std::size_t>(l.inputs) * l.outputs);
-      dense_forward_product(nn::best_simd_level(), parameters_.data() + offsets_[k], l.outputs, l.inputs,
-                            cache->inputs[k].data(), batch, z.data(), cache->product_scratch.data());
+      weights_times(transposed(parameters_.data() + offsets_[k], l.outputs, l.inputs, cache->product_scratch),
+                    l.outputs, l.inputs, cache->inputs[k], z, false);
     } else {
       z.noalias() = weights(k).transpose() * cache->inputs[k];
     }
@@ -146,15 +171,45 @@ const Eigen::MatrixXd* TrainableMlp::backward_pass(const MlpCache& cache, const 
     d_z = d_h->cwiseProduct(cache.slopes[k]);
     // dL/dW (outputs x inputs, row-major in the flat vector) = d_z * input^T; its transpose is column-major
     // (inputs x outputs), which is how the flat vector stores it.
-    Eigen::Map<Eigen::MatrixXd> d_w(gradient->data() + offsets_[k], l.inputs, l.outputs);
-    d_w.noalias() += cache.inputs[k] * d_z.transpose();
+    const auto batch = static_cast<std::uint32_t>(d_z.cols());
+    if (gemm_applies(l.inputs, l.outputs, batch)) {
+      GemmOperands g;  // d_w (inputs x outputs) += X dz^T, summed over the batch
+      g.rows = l.inputs;
+      g.cols = l.outputs;
+      g.depth = batch;
+      g.a = cache.inputs[k].data();
+      g.lda = l.inputs;
+      g.b = d_z.data();
+      g.ldb_k = l.outputs;
+      g.ldb_c = 1;
+      g.res = gradient->data() + offsets_[k];
+      g.accumulate = true;
+      eigen_order_gemm(nn::best_simd_level(), g);
+    } else {
+      Eigen::Map<Eigen::MatrixXd> d_w(gradient->data() + offsets_[k], l.inputs, l.outputs);
+      d_w.noalias() += cache.inputs[k] * d_z.transpose();
+    }
     Eigen::Map<Eigen::VectorXd> d_b(gradient->data() + offsets_[k] + static_cast<std::size_t>(l.outputs) * l.inputs,
                                     l.outputs);
     d_b += d_z.rowwise().sum();
     if (k == 0 && !to_input) return nullptr;
     Eigen::MatrixXd& d_in = cache.d_inputs[k];
     d_in.resize(l.inputs, d_z.cols());
-    d_in.noalias() = weights(k) * d_z;
+    if (gemm_applies(l.inputs, batch, l.outputs)) {
+      GemmOperands g;  // d_in (inputs x batch) = W^T dz
+      g.rows = l.inputs;
+      g.cols = batch;
+      g.depth = l.outputs;
+      g.a = parameters_.data() + offsets_[k];
+      g.lda = l.inputs;
+      g.b = d_z.data();
+      g.ldb_k = 1;
+      g.ldb_c = l.outputs;
+      g.res = d_in.data();
+      eigen_order_gemm(nn::best_simd_level(), g);
+    } else {
+      d_in.noalias() = weights(k) * d_z;
+    }
     d_h = &d_in;
   }
   return d_h;
@@ -179,8 +234,18 @@ const Eigen::MatrixXd& TrainableMlp::jvp(const MlpCache& cache, const Eigen::Vec
         direction.data() + offsets_[k] + static_cast<std::size_t>(l.outputs) * l.inputs, l.outputs);
     Eigen::MatrixXd& d_z = cache.d_pre_activations[k];  // the pre-activation's tangent
     d_z.resize(l.outputs, cache.inputs[k].cols());
-    d_z.noalias() = v_w.transpose() * cache.inputs[k];
-    if (k > 0) d_z.noalias() += weights(k).transpose() * cache.tangents[k - 1];  // the input does not move
+    if (gemm_applies(l.outputs, static_cast<std::uint32_t>(d_z.cols()), l.inputs)) {
+      // Eigen's own order on SIMD lanes: the same bits (learner/nets/dense_products.hpp).
+      weights_times(transposed(direction.data() + offsets_[k], l.outputs, l.inputs, cache.product_scratch), l.outputs,
+                    l.inputs, cache.inputs[k], d_z, false);
+      if (k > 0) {  // the input does not move
+        weights_times(transposed(parameters_.data() + offsets_[k], l.outputs, l.inputs, cache.product_scratch),
+                      l.outputs, l.inputs, cache.tangents[k - 1], d_z, true);
+      }
+    } else {
+      d_z.noalias() = v_w.transpose() * cache.inputs[k];
+      if (k > 0) d_z.noalias() += weights(k).transpose() * cache.tangents[k - 1];  // the input does not move
+    }
     d_z.colwise() += v_b;
     cache.tangents[k] = d_z.cwiseProduct(cache.slopes[k]);
   }
