@@ -47,6 +47,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(src/nets/dense_product_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
   set_source_files_properties(src/nets/dense_product_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 endif()
+# Adam's element-wise update vectorises its square root only without errno (sqrt is correctly rounded either way).
+set_source_files_properties(src/optim/adam.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 add_library(imin::learner ALIAS imin_learner)
 target_include_directories(imin_learner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)

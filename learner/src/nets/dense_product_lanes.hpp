@@ -98,12 +98,27 @@ void gemm_lanes(const GemmOperands& g) {
   if (!g.accumulate) std::fill(g.res, g.res + static_cast<std::size_t>(g.rows) * g.cols, 0.0);
   const ProductBlocking b = product_blocking(g.rows, g.cols, g.depth);
   typedef double V1 __attribute__((vector_size(8)));
+  typedef double V2 __attribute__((vector_size(16)));
+  typedef double V4 __attribute__((vector_size(32)));
   for (Eigen::Index k2 = 0; k2 < g.depth; k2 += b.kc) {
     const Eigen::Index kcb = std::min<Eigen::Index>(k2 + b.kc, g.depth) - k2;
     for (Eigen::Index j2 = 0; j2 < g.cols; j2 += b.nc) {
       const Eigen::Index ncb = std::min<Eigen::Index>(j2 + b.nc, g.cols) - j2;
       Eigen::Index r0 = 0;
       for (; r0 + L <= g.rows; r0 += L) gemm_block<V>(g, r0, k2, kcb, j2, ncb);
+      // The rows left over go in narrower vectors (the same order per lane), then one at a time.
+      if constexpr (L > 4) {
+        if (r0 + 4 <= g.rows) {
+          gemm_block<V4>(g, r0, k2, kcb, j2, ncb);
+          r0 += 4;
+        }
+      }
+      if constexpr (L > 2) {
+        if (r0 + 2 <= g.rows) {
+          gemm_block<V2>(g, r0, k2, kcb, j2, ncb);
+          r0 += 2;
+        }
+      }
       for (; r0 < g.rows; ++r0) gemm_block<V1>(g, r0, k2, kcb, j2, ncb);
     }
   }

@@ -15,6 +15,8 @@ namespace {
 
 // One Adam update of n parameters, element by element: GCC's vectorised copies for AVX-512 and AVX2 (chosen at load
 // time, `target_clones`) compute each element exactly as the plain copy, so every processor gives the same bits.
+// (learner/CMakeLists.txt builds this file with -fno-math-errno: sqrt is correctly rounded either way, and without
+// errno GCC can vectorise it.)
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
