@@ -55,24 +55,44 @@ double mean_beta_kl_of_outputs(const Eigen::MatrixXd& z, const std::vector<BetaP
   return total / static_cast<double>(z.cols());
 }
 
-Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const Eigen::VectorXd& v,
-                                      double damping) {
-  const Eigen::MatrixXd& jv = policy.jvp(cache, v);  // logit tangents, 2 x N
+FisherWeights fisher_weights(const MlpCache& cache) {
   const Eigen::MatrixXd& z = cache.output;
-  const auto n = static_cast<double>(z.cols());
-  Eigen::MatrixXd u(2, z.cols());
+  FisherWeights w;
+  w.sigmoids.resize(2, z.cols());
+  w.fisher.resize(3, z.cols());
   for (Eigen::Index s = 0; s < z.cols(); ++s) {
     // Logits -> (alpha, beta) has the diagonal Jacobian sigmoid(z); I acts on (alpha, beta) tangents.
-    const double sa = sigmoid(z(0, s)), sb = sigmoid(z(1, s));
-    const double da = sa * jv(0, s), db = sb * jv(1, s);
+    w.sigmoids(0, s) = sigmoid(z(0, s));
+    w.sigmoids(1, s) = sigmoid(z(1, s));
     const BetaFisher f = beta_fisher(beta_from_logits(z(0, s), z(1, s)));
-    u(0, s) = sa * (f.aa * da + f.ab * db) / n;
-    u(1, s) = sb * (f.ab * da + f.bb * db) / n;
+    w.fisher(0, s) = f.aa;
+    w.fisher(1, s) = f.ab;
+    w.fisher(2, s) = f.bb;
+  }
+  return w;
+}
+
+Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const FisherWeights& weights,
+                                      const Eigen::VectorXd& v, double damping) {
+  const Eigen::MatrixXd& jv = policy.jvp(cache, v);  // logit tangents, 2 x N
+  const auto n = static_cast<double>(jv.cols());
+  Eigen::MatrixXd u(2, jv.cols());
+  for (Eigen::Index s = 0; s < jv.cols(); ++s) {
+    const double sa = weights.sigmoids(0, s), sb = weights.sigmoids(1, s);
+    const double da = sa * jv(0, s), db = sb * jv(1, s);
+    const double aa = weights.fisher(0, s), ab = weights.fisher(1, s), bb = weights.fisher(2, s);
+    u(0, s) = sa * (aa * da + ab * db) / n;
+    u(1, s) = sb * (ab * da + bb * db) / n;
   }
   Eigen::VectorXd result = Eigen::VectorXd::Zero(v.size());
   policy.backward(cache, u, &result);
   result += damping * v;
   return result;
+}
+
+Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const Eigen::VectorXd& v,
+                                      double damping) {
+  return fisher_vector_product(policy, cache, fisher_weights(cache), v, damping);
 }
 
 }  // namespace learner

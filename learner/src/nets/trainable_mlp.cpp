@@ -3,6 +3,7 @@
 #include "elementary/activations.hpp"
 #include "learner/nets/dense_products.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "kernel/random/random_stream.hpp"
@@ -83,6 +84,34 @@ void weights_times(const double* wt, std::uint32_t outputs, std::uint32_t inputs
   g.res = res.data();
   g.accumulate = accumulate;
   eigen_order_gemm(nn::best_simd_level(), g);
+}
+
+// Element-wise helpers of the passes: loops GCC vectorises for AVX-512 and AVX2 (target_clones, chosen at load
+// time), the same operations per element as Eigen's scalar expressions they replace, so the same bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define IMIN_ELEMENTWISE __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define IMIN_ELEMENTWISE
+#endif
+
+// out = a .* b (n elements): Eigen's cwiseProduct.
+IMIN_ELEMENTWISE void multiply_elements(const double* __restrict a, const double* __restrict b, double* __restrict out,
+                                        std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+}
+
+// sums[o] += the sum over the columns of row o of m (rows x cols, column-major), each row summed as Eigen's
+// rowwise().sum() does: from its first element, in column order.
+IMIN_ELEMENTWISE void add_row_sums(const double* __restrict m, std::size_t rows, std::size_t cols,
+                                   double* __restrict sums, double* __restrict scratch) {
+  if (cols == 0) {
+    for (std::size_t r = 0; r < rows; ++r) sums[r] += 0.0;
+    return;
+  }
+  for (std::size_t r = 0; r < rows; ++r) scratch[r] = m[r];
+  for (std::size_t c = 1; c < cols; ++c)
+    for (std::size_t r = 0; r < rows; ++r) scratch[r] = scratch[r] + m[c * rows + r];
+  for (std::size_t r = 0; r < rows; ++r) sums[r] += scratch[r];
 }
 
 // Fixed blocking for Eigen's products (see eigen_blocking), set before main.
@@ -168,7 +197,8 @@ const Eigen::MatrixXd* TrainableMlp::backward_pass(const MlpCache& cache, const 
   for (std::size_t k = layers_.size(); k-- > 0;) {
     const LayerShape& l = layers_[k];
     Eigen::MatrixXd& d_z = cache.d_pre_activations[k];
-    d_z = d_h->cwiseProduct(cache.slopes[k]);
+    d_z.resize(d_h->rows(), d_h->cols());
+    multiply_elements(d_h->data(), cache.slopes[k].data(), d_z.data(), static_cast<std::size_t>(d_z.size()));
     // dL/dW (outputs x inputs, row-major in the flat vector) = d_z * input^T; its transpose is column-major
     // (inputs x outputs), which is how the flat vector stores it.
     const auto batch = static_cast<std::uint32_t>(d_z.cols());
@@ -191,7 +221,8 @@ const Eigen::MatrixXd* TrainableMlp::backward_pass(const MlpCache& cache, const 
     }
     Eigen::Map<Eigen::VectorXd> d_b(gradient->data() + offsets_[k] + static_cast<std::size_t>(l.outputs) * l.inputs,
                                     l.outputs);
-    d_b += d_z.rowwise().sum();
+    cache.product_scratch.resize(std::max<std::size_t>(cache.product_scratch.size(), l.outputs));
+    add_row_sums(d_z.data(), l.outputs, static_cast<std::size_t>(d_z.cols()), d_b.data(), cache.product_scratch.data());
     if (k == 0 && !to_input) return nullptr;
     Eigen::MatrixXd& d_in = cache.d_inputs[k];
     d_in.resize(l.inputs, d_z.cols());
@@ -247,7 +278,9 @@ const Eigen::MatrixXd& TrainableMlp::jvp(const MlpCache& cache, const Eigen::Vec
       if (k > 0) d_z.noalias() += weights(k).transpose() * cache.tangents[k - 1];  // the input does not move
     }
     d_z.colwise() += v_b;
-    cache.tangents[k] = d_z.cwiseProduct(cache.slopes[k]);
+    cache.tangents[k].resize(d_z.rows(), d_z.cols());
+    multiply_elements(d_z.data(), cache.slopes[k].data(), cache.tangents[k].data(),
+                      static_cast<std::size_t>(d_z.size()));
   }
   return cache.tangents.back();
 }

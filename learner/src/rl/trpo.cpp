@@ -147,8 +147,10 @@ TrpoReport trpo_update(TrainableMlp& policy, TrainableMlp& value, Adam& value_ad
     const double surrogate_before =
         surrogate_of_forward(policy, cache, batch.actions, old_log_prob, advantages, &gradient);
     if (step == 0) surrogate_first = surrogate_before;
+    // The samples' part of F depends on the outputs only: once per step, not per product (the same bits).
+    const FisherWeights weights = fisher_weights(cache);
     const auto fisher = [&](const Eigen::VectorXd& v) {
-      return fisher_vector_product(policy, cache, v, options.cg_damping);
+      return fisher_vector_product(policy, cache, weights, v, options.cg_damping);
     };
     const ConjugateGradientResult solved = conjugate_gradient(fisher, gradient, options.cg_iterations);
     report.cg_residual = solved.residual_norm;

@@ -66,4 +66,15 @@ double mean_beta_kl_of_outputs(const Eigen::MatrixXd& z, const std::vector<BetaP
 Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const Eigen::VectorXd& v,
                                       double damping);
 
+// What F v needs of each sample that depends on the outputs of `cache` only (the logits' sigmoids and the Beta's
+// Fisher information in (alpha, beta), divided by the sample count), so that the conjugate gradient's products
+// compute them once per update: fisher_vector_product with them gives the same bits as without.
+struct FisherWeights {
+  Eigen::MatrixXd sigmoids;  // 2 x N
+  Eigen::MatrixXd fisher;    // 3 x N: aa, ab, bb
+};
+FisherWeights fisher_weights(const MlpCache& cache);
+Eigen::VectorXd fisher_vector_product(const TrainableMlp& policy, const MlpCache& cache, const FisherWeights& weights,
+                                      const Eigen::VectorXd& v, double damping);
+
 }  // namespace learner
