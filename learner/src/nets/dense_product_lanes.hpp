@@ -93,6 +93,68 @@ inline void gemm_block(const GemmOperands& g, Eigen::Index r0, Eigen::Index k2, 
   }
 }
 
+// gemm_block for two vectors of rows at once (r0 and r0 + lanes): each broadcast of B serves both, sixteen
+// independent sums (for AVX-512's 32 registers).
+template <class V, int L>
+inline void gemm_block_pair(const GemmOperands& g, Eigen::Index r0, Eigen::Index k2, Eigen::Index kcb, Eigen::Index j2,
+                            Eigen::Index ncb) {
+  const Eigen::Index packet_cols4 = (ncb / 4) * 4, peeled_kc = kcb & ~Eigen::Index(7);
+  const double* a = g.a + static_cast<std::size_t>(k2) * g.lda + r0;
+  const std::size_t kb = g.ldb_k;
+  Eigen::Index c = 0;
+  for (; c < packet_cols4; c += 4) {
+    const double* b0 = g.b + static_cast<std::size_t>(j2 + c) * g.ldb_c + static_cast<std::size_t>(k2) * kb;
+    const double* b1 = b0 + g.ldb_c;
+    const double* b2 = b1 + g.ldb_c;
+    const double* b3 = b2 + g.ldb_c;
+    const V zero = V{} * 0.0;
+    V e[8] = {zero, zero, zero, zero, zero, zero, zero, zero}, o[8] = {zero, zero, zero, zero, zero, zero, zero, zero};
+    Eigen::Index k = 0;
+    for (; k < peeled_kc; k += 2) {
+      const double* ak = a + static_cast<std::size_t>(k) * g.lda;
+      const V ae0 = load_lanes<V>(ak), ae1 = load_lanes<V>(ak + L);
+      const V ao0 = load_lanes<V>(ak + g.lda), ao1 = load_lanes<V>(ak + g.lda + L);
+      const std::size_t ke = k * kb, ko = (k + 1) * kb;
+      const double be[4] = {b0[ke], b1[ke], b2[ke], b3[ke]}, bo[4] = {b0[ko], b1[ko], b2[ko], b3[ko]};
+      for (int j = 0; j < 4; ++j) {
+        e[j] = e[j] + ae0 * be[j];
+        e[4 + j] = e[4 + j] + ae1 * be[j];
+        o[j] = o[j] + ao0 * bo[j];
+        o[4 + j] = o[4 + j] + ao1 * bo[j];
+      }
+    }
+    for (int j = 0; j < 8; ++j) e[j] = e[j] + o[j];
+    for (; k < kcb; ++k) {
+      const double* ak = a + static_cast<std::size_t>(k) * g.lda;
+      const V a0 = load_lanes<V>(ak), a1 = load_lanes<V>(ak + L);
+      const std::size_t kk = k * kb;
+      const double bk[4] = {b0[kk], b1[kk], b2[kk], b3[kk]};
+      for (int j = 0; j < 4; ++j) {
+        e[j] = e[j] + a0 * bk[j];
+        e[4 + j] = e[4 + j] + a1 * bk[j];
+      }
+    }
+    double* r = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
+    for (int j = 0; j < 4; ++j) {
+      double* rj = r + static_cast<std::size_t>(j) * g.rows;
+      store_lanes<V>(rj, load_lanes<V>(rj) + e[j]);
+      store_lanes<V>(rj + L, load_lanes<V>(rj + L) + e[4 + j]);
+    }
+  }
+  for (; c < ncb; ++c) {
+    const double* b = g.b + static_cast<std::size_t>(j2 + c) * g.ldb_c + static_cast<std::size_t>(k2) * kb;
+    V acc0 = V{} * 0.0, acc1 = V{} * 0.0;
+    for (Eigen::Index k = 0; k < kcb; ++k) {
+      const double* ak = a + static_cast<std::size_t>(k) * g.lda;
+      acc0 = acc0 + load_lanes<V>(ak) * b[k * kb];
+      acc1 = acc1 + load_lanes<V>(ak + L) * b[k * kb];
+    }
+    double* r = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
+    store_lanes<V>(r, load_lanes<V>(r) + acc0);
+    store_lanes<V>(r + L, load_lanes<V>(r + L) + acc1);
+  }
+}
+
 template <class V, int L>
 void gemm_lanes(const GemmOperands& g) {
   if (!g.accumulate) std::fill(g.res, g.res + static_cast<std::size_t>(g.rows) * g.cols, 0.0);
@@ -105,6 +167,9 @@ void gemm_lanes(const GemmOperands& g) {
     for (Eigen::Index j2 = 0; j2 < g.cols; j2 += b.nc) {
       const Eigen::Index ncb = std::min<Eigen::Index>(j2 + b.nc, g.cols) - j2;
       Eigen::Index r0 = 0;
+      if constexpr (L == 8) {
+        for (; r0 + 2 * L <= g.rows; r0 += 2 * L) gemm_block_pair<V, L>(g, r0, k2, kcb, j2, ncb);
+      }
       for (; r0 + L <= g.rows; r0 += L) gemm_block<V>(g, r0, k2, kcb, j2, ncb);
       // The rows left over go in narrower vectors (the same order per lane), then one at a time.
       if constexpr (L > 4) {
