@@ -32,6 +32,22 @@ double slope_at(nn::Activation kind, double x) {
   return 1.0;
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define IMIN_ELEMENTWISE __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define IMIN_ELEMENTWISE
+#endif
+
+// ReLU and its slope element by element (vectorised copies: the same operations, target_clones), as
+// activate_double and slope_at compute them.
+IMIN_ELEMENTWISE void relu_with_slope(const double* __restrict in, double* __restrict out, double* __restrict slope,
+                                      std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = in[i] > 0.0 ? in[i] : 0.0;
+    slope[i] = in[i] > 0.0 ? 1.0 : 0.0;
+  }
+}
+
 // Writes activate(z) to `out` and its slope to `slope` (from the activation's value where that is cheaper).
 void activate_with_slope(nn::Activation kind, const Eigen::MatrixXd& z, Eigen::MatrixXd& out, Eigen::MatrixXd& slope) {
   out.resize(z.rows(), z.cols());
@@ -43,6 +59,9 @@ void activate_with_slope(nn::Activation kind, const Eigen::MatrixXd& z, Eigen::M
   switch (kind) {
     case nn::Activation::tanh:
       elementary::tanh_with_slope(in, y, d, static_cast<std::size_t>(n));
+      return;
+    case nn::Activation::relu:
+      relu_with_slope(in, y, d, static_cast<std::size_t>(n));
       return;
     case nn::Activation::sigmoid:
       for (Eigen::Index i = 0; i < n; ++i) {
@@ -88,11 +107,6 @@ void weights_times(const double* wt, std::uint32_t outputs, std::uint32_t inputs
 
 // Element-wise helpers of the passes: loops GCC vectorises for AVX-512 and AVX2 (target_clones, chosen at load
 // time), the same operations per element as Eigen's scalar expressions they replace, so the same bits.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define IMIN_ELEMENTWISE __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define IMIN_ELEMENTWISE
-#endif
 
 // out = a .* b (n elements): Eigen's cwiseProduct.
 IMIN_ELEMENTWISE void multiply_elements(const double* __restrict a, const double* __restrict b, double* __restrict out,
@@ -112,6 +126,13 @@ IMIN_ELEMENTWISE void add_row_sums(const double* __restrict m, std::size_t rows,
   for (std::size_t c = 1; c < cols; ++c)
     for (std::size_t r = 0; r < rows; ++r) scratch[r] = scratch[r] + m[c * rows + r];
   for (std::size_t r = 0; r < rows; ++r) sums[r] += scratch[r];
+}
+
+// m (rows x cols, column-major) += b in every column: Eigen's colwise() += b.
+IMIN_ELEMENTWISE void add_to_columns(double* __restrict m, const double* __restrict b, std::size_t rows,
+                                     std::size_t cols) {
+  for (std::size_t c = 0; c < cols; ++c)
+    for (std::size_t r = 0; r < rows; ++r) m[c * rows + r] += b[r];
 }
 
 // Fixed blocking for Eigen's products (see eigen_blocking), set before main.
@@ -182,7 +203,7 @@ const Eigen::MatrixXd& TrainableMlp::forward(const Eigen::MatrixXd& input, MlpCa
     } else {
       z.noalias() = weights(k).transpose() * cache->inputs[k];
     }
-    z.colwise() += biases(k);
+    add_to_columns(z.data(), biases(k).data(), l.outputs, static_cast<std::size_t>(z.cols()));
     activate_with_slope(layers_[k].activation, z, k + 1 < count ? cache->inputs[k + 1] : cache->output,
                         cache->slopes[k]);
   }
@@ -277,7 +298,7 @@ const Eigen::MatrixXd& TrainableMlp::jvp(const MlpCache& cache, const Eigen::Vec
       d_z.noalias() = v_w.transpose() * cache.inputs[k];
       if (k > 0) d_z.noalias() += weights(k).transpose() * cache.tangents[k - 1];  // the input does not move
     }
-    d_z.colwise() += v_b;
+    add_to_columns(d_z.data(), v_b.data(), l.outputs, static_cast<std::size_t>(d_z.cols()));
     cache.tangents[k].resize(d_z.rows(), d_z.cols());
     multiply_elements(d_z.data(), cache.slopes[k].data(), cache.tangents[k].data(),
                       static_cast<std::size_t>(d_z.size()));
