@@ -1,8 +1,8 @@
 #include "commands/export_calibration.hpp"
 
 #include "formats/run_spec.hpp"
-#include "kernel/observation_features.hpp"
 #include "kernel/simulator.hpp"
+#include "learner/data/feature_rows.hpp"
 #include "learner/data/interpolation_set.hpp"
 #include "learner/data/interpolator_pretraining.hpp"
 
@@ -11,24 +11,6 @@ namespace {
 
 constexpr int kEvery = 5;
 constexpr double kSpeedScaleMps = 20.0;
-
-// Keeps the observation features of every kEvery-th driving point.
-class FeatureRows final : public kernel::ObservationSink {
- public:
-  FeatureRows(const kernel::Model& model, std::vector<float>& rows) : model_(model), rows_(rows) {}
-  void on_point(const kernel::DensePoint& point) override {
-    if (seen_++ % kEvery != 0) return;
-    float f[kernel::kFeatureCount];
-    kernel::observation_features(model_, point, f);
-    rows_.insert(rows_.end(), f, f + kernel::kFeatureCount);
-  }
-  void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-
- private:
-  const kernel::Model& model_;
-  std::vector<float>& rows_;
-  std::size_t seen_ = 0;
-};
 
 kernel::Expected<void> record(const RunSpec& spec, std::vector<float>& rows) {
   kernel::Expected<PreparedRun> prepared = prepare_run(spec);
@@ -40,9 +22,10 @@ kernel::Expected<void> record(const RunSpec& spec, std::vector<float>& rows) {
     if (!set.ok()) return set.error();
   }
   kernel::State state(model);
-  FeatureRows sink(model, rows);
+  learner::FeatureRows sink(model, kEvery, static_cast<std::size_t>(-1));
   const std::int64_t steps = model.duration_ms / model.interval_ms;
   for (std::int64_t k = 0; k < steps; ++k) simulator.step(state, &sink);
+  rows.insert(rows.end(), sink.features.begin(), sink.features.end());
   return {};
 }
 

@@ -16,6 +16,7 @@
 #include "kernel/observation_features.hpp"
 #include "kernel/simulator.hpp"
 #include "kernel/spec/scenario_catalog.hpp"
+#include "learner/data/feature_rows.hpp"
 #include "learner/export/quantization_check.hpp"
 #include "nn/beta_head.hpp"
 #include "nn/model_file.hpp"
@@ -25,24 +26,6 @@ namespace {
 constexpr std::size_t kRealRows = 256;
 constexpr std::size_t kBoxRows = 1000;
 
-class ObservationSampler final : public kernel::ObservationSink {
- public:
-  explicit ObservationSampler(const kernel::Model& model) : model_(model) {}
-  void on_point(const kernel::DensePoint& point) override {
-    if (seen_++ % 37 != 0 || rows() == kRealRows) return;
-    float f[kernel::kFeatureCount];
-    kernel::observation_features(model_, point, f);
-    features.insert(features.end(), f, f + kernel::kFeatureCount);
-  }
-  void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-  std::size_t rows() const { return features.size() / kernel::kFeatureCount; }
-  std::vector<float> features;
-
- private:
-  const kernel::Model& model_;
-  std::size_t seen_ = 0;
-};
-
 std::vector<float> real_observations() {
   kernel::ModelOptions options;
   options.duration_ms = 600'000;
@@ -50,7 +33,7 @@ std::vector<float> real_observations() {
   const kernel::Model model = kernel::build_model(kernel::spec::load_scenario("intersection").value(), options).value();
   kernel::Simulator simulator(model);
   kernel::State state(model);
-  ObservationSampler sampler(model);
+  learner::FeatureRows sampler(model, 37, kRealRows);
   for (int k = 0; k < 600 && sampler.rows() < kRealRows; ++k) simulator.step(state, &sampler);
   return sampler.features;
 }

@@ -3,6 +3,7 @@
 // reports, and every layer's accumulator bound is below 2^31.
 #include "learner/export/quantizer.hpp"
 
+#include "learner/data/feature_rows.hpp"
 #include "learner/export/quantization_check.hpp"
 
 #include <gtest/gtest.h>
@@ -20,31 +21,13 @@
 
 namespace {
 
-class FeatureRecorder final : public kernel::ObservationSink {
- public:
-  FeatureRecorder(const kernel::Model& model, std::size_t limit) : model_(model), limit_(limit) {}
-  void on_point(const kernel::DensePoint& point) override {
-    if (rows() >= limit_) return;
-    float f[kernel::kFeatureCount];
-    kernel::observation_features(model_, point, f);
-    features.insert(features.end(), f, f + kernel::kFeatureCount);
-  }
-  void on_exit(std::uint32_t, std::int64_t, std::int64_t) override {}
-  std::size_t rows() const { return features.size() / kernel::kFeatureCount; }
-  std::vector<float> features;
-
- private:
-  const kernel::Model& model_;
-  std::size_t limit_;
-};
-
 std::vector<float> recorded_observations(std::size_t count) {
   kernel::ModelOptions options;
   options.duration_ms = 600'000;
   const kernel::Model model = kernel::build_model(kernel::spec::load_scenario("intersection").value(), options).value();
   kernel::Simulator simulator(model);
   kernel::State state(model);
-  FeatureRecorder recorder(model, count);
+  learner::FeatureRows recorder(model, 1, count);
   for (int k = 0; k < 600 && recorder.rows() < count; ++k) simulator.step(state, &recorder);
   EXPECT_EQ(recorder.rows(), count);
   return recorder.features;
