@@ -9,8 +9,8 @@
 #include <string.h>
 
 /* imin-export: begin */
-/* e^y = 2^k e^r, k = round(y / ln 2), r = y - k ln 2 in two parts: tanh's and exp's shared reduction, as nn/
-   computes it. Returns e^r and writes k (two's complement) to *k_out. */
+/* e^y = 2^k e^r, k = round(y / ln 2), r = y - k ln 2 in two parts: exp's reduction, as nn/ computes it. Returns
+   e^r and writes k (two's complement) to *k_out. */
 static inline float imin_policy_exp_reduced(float y, uint32_t* k_out) {
   uint32_t shifted_bits, magic_bits;
   float shifted, k, r, q;
@@ -32,31 +32,23 @@ static inline float imin_policy_exp_reduced(float y, uint32_t* k_out) {
 /* tanh as nn/ computes it (nn::tanh_f32), operation for operation: with IEEE single precision and no
    fused multiply-add (-ffp-contract=off, GCC's default in ISO C modes) it gives nn/'s bits. */
 static inline float imin_policy_tanh(float x) {
-  uint32_t bits, magnitude_bits, k_bits, two_k_bits;
-  float a, s, p, small, y, e_r, two_k, e, large, magnitude;
-  memcpy(&bits, &x, 4);
-  magnitude_bits = bits & 0x7fffffffu;
-  memcpy(&a, &magnitude_bits, 4);
-  s = a * a;
-  p = 0x1.f4908ap-10f;
-  p = p * s + -0x1.03f99ap-7f;
-  p = p * s + 0x1.622538p-6f;
-  p = p * s + -0x1.b9d7aep-5f;
-  p = p * s + 0x1.111042p-3f;
-  p = p * s + -0x1.555554p-2f;
-  small = a + (a * s) * p;
-  y = a + a;
-  y = 0x1.4p+4f < y ? 0x1.4p+4f : y;
-  e_r = imin_policy_exp_reduced(y, &k_bits);
-  two_k_bits = (k_bits + 127u) << 23;
-  memcpy(&two_k, &two_k_bits, 4);
-  e = e_r * two_k;
-  large = 1.0f - 2.0f / (e + 1.0f);
-  magnitude = a < 0x1.8p-1f ? small : large;
-  memcpy(&magnitude_bits, &magnitude, 4);
-  magnitude_bits |= bits & 0x80000000u;
-  memcpy(&magnitude, &magnitude_bits, 4);
-  return magnitude;
+  float y, s, p, q, t;
+  y = 0x1.20a3d8p+3f < x ? 0x1.20a3d8p+3f : x;
+  y = y < -0x1.20a3d8p+3f ? -0x1.20a3d8p+3f : y;
+  s = y * y;
+  p = 0x1.426398p-36f;
+  p = p * s + -0x1.b8698ep-27f;
+  p = p * s + 0x1.377e7ep-17f;
+  p = p * s + 0x1.7f1904p-9f;
+  p = p * s + 0x1.08a0a6p-3f;
+  p = p * s + 0x1p+0f;
+  q = 0x1.dee996p-13f;
+  q = q * s + 0x1.857aaep-6f;
+  q = q * s + 0x1.d9a592p-2f;
+  q = q * s + 0x1p+0f;
+  t = (y * p) / q;
+  t = 1.0f < t ? 1.0f : t;
+  return t < -1.0f ? -1.0f : t;
 }
 
 /* e^x as nn/ computes it (nn::exp_f32, nn/src/exp_log_f32.cpp), operation for operation: tanh's reduction, and 2^k

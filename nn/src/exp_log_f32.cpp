@@ -4,7 +4,7 @@
 // implementation and, on x86-64, by processor.
 //
 // exp: e^x = 2^k e^r, k = round(x / ln 2), r = x - k ln 2 in two parts (Cody-Waite), e^r = 1 + r + r^2 Q(r) with
-// tanh_f32's Q and constants (the same reduction); 2^k as two powers of two, so that a subnormal result is rounded
+// the reduction and Q of nn/tanh_f32_constants.hpp; 2^k as two powers of two, so that a subnormal result is rounded
 // once, by the last product. log1p: u = 1 + x = m 2^k with m in [sqrt(1/2), sqrt(2)), f = m - 1 exact, and
 // log(1 + f) = f - (f^2/2 - s (f^2/2 + R)) with s = f / (2 + f) and R = 2 s^2/3 + 2 s^4/5 + ... to s^8 (the odd
 // series of 2 atanh s), plus k ln 2 and the rounding of 1 + x divided by u, so that the exact f carries the result

@@ -32,7 +32,9 @@ TEST(Activation, Float32MatchesDoublePrecision) {
     for (int k = -4000; k <= 4000; ++k) {
       const float x = static_cast<float>(k) / 200.0f;
       const double expected = reference(kind, x);
-      EXPECT_NEAR(nn::activate(kind, x), expected, 2e-7 * std::fmax(1.0, std::fabs(expected)))
+      // tanh: its bound over every float (tests/nn/tanh_f32_test.cpp), 6.24 units of 2^-24 below 1.
+      const double tolerance = kind == Activation::tanh ? 6.24 * 0x1p-24 : 2e-7;
+      EXPECT_NEAR(nn::activate(kind, x), expected, tolerance * std::fmax(1.0, std::fabs(expected)))
           << static_cast<int>(kind) << " at " << x;
     }
   }

@@ -1,7 +1,8 @@
 // The policy driver and the kernel's training API: a network supplied per run (Simulator::set_policy) drives every
 // vehicle of the ring; the run is deterministic (same seed, same hash) and allocation-free, with float32 and
 // fixed-point models, evaluating the Beta mean or sampling it; new weights cost no allocation; every point
-// reports the features the policy saw, its action and Beta parameters, and how the trajectory ends; with the
+// reports the features the policy saw, its action and Beta parameters, and how the trajectory ends, and each is the
+// vehicle's own decision (its row through the network alone, its draw from its own stream); with the
 // model's policy stop lines, a policy that always asks for top speed never enters a link on red (without them, it
 // does).
 #include <gtest/gtest.h>
@@ -12,6 +13,8 @@
 #include <vector>
 
 #include "kernel/observation_features.hpp"
+#include "kernel/random/samplers.hpp"
+#include "kernel/random/vehicle_stream.hpp"
 #include "kernel/state_hash.hpp"
 #include "learner/export/quantization_check.hpp"
 #include "learner/nets/float_mlp.hpp"
@@ -177,6 +180,11 @@ TEST(PolicyDriver, EveryPointReportsTheFeaturesSeenTheActionDrawnAndTheBetaHead)
       ASSERT_LT(r.point.action, 1.0);
       if (!samples) {
         ASSERT_EQ(r.point.action, static_cast<double>(head.mean));
+      } else {
+        // The step's batched decision is the vehicle's own: its draw from its stream (seed, vehicle, tick).
+        random::RandomStream stream = random::vehicle_stream(7, random::VehiclePurpose::policy_sample, r.point.ordinal,
+                                                             r.point.time_ms / model.interval_ms);
+        ASSERT_EQ(r.point.action, random::beta_variate(stream, head.alpha, head.beta));
       }
       // The action is before the speed scale and the guard: the guard can only slow a vehicle down.
       const double chosen = r.point.action * 20.0;

@@ -106,7 +106,7 @@ TEST(TrpoTrainer, GoldenWeightHash) {
   const std::uint64_t hash = hash_after(3, 7, 2);
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
-  EXPECT_STREQ(text, "47907efae460180e");
+  EXPECT_STREQ(text, "24927a57041c0779");
 }
 
 TEST(TrpoTrainer, AResumedRunEqualsTheUninterruptedOne) {
