@@ -39,8 +39,8 @@ struct ExperimentOptions {
   std::string sparsity_scenarios = "default";
   std::string rates = "2,20,40,60,80,100";
   int seeds = 5;
-  int sparsity_seeds = 3;
-  int design_seeds = 3;
+  int sparsity_seeds = 5;
+  int design_seeds = 5;
   int jobs = 0;
   bool quick = false;
   std::string protocol = "strict";  // strict, paper or both
@@ -93,7 +93,8 @@ ex::PlanOptions plan_options(const ExperimentOptions& o) {
       plan.methods.push_back(design);
     }
   }
-  // Table 3 and the sparsity study are on Ring and Intersection, as in the paper (of those that are run).
+  // Table 3 is on Ring and Intersection, as in the paper (of those that are run); the sparsity study, on every dataset
+  // of Table 2 (the paper shows two).
   std::vector<std::string> small;
   for (const std::string& n : plan.scenarios) {
     if (n == "ring" || n == "intersection") small.push_back(n);
@@ -102,7 +103,7 @@ ex::PlanOptions plan_options(const ExperimentOptions& o) {
                             : o.two_step_scenarios == "none"
                                 ? std::vector<std::string>{}
                                 : datasets_of("--two-step-scenarios", o.two_step_scenarios);
-  plan.sparsity_scenarios = o.sparsity_scenarios == "default" ? small
+  plan.sparsity_scenarios = o.sparsity_scenarios == "default" ? plan.scenarios
                             : o.sparsity_scenarios == "none"
                                 ? std::vector<std::string>{}
                                 : datasets_of("--sparsity-scenarios", o.sparsity_scenarios);
@@ -275,7 +276,6 @@ void write_tables(const fs::path& root, const Tables& t) {
   }
   if (!t.t3.empty()) write_file_or_throw(root / "table3.md", ex::table3_markdown(t.t3, t.t2));
   if (!t.sparsity.empty()) write_file_or_throw(root / "sparsity.md", ex::sparsity_markdown(t.sparsity));
-  if (!t.t2.empty()) write_file_or_throw(root / "timing.md", ex::timing_markdown(t.t2, t.t3, t.sparsity));
   if (!t.paper.empty()) {
     write_file_or_throw(root / "table2-paper.json", t.paper.dump(2) + "\n");
     write_file_or_throw(root / "table2-paper.csv", ex::table_csv(t.paper));
@@ -423,6 +423,10 @@ void run_experiment(const ExperimentOptions& o) {
     }
   }
   write_file_or_throw(root / "experiment.json", record.dump(2) + "\n");
+  // After the record, so that the timing table ends with this invocation's wall time.
+  if (!tables.t2.empty()) {
+    write_file_or_throw(root / "timing.md", ex::timing_markdown(tables.t2, tables.t3, tables.sparsity, record));
+  }
   if (!tables.t2.empty()) {
     std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
                 ex::table2_markdown(tables.t2).c_str());
@@ -460,24 +464,22 @@ void add_experiment_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--sparsity-scenarios", o->sparsity_scenarios,
-                   "The sparsity study's datasets (default: ring and intersection among --scenarios; none: skip)")
+                   "The sparsity study's datasets (default: every one of --scenarios; none: skip)")
       ->capture_default_str();
   command
       ->add_option("--sparsity-seeds", o->sparsity_seeds,
-                   "Seeds of the sparsity study (at most --seeds; default 3, so that the full run fits in an hour)")
+                   "Seeds of the sparsity study (at most --seeds; default 5, the paper's)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   command
       ->add_option("--design-seeds", o->design_seeds,
-                   "Seeds of the DESIGN-settings rows of Table 2 (at most --seeds; default 3, for the hour; 0: none)")
+                   "Seeds of the DESIGN-settings rows of Table 2 (at most --seeds; default 5; 0: none)")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
   command->add_option("--rates", o->rates, "The sparsity study's sampling rates, percent")->capture_default_str();
   command->add_option("--iterations", o->iterations, "GAIL and ImIn-GAIL iterations (default 50; --quick 20)")
       ->check(CLI::Range(1, 100000));
-  command
-      ->add_option("--hangzhou-iterations", o->large_iterations,
-                   "The same on hangzhou_4x4 (default 25, to fit the hour; --quick 20)")
+  command->add_option("--hangzhou-iterations", o->large_iterations, "The same on hangzhou_4x4 (default 50; --quick 20)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--bc-epochs", o->bc_epochs, "BC epochs (default 50; --quick 20)")->check(CLI::Range(1, 100000));
   command->add_option("--cfm-draws", o->cfm_draws, "CFM-RS draws (default 100; --quick 30)")

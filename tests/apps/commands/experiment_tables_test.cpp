@@ -30,31 +30,32 @@ PlanOptions full_plan() {
   plan.scenarios = {"ring", "intersection", "la_1x4", "hangzhou_4x4"};
   plan.methods = table2_methods();
   plan.two_step_scenarios = {"ring", "intersection"};
-  plan.sparsity_scenarios = {"ring", "intersection"};
+  plan.sparsity_scenarios = {"ring", "intersection", "la_1x4", "hangzhou_4x4"};
   plan.sparsity_rates_percent = {2, 20, 40, 60, 80, 100};
   plan.seeds = 5;
-  plan.sparsity_seeds = 3;
+  plan.sparsity_seeds = 5;
   return plan;
 }
 
 TEST(ExperimentPlan, TheFullGridHasEveryRunOnceWithItsSeedsAndExperts) {
   const std::vector<GridRun> runs = plan_runs(full_plan());
-  // Table 2: 4 datasets x (5 methods x 5 seeds + the oracle) and the DESIGN rows of 3 seeds where a method's
+  // Table 2: 4 datasets x (5 methods x 5 seeds + the oracle) and the DESIGN rows of 5 seeds where a method's
   // chosen settings depart from DESIGN's (GAIL, ImIn-GAIL and BC on all four, CFM-RS on all but LA: 15 rows);
-  // Table 3: 2 x 3 methods x 2 variants x 5; sparsity: 2 x 6 rates x 3 seeds.
-  EXPECT_EQ(runs.size(), 4u * 26u + 15u * 3u + 60u + 36u);
+  // Table 3: 2 x 3 methods x 2 variants x 5; sparsity: 4 x 6 rates x 5 seeds (the paper's budgets, issue 30).
+  EXPECT_EQ(runs.size(), 4u * 26u + 15u * 5u + 60u + 120u);
   std::set<std::string> keys;
   for (const GridRun& r : runs) EXPECT_TRUE(keys.insert(r.key()).second) << r.key();
   EXPECT_TRUE(keys.count("table2-hangzhou_4x4-imin-gail-seed5"));
   EXPECT_TRUE(keys.count("table2-ring-cfm-rs-design-settings-seed3"));
   EXPECT_FALSE(keys.count("table2-la_1x4-cfm-rs-design-settings-seed1"));
-  EXPECT_FALSE(keys.count("table2-ring-gail-design-settings-seed4"));
+  EXPECT_TRUE(keys.count("table2-hangzhou_4x4-gail-design-settings-seed5"));
+  EXPECT_FALSE(keys.count("table2-ring-gail-design-settings-seed6"));
   EXPECT_TRUE(keys.count("table2-la_1x4-oracle"));
   EXPECT_TRUE(keys.count("table3-intersection-gail-two-step-linear-seed1"));
-  EXPECT_TRUE(keys.count("sparsity-ring-imin-gail-rate2-seed3"));
-  EXPECT_FALSE(keys.count("sparsity-ring-imin-gail-rate2-seed4"));
-  // Experts: the four datasets and the twelve sampled ones.
-  EXPECT_EQ(plan_experts(runs).size(), 16u);
+  EXPECT_TRUE(keys.count("sparsity-hangzhou_4x4-imin-gail-rate2-seed5"));
+  EXPECT_FALSE(keys.count("sparsity-ring-imin-gail-rate2-seed6"));
+  // Experts: the four datasets and the 24 sampled ones.
+  EXPECT_EQ(plan_experts(runs).size(), 28u);
   // Only the seed-1 runs of the case study's dataset write tracks, and not those of a DESIGN row (whose method is
   // the same: the figure keeps one track per method).
   for (const GridRun& r : runs) {
@@ -381,7 +382,7 @@ TEST(CommittedResults, TheTablesAreTheirJsonAndResultsMdQuotesThem) {
       {"table3.md", table3_markdown(t3, t2)},
       {"sparsity.md", sparsity_markdown(sp)},
       {"paired.md", paired_markdown(paired_json(t2))},
-      {"timing.md", timing_markdown(t2, t3, sp)},
+      {"timing.md", timing_markdown(t2, t3, sp, json_of("experiment.json"))},
       // Table 2 under the paper's protocol (issue 28), beside the strict Table 2.
       {"table2-paper.md", paper_protocol_markdown(json_of("table2-paper.json"), t2)}};
   for (const auto& [name, made] : tables) {

@@ -76,7 +76,7 @@ const std::vector<std::string>& table3_methods();
 // Budgets: the iterations of each method's training.
 struct Budget {
   int gail_iterations = 50;        // GAIL and ImIn-GAIL: TRPO iterations of 1 rollout
-  int large_gail_iterations = 25;  // the same on hangzhou_4x4 (88,164 points per rollout), to fit the hour
+  int large_gail_iterations = 50;  // the same on hangzhou_4x4 (88,164 points per rollout)
   int bc_epochs = 50;
   int cfm_draws = 100;           // CFM-RS random draws (the paper's 100)
   int cfm_moves = 30;            // CFM-TS tabu moves (the paper's 30)
@@ -98,8 +98,8 @@ struct PlanOptions {
   std::vector<std::string> sparsity_scenarios;  // the sparsity study's datasets
   std::vector<int> sparsity_rates_percent;      // 2, 20, 40, 60, 80, 100
   int seeds = 5;                                // training seeds 1..seeds
-  int sparsity_seeds = 3;                       // the sparsity study's seeds 1..sparsity_seeds
-  int design_seeds = 3;                         // the DESIGN-settings rows' seeds 1..design_seeds (the hour)
+  int sparsity_seeds = 5;                       // the sparsity study's seeds 1..sparsity_seeds
+  int design_seeds = 5;                         // the DESIGN-settings rows' seeds 1..design_seeds
   bool strict = true;                           // Table 2, Table 3 and the sparsity study (DESIGN.md's protocol)
   bool paper = false;                           // Table 2 under the paper's released protocol (issue 28)
   Budget budget;

@@ -480,7 +480,7 @@ std::string sparsity_markdown(const json& sparsity) {
   return out;
 }
 
-std::string timing_markdown(const json& table2, const json& table3, const json& sparsity) {
+std::string timing_markdown(const json& table2, const json& table3, const json& sparsity, const json& record) {
   std::string out =
       "| table | dataset | row | runs | wall s (train + eval, summed) | s per run |\n"
       "|---|---|---|---:|---:|---:|\n";
@@ -500,6 +500,14 @@ std::string timing_markdown(const json& table2, const json& table3, const json& 
     }
   }
   out += "| all | | | | " + fixed(total, 1) + " | |\n";
+  if (record.is_object() && record.contains("invocations") && record["invocations"].is_array()) {
+    out += "\nWall time of each invocation of `imin experiment` on this folder (experiment.json):\n\n";
+    for (const json& i : record["invocations"]) {
+      out += "- " + fixed(i.value("wall_seconds", 0.0), 0) + " s (" + fixed(i.value("wall_seconds", 0.0) / 60.0, 1) +
+             " min): " + std::to_string(i.value("runs_made", 0)) + " runs made, " + std::to_string(i.value("jobs", 0)) +
+             " at a time, protocol " + i.value("protocol", std::string("strict")) + "\n";
+    }
+  }
   return out;
 }
 
