@@ -250,15 +250,18 @@ struct Tables {
   json t1, t2, t3, sparsity, paper;
 };
 
-// The strict Table 2 the paper's protocol is set beside: this invocation's, or the folder's table2.json when only
-// the paper's protocol ran (it leaves the strict tables as they are); empty when there is none.
-json strict_table2(const fs::path& root, const json& t2) {
-  if (!t2.empty() || !fs::exists(root / "table2.json")) return t2;
-  const json strict = json::parse(read_text(root / "table2.json"), nullptr, false);
+// A strict table: this invocation's (`made`), or the folder's `name` when only the paper's protocol ran (it leaves
+// the strict tables as they are); empty when there is none.
+json strict_table(const fs::path& root, const json& made, const char* name) {
+  if (!made.empty() || !fs::exists(root / name)) return made;
+  const json strict = json::parse(read_text(root / name), nullptr, false);
   return strict.is_object() ? strict : json::object();
 }
 
-// Writes every table as .json, .csv and .md, and the timing table.
+// The strict Table 2 the paper's protocol is set beside.
+json strict_table2(const fs::path& root, const json& t2) { return strict_table(root, t2, "table2.json"); }
+
+// Writes every table as .json, .csv and .md.
 void write_tables(const fs::path& root, const Tables& t) {
   write_file_or_throw(root / "table1.json", t.t1.dump(2) + "\n");
   write_file_or_throw(root / "table1.md", ex::table1_markdown(t.t1));
@@ -281,6 +284,15 @@ void write_tables(const fs::path& root, const Tables& t) {
     write_file_or_throw(root / "table2-paper.csv", ex::table_csv(t.paper));
     write_file_or_throw(root / "table2-paper.md", ex::paper_protocol_markdown(t.paper, strict_table2(root, t.t2)));
   }
+}
+
+// Writes timing.md after experiment.json, so that it ends with this invocation's wall time: from this invocation's
+// strict tables, or, for the paper's protocol alone, from the strict tables the folder already has (if any).
+void write_timing(const fs::path& root, const Tables& t, const json& record) {
+  const json t2 = strict_table2(root, t.t2);
+  if (t2.empty()) return;
+  write_file_or_throw(root / "timing.md", ex::timing_markdown(t2, strict_table(root, t.t3, "table3.json"),
+                                                              strict_table(root, t.sparsity, "sparsity.json"), record));
 }
 
 // Draws the case-study figure (from the runs that wrote tracks) and the sparsity figure; returns their paths.
@@ -423,10 +435,7 @@ void run_experiment(const ExperimentOptions& o) {
     }
   }
   write_file_or_throw(root / "experiment.json", record.dump(2) + "\n");
-  // After the record, so that the timing table ends with this invocation's wall time.
-  if (!tables.t2.empty()) {
-    write_file_or_throw(root / "timing.md", ex::timing_markdown(tables.t2, tables.t3, tables.sparsity, record));
-  }
+  write_timing(root, tables, record);
   if (!tables.t2.empty()) {
     std::printf("\nTable 2 (RMSE, mean ± std over %d seed%s):\n\n%s", plan.seeds, plan.seeds == 1 ? "" : "s",
                 ex::table2_markdown(tables.t2).c_str());
