@@ -20,6 +20,11 @@ option(IMIN_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; the
 option(IMIN_SAME_BITS_ONLY "Build only the libraries and tests/cross/'s same-bits program (the aarch64 check)" OFF)
 set(IMIN_SANITIZERS "" CACHE STRING "Semicolon-separated -fsanitize= list for every target, e.g. address;undefined")
 
+# The Python package (python/) links the static libraries into a shared module.
+if(NOT IMIN_SANITIZERS AND NOT IMIN_EMBEDDED)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 include(cmake/ProjectOptions.cmake)
 
 add_subdirectory(hal)
@@ -49,6 +54,9 @@ elseif(NOT IMIN_EMBEDDED)
   if(IMIN_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+  endif()
+  if(NOT IMIN_SANITIZERS)  # a sanitized extension would need its runtime preloaded into Python
+    add_subdirectory(python)
   endif()
   if(IMIN_BUILD_BENCHMARKS)
     add_subdirectory(bench)
