@@ -4,7 +4,7 @@ The `cityflow` driver reproduces CityFlow 81ee0f4 point for point (cityflow_vers
 pre-release build that made the paper's data (cityflow_version="2019"). Calls built so far: next_step,
 get_current_time, get_vehicle_count, get_vehicles, get_lane_vehicle_count, get_lane_waiting_vehicle_count,
 get_lane_vehicles, get_vehicle_speed, get_vehicle_distance, get_vehicle_info (running, speed, distance, drivable,
-road), get_leader."""
+road), get_leader, snapshot and load (in memory), reset."""
 from imin import _core
 
 

@@ -144,4 +144,13 @@ std::string CityflowEngine::get_leader(const std::string& vehicle_id) const {
   return ahead == kernel::kNone ? std::string() : id_of(state_.ordinal()[ahead]);
 }
 
+CityflowEngine::Archive CityflowEngine::snapshot() const { return Archive{this, state_}; }
+
+void CityflowEngine::load(const Archive& archive) {
+  if (archive.engine != this) throw std::invalid_argument("load: the archive is another engine's snapshot");
+  state_ = archive.state;
+}
+
+void CityflowEngine::reset(bool) { state_ = kernel::State(model_); }
+
 }  // namespace imin_python

@@ -43,6 +43,19 @@ class CityflowEngine {
   // Id of the vehicle ahead on the same drivable, "" for none.
   std::string get_leader(const std::string& vehicle_id) const;
 
+  // A snapshot of the whole run at this step, to load back into this engine.
+  struct Archive {
+    const CityflowEngine* engine;  // the engine it was taken from
+    kernel::State state;
+  };
+  // The run's state now (CityFlow's snapshot(); kept in memory).
+  Archive snapshot() const;
+  // Goes back to `archive`'s step; an archive of another engine is refused (std::invalid_argument).
+  void load(const Archive& archive);
+  // Back to time 0, as the engine was built. `seed` is CityFlow's flag to reset its random generator: imin's
+  // cityflow driver draws nothing while running (its priorities are part of the schedule), so it changes nothing.
+  void reset(bool seed);
+
  private:
   std::string id_of(std::uint32_t ordinal) const;
   std::uint32_t dense_index_of(const std::string& vehicle_id) const;  // throws for an id not running

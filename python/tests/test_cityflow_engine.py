@@ -83,3 +83,28 @@ def test_refusals_carry_the_kernels_message(tmp_path):
     engine = cityflow.Engine(str(example_config(tmp_path)))
     with pytest.raises(IndexError, match="vehicle 'flow_0_0' is not running"):
         engine.get_vehicle_info("flow_0_0")
+
+
+def run_record(engine, steps):
+    """Every running vehicle's (id, distance, speed) after each of `steps` steps."""
+    record = []
+    for _ in range(steps):
+        engine.next_step()
+        record.append(sorted((v, d, engine.get_vehicle_speed()[v]) for v, d in engine.get_vehicle_distance().items()))
+    return record
+
+
+def test_snapshot_load_and_continue_equal_the_uninterrupted_run_and_reset_gives_it_again(tmp_path):
+    engine = cityflow.Engine(str(example_config(tmp_path)))
+    first = run_record(engine, 100)
+    archive = engine.snapshot()
+    uninterrupted = run_record(engine, 100)
+    engine.load(archive)
+    assert engine.get_current_time() == 100.0
+    assert run_record(engine, 100) == uninterrupted
+    engine.reset()
+    assert engine.get_current_time() == 0.0 and engine.get_vehicle_count() == 0
+    assert run_record(engine, 200) == first + uninterrupted
+    other = cityflow.Engine(str(example_config(tmp_path)))
+    with pytest.raises(ValueError, match="another engine's snapshot"):
+        other.load(archive)
