@@ -1,5 +1,6 @@
 #include "cityflow_engine.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 #include "kernel/model_builder.hpp"
@@ -69,28 +70,24 @@ std::vector<std::string> CityflowEngine::get_vehicles(bool include_waiting) cons
   return ids;
 }
 
-std::map<std::string, int> CityflowEngine::get_lane_vehicle_count() const {
+std::map<std::string, int> CityflowEngine::lane_counts(double slower_than_mps) const {
   std::map<std::string, int> counts;
   for (const kernel::Drivable& d : model_.drivables) {
     if (d.kind == kernel::DrivableKind::lane) counts[d.id] = 0;
   }
   for (std::uint32_t i = 0; i < state_.counters().running; ++i) {
     const kernel::Drivable& d = model_.drivables[state_.drivable()[i]];
-    if (d.kind == kernel::DrivableKind::lane) ++counts[d.id];
+    if (d.kind == kernel::DrivableKind::lane && state_.speed_mps()[i] < slower_than_mps) ++counts[d.id];
   }
   return counts;
 }
 
+std::map<std::string, int> CityflowEngine::get_lane_vehicle_count() const {
+  return lane_counts(std::numeric_limits<double>::infinity());
+}
+
 std::map<std::string, int> CityflowEngine::get_lane_waiting_vehicle_count() const {
-  std::map<std::string, int> counts;
-  for (const kernel::Drivable& d : model_.drivables) {
-    if (d.kind == kernel::DrivableKind::lane) counts[d.id] = 0;
-  }
-  for (std::uint32_t i = 0; i < state_.counters().running; ++i) {
-    const kernel::Drivable& d = model_.drivables[state_.drivable()[i]];
-    if (d.kind == kernel::DrivableKind::lane && state_.speed_mps()[i] < kWaitingSpeedMps) ++counts[d.id];
-  }
-  return counts;
+  return lane_counts(kWaitingSpeedMps);
 }
 
 std::map<std::string, std::vector<std::string>> CityflowEngine::get_lane_vehicles() const {

@@ -58,6 +58,8 @@ class CityflowEngine {
 
  private:
   std::string id_of(std::uint32_t ordinal) const;
+  // Per lane id: the running vehicles on it slower than `slower_than_mps`.
+  std::map<std::string, int> lane_counts(double slower_than_mps) const;
   std::uint32_t dense_index_of(const std::string& vehicle_id) const;  // throws for an id not running
   kernel::Model model_;
   kernel::Simulator simulator_;

@@ -1,5 +1,6 @@
 """imin.cityflow.Engine against CityFlow's own recorded output on its example (data/cityflow_reference/): every
-running vehicle's drivable, distance and speed after each of the first 300 steps, through the Python API."""
+running vehicle's drivable, distance and speed, and every lane's vehicle count, after each of the first 300 steps,
+through the Python API."""
 import csv
 import json
 import os
@@ -37,9 +38,15 @@ def test_every_point_of_the_first_300_steps_is_cityflows(tmp_path):
     engine = cityflow.Engine(str(example_config(tmp_path)), thread_num=1)
     reference = reference_points()
     assert len(reference) == 46764
+    lane_counts = {}  # (second, lane) -> CityFlow's vehicles on the lane
+    for (t, _), (drivable, _, _) in reference.items():
+        if "_TO_" not in drivable:
+            lane_counts[(t, drivable)] = lane_counts.get((t, drivable), 0) + 1
     ours = {}
     for t in range(1, 301):
         engine.next_step()
+        for lane, n in engine.get_lane_vehicle_count().items():
+            assert n == lane_counts.get((t, lane), 0), (t, lane)
         assert engine.get_current_time() == float(t)
         speeds = engine.get_vehicle_speed()
         distances = engine.get_vehicle_distance()

@@ -34,124 +34,68 @@ inline void store_lanes(double* p, V v) {
   std::memcpy(p, &v, sizeof v);
 }
 
-// res(r0 .. r0 + L, c) for the columns [j2, j2 + ncb) of one column block and the depth block [k2, k2 + kcb). The
-// columns of the 4-column panels go four at a time (eight independent sums: Eigen's even and odd accumulators of
-// each), the rest one at a time.
-template <class V>
+// res(r0 .. r0 + R L, c), R vectors of L rows, for the columns [j2, j2 + ncb) of one column block and the depth
+// block [k2, k2 + kcb). The columns of the 4-column panels go four at a time (4 R independent sums, each Eigen's
+// even and odd accumulators), the rest one at a time; each broadcast of B serves all R vectors (R = 2 for
+// AVX-512's 32 registers). Every lane performs Eigen's operations in Eigen's order whatever R is.
+template <class V, int R>
 inline void gemm_block(const GemmOperands& g, Eigen::Index r0, Eigen::Index k2, Eigen::Index kcb, Eigen::Index j2,
                        Eigen::Index ncb) {
+  constexpr std::size_t L = sizeof(V) / sizeof(double);
   const Eigen::Index packet_cols4 = (ncb / 4) * 4, peeled_kc = kcb & ~Eigen::Index(7);
   const double* a = g.a + static_cast<std::size_t>(k2) * g.lda + r0;
   const std::size_t kb = g.ldb_k;
+  const V zero = V{} * 0.0;
   Eigen::Index c = 0;
   for (; c < packet_cols4; c += 4) {
     const double* b0 = g.b + static_cast<std::size_t>(j2 + c) * g.ldb_c + static_cast<std::size_t>(k2) * kb;
-    const double* b1 = b0 + g.ldb_c;
-    const double* b2 = b1 + g.ldb_c;
-    const double* b3 = b2 + g.ldb_c;
-    const V zero = V{} * 0.0;
-    V e0 = zero, e1 = zero, e2 = zero, e3 = zero, o0 = zero, o1 = zero, o2 = zero, o3 = zero;
-    Eigen::Index k = 0;
-    for (; k < peeled_kc; k += 2) {
-      const V ae = load_lanes<V>(a + static_cast<std::size_t>(k) * g.lda);
-      const V ao = load_lanes<V>(a + static_cast<std::size_t>(k + 1) * g.lda);
-      const std::size_t ke = k * kb, ko = (k + 1) * kb;
-      e0 = e0 + ae * b0[ke];
-      e1 = e1 + ae * b1[ke];
-      e2 = e2 + ae * b2[ke];
-      e3 = e3 + ae * b3[ke];
-      o0 = o0 + ao * b0[ko];
-      o1 = o1 + ao * b1[ko];
-      o2 = o2 + ao * b2[ko];
-      o3 = o3 + ao * b3[ko];
-    }
-    e0 = e0 + o0;
-    e1 = e1 + o1;
-    e2 = e2 + o2;
-    e3 = e3 + o3;
-    for (; k < kcb; ++k) {
-      const V ak = load_lanes<V>(a + static_cast<std::size_t>(k) * g.lda);
-      const std::size_t kk = k * kb;
-      e0 = e0 + ak * b0[kk];
-      e1 = e1 + ak * b1[kk];
-      e2 = e2 + ak * b2[kk];
-      e3 = e3 + ak * b3[kk];
-    }
-    double* r = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
-    store_lanes<V>(r, load_lanes<V>(r) + e0);
-    store_lanes<V>(r + g.rows, load_lanes<V>(r + g.rows) + e1);
-    store_lanes<V>(r + 2 * g.rows, load_lanes<V>(r + 2 * g.rows) + e2);
-    store_lanes<V>(r + 3 * g.rows, load_lanes<V>(r + 3 * g.rows) + e3);
-  }
-  for (; c < ncb; ++c) {
-    const double* b = g.b + static_cast<std::size_t>(j2 + c) * g.ldb_c + static_cast<std::size_t>(k2) * kb;
-    V acc = V{} * 0.0;
-    for (Eigen::Index k = 0; k < kcb; ++k)
-      acc = acc + load_lanes<V>(a + static_cast<std::size_t>(k) * g.lda) * b[k * kb];
-    double* r = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
-    store_lanes<V>(r, load_lanes<V>(r) + acc);
-  }
-}
-
-// gemm_block for two vectors of rows at once (r0 and r0 + lanes): each broadcast of B serves both, sixteen
-// independent sums (for AVX-512's 32 registers).
-template <class V, int L>
-inline void gemm_block_pair(const GemmOperands& g, Eigen::Index r0, Eigen::Index k2, Eigen::Index kcb, Eigen::Index j2,
-                            Eigen::Index ncb) {
-  const Eigen::Index packet_cols4 = (ncb / 4) * 4, peeled_kc = kcb & ~Eigen::Index(7);
-  const double* a = g.a + static_cast<std::size_t>(k2) * g.lda + r0;
-  const std::size_t kb = g.ldb_k;
-  Eigen::Index c = 0;
-  for (; c < packet_cols4; c += 4) {
-    const double* b0 = g.b + static_cast<std::size_t>(j2 + c) * g.ldb_c + static_cast<std::size_t>(k2) * kb;
-    const double* b1 = b0 + g.ldb_c;
-    const double* b2 = b1 + g.ldb_c;
-    const double* b3 = b2 + g.ldb_c;
-    const V zero = V{} * 0.0;
-    V e[8] = {zero, zero, zero, zero, zero, zero, zero, zero}, o[8] = {zero, zero, zero, zero, zero, zero, zero, zero};
+    const double* bc[4] = {b0, b0 + g.ldb_c, b0 + 2 * g.ldb_c, b0 + 3 * g.ldb_c};
+    V e[4 * R], o[4 * R];  // [j * R + r]: column j of the panel, row vector r
+    for (int m = 0; m < 4 * R; ++m) e[m] = o[m] = zero;
     Eigen::Index k = 0;
     for (; k < peeled_kc; k += 2) {
       const double* ak = a + static_cast<std::size_t>(k) * g.lda;
-      const V ae0 = load_lanes<V>(ak), ae1 = load_lanes<V>(ak + L);
-      const V ao0 = load_lanes<V>(ak + g.lda), ao1 = load_lanes<V>(ak + g.lda + L);
+      V ae[R], ao[R];
+      for (int r = 0; r < R; ++r) {
+        ae[r] = load_lanes<V>(ak + r * L);
+        ao[r] = load_lanes<V>(ak + g.lda + r * L);
+      }
       const std::size_t ke = k * kb, ko = (k + 1) * kb;
-      const double be[4] = {b0[ke], b1[ke], b2[ke], b3[ke]}, bo[4] = {b0[ko], b1[ko], b2[ko], b3[ko]};
       for (int j = 0; j < 4; ++j) {
-        e[j] = e[j] + ae0 * be[j];
-        e[4 + j] = e[4 + j] + ae1 * be[j];
-        o[j] = o[j] + ao0 * bo[j];
-        o[4 + j] = o[4 + j] + ao1 * bo[j];
+        const double be = bc[j][ke], bo = bc[j][ko];
+        for (int r = 0; r < R; ++r) {
+          e[j * R + r] = e[j * R + r] + ae[r] * be;
+          o[j * R + r] = o[j * R + r] + ao[r] * bo;
+        }
       }
     }
-    for (int j = 0; j < 8; ++j) e[j] = e[j] + o[j];
+    for (int m = 0; m < 4 * R; ++m) e[m] = e[m] + o[m];
     for (; k < kcb; ++k) {
       const double* ak = a + static_cast<std::size_t>(k) * g.lda;
-      const V a0 = load_lanes<V>(ak), a1 = load_lanes<V>(ak + L);
       const std::size_t kk = k * kb;
-      const double bk[4] = {b0[kk], b1[kk], b2[kk], b3[kk]};
       for (int j = 0; j < 4; ++j) {
-        e[j] = e[j] + a0 * bk[j];
-        e[4 + j] = e[4 + j] + a1 * bk[j];
+        const double bk = bc[j][kk];
+        for (int r = 0; r < R; ++r) e[j * R + r] = e[j * R + r] + load_lanes<V>(ak + r * L) * bk;
       }
     }
-    double* r = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
+    double* res = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
     for (int j = 0; j < 4; ++j) {
-      double* rj = r + static_cast<std::size_t>(j) * g.rows;
-      store_lanes<V>(rj, load_lanes<V>(rj) + e[j]);
-      store_lanes<V>(rj + L, load_lanes<V>(rj + L) + e[4 + j]);
+      for (int r = 0; r < R; ++r) {
+        double* p = res + static_cast<std::size_t>(j) * g.rows + r * L;
+        store_lanes<V>(p, load_lanes<V>(p) + e[j * R + r]);
+      }
     }
   }
   for (; c < ncb; ++c) {
     const double* b = g.b + static_cast<std::size_t>(j2 + c) * g.ldb_c + static_cast<std::size_t>(k2) * kb;
-    V acc0 = V{} * 0.0, acc1 = V{} * 0.0;
+    V acc[R];
+    for (int r = 0; r < R; ++r) acc[r] = zero;
     for (Eigen::Index k = 0; k < kcb; ++k) {
       const double* ak = a + static_cast<std::size_t>(k) * g.lda;
-      acc0 = acc0 + load_lanes<V>(ak) * b[k * kb];
-      acc1 = acc1 + load_lanes<V>(ak + L) * b[k * kb];
+      for (int r = 0; r < R; ++r) acc[r] = acc[r] + load_lanes<V>(ak + r * L) * b[k * kb];
     }
-    double* r = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
-    store_lanes<V>(r, load_lanes<V>(r) + acc0);
-    store_lanes<V>(r + L, load_lanes<V>(r + L) + acc1);
+    double* res = g.res + static_cast<std::size_t>(j2 + c) * g.rows + r0;
+    for (int r = 0; r < R; ++r) store_lanes<V>(res + r * L, load_lanes<V>(res + r * L) + acc[r]);
   }
 }
 
@@ -168,23 +112,23 @@ void gemm_lanes(const GemmOperands& g) {
       const Eigen::Index ncb = std::min<Eigen::Index>(j2 + b.nc, g.cols) - j2;
       Eigen::Index r0 = 0;
       if constexpr (L == 8) {
-        for (; r0 + 2 * L <= g.rows; r0 += 2 * L) gemm_block_pair<V, L>(g, r0, k2, kcb, j2, ncb);
+        for (; r0 + 2 * L <= g.rows; r0 += 2 * L) gemm_block<V, 2>(g, r0, k2, kcb, j2, ncb);
       }
-      for (; r0 + L <= g.rows; r0 += L) gemm_block<V>(g, r0, k2, kcb, j2, ncb);
+      for (; r0 + L <= g.rows; r0 += L) gemm_block<V, 1>(g, r0, k2, kcb, j2, ncb);
       // The rows left over go in narrower vectors (the same order per lane), then one at a time.
       if constexpr (L > 4) {
         if (r0 + 4 <= g.rows) {
-          gemm_block<V4>(g, r0, k2, kcb, j2, ncb);
+          gemm_block<V4, 1>(g, r0, k2, kcb, j2, ncb);
           r0 += 4;
         }
       }
       if constexpr (L > 2) {
         if (r0 + 2 <= g.rows) {
-          gemm_block<V2>(g, r0, k2, kcb, j2, ncb);
+          gemm_block<V2, 1>(g, r0, k2, kcb, j2, ncb);
           r0 += 2;
         }
       }
-      for (; r0 < g.rows; ++r0) gemm_block<V1>(g, r0, k2, kcb, j2, ncb);
+      for (; r0 < g.rows; ++r0) gemm_block<V1, 1>(g, r0, k2, kcb, j2, ncb);
     }
   }
 }

@@ -65,9 +65,9 @@ std::string table2_markdown(const nlohmann::json& table2);
 std::string table3_markdown(const nlohmann::json& table3, const nlohmann::json& table2);
 std::string sparsity_markdown(const nlohmann::json& sparsity);
 // The run times of the strict tables, row by row (train + eval seconds summed over the row's runs), then the wall
-// time of each invocation that `record` (experiment.json's content; empty: none) lists.
+// time of each invocation that `record` (experiment.json's content) lists.
 std::string timing_markdown(const nlohmann::json& table2, const nlohmann::json& table3, const nlohmann::json& sparsity,
-                            const nlohmann::json& record = nlohmann::json::object());
+                            const nlohmann::json& record);
 // Table 2 under the paper's protocol: its cells beside the paper's, the figures of paper_metrics(), and, cell by cell
 // for RMSE_pos, the paper's number, ours under its protocol, ours under the strict one (from `table2`, when given)
 // and their ratios.
